@@ -1,0 +1,21 @@
+set(classes
+  vtkAnalyticFlowSource
+  vtkFlowVolumeFilter)
+
+# The algorithmic core: plain C++ (no VTK types in its interfaces), not wrapped.
+set(sources
+  FlowVolumeBuilder.cxx
+  FlowVolumeDataSetField.cxx
+  FlowVolumeIntegrator.cxx)
+set(private_headers
+  FlowVolumeAnalyticFlows.h
+  FlowVolumeBuffer.h
+  FlowVolumeBuilder.h
+  FlowVolumeDataSetField.h
+  FlowVolumeField.h
+  FlowVolumeIntegrator.h)
+
+vtk_module_add_module(FlowVolumes::Filters
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})

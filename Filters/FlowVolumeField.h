@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FlowVolumeField.h
+ * @brief The velocity-field interface of the FlowVolumes core.
+ *
+ * The core (integrator and front builder) sees a steady vector field only
+ * through flowvolumes::Field: sample v(x), with a per-thread cache object the
+ * field creates (for example the last cell found). No VTK type appears here,
+ * so the core can be driven by an analytic function in unit tests and by a
+ * vtkDataSet in the filter.
+ */
+#ifndef FlowVolumeField_h
+#define FlowVolumeField_h
+
+#include <functional>
+#include <memory>
+
+namespace flowvolumes
+{
+
+/// Result of one velocity sample.
+enum class SampleStatus : unsigned char
+{
+  Ok = 0,      ///< v is valid and finite
+  Outside = 1, ///< x is outside the field's domain
+  Invalid = 2  ///< x is inside but the velocity there is not finite (NaN/Inf)
+};
+
+/// Per-thread scratch space of a field (cached cell, weights, ...).
+struct FieldCache
+{
+  virtual ~FieldCache() = default;
+};
+
+/// A steady vector field v(x).
+class Field
+{
+public:
+  virtual ~Field() = default;
+
+  /// A fresh cache for one thread.
+  virtual std::unique_ptr<FieldCache> NewCache() const { return std::make_unique<FieldCache>(); }
+
+  /// Sample v at x. Must be thread-safe when each thread uses its own cache.
+  virtual SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const = 0;
+
+  /// Axis-aligned bounds of the domain (xmin, xmax, ymin, ymax, zmin, zmax).
+  virtual void GetBounds(double bounds[6]) const = 0;
+};
+
+/// A field given by a function, defined inside an axis-aligned box.
+class FunctionField : public Field
+{
+public:
+  using Function = std::function<void(const double x[3], double v[3])>;
+
+  FunctionField(Function f, const double bounds[6])
+    : F(std::move(f))
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      this->Bounds[i] = bounds[i];
+    }
+  }
+
+  SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!(x[i] >= this->Bounds[2 * i] && x[i] <= this->Bounds[2 * i + 1]))
+      {
+        return SampleStatus::Outside;
+      }
+    }
+    this->F(x, v);
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!(v[i] - v[i] == 0.0))
+      {
+        return SampleStatus::Invalid;
+      }
+    }
+    return SampleStatus::Ok;
+  }
+
+  void GetBounds(double bounds[6]) const override
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      bounds[i] = this->Bounds[i];
+    }
+  }
+
+private:
+  Function F;
+  double Bounds[6];
+};
+
+} // namespace flowvolumes
+
+#endif

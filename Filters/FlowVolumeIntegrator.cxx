@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowVolumeIntegrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flowvolumes
+{
+namespace
+{
+
+inline bool Finite3(const double x[3])
+{
+  return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+}
+
+/// Outcome of one trial sub-step.
+struct StepResult
+{
+  SampleStatus Status = SampleStatus::Ok;
+  double X[3];
+  double V[3]; // velocity at X (for the next step)
+  double Error = 0.0; // DOPRI5 scaled error norm
+};
+
+class Stepper
+{
+public:
+  Stepper(const Field& f, FieldCache& c, const IntegratorOptions& o, IntegratorCounters& n)
+    : F(f)
+    , Cache(c)
+    , Opt(o)
+    , Count(n)
+  {
+  }
+
+  SampleStatus Eval(const double x[3], double v[3])
+  {
+    ++this->Count.Evaluations;
+    if (!Finite3(x))
+    {
+      return SampleStatus::Invalid;
+    }
+    return this->F.Sample(x, v, this->Cache);
+  }
+
+  // Classical RK4. v0 = v(x0). The end point is sampled too, so a successful
+  // step always ends inside the domain at a finite velocity.
+  void RK4(const double x0[3], const double v0[3], double h, StepResult& r)
+  {
+    double k2[3], k3[3], k4[3], y[3];
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + 0.5 * h * v0[i];
+    if ((r.Status = this->Eval(y, k2)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + 0.5 * h * k2[i];
+    if ((r.Status = this->Eval(y, k3)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * k3[i];
+    if ((r.Status = this->Eval(y, k4)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      r.X[i] = x0[i] + h / 6.0 * (v0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    r.Status = this->Eval(r.X, r.V);
+  }
+
+  // Dormand-Prince 5(4) (Hairer, Norsett, Wanner, Solving ODEs I, II.5),
+  // first-same-as-last: r.V = k7 = v(r.X).
+  void DOPRI5(const double x0[3], const double k1[3], double h, StepResult& r)
+  {
+    static constexpr double a21 = 1.0 / 5.0;
+    static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+    static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0,
+                            a53 = 64448.0 / 6561.0, a54 = -212.0 / 729.0;
+    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                            a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
+                            b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
+    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                            e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    double k2[3], k3[3], k4[3], k5[3], k6[3], y[3];
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * a21 * k1[i];
+    if ((r.Status = this->Eval(y, k2)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    if ((r.Status = this->Eval(y, k3)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    if ((r.Status = this->Eval(y, k4)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+    if ((r.Status = this->Eval(y, k5)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      y[i] = x0[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+    if ((r.Status = this->Eval(y, k6)) != SampleStatus::Ok)
+      return;
+    for (int i = 0; i < 3; ++i)
+      r.X[i] = x0[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+    if ((r.Status = this->Eval(r.X, r.V)) != SampleStatus::Ok)
+      return;
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double err =
+        h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * r.V[i]);
+      const double sc = this->Opt.AbsoluteTolerance +
+        this->Opt.RelativeTolerance *
+          std::max(std::abs(x0[i] - this->Opt.Center[i]), std::abs(r.X[i] - this->Opt.Center[i]));
+      const double q = err / sc;
+      sum += q * q;
+    }
+    r.Error = std::sqrt(sum / 3.0);
+    if (!std::isfinite(r.Error))
+    {
+      r.Status = SampleStatus::Invalid;
+    }
+  }
+
+  const Field& F;
+  FieldCache& Cache;
+  const IntegratorOptions& Opt;
+  IntegratorCounters& Count;
+};
+
+inline ParticleState StateOf(SampleStatus s)
+{
+  return s == SampleStatus::Outside ? ParticleState::LeftDomain : ParticleState::InvalidVelocity;
+}
+
+} // namespace
+
+void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
+  double tEnd, IntegratorCounters& counters)
+{
+  if (p.State != ParticleState::Active)
+  {
+    return;
+  }
+  Stepper stepper(f, cache, opt, counters);
+  if (!p.HasV)
+  {
+    const SampleStatus s = stepper.Eval(p.X, p.V);
+    if (s != SampleStatus::Ok)
+    {
+      p.State = StateOf(s);
+      return;
+    }
+    p.HasV = true;
+  }
+  const double span = tEnd - p.T;
+  if (!(span > 0.0))
+  {
+    return;
+  }
+  const double dt = opt.LayerTime > 0.0 ? opt.LayerTime : span;
+  const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
+  const double maxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
+  // Time below which a retry toward a known failure is pointless.
+  const double tiny = 1e-12 * std::max(std::abs(tEnd), dt);
+
+  double hNominal; // RK4: fixed; DOPRI5: proposal of the error control
+  double hMin = 0.0, hMax = 0.0;
+  if (opt.Method == IntegratorOptions::RK4)
+  {
+    hNominal = dt / std::max(1, opt.SubSteps);
+  }
+  else
+  {
+    hMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
+    hMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
+    hNominal = p.H > 0.0 ? std::min(p.H, hMax) : std::min(hMax, 0.1 * dt);
+  }
+
+  double failAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
+  SampleStatus failStatus = SampleStatus::Ok;
+  double subSteps = 0.0;
+  StepResult r;
+  while (p.T < tEnd)
+  {
+    if (++subSteps > maxSubSteps)
+    {
+      p.State = ParticleState::Stalled;
+      return;
+    }
+    const double remaining = tEnd - p.T;
+    double h = std::min(hNominal, remaining);
+    // Land exactly on tEnd rather than leave a sliver of round-off behind.
+    bool landing = remaining - h <= 1e-9 * h;
+    if (failAt < HUGE_VAL)
+    {
+      if (failAt <= tiny)
+      {
+        // The crossing is found to within round-off: stop here.
+        p.State = StateOf(failStatus);
+        return;
+      }
+      if (h >= failAt)
+      {
+        h = 0.5 * failAt;
+        landing = false;
+      }
+    }
+    if (landing)
+    {
+      h = remaining;
+    }
+
+    if (opt.Method == IntegratorOptions::RK4)
+    {
+      stepper.RK4(p.X, p.V, h, r);
+    }
+    else
+    {
+      stepper.DOPRI5(p.X, p.V, h, r);
+    }
+
+    if (r.Status != SampleStatus::Ok)
+    {
+      ++counters.BoundaryRetries;
+      failAt = h;
+      failStatus = r.Status;
+      continue;
+    }
+    if (opt.Method == IntegratorOptions::DOPRI5)
+    {
+      const double err = r.Error;
+      const double fac = err > 0.0 ? 0.9 * std::pow(err, -0.2) : 10.0;
+      if (err > 1.0 && h > hMin)
+      {
+        ++counters.Rejected;
+        hNominal = std::max(hMin, h * std::max(0.2, std::min(1.0, fac)));
+        continue;
+      }
+      if (err > 1.0)
+      {
+        ++counters.ForcedMinimum;
+      }
+      // Proposal for the next step; a landing step keeps the earlier proposal
+      // when it was cut short, so the next layer starts at a sensible size.
+      const double hNext = std::min(hMax, h * std::max(0.2, std::min(10.0, fac)));
+      hNominal = (landing && h < hNominal) ? std::max(hNominal, hNext) : hNext;
+      hNominal = std::min(hNominal, hMax);
+    }
+    ++counters.Steps;
+    for (int i = 0; i < 3; ++i)
+    {
+      p.X[i] = r.X[i];
+      p.V[i] = r.V[i];
+    }
+    if (failAt < HUGE_VAL)
+    {
+      failAt -= h;
+    }
+    p.T = landing ? tEnd : p.T + h;
+  }
+  if (opt.Method == IntegratorOptions::DOPRI5)
+  {
+    p.H = hNominal;
+  }
+}
+
+} // namespace flowvolumes

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FlowVolumeIntegrator.h
+ * @brief Time integration of particles dx/dt = v(x) to exact end times.
+ *
+ * Two methods: classical RK4 with a fixed number of sub-steps per layer, and
+ * Dormand-Prince 5(4) with absolute + relative error control, step rejection,
+ * minimum and maximum sub-steps and a cap on sub-steps per layer. Either way a
+ * particle that is advanced to t_end sits at exactly t_end (the last sub-step
+ * is shortened), unless it stopped on the way:
+ *
+ *  - a step with any stage (or the end point) outside the domain or at a
+ *    non-finite velocity is retried with half the distance to the failing
+ *    step, again and again (bisection), so the particle creeps to the
+ *    boundary crossing and stops there, flagged LeftDomain or
+ *    InvalidVelocity, its time T telling when;
+ *  - more sub-steps than the cap in one layer stop it as Stalled.
+ */
+#ifndef FlowVolumeIntegrator_h
+#define FlowVolumeIntegrator_h
+
+#include "FlowVolumeField.h"
+#include "FlowVolumesFiltersModule.h" // for export macro
+
+#include <cstdint>
+
+namespace flowvolumes
+{
+
+/// Why a particle stopped moving (Active: it did not).
+enum class ParticleState : unsigned char
+{
+  Active = 0,
+  LeftDomain = 1,
+  InvalidVelocity = 2,
+  Stalled = 3
+};
+
+/// A particle: position X at time T, the velocity V there (when HasV), the
+/// step size H the error control proposes next (DOPRI5).
+struct Particle
+{
+  double X[3] = { 0, 0, 0 };
+  double V[3] = { 0, 0, 0 };
+  double T = 0.0;
+  double H = 0.0;
+  ParticleState State = ParticleState::Active;
+  bool HasV = false;
+};
+
+/// Integrator settings. Tolerances are in length units (already scaled).
+struct IntegratorOptions
+{
+  enum MethodType
+  {
+    RK4 = 0,
+    DOPRI5 = 1
+  };
+  MethodType Method = DOPRI5;
+  int SubSteps = 4;                       ///< RK4: steps per layer of length dt
+  double AbsoluteTolerance = 1e-6;        ///< DOPRI5, length units
+  double RelativeTolerance = 1e-6;        ///< DOPRI5, times |x - Center|
+  double Center[3] = { 0, 0, 0 };         ///< reference point of the relative tolerance
+  double MinimumStep = 0.0;               ///< DOPRI5, time units; <= 0: 1e-10 dt
+  double MaximumStep = 0.0;               ///< DOPRI5, time units; <= 0: dt
+  int MaximumSubStepsPerLayer = 100000;   ///< cap on sub-steps per layer of length dt
+  double LayerTime = 1.0;                 ///< dt of one layer
+};
+
+/// Event counts, summed over particles (thread-local, then reduced).
+struct IntegratorCounters
+{
+  std::int64_t Evaluations = 0;   ///< velocity samples
+  std::int64_t Steps = 0;         ///< accepted sub-steps
+  std::int64_t Rejected = 0;      ///< sub-steps rejected by the error control
+  std::int64_t ForcedMinimum = 0; ///< sub-steps accepted at the minimum step with error > tolerance
+  std::int64_t BoundaryRetries = 0; ///< sub-steps retried because a stage left the domain / met NaN
+
+  IntegratorCounters& operator+=(const IntegratorCounters& o)
+  {
+    this->Evaluations += o.Evaluations;
+    this->Steps += o.Steps;
+    this->Rejected += o.Rejected;
+    this->ForcedMinimum += o.ForcedMinimum;
+    this->BoundaryRetries += o.BoundaryRetries;
+    return *this;
+  }
+};
+
+/// Advance p from p.T to exactly tEnd (>= p.T) in field f. A particle that is
+/// not Active is left alone.
+FLOWVOLUMESFILTERS_EXPORT void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
+  double tEnd, IntegratorCounters& counters);
+
+} // namespace flowvolumes
+
+#endif

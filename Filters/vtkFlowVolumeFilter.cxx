@@ -1,0 +1,538 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFlowVolumeFilter.h"
+
+#include "FlowVolumeBuilder.h"
+#include "FlowVolumeDataSetField.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataObject.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolygon.h>
+#include <vtkSMPTools.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFlowVolumeFilter);
+
+namespace
+{
+namespace fv = flowvolumes;
+
+static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "FlowVolumes needs 64-bit vtkIdType");
+
+template <typename ArrayT, typename T>
+vtkSmartPointer<ArrayT> Adopt(fv::Buffer<T>& buf, const char* name, int components)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  const vtkIdType n = static_cast<vtkIdType>(buf.size());
+  T* p = buf.release();
+  if (p)
+  {
+    a->SetArray(reinterpret_cast<typename ArrayT::ValueType*>(p), n, 0,
+      ArrayT::VTK_DATA_ARRAY_FREE);
+  }
+  return a;
+}
+
+void AddCount(vtkFieldData* fd, const char* name, std::int64_t value)
+{
+  vtkNew<vtkTypeInt64Array> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+/// Triangles of the polygons and strips of a vtkPolyData.
+void Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
+{
+  vtkPoints* pts = pd->GetPoints();
+  const vtkIdType np = pts ? pts->GetNumberOfPoints() : 0;
+  seed.Points.resize(static_cast<std::size_t>(3 * np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    pts->GetPoint(i, &seed.Points[3 * i]);
+  }
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> tris;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      ++skipped;
+      continue;
+    }
+    if (n == 3)
+    {
+      seed.Triangles.insert(seed.Triangles.end(), ids, ids + 3);
+      continue;
+    }
+    polygon->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), pts);
+    tris->Reset();
+    if (polygon->Triangulate(tris) && tris->GetNumberOfIds() == 3 * (n - 2))
+    {
+      for (vtkIdType k = 0; k < tris->GetNumberOfIds(); ++k)
+      {
+        seed.Triangles.push_back(ids[tris->GetId(k)]);
+      }
+    }
+    else
+    {
+      // Not a simple planar polygon: a fan keeps every point.
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { ids[0], ids[k], ids[k + 1] });
+      }
+    }
+  }
+  auto st = vtk::TakeSmartPointer(pd->GetStrips()->NewIterator());
+  for (st->GoToFirstCell(); !st->IsDoneWithTraversal(); st->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    st->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+    {
+      if (k % 2 == 0)
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { ids[k], ids[k + 1], ids[k + 2] });
+      }
+      else
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { ids[k + 1], ids[k], ids[k + 2] });
+      }
+    }
+  }
+}
+
+double LongestEdge(const fv::SeedSurface& seed)
+{
+  double l2 = 0.0;
+  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
+  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t a = seed.Triangles[t + k], b = seed.Triangles[t + (k + 1) % 3];
+      if (a < 0 || b < 0 || a >= np || b >= np)
+      {
+        continue;
+      }
+      const double* p = &seed.Points[3 * a];
+      const double* q = &seed.Points[3 * b];
+      const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2]);
+      if (std::isfinite(d2))
+      {
+        l2 = std::max(l2, d2);
+      }
+    }
+  }
+  return std::sqrt(l2);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeFilter::vtkFlowVolumeFilter()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
+    vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::SetSourceConnection(vtkAlgorithmOutput* algOutput)
+{
+  this->SetInputConnection(1, algOutput);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::SetSourceData(vtkPolyData* source)
+{
+  this->SetInputData(1, source);
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->Initialize();
+  if (!input)
+  {
+    vtkErrorMacro("No input field.");
+    return 0;
+  }
+  if (!(this->TimeStep > 0.0) || !std::isfinite(this->TimeStep))
+  {
+    vtkErrorMacro("TimeStep must be positive and finite (it is " << this->TimeStep << ").");
+    return 0;
+  }
+  if (this->NumberOfSteps < 1)
+  {
+    vtkErrorMacro("NumberOfSteps must be at least 1 (it is " << this->NumberOfSteps << ").");
+    return 0;
+  }
+
+  // The field.
+  fv::DataSetFieldInfo info;
+  std::string error;
+  auto select = [this](vtkDataSet* ds, int& association) {
+    return this->GetInputArrayToProcess(0, ds, association);
+  };
+  std::unique_ptr<fv::Field> field = fv::MakeDataSetField(input, select, info, error);
+  if (!field)
+  {
+    vtkErrorMacro("Cannot use the input as a vector field: " << error << ".");
+    return 0;
+  }
+  if (info.NonFiniteVectors == info.Vectors)
+  {
+    vtkErrorMacro("Every vector of '" << info.ArrayName << "' is NaN or infinite.");
+    return 0;
+  }
+  if (info.NonFiniteVectors > 0)
+  {
+    vtkWarningMacro(<< info.NonFiniteVectors << " of " << info.Vectors << " vectors of '"
+                    << info.ArrayName
+                    << "' are NaN or infinite; vertices that reach them stop there.");
+  }
+  double bounds[6];
+  field->GetBounds(bounds);
+  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+
+  // The seed.
+  fv::SeedSurface seed;
+  std::int64_t skippedCells = 0;
+  double normalUsed[3] = { 0, 0, 0 };
+  if (this->SeedType == SOURCE)
+  {
+    vtkPolyData* source = vtkPolyData::GetData(inputVector[1], 0);
+    if (!source)
+    {
+      vtkErrorMacro("SeedType is SOURCE but no seed polydata is connected to input 1.");
+      return 0;
+    }
+    Triangulate(source, seed, skippedCells);
+    if (seed.Triangles.empty())
+    {
+      vtkErrorMacro("The seed source has no polygons.");
+      return 0;
+    }
+  }
+  else
+  {
+    const double r = this->SeedRadius;
+    if (!(r > 0.0) || !std::isfinite(r))
+    {
+      vtkErrorMacro("SeedRadius must be positive and finite (it is " << r << ").");
+      return 0;
+    }
+    if (this->NumberOfSides < 3)
+    {
+      vtkErrorMacro("NumberOfSides must be at least 3 (it is " << this->NumberOfSides << ").");
+      return 0;
+    }
+    const double* c = this->SeedCenter;
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+    {
+      vtkErrorMacro("SeedCenter is not finite.");
+      return 0;
+    }
+    double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
+    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (this->AlignSeedWithFlow)
+    {
+      auto cache = field->NewCache();
+      double v[3];
+      const fv::SampleStatus s = field->Sample(c, v, *cache);
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
+      {
+        std::copy(v, v + 3, n);
+        len = speed;
+      }
+      else
+      {
+        vtkWarningMacro("Cannot align the seed with the flow: the velocity at the seed centre ("
+          << c[0] << ", " << c[1] << ", " << c[2] << ") is "
+          << (s == fv::SampleStatus::Outside ? "outside the field"
+                                              : (s == fv::SampleStatus::Invalid ? "not finite"
+                                                                                 : "zero"))
+          << "; SeedNormal is used.");
+      }
+    }
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      vtkErrorMacro("SeedNormal must be a finite non-zero vector.");
+      return 0;
+    }
+    for (double& x : n)
+    {
+      x /= len;
+    }
+    std::copy(n, n + 3, normalUsed);
+    // An orthonormal basis (u, w) of the polygon's plane.
+    const int least = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2])
+      ? 0
+      : (std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2);
+    double e[3] = { 0, 0, 0 };
+    e[least] = 1.0;
+    double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
+      n[0] * e[1] - n[1] * e[0] };
+    const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& x : u)
+    {
+      x /= ul;
+    }
+    const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+      n[0] * u[1] - n[1] * u[0] };
+    const int ns = this->NumberOfSides;
+    seed.Points.assign(c, c + 3);
+    for (int k = 0; k < ns; ++k)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * k / ns;
+      const double ca = std::cos(a), sa = std::sin(a);
+      for (int j = 0; j < 3; ++j)
+      {
+        seed.Points.push_back(c[j] + r * (ca * u[j] + sa * w[j]));
+      }
+    }
+    for (int k = 0; k < ns; ++k)
+    {
+      seed.Triangles.insert(seed.Triangles.end(), { 0, 1 + k, 1 + (k + 1) % ns });
+    }
+  }
+
+  // Options.
+  fv::BuilderOptions opt;
+  opt.TimeStep = this->TimeStep;
+  opt.NumberOfSteps = this->NumberOfSteps;
+  fv::IntegratorOptions& io = opt.Integrator;
+  io.Method = this->Integrator == RUNGE_KUTTA_4 ? fv::IntegratorOptions::RK4
+                                                : fv::IntegratorOptions::DOPRI5;
+  io.SubSteps = this->NumberOfSubSteps;
+  const double scale = diag > 0.0 && std::isfinite(diag) ? diag : 1.0;
+  io.AbsoluteTolerance = this->AbsoluteTolerance * scale;
+  io.RelativeTolerance = this->RelativeTolerance;
+  if (!(io.AbsoluteTolerance > 0.0) && !(io.RelativeTolerance > 0.0))
+  {
+    io.AbsoluteTolerance = 1e-15 * scale; // both zero: as tight as doubles allow
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    io.Center[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  io.MinimumStep = this->MinimumStepSize;
+  io.MaximumStep = this->MaximumStepSize;
+  io.MaximumSubStepsPerLayer = this->MaximumNumberOfSubSteps;
+  fv::RefinementOptions& ro = opt.Refinement;
+  ro.Enabled = this->Refinement != 0;
+  ro.MaximumEdgeLength = this->MaximumEdgeLength > 0.0
+    ? this->MaximumEdgeLength
+    : (this->MaximumEdgeLength == 0.0 ? LongestEdge(seed) : 0.0);
+  ro.MaximumAngle = this->MaximumAngle;
+  ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
+                                                  : fv::RefinementOptions::Estimate;
+  ro.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
+  opt.ComputeDensity = this->ComputeDensityScale != 0;
+  opt.ComputeVolume = this->ComputeVolume != 0;
+  opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
+
+  // Run, threaded as configured.
+  fv::BuilderOutput out;
+  std::string message;
+  fv::Builder::Result result = fv::Builder::Failure;
+  auto progress = [this](double f) {
+    this->UpdateProgress(f);
+    return !this->CheckAbort();
+  };
+  auto run = [&]() { result = fv::Builder::Run(*field, seed, opt, out, message, progress); };
+  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
+  if (this->NumberOfThreads == 1)
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, backend, false }, run);
+  }
+  else
+  {
+    if (backend == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
+    {
+      backend = "STDThread";
+    }
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->NumberOfThreads, backend, false }, run);
+  }
+
+  if (result == fv::Builder::Failure)
+  {
+    vtkErrorMacro("Cannot build the flow volume: " << message << ".");
+    output->Initialize();
+    return 0;
+  }
+  if (result == fv::Builder::Aborted)
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (skippedCells > 0)
+  {
+    vtkWarningMacro(<< skippedCells << " seed cells with fewer than 3 points were skipped.");
+  }
+  std::istringstream lines(message);
+  for (std::string line; std::getline(lines, line);)
+  {
+    if (!line.empty())
+    {
+      vtkWarningMacro(<< "Flow volume: " << line << ".");
+    }
+  }
+
+  // Hand the buffers to VTK arrays (no copies).
+  const vtkIdType nPts = out.GetNumberOfPoints();
+  const vtkIdType nTets = out.GetNumberOfTets();
+  vtkNew<vtkPoints> points;
+  points->SetData(Adopt<vtkDoubleArray>(out.Points, "Points", 3));
+  output->SetPoints(points);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(Adopt<vtkDoubleArray>(out.PointTime, "Time", 1));
+  pd->AddArray(Adopt<vtkIntArray>(out.PointStep, "StepIndex", 1));
+  pd->AddArray(Adopt<vtkUnsignedCharArray>(out.PointState, "VertexState", 1));
+  if (opt.ComputeSeedPoints)
+  {
+    pd->AddArray(Adopt<vtkDoubleArray>(out.SeedPoints, "SeedPoint", 3));
+  }
+  pd->SetActiveScalars("Time");
+
+  vtkSmartPointer<vtkIdTypeArray> conn = Adopt<vtkIdTypeArray>(out.Connectivity, "", 1);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(nTets + 1);
+  vtkIdType* o = offsets->GetPointer(0);
+  vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      o[i] = 4 * i;
+    }
+  });
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, conn);
+  output->SetCells(VTK_TETRA, cells);
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(Adopt<vtkIntArray>(out.CellStep, "StepIndex", 1));
+  if (opt.ComputeVolume)
+  {
+    cd->AddArray(Adopt<vtkDoubleArray>(out.Volume, "Volume", 1));
+  }
+  if (opt.ComputeDensity)
+  {
+    cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
+    cd->SetActiveScalars("DensityScale");
+  }
+  (void)nPts;
+
+  const fv::BuilderCounters& n = out.Counters;
+  vtkFieldData* fd = output->GetFieldData();
+  AddCount(fd, "VelocityEvaluations", n.Integration.Evaluations);
+  AddCount(fd, "AcceptedSubSteps", n.Integration.Steps);
+  AddCount(fd, "RejectedSubSteps", n.Integration.Rejected);
+  AddCount(fd, "ForcedMinimumSubSteps", n.Integration.ForcedMinimum);
+  AddCount(fd, "BoundaryRetries", n.Integration.BoundaryRetries);
+  AddCount(fd, "Splits", n.Splits);
+  AddCount(fd, "SplitsRefusedByCap", n.SplitsRefusedByCap);
+  AddCount(fd, "FrozenVertices", n.FrozenVertices());
+  AddCount(fd, "VerticesLeftDomain", n.VerticesLeftDomain);
+  AddCount(fd, "VerticesInvalidVelocity", n.VerticesInvalidVelocity);
+  AddCount(fd, "VerticesStalled", n.VerticesStalled);
+  AddCount(fd, "DroppedTets", n.DroppedTets);
+  AddCount(fd, "InvertedTets", n.InvertedTets);
+  AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedCells);
+  AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
+  if (this->SeedType == POLYGON)
+  {
+    vtkNew<vtkDoubleArray> sn;
+    sn->SetName("SeedNormal");
+    sn->SetNumberOfComponents(3);
+    sn->InsertNextTuple(normalUsed);
+    fd->AddArray(sn);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SeedType: " << (this->SeedType == SOURCE ? "Source" : "Polygon") << "\n";
+  os << indent << "SeedCenter: " << this->SeedCenter[0] << " " << this->SeedCenter[1] << " "
+     << this->SeedCenter[2] << "\n";
+  os << indent << "SeedNormal: " << this->SeedNormal[0] << " " << this->SeedNormal[1] << " "
+     << this->SeedNormal[2] << "\n";
+  os << indent << "SeedRadius: " << this->SeedRadius << "\n";
+  os << indent << "NumberOfSides: " << this->NumberOfSides << "\n";
+  os << indent << "AlignSeedWithFlow: " << (this->AlignSeedWithFlow ? "On" : "Off") << "\n";
+  os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "Integrator: "
+     << (this->Integrator == RUNGE_KUTTA_4 ? "RungeKutta4" : "DormandPrince5") << "\n";
+  os << indent << "NumberOfSubSteps: " << this->NumberOfSubSteps << "\n";
+  os << indent << "AbsoluteTolerance: " << this->AbsoluteTolerance << "\n";
+  os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";
+  os << indent << "MinimumStepSize: " << this->MinimumStepSize << "\n";
+  os << indent << "MaximumStepSize: " << this->MaximumStepSize << "\n";
+  os << indent << "MaximumNumberOfSubSteps: " << this->MaximumNumberOfSubSteps << "\n";
+  os << indent << "Refinement: " << (this->Refinement ? "On" : "Off") << "\n";
+  os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
+  os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
+  os << indent << "MidpointMethod: " << (this->MidpointMethod == READVECT ? "Readvect" : "Estimate")
+     << "\n";
+  os << indent << "MaximumNumberOfVertices: " << this->MaximumNumberOfVertices << "\n";
+  os << indent << "ComputeDensityScale: " << (this->ComputeDensityScale ? "On" : "Off") << "\n";
+  os << indent << "ComputeVolume: " << (this->ComputeVolume ? "On" : "Off") << "\n";
+  os << indent << "ComputeSeedPoints: " << (this->ComputeSeedPoints ? "On" : "Off") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

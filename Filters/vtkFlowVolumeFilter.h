@@ -1,0 +1,351 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFlowVolumeFilter
+ * @brief Flow volumes: a seed polygon advected by a steady vector field into
+ * a conforming mesh of tetrahedra (Max, Becker, Crawfis, Visualization '93).
+ *
+ * Input 0 is the field: any vtkDataSet (image, rectilinear, structured,
+ * unstructured, ...) or composite dataset. The vectors are chosen with
+ * SetInputArrayToProcess(0, ...) (default: the active point vectors, else
+ * the active cell vectors); point vectors are interpolated, cell vectors taken
+ * as constant in each cell.
+ *
+ * The seed S0 is either the built-in regular polygon (SeedType POLYGON:
+ * SeedCenter, SeedRadius, SeedNormal, NumberOfSides; with AlignSeedWithFlow
+ * its normal is the velocity direction at its centre) or the polygons of the
+ * vtkPolyData on input 1 (SeedType SOURCE), triangulated.
+ *
+ * Every vertex of S0 is integrated in time, dx/dt = v(x), with RK4 (fixed
+ * sub-steps) or Dormand-Prince 5(4) (error control); every vertex of S_n sits
+ * at exactly t_n = n TimeStep. Each layer between S_n and S_n+1 is a set of
+ * prisms, each split into three tetrahedra with diagonals chosen by a global
+ * vertex order, so neighbouring prisms agree. With Refinement on, edges of
+ * S_n+1 that are too long or whose advected midpoint bends too much are split
+ * and the cells of the layer below are bisected with them: the output is
+ * always conforming (every interior face shared by exactly two tetrahedra).
+ * Vertices that leave the field (or meet a non-finite velocity) stop at the
+ * crossing, found by bisection, and are flagged; zero-volume tetrahedra are
+ * dropped, inverted ones counted.
+ *
+ * Output (vtkUnstructuredGrid of VTK_TETRA):
+ *  - point arrays: "Time" (the point's time, n TimeStep unless it stopped
+ *    earlier), "StepIndex" (n of S_n), "VertexState" (0 moving, 1 left the
+ *    field, 2 non-finite velocity, 3 sub-step cap), optionally "SeedPoint"
+ *    (the point's pre-image on S0);
+ *  - cell arrays: "StepIndex" (layer n), optionally "Volume" and
+ *    "DensityScale" = (volume of the tetrahedron's pre-image in the first
+ *    layer) / (its volume), the compressible-flow opacity scale;
+ *  - field data: counts of velocity evaluations, accepted, rejected and
+ *    forced sub-steps, boundary retries, splits (and splits refused by the
+ *    vertex cap), stopped vertices by cause, dropped and inverted tetrahedra,
+ *    degenerate seed triangles, and the seed normal used ("SeedNormal").
+ *
+ * Threads: the vertices of each layer are integrated in parallel with
+ * vtkSMPTools. VTK's Sequential backend (the default of many builds) does not
+ * thread, so with NumberOfThreads != 1 the filter runs on the STDThread
+ * backend unless the environment variable VTK_SMP_BACKEND_IN_USE names a
+ * backend explicitly. Results do not depend on the number of threads.
+ *
+ * @sa vtkAnalyticFlowSource vtkStreamTracer vtkStreamSurface
+ */
+#ifndef vtkFlowVolumeFilter_h
+#define vtkFlowVolumeFilter_h
+
+#include "FlowVolumesFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkPolyData;
+
+class FLOWVOLUMESFILTERS_EXPORT vtkFlowVolumeFilter : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkFlowVolumeFilter* New();
+  vtkTypeMacro(vtkFlowVolumeFilter, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SeedTypes
+  {
+    POLYGON = 0,
+    SOURCE = 1
+  };
+  enum Integrators
+  {
+    RUNGE_KUTTA_4 = 0,
+    DORMAND_PRINCE_5 = 1
+  };
+  enum MidpointMethods
+  {
+    ESTIMATE = 0,
+    READVECT = 1
+  };
+
+  /**
+   * Connect the seed surface (a vtkPolyData with polygons) to input 1. Used
+   * when SeedType is SOURCE.
+   */
+  void SetSourceConnection(vtkAlgorithmOutput* algOutput);
+  void SetSourceData(vtkPolyData* source);
+
+  ///@{
+  /**
+   * POLYGON: the built-in regular polygon; SOURCE: the polygons on input 1.
+   * Default: POLYGON.
+   */
+  vtkSetClampMacro(SeedType, int, POLYGON, SOURCE);
+  vtkGetMacro(SeedType, int);
+  void SetSeedTypeToPolygon() { this->SetSeedType(POLYGON); }
+  void SetSeedTypeToSource() { this->SetSeedType(SOURCE); }
+  ///@}
+
+  ///@{
+  /**
+   * Centre of the built-in polygon. Default: (0, 0, 0).
+   */
+  vtkSetVector3Macro(SeedCenter, double);
+  vtkGetVector3Macro(SeedCenter, double);
+  ///@}
+
+  ///@{
+  /**
+   * Normal of the built-in polygon, used as given when AlignSeedWithFlow is
+   * off or the velocity at the centre is unavailable. Default: (0, 0, 1).
+   */
+  vtkSetVector3Macro(SeedNormal, double);
+  vtkGetVector3Macro(SeedNormal, double);
+  ///@}
+
+  ///@{
+  /**
+   * Circumradius of the built-in polygon (> 0). Default: 0.1.
+   */
+  vtkSetMacro(SeedRadius, double);
+  vtkGetMacro(SeedRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of sides of the built-in polygon (>= 3); it is triangulated as a
+   * fan about its centre. Default: 24.
+   */
+  vtkSetMacro(NumberOfSides, int);
+  vtkGetMacro(NumberOfSides, int);
+  ///@}
+
+  ///@{
+  /**
+   * Turn the built-in polygon normal to the flow at its centre (the paper's
+   * cursor). When the centre is outside the field or the velocity there is
+   * zero or not finite, SeedNormal is used with a warning. Default: on.
+   */
+  vtkSetMacro(AlignSeedWithFlow, vtkTypeBool);
+  vtkGetMacro(AlignSeedWithFlow, vtkTypeBool);
+  vtkBooleanMacro(AlignSeedWithFlow, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Time between successive surfaces S_n and S_n+1 (> 0, in the time unit
+   * of the field: length / velocity). Default: 0.05.
+   */
+  vtkSetMacro(TimeStep, double);
+  vtkGetMacro(TimeStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of layers N (>= 1): the output spans t = 0 .. N TimeStep.
+   * Default: 20.
+   */
+  vtkSetMacro(NumberOfSteps, int);
+  vtkGetMacro(NumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * RUNGE_KUTTA_4 (fixed sub-steps) or DORMAND_PRINCE_5 (error-controlled).
+   * Default: DORMAND_PRINCE_5.
+   */
+  vtkSetClampMacro(Integrator, int, RUNGE_KUTTA_4, DORMAND_PRINCE_5);
+  vtkGetMacro(Integrator, int);
+  void SetIntegratorToRungeKutta4() { this->SetIntegrator(RUNGE_KUTTA_4); }
+  void SetIntegratorToDormandPrince5() { this->SetIntegrator(DORMAND_PRINCE_5); }
+  ///@}
+
+  ///@{
+  /**
+   * RK4: sub-steps per TimeStep (>= 1). Default: 4.
+   */
+  vtkSetClampMacro(NumberOfSubSteps, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSubSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * DOPRI5 absolute tolerance on positions, in units of the field's
+   * bounding-box diagonal (so it does not depend on units). Default: 1e-6.
+   */
+  vtkSetClampMacro(AbsoluteTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AbsoluteTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * DOPRI5 relative tolerance, times the distance from the field's centre
+   * (so a shifted field gets the same accuracy). Default: 1e-6.
+   */
+  vtkSetClampMacro(RelativeTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(RelativeTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * DOPRI5 smallest sub-step, in time units; a sub-step this small is
+   * accepted even above the tolerance (counted). 0: 1e-10 TimeStep.
+   * Default: 0.
+   */
+  vtkSetClampMacro(MinimumStepSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumStepSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * DOPRI5 largest sub-step, in time units. 0: TimeStep. Default: 0.
+   */
+  vtkSetClampMacro(MaximumStepSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumStepSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cap on sub-steps of one vertex in one layer; a vertex past it stops
+   * (VertexState 3, counted). Default: 100000.
+   */
+  vtkSetClampMacro(MaximumNumberOfSubSteps, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfSubSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Adaptive refinement of the surfaces S_n. Off: no midpoints are tracked
+   * and nothing is split. Default: on.
+   */
+  vtkSetMacro(Refinement, vtkTypeBool);
+  vtkGetMacro(Refinement, vtkTypeBool);
+  vtkBooleanMacro(Refinement, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Split edges longer than this (length units). 0: the longest edge of the
+   * triangulated seed; < 0: no length limit. A positive value below the seed's
+   * edges also refines S0 itself. Default: 0.
+   */
+  vtkSetMacro(MaximumEdgeLength, double);
+  vtkGetMacro(MaximumEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Split edges whose advected midpoint D makes an angle between D-A and B-D
+   * above this, in degrees; 0: no angle test. Default: 10.
+   */
+  vtkSetClampMacro(MaximumAngle, double, 0.0, 180.0);
+  vtkGetMacro(MaximumAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Midpoints of new edges: ESTIMATE (the paper: a parabola along split
+   * edges, linear across triangles) or READVECT (integrate the edge's
+   * pre-image on S0 from t = 0: exact, costlier). Default: ESTIMATE.
+   */
+  vtkSetClampMacro(MidpointMethod, int, ESTIMATE, READVECT);
+  vtkGetMacro(MidpointMethod, int);
+  void SetMidpointMethodToEstimate() { this->SetMidpointMethod(ESTIMATE); }
+  void SetMidpointMethodToReadvect() { this->SetMidpointMethod(READVECT); }
+  ///@}
+
+  ///@{
+  /**
+   * Cap on the vertices of a surface S_n; refinement stops there with a
+   * warning. Default: 100000.
+   */
+  vtkSetClampMacro(MaximumNumberOfVertices, vtkIdType, 3, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfVertices, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Compute the cell array "DensityScale" (pre-image volumes). Default: on.
+   */
+  vtkSetMacro(ComputeDensityScale, vtkTypeBool);
+  vtkGetMacro(ComputeDensityScale, vtkTypeBool);
+  vtkBooleanMacro(ComputeDensityScale, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Store the cell array "Volume". Default: on.
+   */
+  vtkSetMacro(ComputeVolume, vtkTypeBool);
+  vtkGetMacro(ComputeVolume, vtkTypeBool);
+  vtkBooleanMacro(ComputeVolume, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Store the point array "SeedPoint" (each point's pre-image on S0).
+   * Default: off.
+   */
+  vtkSetMacro(ComputeSeedPoints, vtkTypeBool);
+  vtkGetMacro(ComputeSeedPoints, vtkTypeBool);
+  vtkBooleanMacro(ComputeSeedPoints, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Threads for the integration: 0 all cores, 1 serial, k at most k.
+   * Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkFlowVolumeFilter();
+  ~vtkFlowVolumeFilter() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SeedType = POLYGON;
+  double SeedCenter[3] = { 0.0, 0.0, 0.0 };
+  double SeedNormal[3] = { 0.0, 0.0, 1.0 };
+  double SeedRadius = 0.1;
+  int NumberOfSides = 24;
+  vtkTypeBool AlignSeedWithFlow = 1;
+  double TimeStep = 0.05;
+  int NumberOfSteps = 20;
+  int Integrator = DORMAND_PRINCE_5;
+  int NumberOfSubSteps = 4;
+  double AbsoluteTolerance = 1e-6;
+  double RelativeTolerance = 1e-6;
+  double MinimumStepSize = 0.0;
+  double MaximumStepSize = 0.0;
+  int MaximumNumberOfSubSteps = 100000;
+  vtkTypeBool Refinement = 1;
+  double MaximumEdgeLength = 0.0;
+  double MaximumAngle = 10.0;
+  int MidpointMethod = ESTIMATE;
+  vtkIdType MaximumNumberOfVertices = 100000;
+  vtkTypeBool ComputeDensityScale = 1;
+  vtkTypeBool ComputeVolume = 1;
+  vtkTypeBool ComputeSeedPoints = 0;
+  int NumberOfThreads = 0;
+
+private:
+  vtkFlowVolumeFilter(const vtkFlowVolumeFilter&) = delete;
+  void operator=(const vtkFlowVolumeFilter&) = delete;
+};
+
+#endif

@@ -1,0 +1,246 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="FlowVolume" class="vtkFlowVolumeFilter" label="Flow Volume">
+      <Documentation
+        long_help="Advects a seed polygon through a steady vector field into a flow volume: a conforming mesh of tetrahedra between the time surfaces S_n (Max, Becker, Crawfis, Visualization '93)."
+        short_help="Flow volume of a seed polygon.">
+        The seed S0, a regular polygon turned normal to the flow (or the polygons of a
+        seed source), is integrated in time, dx/dt = v(x): every vertex of the surface
+        S_n sits at exactly t = n TimeStep. Each layer between S_n and S_n+1 is split into
+        prisms and each prism into three tetrahedra whose diagonals agree with their
+        neighbours'. Edges that grow too long or bend too much are split, and the layer
+        below is bisected with them, so the mesh stays conforming. Output: point arrays
+        Time, StepIndex and VertexState; cell arrays StepIndex, Volume and DensityScale
+        (the compressible-flow opacity scale); field data with counts of what happened.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+          <DataType value="vtkCompositeDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="3"/>
+        <Documentation>The vector field: any dataset or composite dataset with 3-component point or cell vectors.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Vectors" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" label="Vectors">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The velocity: point vectors are interpolated, cell vectors are constant in each cell.</Documentation>
+      </StringVectorProperty>
+      <InputProperty name="Source" command="SetInputConnection" port_index="1" label="Seed Source">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Polygons to use as the seed S0 when Seed Type is Source.</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="SeedType" command="SetSeedType" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Polygon"/>
+          <Entry value="1" text="Source"/>
+        </EnumerationDomain>
+        <Documentation>Polygon: the built-in regular polygon below. Source: the polygons of the Seed Source input.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeedCenter" command="SetSeedCenter" number_of_elements="3" default_values="0 0 0" label="Seed Center">
+        <BoundsDomain name="range" default_mode="mid" mode="normal">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>Centre of the seed polygon (defaults to the centre of the field).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SeedNormal" command="SetSeedNormal" number_of_elements="3" default_values="0 0 1" label="Seed Normal">
+        <Documentation>Normal of the seed polygon, used when Align Seed With Flow is off or the velocity at the centre is unavailable.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SeedRadius" command="SetSeedRadius" number_of_elements="1" default_values="0.1" label="Seed Radius">
+        <BoundsDomain name="bounds" mode="scaled_extent" scale_factor="0.05">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>Circumradius of the seed polygon (defaults to 5% of the field's largest extent).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="24" label="Number Of Sides">
+        <IntRangeDomain name="range" min="3" max="512"/>
+        <Documentation>Number of sides of the seed polygon, triangulated as a fan about its centre.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AlignSeedWithFlow" command="SetAlignSeedWithFlow" number_of_elements="1" default_values="1" label="Align Seed With Flow">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn the seed polygon normal to the flow at its centre, as the paper's cursor does.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1" default_values="0.05" label="Time Step">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Time between successive surfaces S_n and S_n+1, in the field's time unit (length / velocity).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSteps" command="SetNumberOfSteps" number_of_elements="1" default_values="20" label="Number Of Steps">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Integrator" command="SetIntegrator" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Runge-Kutta 4"/>
+          <Entry value="1" text="Dormand-Prince 5(4)"/>
+        </EnumerationDomain>
+        <Documentation>Runge-Kutta 4 with a fixed number of sub-steps per time step, or Dormand-Prince 5(4) with error control.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSubSteps" command="SetNumberOfSubSteps" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Runge-Kutta 4: sub-steps per time step.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AbsoluteTolerance" command="SetAbsoluteTolerance" number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dormand-Prince: absolute position tolerance, as a fraction of the field's bounding-box diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeTolerance" command="SetRelativeTolerance" number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dormand-Prince: relative tolerance, times the distance from the field's centre.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumStepSize" command="SetMinimumStepSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dormand-Prince: smallest sub-step in time units (0: 1e-10 Time Step); smaller ones are accepted above the tolerance and counted.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumStepSize" command="SetMaximumStepSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dormand-Prince: largest sub-step in time units (0: Time Step).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSubSteps" command="SetMaximumNumberOfSubSteps" number_of_elements="1" default_values="100000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Cap on the sub-steps of one vertex in one time step; a vertex past it stops and is counted.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Refinement" command="SetRefinement" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Split edges of the surfaces that grow too long or bend too much (tracked by advected midpoints).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeLength" command="SetMaximumEdgeLength" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>Split edges longer than this. 0: the longest edge of the triangulated seed; negative: no length limit.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumAngle" command="SetMaximumAngle" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Split edges whose advected midpoint bends them by more than this angle, in degrees (0: no angle test).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MidpointMethod" command="SetMidpointMethod" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Estimate"/>
+          <Entry value="1" text="Re-advect"/>
+        </EnumerationDomain>
+        <Documentation>Midpoints of new edges: Estimate (the paper: parabola along split edges, linear across triangles) or Re-advect (integrate from the seed: exact, costlier).</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumNumberOfVertices" command="SetMaximumNumberOfVertices" number_of_elements="1" default_values="100000" panel_visibility="advanced">
+        <Documentation>Cap on the vertices of one surface S_n; refinement stops there with a warning.</Documentation>
+      </IdTypeVectorProperty>
+
+      <IntVectorProperty name="ComputeDensityScale" command="SetComputeDensityScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Compute the cell array DensityScale: the volume of each tetrahedron's pre-image in the first layer over its own volume.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeVolume" command="SetComputeVolume" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Store the cell array Volume.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeSeedPoints" command="SetComputeSeedPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Store the point array SeedPoint: each point's pre-image on the seed.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Threads for the integration: 0 all cores, 1 serial. With VTK's Sequential SMP backend the filter uses STDThread unless VTK_SMP_BACKEND_IN_USE is set.</Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Seed">
+        <Property name="SeedType"/>
+        <Property name="Source"/>
+        <Property name="SeedCenter"/>
+        <Property name="SeedNormal"/>
+        <Property name="SeedRadius"/>
+        <Property name="NumberOfSides"/>
+        <Property name="AlignSeedWithFlow"/>
+      </PropertyGroup>
+      <PropertyGroup label="Integration">
+        <Property name="TimeStep"/>
+        <Property name="NumberOfSteps"/>
+        <Property name="Integrator"/>
+        <Property name="NumberOfSubSteps"/>
+        <Property name="AbsoluteTolerance"/>
+        <Property name="RelativeTolerance"/>
+        <Property name="MinimumStepSize"/>
+        <Property name="MaximumStepSize"/>
+        <Property name="MaximumNumberOfSubSteps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Refinement">
+        <Property name="Refinement"/>
+        <Property name="MaximumEdgeLength"/>
+        <Property name="MaximumAngle"/>
+        <Property name="MidpointMethod"/>
+        <Property name="MaximumNumberOfVertices"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="ComputeDensityScale"/>
+        <Property name="ComputeVolume"/>
+        <Property name="ComputeSeedPoints"/>
+        <Property name="NumberOfThreads"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Flow Volumes"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="AnalyticFlow" class="vtkAnalyticFlowSource" label="Analytic Flow">
+      <Documentation
+        long_help="Samples an analytic steady flow (Crawfis' tornado, solid-body rotation, linear, ABC, Hill's vortex, uniform) on image data."
+        short_help="Analytic vector field on image data.">
+        Point vectors "Velocity" and their magnitude "Speed" on a grid covering Model Bounds.
+      </Documentation>
+      <IntVectorProperty name="FlowType" command="SetFlowType" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Tornado"/>
+          <Entry value="1" text="Rotation"/>
+          <Entry value="2" text="Linear"/>
+          <Entry value="3" text="ABC"/>
+          <Entry value="4" text="Hill Vortex"/>
+          <Entry value="5" text="Uniform"/>
+        </EnumerationDomain>
+        <Documentation>The flow: Crawfis' tornado (unit cube), solid-body rotation about z, v = A x, the ABC flow, Hill's spherical vortex (radius 1), or a uniform vector.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3" default_values="32 32 32">
+        <IntRangeDomain name="range" min="2 2 2"/>
+        <Documentation>Number of grid points along x, y and z.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ModelBounds" command="SetModelBounds" number_of_elements="6" default_values="0 1 0 1 0 1">
+        <Documentation>The box sampled: xmin xmax ymin ymax zmin zmax.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TornadoTime" command="SetTornadoTime" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>Tornado: the time argument of Crawfis' function.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Omega" command="SetOmega" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <Documentation>Rotation: angular velocity about z.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Matrix" command="SetMatrix" number_of_elements="9" default_values="0.1 0 0 0 0.1 0 0 0 0.1" panel_visibility="advanced">
+        <Documentation>Linear: the matrix A of v = A x, row by row.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UniformVector" command="SetUniformVector" number_of_elements="3" default_values="1 0 0" panel_visibility="advanced">
+        <Documentation>Uniform: the constant vector.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Flow Volumes"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

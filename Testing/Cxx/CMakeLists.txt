@@ -1,0 +1,42 @@
+# C++ tests: one driver, one test per file, no ExternalData.
+set(tests
+  TestFlowVolumeIntegrator
+  TestFlowVolumeRotation
+  TestFlowVolumeLinear
+  TestFlowVolumeDivergenceFree
+  TestFlowVolumeDataSets
+  TestFlowVolumeThreads
+  TestFlowVolumeBadInput
+  TestFlowVolumeRealData)
+
+set(test_sources)
+foreach (t IN LISTS tests)
+  list(APPEND test_sources ${t}.cxx)
+endforeach ()
+create_test_sourcelist(driver_sources FlowVolumesCxxTests.cxx ${test_sources})
+add_executable(FlowVolumesCxxTests ${driver_sources})
+target_link_libraries(FlowVolumesCxxTests
+  PRIVATE
+    FlowVolumes::Filters
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersCore
+    VTK::FiltersGeneral
+    VTK::IOExodus
+    VTK::IOParallel)
+target_include_directories(FlowVolumesCxxTests PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${PROJECT_SOURCE_DIR}/Filters")
+
+# Real datasets live beside the project (../shared/data); FLOWVOLUMES_DATA_DIR overrides.
+set(FLOWVOLUMES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder with the real CFD datasets (tests that need them skip when absent)")
+
+foreach (t IN LISTS tests)
+  add_test(NAME FlowVolumes.Cxx.${t}
+    COMMAND FlowVolumesCxxTests ${t} "${FLOWVOLUMES_DATA_DIR}")
+  set_tests_properties(FlowVolumes.Cxx.${t} PROPERTIES
+    SKIP_RETURN_CODE 125
+    TIMEOUT 300
+    LABELS "FlowVolumes;Cxx")
+endforeach ()

@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad input, one case each: a clear error (or warning), an empty output, no crash.
+#include "vtkAnalyticFlowSource.h"
+#include "vtkFlowVolumeFilter.h"
+
+#include "FlowVolumeTestUtilities.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Field(double value, bool withVectors = true, int components = 3)
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(5, 5, 5);
+  img->SetSpacing(0.25, 0.25, 0.25);
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("Velocity");
+  v->SetNumberOfComponents(components);
+  v->SetNumberOfTuples(img->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < img->GetNumberOfPoints(); ++i)
+  {
+    for (int k = 0; k < components; ++k)
+    {
+      v->SetComponent(i, k, k == 0 ? value : 0.0);
+    }
+  }
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("Pressure");
+  s->SetNumberOfTuples(img->GetNumberOfPoints());
+  s->Fill(1.0);
+  img->GetPointData()->AddArray(s);
+  if (withVectors)
+  {
+    if (components == 3)
+    {
+      img->GetPointData()->SetVectors(v);
+    }
+    else
+    {
+      img->GetPointData()->AddArray(v);
+    }
+  }
+  return img;
+}
+
+/// Run a configured filter; expect errors (or only warnings) and the given cells.
+int Expect(const char* name, vtkImageData* field, const std::function<void(vtkFlowVolumeFilter*)>& setup,
+  bool error, bool emptyOutput)
+{
+  vtkNew<vtkFlowVolumeFilter> fv;
+  vtkNew<fvtest::Observer> obs;
+  obs->Watch(fv);
+  fv->GetExecutive(); // so the executive's errors reach the observer too
+  obs->Watch(fv->GetExecutive());
+  fv->SetInputData(field);
+  fv->SetSeedCenter(0.5, 0.5, 0.5);
+  fv->SetSeedRadius(0.1);
+  fv->SetTimeStep(0.1);
+  fv->SetNumberOfSteps(5);
+  setup(fv);
+  fv->Update();
+  vtkUnstructuredGrid* out = fv->GetOutput();
+  std::printf("%s: %d errors, %d warnings, %lld cells: %s\n", name, obs->Errors, obs->Warnings,
+    static_cast<long long>(out->GetNumberOfCells()), obs->Text.c_str());
+  FV_CHECK(error ? obs->Errors > 0 : (obs->Errors == 0 && obs->Warnings > 0), "%s", name);
+  FV_CHECK(emptyOutput ? out->GetNumberOfCells() == 0 && out->GetNumberOfPoints() == 0
+                       : out->GetNumberOfCells() > 0,
+    "%s: %lld cells", name, static_cast<long long>(out->GetNumberOfCells()));
+  // Nothing non-finite in any output array.
+  for (vtkFieldData* fd : { static_cast<vtkFieldData*>(out->GetPointData()),
+         static_cast<vtkFieldData*>(out->GetCellData()) })
+  {
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* arr = fd->GetArray(a);
+      for (vtkIdType i = 0; arr && i < arr->GetNumberOfValues(); ++i)
+      {
+        FV_CHECK(std::isfinite(arr->GetComponent(i / arr->GetNumberOfComponents(),
+                   static_cast<int>(i % arr->GetNumberOfComponents()))),
+          "%s: non-finite value in %s", name, arr->GetName());
+      }
+    }
+  }
+  if (out->GetNumberOfPoints() > 0)
+  {
+    double b[6];
+    out->GetBounds(b);
+    for (double x : b)
+    {
+      FV_CHECK(std::isfinite(x), "%s: non-finite point", name);
+    }
+  }
+  return EXIT_SUCCESS;
+}
+}
+
+int TestFlowVolumeBadInput(int, char*[])
+{
+  int rc = EXIT_SUCCESS;
+  auto good = Field(1.0);
+  auto none = [](vtkFlowVolumeFilter*) {};
+  auto run = [&](const char* n, vtkImageData* f, const std::function<void(vtkFlowVolumeFilter*)>& s,
+               bool err, bool empty) {
+    if (Expect(n, f, s, err, empty) != EXIT_SUCCESS)
+    {
+      rc = EXIT_FAILURE;
+    }
+  };
+  // A good run warns about nothing: re-check strictly.
+  {
+    vtkNew<vtkFlowVolumeFilter> fv;
+    vtkNew<fvtest::Observer> obs;
+    obs->Watch(fv);
+    fv->SetInputData(good);
+    fv->SetSeedCenter(0.5, 0.5, 0.5);
+    fv->SetSeedRadius(0.1);
+    fv->SetTimeStep(0.05);
+    fv->SetNumberOfSteps(3);
+    fv->Update();
+    FV_CHECK(obs->Errors == 0 && obs->Warnings == 0 && fv->GetOutput()->GetNumberOfCells() > 0,
+      "clean run: %s", obs->Text.c_str());
+  }
+  run("no vector array", Field(1.0, false), none, true, true);
+  run("wrong vector array (1 component)", good,
+    [](vtkFlowVolumeFilter* f) {
+      f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure");
+    },
+    true, true);
+  run("wrong vector array (2 components)", Field(1.0, true, 2),
+    [](vtkFlowVolumeFilter* f) {
+      f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    },
+    true, true);
+  run("array name that does not exist", good,
+    [](vtkFlowVolumeFilter* f) {
+      f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope");
+    },
+    true, true);
+  run("seed outside the field", good, [](vtkFlowVolumeFilter* f) { f->SetSeedCenter(5, 5, 5); },
+    true, true);
+  run("empty seed source", good,
+    [](vtkFlowVolumeFilter* f) {
+      vtkNew<vtkPolyData> empty;
+      f->SetSourceData(empty);
+      f->SetSeedTypeToSource();
+    },
+    true, true);
+  run("seed source not connected", good, [](vtkFlowVolumeFilter* f) { f->SetSeedTypeToSource(); },
+    true, true);
+  run("zero radius", good, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.0); }, true, true);
+  run("NaN radius", good,
+    [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(std::numeric_limits<double>::quiet_NaN()); },
+    true, true);
+  run("two sides", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSides(2); }, true, true);
+  run("dt = 0", good, [](vtkFlowVolumeFilter* f) { f->SetTimeStep(0.0); }, true, true);
+  run("dt < 0", good, [](vtkFlowVolumeFilter* f) { f->SetTimeStep(-0.1); }, true, true);
+  run("N = 0", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSteps(0); }, true, true);
+  run("N < 0", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSteps(-3); }, true, true);
+  run("zero normal, no alignment", good,
+    [](vtkFlowVolumeFilter* f) {
+      f->AlignSeedWithFlowOff();
+      f->SetSeedNormal(0, 0, 0);
+    },
+    true, true);
+  run("all vectors NaN", Field(std::numeric_limits<double>::quiet_NaN()), none, true, true);
+  run("all vectors Inf", Field(std::numeric_limits<double>::infinity()), none, true, true);
+  // Part of the field NaN: a warning, vertices stop where they meet it,
+  // nothing non-finite in the output.
+  {
+    auto partial = Field(1.0);
+    vtkDataArray* v = partial->GetPointData()->GetVectors();
+    for (vtkIdType i = 0; i < partial->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      partial->GetPoint(i, x);
+      if (x[0] >= 0.75)
+      {
+        v->SetComponent(i, 1, std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+    vtkNew<vtkFlowVolumeFilter> fv;
+    vtkNew<fvtest::Observer> obs;
+    obs->Watch(fv);
+    fv->SetInputData(partial);
+    fv->SetSeedCenter(0.3, 0.5, 0.5);
+    fv->SetSeedRadius(0.1);
+    fv->SetTimeStep(0.1);
+    fv->SetNumberOfSteps(8);
+    fv->Update();
+    vtkUnstructuredGrid* out = fv->GetOutput();
+    const double frozen = fvtest::Count(out, "VerticesInvalidVelocity");
+    std::printf("partial NaN: %d warnings, %lld cells, %g vertices stopped at NaN\n", obs->Warnings,
+      static_cast<long long>(out->GetNumberOfCells()), frozen);
+    FV_CHECK(obs->Errors == 0 && obs->Warnings > 0, "partial NaN: errors %d", obs->Errors);
+    FV_CHECK(out->GetNumberOfCells() > 0 && frozen > 0, "partial NaN: nothing stopped");
+    double b[6];
+    out->GetBounds(b);
+    // The patch starts at the cell whose far corner is NaN: x = 0.5.
+    FV_CHECK(std::isfinite(b[1]) && b[1] <= 0.5 + 1e-9, "partial NaN: xmax %g", b[1]);
+  }
+  return rc;
+}

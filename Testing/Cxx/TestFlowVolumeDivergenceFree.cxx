@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Divergence-free flows, unsampled (the core driven by analytic functions),
+// with refinement on: every layer carries the volume emitted in the first
+// step, so the total is N times it. Hill's spherical vortex (axisymmetric,
+// stretching toward its pole) and the ABC flow (chaotic).
+#include "FlowVolumeAnalyticFlows.h"
+#include "FlowVolumeBuilder.h"
+#include "FlowVolumeTestUtilities.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace
+{
+namespace fv = flowvolumes;
+
+/// Copy a core output into a vtkUnstructuredGrid (for the shared checks).
+vtkSmartPointer<vtkUnstructuredGrid> ToGrid(const fv::BuilderOutput& o)
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  const vtkIdType np = o.GetNumberOfPoints();
+  pts->SetNumberOfPoints(np);
+  vtkNew<vtkIntArray> step;
+  step->SetName("StepIndex");
+  vtkNew<vtkDoubleArray> seed;
+  seed->SetName("SeedPoint");
+  seed->SetNumberOfComponents(3);
+  vtkNew<vtkUnsignedCharArray> state;
+  state->SetName("VertexState");
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    pts->SetPoint(i, &o.Points[3 * i]);
+    step->InsertNextValue(o.PointStep[i]);
+    seed->InsertNextTuple(&o.SeedPoints[3 * i]);
+    state->InsertNextValue(o.PointState[i]);
+  }
+  ug->SetPoints(pts);
+  ug->GetPointData()->AddArray(step);
+  ug->GetPointData()->AddArray(seed);
+  ug->GetPointData()->AddArray(state);
+  vtkNew<vtkIntArray> layer;
+  layer->SetName("StepIndex");
+  ug->Allocate(o.GetNumberOfTets());
+  for (vtkIdType c = 0; c < o.GetNumberOfTets(); ++c)
+  {
+    const vtkIdType ids[4] = { o.Connectivity[4 * c], o.Connectivity[4 * c + 1],
+      o.Connectivity[4 * c + 2], o.Connectivity[4 * c + 3] };
+    ug->InsertNextCell(VTK_TETRA, 4, ids);
+    layer->InsertNextValue(o.CellStep[c]);
+  }
+  ug->GetCellData()->AddArray(layer);
+  return ug;
+}
+
+fv::SeedSurface Disk(const double c[3], double r, int sides)
+{
+  fv::SeedSurface s;
+  s.Points.assign(c, c + 3);
+  for (int k = 0; k < sides; ++k)
+  {
+    const double a = 2.0 * 3.14159265358979323846 * k / sides;
+    s.Points.insert(s.Points.end(), { c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] });
+    s.Triangles.insert(s.Triangles.end(), { 0, 1 + k, 1 + (k + 1) % sides });
+  }
+  return s;
+}
+
+int Check(const char* name, const fv::Field& field, const fv::SeedSurface& seed,
+  fv::BuilderOptions opt, double bound, double minSplits)
+{
+  opt.ComputeSeedPoints = true;
+  fv::BuilderOutput out;
+  std::string msg;
+  FV_CHECK(fv::Builder::Run(field, seed, opt, out, msg) == fv::Builder::Success, "%s", msg.c_str());
+  auto ug = ToGrid(out);
+  const std::vector<double> v = fvtest::LayerVolumes(ug);
+  double total = 0.0, worst = 0.0;
+  for (double x : v)
+  {
+    total += x;
+    worst = std::max(worst, std::abs(x / v[0] - 1.0));
+  }
+  const int n = opt.NumberOfSteps;
+  const double err = std::abs(total / (n * v[0]) - 1.0);
+  std::printf("%s: %lld tets, %lld splits, total volume / (N x first layer) - 1 = %.3g, "
+              "worst layer %.3g, %lld evaluations\n",
+    name, static_cast<long long>(out.GetNumberOfTets()),
+    static_cast<long long>(out.Counters.Splits), err, worst,
+    static_cast<long long>(out.Counters.Integration.Evaluations));
+  FV_CHECK(static_cast<int>(v.size()) == n, "layers %d", static_cast<int>(v.size()));
+  FV_CHECK(out.Counters.Splits >= minSplits, "splits %lld", static_cast<long long>(out.Counters.Splits));
+  FV_CHECK(err <= bound, "volume error %g > %g", err, bound);
+  FV_CHECK(out.Counters.InvertedTets == 0, "inverted %lld", static_cast<long long>(out.Counters.InvertedTets));
+  const std::string conf = fvtest::CheckConformity(ug, n, true);
+  FV_CHECK(conf.empty(), "%s", conf.c_str());
+  return EXIT_SUCCESS;
+}
+}
+
+int TestFlowVolumeDivergenceFree(int, char*[])
+{
+  {
+    const double box[6] = { -1.5, 1.5, -1.5, 1.5, -1.5, 1.5 };
+    fv::FunctionField hill([](const double* x, double* v) { fv::flows::Hill(x, v); }, box);
+    const double c[3] = { 0.15, 0.1, -0.3 };
+    fv::BuilderOptions opt;
+    opt.TimeStep = 0.02;
+    opt.NumberOfSteps = 30;
+    opt.Integrator.AbsoluteTolerance = 1e-12;
+    opt.Integrator.RelativeTolerance = 1e-12;
+    opt.Refinement.MaximumEdgeLength = 0.04;
+    opt.Refinement.MaximumAngle = 2.0;
+    if (Check("Hill", hill, Disk(c, 0.1, 32), opt, 1e-4, 10) != EXIT_SUCCESS)
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  {
+    const double box[6] = { -10, 10, -10, 10, -10, 10 };
+    fv::FunctionField abc([](const double* x, double* v) { fv::flows::ABC(x, v); }, box);
+    const double c[3] = { 0.5, 0.5, 0.5 };
+    fv::BuilderOptions opt;
+    opt.TimeStep = 0.01;
+    opt.NumberOfSteps = 30;
+    opt.Integrator.AbsoluteTolerance = 1e-12;
+    opt.Integrator.RelativeTolerance = 1e-12;
+    opt.Refinement.MaximumEdgeLength = 0.02;
+    opt.Refinement.MaximumAngle = 2.0;
+    opt.Refinement.Midpoints = fv::RefinementOptions::Readvect;
+    if (Check("ABC", abc, Disk(c, 0.05, 32), opt, 1e-4, 10) != EXIT_SUCCESS)
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  return EXIT_SUCCESS;
+}
