@@ -141,7 +141,7 @@ public:
       ? std::cos(std::min(180.0, this->Ref.MaximumAngle) * 3.14159265358979323846 / 180.0)
       : -2.0;
     this->MaxLength2 = this->Ref.MaximumEdgeLength > 0.0
-      ? this->Ref.MaximumEdgeLength * this->Ref.MaximumEdgeLength
+      ? this->Ref.MaximumEdgeLength * this->Ref.MaximumEdgeLength * (1.0 + 1e-8) // round-off slack
       : HUGE_VAL;
     this->IOpt = o.Integrator;
     this->IOpt.LayerTime = o.TimeStep;

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkFlowVolumeFilter);
 
@@ -128,6 +129,77 @@ void Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
       else
       {
         seed.Triangles.insert(seed.Triangles.end(), { ids[k + 1], ids[k], ids[k + 2] });
+      }
+    }
+  }
+}
+
+/**
+ * The built-in seed: a regular polygon of ns sides (its vertices on the circle
+ * of radius r), triangulated in concentric rings so that the triangles are
+ * close to equilateral (a fan of thin triangles shears into inverted
+ * prisms much sooner). Ring k of R has about ns k / R points; the outer ring
+ * is the polygon.
+ */
+void Disk(const double c[3], const double n[3], const double u[3], const double w[3], double r,
+  int ns, fv::SeedSurface& seed)
+{
+  (void)n;
+  const double twoPi = 2.0 * 3.14159265358979323846;
+  const int rings = std::max(1, static_cast<int>(std::lround(ns / twoPi)));
+  std::vector<int> first, count;
+  seed.Points.assign(c, c + 3);
+  first.push_back(0);
+  count.push_back(1);
+  for (int k = 1; k <= rings; ++k)
+  {
+    const int m = k == rings ? ns : std::max(3, static_cast<int>(std::lround(double(ns) * k / rings)));
+    first.push_back(static_cast<int>(seed.Points.size() / 3));
+    count.push_back(m);
+    // Inner rings sit on the polygon's inscribed shape: the radius of the
+    // polygon in direction a, scaled by k / rings.
+    for (int j = 0; j < m; ++j)
+    {
+      const double a = twoPi * j / m;
+      double rr = r;
+      if (k < rings)
+      {
+        const double sector = twoPi / ns;
+        const double local = std::fmod(a, sector) - 0.5 * sector;
+        rr = r * std::cos(0.5 * sector) / std::cos(local) * k / rings;
+      }
+      const double ca = std::cos(a), sa = std::sin(a);
+      for (int d = 0; d < 3; ++d)
+      {
+        seed.Points.push_back(c[d] + rr * (ca * u[d] + sa * w[d]));
+      }
+    }
+  }
+  for (int k = 1; k <= rings; ++k)
+  {
+    const int fi = first[k - 1], mi = count[k - 1], fo = first[k], mo = count[k];
+    if (mi == 1)
+    {
+      for (int j = 0; j < mo; ++j)
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { fi, fo + j, fo + (j + 1) % mo });
+      }
+      continue;
+    }
+    // Zip the two rings by angle.
+    int i = 0, j = 0;
+    while (i < mi || j < mo)
+    {
+      const double nextOut = double(j + 1) / mo, nextIn = double(i + 1) / mi;
+      if (j < mo && (i == mi || nextOut <= nextIn))
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { fi + i % mi, fo + j % mo, fo + (j + 1) % mo });
+        ++j;
+      }
+      else
+      {
+        seed.Triangles.insert(seed.Triangles.end(), { fi + i % mi, fo + j % mo, fi + (i + 1) % mi });
+        ++i;
       }
     }
   }
@@ -334,21 +406,7 @@ int vtkFlowVolumeFilter::RequestData(
     }
     const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
       n[0] * u[1] - n[1] * u[0] };
-    const int ns = this->NumberOfSides;
-    seed.Points.assign(c, c + 3);
-    for (int k = 0; k < ns; ++k)
-    {
-      const double a = 2.0 * 3.14159265358979323846 * k / ns;
-      const double ca = std::cos(a), sa = std::sin(a);
-      for (int j = 0; j < 3; ++j)
-      {
-        seed.Points.push_back(c[j] + r * (ca * u[j] + sa * w[j]));
-      }
-    }
-    for (int k = 0; k < ns; ++k)
-    {
-      seed.Triangles.insert(seed.Triangles.end(), { 0, 1 + k, 1 + (k + 1) % ns });
-    }
+    Disk(c, n, u, w, r, this->NumberOfSides, seed);
   }
 
   // Options.

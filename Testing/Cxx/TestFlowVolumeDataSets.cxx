@@ -27,9 +27,17 @@ namespace
 {
 const double A[9] = { 0.1, -0.8, 0.0, 0.9, 0.05, 0.2, 0.0, -0.1, 0.1 };
 
-void AddLinear(vtkDataSet* ds)
+void AddLinear(vtkDataSet* ds, bool asFloat = false)
 {
-  vtkNew<vtkFloatArray> v; // float vectors: the fast read path
+  vtkSmartPointer<vtkDataArray> v;
+  if (asFloat)
+  {
+    v = vtkSmartPointer<vtkFloatArray>::New(); // the float read path
+  }
+  else
+  {
+    v = vtkSmartPointer<vtkDoubleArray>::New();
+  }
   v->SetName("Velocity");
   v->SetNumberOfComponents(3);
   v->SetNumberOfTuples(ds->GetNumberOfPoints());
@@ -138,6 +146,16 @@ int TestFlowVolumeDataSets(int, char*[])
     mb->SetNumberOfBlocks(2);
     mb->SetBlock(0, left);
     mb->SetBlock(1, right);
+  }
+  // Float vectors: the same result to float precision.
+  {
+    vtkNew<vtkImageData> fimage;
+    fimage->DeepCopy(image);
+    AddLinear(fimage, true);
+    auto out = Run(fimage);
+    const double d = MaxDistance(out, reference);
+    std::printf("float vectors: max distance to the double result %.3g\n", d);
+    FV_CHECK(d < 1e-6, "float: distance %g", d);
   }
   struct Case
   {

@@ -44,7 +44,7 @@ int TestFlowVolumeLinear(int, char*[])
     const double splits = fvtest::Count(out, "Splits");
     std::printf("refinement %d: %lld tets, %g splits\n", refine,
       static_cast<long long>(out->GetNumberOfCells()), splits);
-    FV_CHECK(refine ? splits > 50 : splits == 0, "splits %g", splits);
+    FV_CHECK(refine ? splits > 20 : splits == 0, "splits %g", splits);
 
     vtkDataArray* layer = out->GetCellData()->GetArray("StepIndex");
     vtkDataArray* density = out->GetCellData()->GetArray("DensityScale");

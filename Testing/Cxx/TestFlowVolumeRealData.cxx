@@ -92,7 +92,7 @@ int TestFlowVolumeRealData(int argc, char* argv[])
     r->SetVectorFunctionNumber(200); // velocity
     r->Update();
     const double c[3] = { 3.0, 0.0, 28.0 };
-    if (Check("combustor", r->GetOutput(), "Velocity", c, 0.6, 0.004, 30) != EXIT_SUCCESS)
+    if (Check("combustor", r->GetOutput(), "Velocity", c, 0.6, 0.0005, 40) != EXIT_SUCCESS)
     {
       return EXIT_FAILURE;
     }
@@ -103,8 +103,8 @@ int TestFlowVolumeRealData(int argc, char* argv[])
     r->UpdateInformation();
     r->SetPointResultArrayStatus("V", 1);
     r->Update();
-    const double c[3] = { 0.0, 0.0, 0.0 };
-    if (Check("disk_out_ref", r->GetOutput(), "V", c, 1.0, 0.05, 40) != EXIT_SUCCESS)
+    const double c[3] = { 0.0, 0.0, 3.0 };
+    if (Check("disk_out_ref", r->GetOutput(), "V", c, 0.5, 0.02, 40) != EXIT_SUCCESS)
     {
       return EXIT_FAILURE;
     }

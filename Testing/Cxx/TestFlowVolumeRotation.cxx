@@ -7,8 +7,11 @@
 
 #include "FlowVolumeTestUtilities.h"
 
+#include <vtkCellArray.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -35,7 +38,12 @@ int TestFlowVolumeRotation(int, char*[])
   fv->Update();
   vtkUnstructuredGrid* out = fv->GetOutput();
 
-  FV_CHECK(out->GetNumberOfCells() == 3 * 12 * 40, "%lld tets", (long long)out->GetNumberOfCells());
+  // Rotation keeps lengths and straight lines: nothing to refine, every
+  // layer has the triangles of S0.
+  FV_CHECK(fvtest::Count(out, "Splits") == 0, "splits %g", fvtest::Count(out, "Splits"));
+  const vtkIdType perLayer = out->GetNumberOfCells() / 40;
+  FV_CHECK(perLayer > 0 && out->GetNumberOfCells() == 40 * perLayer, "%lld tets",
+    (long long)out->GetNumberOfCells());
   // The seed normal follows the flow at the centre: +y.
   double n[3];
   out->GetFieldData()->GetArray("SeedNormal")->GetTuple(0, n);
@@ -44,7 +52,7 @@ int TestFlowVolumeRotation(int, char*[])
   vtkDataArray* time = out->GetPointData()->GetArray("Time");
   vtkDataArray* step = out->GetPointData()->GetArray("StepIndex");
   vtkDataArray* seed = out->GetPointData()->GetArray("SeedPoint");
-  double maxErr = 0.0, maxRadial = 0.0, maxTimeErr = 0.0;
+  double maxErr = 0.0, maxTimeErr = 0.0;
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
   {
     double x[3], s[3];
@@ -56,22 +64,13 @@ int TestFlowVolumeRotation(int, char*[])
     const double e[3] = { c * s[0] - sn * s[1], sn * s[0] + c * s[1], s[2] };
     maxErr = std::max(maxErr, std::sqrt((x[0] - e[0]) * (x[0] - e[0]) +
                                 (x[1] - e[1]) * (x[1] - e[1]) + (x[2] - e[2]) * (x[2] - e[2])));
-    // The spoke from the centre (1,0,0) to the rim vertex (1.3,0,0) is radial:
-    // its points must stay on the ray at angle omega t from the axis.
-    if (std::abs(s[1]) < 1e-12 && std::abs(s[2]) < 1e-12 && s[0] >= 1.0 - 1e-12)
-    {
-      maxRadial = std::max(maxRadial, std::abs(std::atan2(x[1], x[0]) - omega * t) * s[0]);
-      maxRadial = std::max(maxRadial, std::abs(x[2]));
-    }
   }
-  std::printf("rotation: max vertex error %.3g (bound %.3g), radial deviation %.3g, "
-              "%g evaluations\n",
-    maxErr, 1e-9 * radius, maxRadial, fvtest::Count(out, "VelocityEvaluations"));
+  std::printf("rotation: max vertex error %.3g (bound %.3g), %g evaluations\n", maxErr,
+    1e-9 * radius, fvtest::Count(out, "VelocityEvaluations"));
   FV_CHECK(maxTimeErr < 1e-13, "time error %g", maxTimeErr);
   FV_CHECK(maxErr <= 1e-9 * radius, "vertex error %g", maxErr);
-  FV_CHECK(maxRadial <= 1e-9 * radius, "radial deviation %g", maxRadial);
   FV_CHECK(fvtest::Count(out, "InvertedTets") == 0, "inverted");
-  const std::string conf = fvtest::CheckConformity(out, 40, true);
+  std::string conf = fvtest::CheckConformity(out, 40, true);
   FV_CHECK(conf.empty(), "%s", conf.c_str());
   // Rotation preserves volume: every layer has the volume of the first.
   const std::vector<double> layers = fvtest::LayerVolumes(out);
@@ -79,5 +78,54 @@ int TestFlowVolumeRotation(int, char*[])
   {
     FV_CHECK(std::abs(v / layers[0] - 1.0) < 1e-9, "layer volume ratio %.15g", v / layers[0]);
   }
+
+  // A seed square in the plane y = 0 whose lower edge, z = -0.2, x in
+  // [0.8, 1.2], is radial; refined on S0 so the edge carries 9 points. Every
+  // point whose pre-image is on that edge must stay on the rotated ray.
+  vtkNew<vtkPolyData> square;
+  vtkNew<vtkPoints> sp;
+  sp->SetDataTypeToDouble();
+  sp->InsertNextPoint(0.8, 0.0, -0.2);
+  sp->InsertNextPoint(1.2, 0.0, -0.2);
+  sp->InsertNextPoint(1.2, 0.0, 0.2);
+  sp->InsertNextPoint(0.8, 0.0, 0.2);
+  square->SetPoints(sp);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType quad[4] = { 0, 1, 2, 3 };
+  polys->InsertNextCell(4, quad);
+  square->SetPolys(polys);
+  fv->SetSourceData(square);
+  fv->SetSeedTypeToSource();
+  fv->SetMaximumEdgeLength(0.05);
+  fv->Update();
+  out = fv->GetOutput();
+  seed = out->GetPointData()->GetArray("SeedPoint");
+  time = out->GetPointData()->GetArray("Time");
+  double maxRadial = 0.0;
+  int onEdge = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3], s[3];
+    out->GetPoint(i, x);
+    seed->GetTuple(i, s);
+    if (std::abs(s[2] + 0.2) > 1e-12 || std::abs(s[1]) > 1e-12)
+    {
+      continue;
+    }
+    ++onEdge;
+    const double t = time->GetComponent(i, 0);
+    // distance from the ray at angle omega t in the plane z = -0.2
+    const double c = std::cos(omega * t), sn = std::sin(omega * t);
+    const double along = x[0] * c + x[1] * sn;
+    const double across = -x[0] * sn + x[1] * c;
+    maxRadial = std::max({ maxRadial, std::abs(across), std::abs(x[2] + 0.2),
+      std::abs(along - s[0]) });
+  }
+  std::printf("radial edge: %d points on it, max deviation from the rotated edge %.3g\n", onEdge,
+    maxRadial);
+  FV_CHECK(onEdge >= 9 * 41, "points on the radial edge: %d", onEdge);
+  FV_CHECK(maxRadial <= 1e-9 * radius, "radial deviation %g", maxRadial);
+  conf = fvtest::CheckConformity(out, 40, true);
+  FV_CHECK(conf.empty(), "square: %s", conf.c_str());
   return EXIT_SUCCESS;
 }
