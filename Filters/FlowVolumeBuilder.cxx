@@ -1058,7 +1058,14 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
     w << this->Out.Counters.SeedVerticesOutside
       << " seed vertices lie outside the field (or at non-finite velocities)\n";
   }
-  if (this->Out.GetNumberOfTets() == 0)
+  const std::int64_t nTets = this->Out.GetNumberOfTets();
+  if (nTets > 0 && this->Out.Counters.InvertedTets * 100 > nTets)
+  {
+    w << this->Out.Counters.InvertedTets << " of " << nTets
+      << " tetrahedra are inverted: the flow turns or shears too much within one time step "
+         "for the resolution of the surfaces; a smaller time step or seed helps\n";
+  }
+  if (nTets == 0)
   {
     w << "the flow volume is empty: no tetrahedron has a positive volume\n";
   }

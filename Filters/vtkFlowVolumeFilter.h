@@ -268,7 +268,9 @@ public:
   ///@{
   /**
    * Cap on the vertices of a surface S_n; refinement stops there with a
-   * warning. Default: 100000.
+   * warning. It bounds the output at about 6 x cap x NumberOfSteps tets when
+   * the flow stretches the surfaces without end (chaotic or vortex flows).
+   * Default: 20000.
    */
   vtkSetClampMacro(MaximumNumberOfVertices, vtkIdType, 3, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfVertices, vtkIdType);
@@ -337,7 +339,7 @@ protected:
   double MaximumEdgeLength = 0.0;
   double MaximumAngle = 10.0;
   int MidpointMethod = ESTIMATE;
-  vtkIdType MaximumNumberOfVertices = 100000;
+  vtkIdType MaximumNumberOfVertices = 20000;
   vtkTypeBool ComputeDensityScale = 1;
   vtkTypeBool ComputeVolume = 1;
   vtkTypeBool ComputeSeedPoints = 0;

@@ -34,7 +34,7 @@
         </ArrayListDomain>
         <Documentation>The velocity: point vectors are interpolated, cell vectors are constant in each cell.</Documentation>
       </StringVectorProperty>
-      <InputProperty name="Source" command="SetInputConnection" port_index="1" label="Seed Source">
+      <InputProperty name="Source" command="SetSourceConnection" label="Seed Source">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
           <Group name="filters"/>
@@ -141,7 +141,7 @@
         </EnumerationDomain>
         <Documentation>Midpoints of new edges: Estimate (the paper: parabola along split edges, linear across triangles) or Re-advect (integrate from the seed: exact, costlier).</Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="MaximumNumberOfVertices" command="SetMaximumNumberOfVertices" number_of_elements="1" default_values="100000" panel_visibility="advanced">
+      <IdTypeVectorProperty name="MaximumNumberOfVertices" command="SetMaximumNumberOfVertices" number_of_elements="1" default_values="20000" panel_visibility="advanced">
         <Documentation>Cap on the vertices of one surface S_n; refinement stops there with a warning.</Documentation>
       </IdTypeVectorProperty>
 
