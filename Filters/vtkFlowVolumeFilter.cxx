@@ -233,7 +233,21 @@ double LongestEdge(const fv::SeedSurface& seed)
 } // namespace
 
 //------------------------------------------------------------------------------
+struct vtkFlowVolumeFilter::FieldCache
+{
+  std::unique_ptr<fv::Field> Field;
+  fv::DataSetFieldInfo Info;
+  vtkDataObject* Input = nullptr;
+  vtkMTimeType InputTime = 0;
+  vtkMTimeType FilterTime = 0; // the array selection lives in the filter's MTime
+};
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
+
+//------------------------------------------------------------------------------
 vtkFlowVolumeFilter::vtkFlowVolumeFilter()
+  : Cache(new FieldCache)
 {
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
@@ -291,13 +305,24 @@ int vtkFlowVolumeFilter::RequestData(
     return 0;
   }
 
-  // The field.
-  fv::DataSetFieldInfo info;
+  // The field: reused while neither the input nor the array selection changed.
   std::string error;
-  auto select = [this](vtkDataSet* ds, int& association) {
-    return this->GetInputArrayToProcess(0, ds, association);
-  };
-  std::unique_ptr<fv::Field> field = fv::MakeDataSetField(input, select, info, error);
+  FieldCache& cache = *this->Cache;
+  vtkMTimeType inputTime = input->GetMTime();
+  if (!cache.Field || cache.Input != input || cache.InputTime != inputTime ||
+    cache.FilterTime != this->GetInputArrayInformation(0)->GetMTime())
+  {
+    cache.Field.reset();
+    auto select = [this](vtkDataSet* ds, int& association) {
+      return this->GetInputArrayToProcess(0, ds, association);
+    };
+    cache.Field = fv::MakeDataSetField(input, select, cache.Info, error);
+    cache.Input = input;
+    cache.InputTime = inputTime;
+    cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
+  }
+  const fv::DataSetFieldInfo& info = cache.Info;
+  fv::Field* field = cache.Field.get();
   if (!field)
   {
     vtkErrorMacro("Cannot use the input as a vector field: " << error << ".");
@@ -362,9 +387,9 @@ int vtkFlowVolumeFilter::RequestData(
     double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (this->AlignSeedWithFlow)
     {
-      auto cache = field->NewCache();
+      auto sampleCache = field->NewCache();
       double v[3];
-      const fv::SampleStatus s = field->Sample(c, v, *cache);
+      const fv::SampleStatus s = field->Sample(c, v, *sampleCache);
       const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
       {

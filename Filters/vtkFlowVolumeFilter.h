@@ -54,6 +54,8 @@
 #include "FlowVolumesFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class vtkPolyData;
 
 class FLOWVOLUMESFILTERS_EXPORT vtkFlowVolumeFilter : public vtkUnstructuredGridAlgorithm
@@ -315,7 +317,7 @@ public:
 
 protected:
   vtkFlowVolumeFilter();
-  ~vtkFlowVolumeFilter() override = default;
+  ~vtkFlowVolumeFilter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -346,6 +348,12 @@ protected:
   int NumberOfThreads = 0;
 
 private:
+  // The sampler of the field (locator, array views) is kept between runs and
+  // rebuilt only when the input or the selected array changes, so moving
+  // the seed costs only the advection.
+  struct FieldCache;
+  std::unique_ptr<FieldCache> Cache;
+
   vtkFlowVolumeFilter(const vtkFlowVolumeFilter&) = delete;
   void operator=(const vtkFlowVolumeFilter&) = delete;
 };

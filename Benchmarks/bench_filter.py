@@ -1,0 +1,188 @@
+"""FlowVolumes filter benchmark: advection speed against vtkStreamTracer,
+tets/s, a 100k-tet flow volume, memory per tet.
+
+    PYTHONPATH=build/lib/python3/dist-packages python3 Benchmarks/bench_filter.py [--quick]
+
+Both tools trace the same seed vertices through the same field with the same
+integrator (RK4) and the same number of steps, in this one run. A
+"point-step" is one RK4 step of one point. vtkStreamTracer is measured with
+VTK's Sequential and STDThread SMP backends and compared against its best.
+It integrates in arc length, so its step is set to the mean speed times our
+time step, and its steps are counted from its output points.
+"""
+import argparse
+import os
+import platform
+import resource
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import vtkSMPTools, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersFlowPaths import vtkStreamTracer
+from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+
+from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
+args = parser.parse_args()
+
+
+def best(f, repeat):
+    t = []
+    for _ in range(repeat):
+        s = time.perf_counter()
+        r = f()
+        t.append(time.perf_counter() - s)
+    return min(t), r
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return "%s, %d cores, Python %s, VTK SMP backends Sequential/STDThread" % (
+        cpu, os.cpu_count(), platform.python_version())
+
+
+def flow_volume(field, sides, steps, refine=False, integrator=0, dt=0.01, centre=(0.5, 0, 0),
+                radius=0.3, threads=0):
+    fv = vtkFlowVolumeFilter()
+    fv.SetInputData(field)
+    fv.SetSeedCenter(centre)
+    fv.SetSeedRadius(radius)
+    fv.SetNumberOfSides(sides)
+    fv.SetTimeStep(dt)
+    fv.SetNumberOfSteps(steps)
+    fv.SetIntegrator(integrator)
+    fv.SetNumberOfSubSteps(1)
+    fv.SetRefinement(refine)
+    fv.SetNumberOfThreads(threads)
+    return fv
+
+
+def tracer_run(field, seeds, steps, step_length, backend):
+    vtkSMPTools.SetBackend(backend)
+    st = vtkStreamTracer()
+    st.SetInputData(field)
+    st.SetSourceData(seeds)
+    st.SetIntegratorTypeToRungeKutta4()
+    st.SetIntegrationDirectionToForward()
+    st.SetIntegrationStepUnit(vtkStreamTracer.LENGTH_UNIT)
+    st.SetInitialIntegrationStep(step_length)
+    st.SetMaximumNumberOfSteps(steps)
+    st.SetMaximumPropagation(1e30)
+    st.SetTerminalSpeed(1e-30)
+    st.SetComputeVorticity(False)
+
+    def go():
+        st.Modified()
+        st.Update()
+        return st.GetOutput().GetNumberOfPoints() - seeds.GetNumberOfPoints()
+
+    t, n = best(go, 2)
+    vtkSMPTools.SetBackend("Sequential")
+    return t, n
+
+
+def compare(label, field, sides, steps, repeat):
+    # Our filter, RK4, one sub-step per layer, no refinement: a fixed vertex set.
+    fv = flow_volume(field, sides, steps)
+    fv.Update()  # builds the field's sampler once (kept between runs)
+    out = fv.GetOutput()
+    nverts = int((out.GetPointData().GetArray("StepIndex").GetRange()[1] == steps) and
+                 out.GetNumberOfPoints() // (steps + 1))
+
+    def go():
+        fv.Modified()
+        fv.Update()
+        return fv.GetOutput().GetNumberOfCells()
+
+    t, tets = best(go, repeat)
+    ours = nverts * steps / t
+    # The same vertices for the tracer.
+    s0 = vtkPoints()
+    for i in range(nverts):
+        s0.InsertNextPoint(out.GetPoint(i))
+    seeds = vtkPolyData()
+    seeds.SetPoints(s0)
+    speed = sum((p[0] ** 2 + p[1] ** 2) ** 0.5 for p in (out.GetPoint(i) for i in range(nverts))) / nverts
+    rows = []
+    for backend in ("Sequential", "STDThread"):
+        tt, npts = tracer_run(field, seeds, steps, speed * 0.01, backend)
+        rows.append((backend, tt, npts, npts / tt))
+    bestpeer = max(r[3] for r in rows)
+    print("\n## %s: %d seed vertices x %d RK4 steps" % (label, nverts, steps))
+    print("| tool | time (s) | point-steps | point-steps/s | ratio |")
+    print("|---|---|---|---|---|")
+    print("| vtkFlowVolumeFilter (STDThread, 2 threads) | %.4f | %d | %.3g | %.1fx |" % (
+        t, nverts * steps, ours, ours / bestpeer))
+    for backend, tt, npts, rate in rows:
+        print("| vtkStreamTracer (%s) | %.4f | %d | %.3g | 1/%.1f |" % (
+            backend, tt, npts, rate, ours / rate))
+    print("\nflow volume: %d tets in %.4f s = %.3g tets/s" % (tets, t, tets / t))
+    return ours / bestpeer
+
+
+print("# FlowVolumes filter benchmark")
+print("machine:", machine())
+start = time.perf_counter()
+n = 32 if args.quick else 64
+rot = vtkAnalyticFlowSource()
+rot.SetFlowTypeToRotation()
+rot.SetModelBounds(-1, 1, -1, 1, -1, 1)
+rot.SetDimensions(n, n, n)
+rot.Update()
+image = rot.GetOutput()
+sides = 64 if args.quick else 256
+steps = 20 if args.quick else 200
+r_img = compare("solid-body rotation, %d^3 image data" % n, image, sides, steps, 3)
+
+tri = vtkDataSetTriangleFilter()
+tri.SetInputData(image)
+tri.Update()
+ug = tri.GetOutput()
+r_ug = compare("the same field on an unstructured grid (%d tetrahedra)" % ug.GetNumberOfCells(),
+               ug, sides // 2, steps // 2, 2)
+
+# A 100k-tet flow volume of the tornado with the defaults (DOPRI5, refinement).
+tor = vtkAnalyticFlowSource()
+tor.SetDimensions(64, 64, 64)
+tor.Update()
+fv = vtkFlowVolumeFilter()
+fv.SetInputData(tor.GetOutput())
+fv.SetSeedCenter(0.4, 0.6, 0.05)
+fv.SetSeedRadius(0.04)
+fv.SetTimeStep(0.06)
+fv.SetNumberOfSteps(12 if not args.quick else 3)
+fv.Update()
+rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
+def go():
+    fv.Modified()
+    fv.Update()
+    return fv.GetOutput().GetNumberOfCells()
+
+
+t, tets = best(go, 3)
+o = fv.GetOutput()
+mem = o.GetActualMemorySize() * 1024.0
+print("\n## tornado, defaults (DOPRI5 1e-6, refinement on), %d steps" % fv.GetNumberOfSteps())
+print("%d tets, %d points in %.4f s (%.3g tets/s); output %.1f bytes/tet; %d splits, "
+      "%d velocity evaluations" % (tets, o.GetNumberOfPoints(), t, tets / t, mem / tets,
+                                   o.GetFieldData().GetArray("Splits").GetValue(0),
+                                   o.GetFieldData().GetArray("VelocityEvaluations").GetValue(0)))
+rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print("peak RSS grew by %.1f MiB during these runs" % ((rss1 - rss0) / 1024.0))
+print("\nsummary: image data %.1fx vtkStreamTracer (target >= 50x); unstructured %.1fx "
+      "(target >= 5x); %d-tet flow volume in %.3f s (target 100k in < 0.5 s); %.0f bytes/tet "
+      "(target <= 200)" % (r_img, r_ug, tets, t, mem / tets))
+print("wall time of the benchmark: %.1f s" % (time.perf_counter() - start))
