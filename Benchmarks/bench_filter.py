@@ -52,8 +52,8 @@ def machine():
         cpu, os.cpu_count(), platform.python_version())
 
 
-def flow_volume(field, sides, steps, refine=False, integrator=0, dt=0.01, centre=(0.5, 0, 0),
-                radius=0.3, threads=0):
+def flow_volume(field, sides, steps, substeps=1, refine=False, integrator=0, dt=0.01,
+                centre=(0.5, 0, 0), radius=0.3, threads=0):
     fv = vtkFlowVolumeFilter()
     fv.SetInputData(field)
     fv.SetSeedCenter(centre)
@@ -62,7 +62,7 @@ def flow_volume(field, sides, steps, refine=False, integrator=0, dt=0.01, centre
     fv.SetTimeStep(dt)
     fv.SetNumberOfSteps(steps)
     fv.SetIntegrator(integrator)
-    fv.SetNumberOfSubSteps(1)
+    fv.SetNumberOfSubSteps(substeps)
     fv.SetRefinement(refine)
     fv.SetNumberOfThreads(threads)
     return fv
@@ -92,9 +92,10 @@ def tracer_run(field, seeds, steps, step_length, backend):
     return t, n
 
 
-def compare(label, field, sides, steps, repeat):
-    # Our filter, RK4, one sub-step per layer, no refinement: a fixed vertex set.
-    fv = flow_volume(field, sides, steps)
+def compare(label, field, sides, steps, repeat, substeps=1):
+    # Our filter, RK4, `substeps` RK4 steps per layer, no refinement: a fixed
+    # vertex set.
+    fv = flow_volume(field, sides, steps, substeps)
     fv.Update()  # builds the field's sampler once (kept between runs)
     out = fv.GetOutput()
     nverts = int((out.GetPointData().GetArray("StepIndex").GetRange()[1] == steps) and
@@ -106,7 +107,7 @@ def compare(label, field, sides, steps, repeat):
         return fv.GetOutput().GetNumberOfCells()
 
     t, tets = best(go, repeat)
-    ours = nverts * steps / t
+    ours = nverts * steps * substeps / t
     # The same vertices for the tracer.
     s0 = vtkPoints()
     for i in range(nverts):
@@ -116,14 +117,15 @@ def compare(label, field, sides, steps, repeat):
     speed = sum((p[0] ** 2 + p[1] ** 2) ** 0.5 for p in (out.GetPoint(i) for i in range(nverts))) / nverts
     rows = []
     for backend in ("Sequential", "STDThread"):
-        tt, npts = tracer_run(field, seeds, steps, speed * 0.01, backend)
+        tt, npts = tracer_run(field, seeds, steps * substeps, speed * 0.01 / substeps, backend)
         rows.append((backend, tt, npts, npts / tt))
     bestpeer = max(r[3] for r in rows)
-    print("\n## %s: %d seed vertices x %d RK4 steps" % (label, nverts, steps))
+    print("\n## %s: %d seed vertices x %d RK4 steps (%d per layer, %d layers)" % (
+        label, nverts, steps * substeps, substeps, steps))
     print("| tool | time (s) | point-steps | point-steps/s | ratio |")
     print("|---|---|---|---|---|")
     print("| vtkFlowVolumeFilter (STDThread, 2 threads) | %.4f | %d | %.3g | %.1fx |" % (
-        t, nverts * steps, ours, ours / bestpeer))
+        t, nverts * steps * substeps, ours, ours / bestpeer))
     for backend, tt, npts, rate in rows:
         print("| vtkStreamTracer (%s) | %.4f | %d | %.3g | 1/%.1f |" % (
             backend, tt, npts, rate, ours / rate))
@@ -144,13 +146,15 @@ image = rot.GetOutput()
 sides = 64 if args.quick else 256
 steps = 20 if args.quick else 200
 r_img = compare("solid-body rotation, %d^3 image data" % n, image, sides, steps, 3)
+r_img10 = compare("solid-body rotation, %d^3 image data" % n, image, sides, steps // 10, 3, 10)
 
 tri = vtkDataSetTriangleFilter()
 tri.SetInputData(image)
 tri.Update()
 ug = tri.GetOutput()
-r_ug = compare("the same field on an unstructured grid (%d tetrahedra)" % ug.GetNumberOfCells(),
-               ug, sides // 2, steps // 2, 2)
+label = "the same field on an unstructured grid (%d tetrahedra)" % ug.GetNumberOfCells()
+r_ug = compare(label, ug, sides // 2, steps // 2, 2)
+r_ug10 = compare(label, ug, sides // 2, steps // 20, 2, 10)
 
 # A 100k-tet flow volume of the tornado with the defaults (DOPRI5, refinement).
 tor = vtkAnalyticFlowSource()
@@ -161,8 +165,6 @@ fv.SetInputData(tor.GetOutput())
 fv.SetSeedCenter(0.4, 0.6, 0.05)
 fv.SetSeedRadius(0.04)
 fv.SetTimeStep(0.06)
-fv.SetNumberOfSteps(12 if not args.quick else 3)
-fv.Update()
 rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 
@@ -172,6 +174,12 @@ def go():
     return fv.GetOutput().GetNumberOfCells()
 
 
+# The first step count that gives at least 100k tets (3 in the quick run).
+for nsteps in ([3] if args.quick else [25, 40, 55, 70, 85, 100]):
+    fv.SetNumberOfSteps(nsteps)
+    fv.Update()
+    if fv.GetOutput().GetNumberOfCells() >= 100000:
+        break
 t, tets = best(go, 3)
 o = fv.GetOutput()
 mem = o.GetActualMemorySize() * 1024.0
@@ -182,7 +190,8 @@ print("%d tets, %d points in %.4f s (%.3g tets/s); output %.1f bytes/tet; %d spl
                                    o.GetFieldData().GetArray("VelocityEvaluations").GetValue(0)))
 rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 print("peak RSS grew by %.1f MiB during these runs" % ((rss1 - rss0) / 1024.0))
-print("\nsummary: image data %.1fx vtkStreamTracer (target >= 50x); unstructured %.1fx "
-      "(target >= 5x); %d-tet flow volume in %.3f s (target 100k in < 0.5 s); %.0f bytes/tet "
-      "(target <= 200)" % (r_img, r_ug, tets, t, mem / tets))
+print("\nsummary: point-steps/s against vtkStreamTracer's best: image data %.1fx (1 RK4 step "
+      "per layer: mesh-bound), %.1fx (10 per layer); unstructured %.1fx, %.1fx; "
+      "%d-tet flow volume in %.3f s; %.0f bytes/tet" % (r_img, r_img10, r_ug, r_ug10, tets, t,
+                                                        mem / tets))
 print("wall time of the benchmark: %.1f s" % (time.perf_counter() - start))

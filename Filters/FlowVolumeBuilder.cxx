@@ -321,6 +321,10 @@ private:
   std::vector<char> TriDead;
 
   std::vector<int> OutParticle; // output point -> particle (density only)
+
+  // Per-layer scratch of FinishLayer.
+  std::vector<double> TetVolume6, TetDensity;
+  std::vector<unsigned char> TetFlag;
 };
 
 bool Impl::SetupSeed(const SeedSurface& seed)
@@ -708,96 +712,147 @@ void Impl::BuildPrisms(const std::vector<Id>& bottom)
   this->CT.assign(this->Front.begin(), this->Front.end());
   this->CTNext.assign(nt, -1);
   this->TriHead.resize(nt);
-  this->PrismHead.assign(nt, -1);
-  this->TriDead.assign(nt, 0);
-  this->LT.clear();
-  this->LTNext.clear();
-  this->LT.reserve(3 * nt);
-  for (int t = 0; t < nt; ++t)
-  {
-    this->TriHead[t] = t;
-    const Tri& tri = this->Front[t];
-    if (bottom[tri[0]] == this->VOut[tri[0]] && bottom[tri[1]] == this->VOut[tri[1]] &&
-      bottom[tri[2]] == this->VOut[tri[2]])
+  this->PrismHead.resize(nt);
+  this->TriDead.resize(nt);
+  // Three slots per prism, chained 3t -> 3t+1 -> 3t+2; bisection appends.
+  this->LT.resize(3 * static_cast<std::size_t>(nt));
+  this->LTNext.resize(3 * static_cast<std::size_t>(nt));
+  vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType ti = begin; ti < end; ++ti)
     {
-      this->TriDead[t] = 1; // all three stopped before this layer: nothing moves any more
-      continue;
-    }
-    // Sort by vertex id: p < q < r; even permutations keep the orientation.
-    int s[3] = { tri[0], tri[1], tri[2] };
-    std::sort(s, s + 3);
-    const bool even = (s[0] == tri[0] && s[1] == tri[1]) || (s[0] == tri[1] && s[1] == tri[2]) ||
-      (s[0] == tri[2] && s[1] == tri[0]);
-    const Id bp = bottom[s[0]], bq = bottom[s[1]], br = bottom[s[2]];
-    const Id tp = this->VOut[s[0]], tq = this->VOut[s[1]], tr = this->VOut[s[2]];
-    Tet tets[3] = { { bp, bq, br, tp }, { bq, br, tp, tq }, { br, tp, tq, tr } };
-    for (Tet& tet : tets)
-    {
+      const int t = static_cast<int>(ti);
+      this->TriHead[t] = t;
+      this->CTNext[t] = -1;
+      const Tri& tri = this->Front[t];
+      Tet* tets = &this->LT[3 * t];
+      int* next = &this->LTNext[3 * t];
+      this->PrismHead[t] = 3 * t;
+      next[0] = 3 * t + 1;
+      next[1] = 3 * t + 2;
+      next[2] = -1;
+      if (bottom[tri[0]] == this->VOut[tri[0]] && bottom[tri[1]] == this->VOut[tri[1]] &&
+        bottom[tri[2]] == this->VOut[tri[2]])
+      {
+        // All three stopped before this layer: nothing moves any more.
+        this->TriDead[t] = 1;
+        this->PrismHead[t] = -1;
+        for (int k = 0; k < 3; ++k)
+        {
+          tets[k] = { -1, -1, -1, -1 };
+        }
+        continue;
+      }
+      this->TriDead[t] = 0;
+      // Sort by vertex id: p < q < r; even permutations keep the orientation.
+      int s[3] = { tri[0], tri[1], tri[2] };
+      std::sort(s, s + 3);
+      const bool even = (s[0] == tri[0] && s[1] == tri[1]) ||
+        (s[0] == tri[1] && s[1] == tri[2]) || (s[0] == tri[2] && s[1] == tri[0]);
+      const Id bp = bottom[s[0]], bq = bottom[s[1]], br = bottom[s[2]];
+      const Id tp = this->VOut[s[0]], tq = this->VOut[s[1]], tr = this->VOut[s[2]];
+      tets[0] = { bp, bq, br, tp };
+      tets[1] = { bq, br, tp, tq };
+      tets[2] = { br, tp, tq, tr };
       if (!even)
       {
-        std::swap(tet[0], tet[1]);
+        for (int k = 0; k < 3; ++k)
+        {
+          std::swap(tets[k][0], tets[k][1]);
+        }
       }
-      this->LT.push_back(tet);
-      this->LTNext.push_back(this->PrismHead[t]);
-      this->PrismHead[t] = static_cast<int>(this->LT.size()) - 1;
     }
-  }
+  });
 }
 
 void Impl::FinishLayer(int step)
 {
+  // Geometry of every tet in parallel, then a serial append of those kept.
   const double tol = this->Opt.DegenerateVolumeTolerance;
   const double* pts = this->Out.Points.data();
-  for (const Tet& tet : this->LT)
+  const std::size_t n = this->LT.size();
+  this->TetVolume6.resize(n);
+  this->TetDensity.resize(this->Opt.ComputeDensity ? n : 0);
+  this->TetFlag.resize(n);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const Tet& tet = this->LT[i];
+      if (tet[0] < 0)
+      {
+        this->TetFlag[i] = 0; // slot of a dead prism
+        continue;
+      }
+      if (tet[0] == tet[1] || tet[0] == tet[2] || tet[0] == tet[3] || tet[1] == tet[2] ||
+        tet[1] == tet[3] || tet[2] == tet[3])
+      {
+        this->TetFlag[i] = 1; // collapsed on a stopped vertex
+        continue;
+      }
+      const double* p[4] = { pts + 3 * tet[0], pts + 3 * tet[1], pts + 3 * tet[2],
+        pts + 3 * tet[3] };
+      double l2 = 0.0;
+      for (int a = 0; a < 4; ++a)
+      {
+        for (int b = a + 1; b < 4; ++b)
+        {
+          l2 = std::max(l2, Dist2(p[a], p[b]));
+        }
+      }
+      const double v6 = Volume6(p[0], p[1], p[2], p[3]);
+      if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)))
+      {
+        this->TetFlag[i] = 1;
+        continue;
+      }
+      this->TetFlag[i] = v6 < 0.0 ? 3 : 2;
+      this->TetVolume6[i] = v6;
+      if (this->Opt.ComputeDensity)
+      {
+        // Pre-image in the first layer: bottom points map to their seed on
+        // S0, top points to the image of that seed at t = dt.
+        const double* q[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          const int part = this->OutParticle[tet[k]];
+          q[k] = this->Out.PointStep[tet[k]] > step ? this->PImg1[part].data()
+                                                     : this->PSeed[part].data();
+        }
+        const double d = std::abs(Volume6(q[0], q[1], q[2], q[3]) / v6);
+        this->TetDensity[i] = std::isfinite(d) ? d : 0.0;
+      }
+    }
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
   {
-    if (tet[0] == tet[1] || tet[0] == tet[2] || tet[0] == tet[3] || tet[1] == tet[2] ||
-      tet[1] == tet[3] || tet[2] == tet[3])
+    kept += this->TetFlag[i] >= 2;
+    this->Out.Counters.DroppedTets += this->TetFlag[i] == 1;
+    this->Out.Counters.InvertedTets += this->TetFlag[i] == 3;
+  }
+  Id* c = this->Out.Connectivity.grow(4 * kept);
+  int* cs = this->Out.CellStep.grow(kept);
+  double* vol = this->Opt.ComputeVolume ? this->Out.Volume.grow(kept) : nullptr;
+  double* den = this->Opt.ComputeDensity ? this->Out.Density.grow(kept) : nullptr;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (this->TetFlag[i] < 2)
     {
-      ++this->Out.Counters.DroppedTets;
       continue;
     }
-    const double* p[4] = { pts + 3 * tet[0], pts + 3 * tet[1], pts + 3 * tet[2], pts + 3 * tet[3] };
-    double l2 = 0.0;
-    for (int i = 0; i < 4; ++i)
+    const Tet& tet = this->LT[i];
+    c[0] = tet[0];
+    c[1] = tet[1];
+    c[2] = tet[2];
+    c[3] = tet[3];
+    c += 4;
+    *cs++ = step;
+    if (vol)
     {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        l2 = std::max(l2, Dist2(p[i], p[j]));
-      }
+      *vol++ = std::abs(this->TetVolume6[i]) / 6.0;
     }
-    const double v6 = Volume6(p[0], p[1], p[2], p[3]);
-    if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)))
+    if (den)
     {
-      ++this->Out.Counters.DroppedTets;
-      continue;
-    }
-    if (v6 < 0.0)
-    {
-      ++this->Out.Counters.InvertedTets;
-    }
-    Id* c = this->Out.Connectivity.grow(4);
-    for (int i = 0; i < 4; ++i)
-    {
-      c[i] = tet[i];
-    }
-    this->Out.CellStep.push_back(step);
-    if (this->Opt.ComputeVolume)
-    {
-      this->Out.Volume.push_back(std::abs(v6) / 6.0);
-    }
-    if (this->Opt.ComputeDensity)
-    {
-      // Pre-image in the first layer: bottom points map to their seed on S0,
-      // top points to the image of that seed at t = dt.
-      const double* q[4];
-      for (int i = 0; i < 4; ++i)
-      {
-        const int part = this->OutParticle[tet[i]];
-        q[i] = this->Out.PointStep[tet[i]] > step ? this->PImg1[part].data()
-                                                   : this->PSeed[part].data();
-      }
-      const double d = std::abs(Volume6(q[0], q[1], q[2], q[3])) / std::abs(v6);
-      this->Out.Density.push_back(std::isfinite(d) ? d : 0.0);
+      *den++ = this->TetDensity[i];
     }
   }
 }
@@ -891,6 +946,31 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
     this->VDone[v] = this->P[this->VParticle[v]].State != ParticleState::Active;
   }
 
+  // Without refinement the sizes are known; with it they are a lower bound.
+  {
+    const std::size_t nt = this->Front.size(), nv = this->VParticle.size();
+    const std::size_t tets = 3 * nt * static_cast<std::size_t>(nSteps);
+    const std::size_t pts = nv * static_cast<std::size_t>(nSteps + 1);
+    this->Out.Points.reserve(3 * pts);
+    this->Out.PointTime.reserve(pts);
+    this->Out.PointStep.reserve(pts);
+    this->Out.PointState.reserve(pts);
+    this->Out.Connectivity.reserve(4 * tets);
+    this->Out.CellStep.reserve(tets);
+    if (this->Opt.ComputeVolume)
+    {
+      this->Out.Volume.reserve(tets);
+    }
+    if (this->Opt.ComputeDensity)
+    {
+      this->Out.Density.reserve(tets);
+      this->OutParticle.reserve(pts);
+    }
+    if (this->Opt.ComputeSeedPoints)
+    {
+      this->Out.SeedPoints.reserve(3 * pts);
+    }
+  }
   std::vector<Id> bottom;
   std::vector<int> active;
   std::vector<int> readvect;

@@ -167,6 +167,8 @@ public:
       }
     }
     img->GetBounds(this->Bounds);
+    this->AxisAligned = this->Minv[1] == 0.0 && this->Minv[2] == 0.0 && this->Minv[3] == 0.0 &&
+      this->Minv[5] == 0.0 && this->Minv[6] == 0.0 && this->Minv[7] == 0.0;
   }
 
   SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
@@ -176,8 +178,10 @@ public:
     double f[3];
     for (int r = 0; r < 3; ++r)
     {
-      const double xi = this->Minv[3 * r] * d[0] + this->Minv[3 * r + 1] * d[1] +
-        this->Minv[3 * r + 2] * d[2] - this->ExtMin[r];
+      const double xi = (this->AxisAligned ? this->Minv[4 * r] * d[r]
+                                           : this->Minv[3 * r] * d[0] +
+                             this->Minv[3 * r + 1] * d[1] + this->Minv[3 * r + 2] * d[2]) -
+        this->ExtMin[r];
       if (!Axis(xi, this->Dims[r], i[r], f[r]))
       {
         return SampleStatus::Outside;
@@ -197,6 +201,7 @@ private:
   double ExtMin[3];
   double Minv[9];
   double Bounds[6];
+  bool AxisAligned = false;
 };
 
 template <typename T>
@@ -265,7 +270,7 @@ private:
 struct LocatorCache : public FieldCache
 {
   vtkNew<vtkGenericCell> Cell;
-  vtkIdType CellId = -1;
+  vtkIdType CellId = -1; // the cell loaded in Cell
   std::vector<double> Weights = std::vector<double>(64);
 };
 
@@ -318,6 +323,11 @@ public:
     int subId;
     double xx[3] = { x[0], x[1], x[2] };
     bool found = false;
+    if (c.Hint >= 0 && c.Hint != c.CellId && c.Hint < this->DS->GetNumberOfCells())
+    {
+      this->DS->GetCell(c.Hint, c.Cell);
+      c.CellId = c.Hint;
+    }
     if (c.CellId >= 0)
     {
       found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data()) == 1;
@@ -333,6 +343,7 @@ public:
       }
       c.CellId = id;
     }
+    c.Hint = c.CellId;
     if (this->Cell)
     {
       this->Vec.Get(c.CellId, v);

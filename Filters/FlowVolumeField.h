@@ -30,6 +30,10 @@ enum class SampleStatus : unsigned char
 struct FieldCache
 {
   virtual ~FieldCache() = default;
+  /// The cell the current particle was last found in (-1: unknown). The
+  /// integrator loads it from the particle before sampling and stores it
+  /// back, so point-set fields start their search where the particle was.
+  long long Hint = -1;
 };
 
 /// A steady vector field v(x).

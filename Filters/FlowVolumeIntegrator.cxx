@@ -145,6 +145,13 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
     return;
   }
   Stepper stepper(f, cache, opt, counters);
+  cache.Hint = p.CellHint;
+  struct KeepHint
+  {
+    FieldCache& C;
+    Particle& P;
+    ~KeepHint() { this->P.CellHint = this->C.Hint; }
+  } keepHint{ cache, p };
   if (!p.HasV)
   {
     const SampleStatus s = stepper.Eval(p.X, p.V);

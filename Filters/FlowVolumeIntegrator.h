@@ -44,6 +44,7 @@ struct Particle
   double V[3] = { 0, 0, 0 };
   double T = 0.0;
   double H = 0.0;
+  long long CellHint = -1; ///< last cell of a point-set field (see FieldCache::Hint)
   ParticleState State = ParticleState::Active;
   bool HasV = false;
 };

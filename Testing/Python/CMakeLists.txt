@@ -29,3 +29,14 @@ if (FLOWVOLUMES_PVPYTHON)
     TIMEOUT 300
     LABELS "FlowVolumes;Python;ParaView")
 endif ()
+
+# The filter benchmark in its quick configuration, so the script keeps working
+# (it prints figures; nothing about time is asserted).
+if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
+  add_test(NAME FlowVolumes.Benchmark.FilterQuick
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --quick)
+  set_tests_properties(FlowVolumes.Benchmark.FilterQuick PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${flowvolumes_python_dir}"
+    TIMEOUT 300
+    LABELS "FlowVolumes;Benchmark")
+endif ()
