@@ -5,6 +5,7 @@
 
 #include "FlowVolumeTestUtilities.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkImageData.h>
@@ -207,6 +208,59 @@ int TestFlowVolumeBadInput(int, char*[])
     out->GetBounds(b);
     // The patch starts at the cell whose far corner is NaN: x = 0.5.
     FV_CHECK(std::isfinite(b[1]) && b[1] <= 0.5 + 1e-9, "partial NaN: xmax %g", b[1]);
+  }
+  // Zero velocity at the seed centre (on the axis of a rotation): a warning,
+  // and the given normal is used.
+  {
+    vtkNew<vtkAnalyticFlowSource> rot;
+    rot->SetFlowTypeToRotation();
+    rot->SetModelBounds(-1, 1, -1, 1, -1, 1);
+    rot->SetDimensions(5, 5, 5);
+    vtkNew<vtkFlowVolumeFilter> fv;
+    vtkNew<fvtest::Observer> obs;
+    obs->Watch(fv);
+    fv->SetInputConnection(rot->GetOutputPort());
+    fv->SetSeedCenter(0, 0, 0);
+    fv->SetSeedNormal(1, 0, 0);
+    fv->SetSeedRadius(0.2);
+    fv->SetTimeStep(0.1);
+    fv->SetNumberOfSteps(3);
+    fv->Update();
+    double n[3];
+    fv->GetOutput()->GetFieldData()->GetArray("SeedNormal")->GetTuple(0, n);
+    std::printf("zero velocity at the centre: %d warnings (%s), normal %g %g %g\n", obs->Warnings,
+      obs->Text.c_str(), n[0], n[1], n[2]);
+    FV_CHECK(obs->Errors == 0 && obs->Warnings == 1, "zero velocity: %d warnings", obs->Warnings);
+    FV_CHECK(n[0] == 1.0 && n[1] == 0.0 && n[2] == 0.0, "normal not the given one");
+    FV_CHECK(fv->GetOutput()->GetNumberOfCells() > 0, "zero velocity: no output");
+  }
+  // Abort from a progress observer: an empty output, no partial volume.
+  {
+    vtkNew<vtkAnalyticFlowSource> tornado;
+    tornado->SetDimensions(16, 16, 16);
+    vtkNew<vtkFlowVolumeFilter> fv;
+    fv->SetInputConnection(tornado->GetOutputPort());
+    fv->SetSeedCenter(0.35, 0.45, 0.4);
+    fv->SetSeedRadius(0.04);
+    fv->SetNumberOfSteps(50);
+    int calls = 0;
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(&calls);
+    cb->SetCallback([](vtkObject* caller, unsigned long, void* cd, void* data) {
+      int& n = *static_cast<int*>(cd);
+      if (++n == 10)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+      (void)data;
+    });
+    fv->AddObserver(vtkCommand::ProgressEvent, cb);
+    fv->Update();
+    std::printf("abort: %d progress events, %lld cells\n", calls,
+      static_cast<long long>(fv->GetOutput()->GetNumberOfCells()));
+    FV_CHECK(calls >= 10 && calls < 50, "progress events %d", calls);
+    FV_CHECK(fv->GetOutput()->GetNumberOfCells() == 0 && fv->GetOutput()->GetNumberOfPoints() == 0,
+      "abort left a partial output");
   }
   return rc;
 }
