@@ -13,7 +13,6 @@ time step, and its steps are counted from its output points.
 import argparse
 import os
 import platform
-import resource
 import sys
 import time
 
@@ -147,6 +146,8 @@ sides = 64 if args.quick else 256
 steps = 20 if args.quick else 200
 r_img = compare("solid-body rotation, %d^3 image data" % n, image, sides, steps, 3)
 r_img10 = compare("solid-body rotation, %d^3 image data" % n, image, sides, steps // 10, 3, 10)
+r_img50 = compare("solid-body rotation, %d^3 image data" % n, image, sides, max(1, steps // 50), 3,
+                  50 if not args.quick else 20)
 
 tri = vtkDataSetTriangleFilter()
 tri.SetInputData(image)
@@ -165,9 +166,6 @@ fv.SetInputData(tor.GetOutput())
 fv.SetSeedCenter(0.4, 0.6, 0.05)
 fv.SetSeedRadius(0.04)
 fv.SetTimeStep(0.06)
-rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-
-
 def go():
     fv.Modified()
     fv.Update()
@@ -188,10 +186,38 @@ print("%d tets, %d points in %.4f s (%.3g tets/s); output %.1f bytes/tet; %d spl
       "%d velocity evaluations" % (tets, o.GetNumberOfPoints(), t, tets / t, mem / tets,
                                    o.GetFieldData().GetArray("Splits").GetValue(0),
                                    o.GetFieldData().GetArray("VelocityEvaluations").GetValue(0)))
-rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print("peak RSS grew by %.1f MiB during these runs" % ((rss1 - rss0) / 1024.0))
+
+
+def peak_bytes_per_tet():
+    # In a fresh process: the peak resident memory the 6.3M-tet rotation run
+    # adds (scratch included), per output tet.
+    import subprocess
+    code = r'''
+import sys
+from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
+rot = vtkAnalyticFlowSource(); rot.SetFlowTypeToRotation(); rot.SetModelBounds(-1, 1, -1, 1, -1, 1)
+rot.SetDimensions(%d, %d, %d); rot.Update()
+fv = vtkFlowVolumeFilter(); fv.SetInputData(rot.GetOutput()); fv.SetSeedCenter(0.5, 0, 0)
+fv.SetSeedRadius(0.3); fv.SetNumberOfSides(%d); fv.SetTimeStep(0.01); fv.SetNumberOfSteps(1)
+fv.SetIntegrator(0); fv.SetNumberOfSubSteps(1); fv.SetRefinement(0); fv.Update()
+def hwm():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
+base = hwm()
+fv.SetNumberOfSteps(%d); fv.Update()
+peak = hwm()
+print((peak - base) * 1024.0 / fv.GetOutput().GetNumberOfCells(), fv.GetOutput().GetNumberOfCells())
+''' % (n, n, n, sides, steps)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    b, t = out.stdout.split()
+    return float(b), int(t)
+
+
+peak, ptets = peak_bytes_per_tet()
+print("peak memory of a %d-tet run: %.1f bytes/tet (output and scratch)" % (ptets, peak))
 print("\nsummary: point-steps/s against vtkStreamTracer's best: image data %.1fx (1 RK4 step "
-      "per layer: mesh-bound), %.1fx (10 per layer); unstructured %.1fx, %.1fx; "
-      "%d-tet flow volume in %.3f s; %.0f bytes/tet" % (r_img, r_img10, r_ug, r_ug10, tets, t,
-                                                        mem / tets))
+      "per layer: mesh-bound), %.1fx (10 per layer), %.1fx (50 per layer); unstructured %.1fx, "
+      "%.1fx; %d-tet flow volume in %.3f s; output %.0f bytes/tet, peak %.0f bytes/tet" % (
+          r_img, r_img10, r_img50, r_ug, r_ug10, tets, t, mem / tets, peak))
 print("wall time of the benchmark: %.1f s" % (time.perf_counter() - start))
