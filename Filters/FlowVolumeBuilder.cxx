@@ -1012,8 +1012,20 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
         continue;
       }
       const int part = this->VParticle[v];
+      const Particle& p = this->P[part];
+      if (p.State != ParticleState::Active)
+      {
+        const double* last = &this->Out.Points[3 * this->VOut[v]];
+        if (p.X[0] == last[0] && p.X[1] == last[1] && p.X[2] == last[2])
+        {
+          // It stopped without moving: its last point is where the front ends.
+          this->Out.PointState[this->VOut[v]] = static_cast<unsigned char>(p.State);
+          this->VDone[v] = 1;
+          continue;
+        }
+      }
       this->VOut[v] = this->EmitPoint(part, n + 1);
-      this->VDone[v] = this->P[part].State != ParticleState::Active;
+      this->VDone[v] = p.State != ParticleState::Active;
     }
 
     // 3. Prisms of layer n, three tets each.

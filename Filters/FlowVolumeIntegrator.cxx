@@ -201,6 +201,10 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
     double h = std::min(hNominal, remaining);
     // Land exactly on tEnd rather than leave a sliver of round-off behind.
     bool landing = remaining - h <= 1e-9 * h;
+    if (landing)
+    {
+      h = remaining;
+    }
     if (failAt < HUGE_VAL)
     {
       if (failAt <= tiny)
@@ -211,13 +215,10 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
       }
       if (h >= failAt)
       {
+        // Half-way to the known failure (the last try, landing included).
         h = 0.5 * failAt;
         landing = false;
       }
-    }
-    if (landing)
-    {
-      h = remaining;
     }
 
     if (opt.Method == IntegratorOptions::RK4)

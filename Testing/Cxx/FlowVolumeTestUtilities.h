@@ -119,7 +119,7 @@ inline std::vector<double> LayerVolumes(vtkUnstructuredGrid* ug)
  * two tets, no tet repeats, every face of one tet lies on S0 (all points
  * StepIndex 0), on S_N (all StepIndex N), on a side wall (all points have
  * a SeedPoint on the boundary of S0) or where the front stopped (each point
- * on S_N or flagged by VertexState). With requirePositive, every tet has a
+ * on S_N or the last, flagged point of its trajectory). With requirePositive, every tet has a
  * positive volume. Returns an empty string when all holds, else what failed.
  * Needs the point arrays StepIndex, SeedPoint and VertexState.
  */
@@ -231,6 +231,20 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
     }
     return false;
   };
+  // Last step of each trajectory, keyed by its pre-image.
+  std::map<std::array<double, 3>, double> lastOf;
+  for (vtkIdType i = 0; i < ug->GetNumberOfPoints(); ++i)
+  {
+    std::array<double, 3> key;
+    seed->GetTuple(i, key.data());
+    double& m = lastOf.emplace(key, -1.0).first->second;
+    m = std::max(m, step->GetComponent(i, 0));
+  }
+  auto isLast = [&](vtkIdType id) {
+    std::array<double, 3> key;
+    seed->GetTuple(id, key.data());
+    return step->GetComponent(id, 0) == lastOf[key] && state->GetComponent(id, 0) != 0;
+  };
   int bad = 0;
   for (const auto& kv : faces)
   {
@@ -250,11 +264,12 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
     {
       continue;
     }
-    // Where the front ends: every point on S_N or stopped (left the field...).
+    // Where the front ends: every point is the last of its trajectory (on
+    // S_N, or where it stopped). Trajectories are told apart by SeedPoint.
     bool terminal = true;
     for (int k = 0; k < 3; ++k)
     {
-      terminal = terminal && (s[k] == lastStep || state->GetComponent(f[k], 0) != 0);
+      terminal = terminal && (s[k] == lastStep || isLast(f[k]));
     }
     if (terminal)
     {

@@ -14,7 +14,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <functional>
+#include <vector>
 #include <limits>
 
 namespace
@@ -197,13 +199,25 @@ int TestFlowVolumeBadInput(int, char*[])
     fv->SetSeedRadius(0.1);
     fv->SetTimeStep(0.1);
     fv->SetNumberOfSteps(8);
+    fv->ComputeSeedPointsOn();
     fv->Update();
     vtkUnstructuredGrid* out = fv->GetOutput();
     const double frozen = fvtest::Count(out, "VerticesInvalidVelocity");
+    const std::string conf = fvtest::CheckConformity(out, 8, true);
+    FV_CHECK(conf.empty(), "partial NaN: %s", conf.c_str());
     std::printf("partial NaN: %d warnings, %lld cells, %g vertices stopped at NaN\n", obs->Warnings,
       static_cast<long long>(out->GetNumberOfCells()), frozen);
     FV_CHECK(obs->Errors == 0 && obs->Warnings > 0, "partial NaN: errors %d", obs->Errors);
     FV_CHECK(out->GetNumberOfCells() > 0 && frozen > 0, "partial NaN: nothing stopped");
+    // Every vertex stops at the patch, none by the sub-step cap.
+    vtkIdType seedVertices = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      seedVertices += out->GetPointData()->GetArray("StepIndex")->GetComponent(i, 0) == 0;
+    }
+    FV_CHECK(frozen == seedVertices && fvtest::Count(out, "VerticesStalled") == 0,
+      "partial NaN: %g of %lld stopped at NaN, %g stalled", frozen,
+      static_cast<long long>(seedVertices), fvtest::Count(out, "VerticesStalled"));
     double b[6];
     out->GetBounds(b);
     // The patch starts at the cell whose far corner is NaN: x = 0.5.
@@ -233,6 +247,39 @@ int TestFlowVolumeBadInput(int, char*[])
     FV_CHECK(obs->Errors == 0 && obs->Warnings == 1, "zero velocity: %d warnings", obs->Warnings);
     FV_CHECK(n[0] == 1.0 && n[1] == 0.0 && n[2] == 0.0, "normal not the given one");
     FV_CHECK(fv->GetOutput()->GetNumberOfCells() > 0, "zero velocity: no output");
+  }
+  // The vertex cap: refinement stops with a warning, the mesh stays valid.
+  {
+    vtkNew<vtkAnalyticFlowSource> tornado;
+    tornado->SetDimensions(32, 32, 32);
+    vtkNew<vtkFlowVolumeFilter> fv;
+    vtkNew<fvtest::Observer> obs;
+    obs->Watch(fv);
+    fv->SetInputConnection(tornado->GetOutputPort());
+    fv->SetSeedCenter(0.45, 0.6, 0.05);
+    fv->SetSeedRadius(0.04);
+    fv->SetTimeStep(0.06);
+    fv->SetNumberOfSteps(30);
+    fv->SetMaximumNumberOfVertices(400);
+    fv->ComputeSeedPointsOn();
+    fv->Update();
+    vtkUnstructuredGrid* out = fv->GetOutput();
+    vtkDataArray* step = out->GetPointData()->GetArray("StepIndex");
+    vtkIdType largest = 0;
+    std::vector<vtkIdType> perStep(31, 0);
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      largest = std::max(largest, ++perStep[static_cast<int>(step->GetComponent(i, 0))]);
+    }
+    std::printf("vertex cap 400: %d warnings, %g splits refused, largest surface %lld vertices, "
+                "%lld tets\n",
+      obs->Warnings, fvtest::Count(out, "SplitsRefusedByCap"), static_cast<long long>(largest),
+      static_cast<long long>(out->GetNumberOfCells()));
+    FV_CHECK(obs->Errors == 0 && obs->Warnings >= 1, "cap: no warning");
+    FV_CHECK(fvtest::Count(out, "SplitsRefusedByCap") > 0, "cap: not reached");
+    FV_CHECK(largest <= 400, "cap: a surface has %lld vertices", static_cast<long long>(largest));
+    const std::string conf = fvtest::CheckConformity(out, 30, false);
+    FV_CHECK(conf.empty(), "cap: %s", conf.c_str());
   }
   // Abort from a progress observer: an empty output, no partial volume.
   {

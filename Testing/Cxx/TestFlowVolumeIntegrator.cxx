@@ -119,6 +119,35 @@ int TestFlowVolumeIntegrator(int, char*[])
     FV_CHECK(p.State == fv::ParticleState::InvalidVelocity, "state %d", static_cast<int>(p.State));
     FV_CHECK(std::abs(p.X[0] - 0.7) < 1e-9 && std::isfinite(p.V[0]), "x %g", p.X[0]);
   }
+  // Regression: a layer that starts one ulp before a NaN plane, with the
+  // remaining time a hair above the proposed step (the landing step), must
+  // bisect to the plane, not retry the same step until the cap.
+  {
+    const double box[6] = { 0, 1, 0, 1, 0, 1 };
+    fv::FunctionField field(
+      [](const double* x, double* v) {
+        v[0] = 1.0;
+        v[1] = x[0] >= 0.5 ? std::nan("") : 0.0;
+        v[2] = 0.0;
+      },
+      box);
+    auto cache = field.NewCache();
+    fv::IntegratorOptions opt;
+    opt.LayerTime = 0.1;
+    fv::Particle p;
+    p.X[0] = 0.3;
+    p.X[1] = p.X[2] = 0.5;
+    fv::IntegratorCounters n;
+    for (int k = 1; k <= 4; ++k)
+    {
+      fv::Advance(field, *cache, opt, p, 0.1 * k, n);
+    }
+    std::printf("NaN plane: state %d, x %.17g after %lld retries\n", static_cast<int>(p.State),
+      p.X[0], static_cast<long long>(n.BoundaryRetries));
+    FV_CHECK(p.State == fv::ParticleState::InvalidVelocity, "state %d", static_cast<int>(p.State));
+    FV_CHECK(n.BoundaryRetries < 200 && std::abs(p.X[0] - 0.5) < 1e-9, "retries %lld",
+      static_cast<long long>(n.BoundaryRetries));
+  }
   // The sub-step cap stops a particle as Stalled.
   {
     const double box[6] = { -2, 2, -2, 2, -2, 2 };
