@@ -169,10 +169,46 @@ public:
     img->GetBounds(this->Bounds);
     this->AxisAligned = this->Minv[1] == 0.0 && this->Minv[2] == 0.0 && this->Minv[3] == 0.0 &&
       this->Minv[5] == 0.0 && this->Minv[6] == 0.0 && this->Minv[7] == 0.0;
+    this->Fast = this->AxisAligned && !this->Cell && this->Dims[0] > 1 && this->Dims[1] > 1 &&
+      this->Dims[2] > 1;
+  }
+
+  /// Axis-aligned 3D grid with point vectors: the common case, unrolled.
+  SampleStatus SampleFast(const double x[3], double v[3]) const
+  {
+    const int nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+    const double fx = (x[0] - this->Origin[0]) * this->Minv[0] - this->ExtMin[0];
+    const double fy = (x[1] - this->Origin[1]) * this->Minv[4] - this->ExtMin[1];
+    const double fz = (x[2] - this->Origin[2]) * this->Minv[8] - this->ExtMin[2];
+    if (!(fx >= 0.0 && fx <= nx - 1 && fy >= 0.0 && fy <= ny - 1 && fz >= 0.0 && fz <= nz - 1))
+    {
+      return SampleStatus::Outside;
+    }
+    const int i = std::min(static_cast<int>(fx), nx - 2);
+    const int j = std::min(static_cast<int>(fy), ny - 2);
+    const int k = std::min(static_cast<int>(fz), nz - 2);
+    const double u = fx - i, w = fy - j, t = fz - k;
+    const long long sy = 3LL * nx, sz = 3LL * nx * ny;
+    const T* p = this->Vec.Data + 3 * (i + static_cast<long long>(nx) * (j + static_cast<long long>(ny) * k));
+    for (int c = 0; c < 3; ++c)
+    {
+      const double c00 = p[c] + u * (p[c + 3] - p[c]);
+      const double c10 = p[c + sy] + u * (p[c + sy + 3] - p[c + sy]);
+      const double c01 = p[c + sz] + u * (p[c + sz + 3] - p[c + sz]);
+      const double c11 = p[c + sy + sz] + u * (p[c + sy + sz + 3] - p[c + sy + sz]);
+      const double c0 = c00 + w * (c10 - c00);
+      const double c1 = c01 + w * (c11 - c01);
+      v[c] = c0 + t * (c1 - c0);
+    }
+    return Check(v);
   }
 
   SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
   {
+    if (this->Fast)
+    {
+      return this->SampleFast(x, v);
+    }
     const double d[3] = { x[0] - this->Origin[0], x[1] - this->Origin[1], x[2] - this->Origin[2] };
     int i[3];
     double f[3];
@@ -202,6 +238,7 @@ private:
   double Minv[9];
   double Bounds[6];
   bool AxisAligned = false;
+  bool Fast = false;
 };
 
 template <typename T>
