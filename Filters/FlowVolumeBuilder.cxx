@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace flowvolumes
@@ -119,6 +120,7 @@ void ClearOutput(BuilderOutput& out)
   out.PointState.clear();
   out.SeedPoints.clear();
   out.Connectivity.clear();
+  out.Connectivity32.clear();
   out.CellStep.clear();
   out.Volume.clear();
   out.Density.clear();
@@ -829,7 +831,12 @@ void Impl::FinishLayer(int step)
     this->Out.Counters.DroppedTets += this->TetFlag[i] == 1;
     this->Out.Counters.InvertedTets += this->TetFlag[i] == 3;
   }
-  Id* c = this->Out.Connectivity.grow(4 * kept);
+  if (this->Opt.Use32BitIds && this->Out.GetNumberOfPoints() > 0x7fffffff)
+  {
+    throw std::overflow_error("more than 2^31 points with 32-bit ids");
+  }
+  Id* c = this->Opt.Use32BitIds ? nullptr : this->Out.Connectivity.grow(4 * kept);
+  std::int32_t* c32 = this->Opt.Use32BitIds ? this->Out.Connectivity32.grow(4 * kept) : nullptr;
   int* cs = this->Out.CellStep.grow(kept);
   double* vol = this->Opt.ComputeVolume ? this->Out.Volume.grow(kept) : nullptr;
   double* den = this->Opt.ComputeDensity ? this->Out.Density.grow(kept) : nullptr;
@@ -840,11 +847,22 @@ void Impl::FinishLayer(int step)
       continue;
     }
     const Tet& tet = this->LT[i];
-    c[0] = tet[0];
-    c[1] = tet[1];
-    c[2] = tet[2];
-    c[3] = tet[3];
-    c += 4;
+    if (c32)
+    {
+      c32[0] = static_cast<std::int32_t>(tet[0]);
+      c32[1] = static_cast<std::int32_t>(tet[1]);
+      c32[2] = static_cast<std::int32_t>(tet[2]);
+      c32[3] = static_cast<std::int32_t>(tet[3]);
+      c32 += 4;
+    }
+    else
+    {
+      c[0] = tet[0];
+      c[1] = tet[1];
+      c[2] = tet[2];
+      c[3] = tet[3];
+      c += 4;
+    }
     *cs++ = step;
     if (vol)
     {
@@ -955,7 +973,14 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
     this->Out.PointTime.reserve(pts);
     this->Out.PointStep.reserve(pts);
     this->Out.PointState.reserve(pts);
-    this->Out.Connectivity.reserve(4 * tets);
+    if (this->Opt.Use32BitIds)
+    {
+      this->Out.Connectivity32.reserve(4 * tets);
+    }
+    else
+    {
+      this->Out.Connectivity.reserve(4 * tets);
+    }
     this->Out.CellStep.reserve(tets);
     if (this->Opt.ComputeVolume)
     {
@@ -1182,6 +1207,11 @@ Builder::Result Builder::Run(const Field& field, const SeedSurface& seed,
   catch (const std::bad_alloc&)
   {
     message = "out of memory";
+    r = Failure;
+  }
+  catch (const std::overflow_error& e)
+  {
+    message = e.what();
     r = Failure;
   }
   if (r != Success)

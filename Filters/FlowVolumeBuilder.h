@@ -82,6 +82,10 @@ struct BuilderOptions
   bool ComputeSeedPoints = false; ///< store each point's pre-image on S0
   /// Tets with |6 V| <= this times (longest edge)^3 are dropped as degenerate.
   double DegenerateVolumeTolerance = 1e-12;
+  /// Write the connectivity as 32-bit ids (Connectivity32) instead of 64-bit.
+  /// The caller must make sure the points stay below 2^31: Run fails
+  /// otherwise.
+  bool Use32BitIds = false;
 };
 
 /// Counts of everything that happened (all failure modes included).
@@ -112,7 +116,8 @@ struct BuilderOutput
   Buffer<int> PointStep;               ///< index n of the surface S_n
   Buffer<unsigned char> PointState;    ///< ParticleState of the point
   Buffer<double> SeedPoints;           ///< xyz pre-image on S0 (ComputeSeedPoints)
-  Buffer<std::int64_t> Connectivity;   ///< 4 point ids per tet
+  Buffer<std::int64_t> Connectivity;   ///< 4 point ids per tet (64-bit ids)
+  Buffer<std::int32_t> Connectivity32; ///< 4 point ids per tet (Use32BitIds)
   Buffer<int> CellStep;                ///< layer index n
   Buffer<double> Volume;               ///< |volume| (ComputeVolume)
   Buffer<double> Density;              ///< pre-image volume / volume (ComputeDensity)

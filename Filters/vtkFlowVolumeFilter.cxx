@@ -25,6 +25,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 #include <vtkSMPTools.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
@@ -468,6 +469,14 @@ int vtkFlowVolumeFilter::RequestData(
   opt.ComputeDensity = this->ComputeDensityScale != 0;
   opt.ComputeVolume = this->ComputeVolume != 0;
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
+  // Points: the seed's, then at most the vertex cap per surface; 32-bit
+  // offsets also need 4 x tets below 2^31 (6 tets per point at most, roughly).
+  {
+    const double nv0 = static_cast<double>(seed.Points.size() / 3);
+    const double cap = ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
+    const double points = nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0);
+    opt.Use32BitIds = 4.0 * 8.0 * points < 2147483647.0;
+  }
 
   // Run, threaded as configured.
   fv::BuilderOutput out;
@@ -532,18 +541,37 @@ int vtkFlowVolumeFilter::RequestData(
   }
   pd->SetActiveScalars("Time");
 
-  vtkSmartPointer<vtkIdTypeArray> conn = Adopt<vtkIdTypeArray>(out.Connectivity, "", 1);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(nTets + 1);
-  vtkIdType* o = offsets->GetPointer(0);
-  vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      o[i] = 4 * i;
-    }
-  });
+  // 32-bit connectivity when the points fit (the usual case): 20 bytes less
+  // per tet, and what OpenGL index buffers take.
   vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, conn);
+  if (opt.Use32BitIds)
+  {
+    vtkSmartPointer<vtkTypeInt32Array> conn = Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1);
+    vtkNew<vtkTypeInt32Array> offsets;
+    offsets->SetNumberOfValues(nTets + 1);
+    std::int32_t* o = offsets->GetPointer(0);
+    vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        o[i] = static_cast<std::int32_t>(4 * i);
+      }
+    });
+    cells->SetData(offsets, conn);
+  }
+  else
+  {
+    vtkSmartPointer<vtkIdTypeArray> conn = Adopt<vtkIdTypeArray>(out.Connectivity, "", 1);
+    vtkNew<vtkIdTypeArray> offsets;
+    offsets->SetNumberOfValues(nTets + 1);
+    vtkIdType* o = offsets->GetPointer(0);
+    vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        o[i] = 4 * i;
+      }
+    });
+    cells->SetData(offsets, conn);
+  }
   output->SetCells(VTK_TETRA, cells);
   vtkCellData* cd = output->GetCellData();
   cd->AddArray(Adopt<vtkIntArray>(out.CellStep, "StepIndex", 1));
