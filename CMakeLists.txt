@@ -37,7 +37,8 @@ endif ()
 # The pure-VTK modules. They use nothing from ParaView.
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES     FlowVolumes::Filters
+                      "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES     FlowVolumes::Filters FlowVolumes::Rendering
   PROVIDES_MODULES    flowvolumes_modules
   ENABLE_TESTS        OFF)
 vtk_module_build(

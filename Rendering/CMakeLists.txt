@@ -1,0 +1,27 @@
+set(classes
+  vtkFlowVolumeMapper
+  vtkFlowVolumeRayIntegrator)
+
+# Shaders as .glsl files, embedded as strings.
+set(shader_files
+  glsl/vtkFlowVolumeTetVS.glsl
+  glsl/vtkFlowVolumeTetGS.glsl
+  glsl/vtkFlowVolumeTetFS.glsl
+  glsl/vtkFlowVolumeResolveFS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${file}"
+    EXPORT_SYMBOL "FLOWVOLUMESRENDERING_NO_EXPORT"
+    EXPORT_HEADER "FlowVolumesRenderingModule.h"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources ${source})
+  list(APPEND shader_headers ${header})
+endforeach ()
+
+vtk_module_add_module(FlowVolumes::Rendering
+  CLASSES ${classes}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})

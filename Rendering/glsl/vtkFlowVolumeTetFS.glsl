@@ -1,0 +1,82 @@
+//VTK::System::Dec
+//FV::Defines
+//VTK::Output::Dec
+// FlowVolumes: the exact ray segment through one tetrahedron at this pixel,
+// clipped by the near plane and by the opaque geometry's depth.
+flat in vec4 plane0;
+flat in vec4 plane1;
+flat in vec4 plane2;
+flat in vec4 plane3;
+flat in float tauCell;
+flat in float lmaxCell;
+
+uniform mat4 DCVC;
+uniform vec2 viewportOrigin;
+uniform vec2 viewportSize;
+uniform sampler2D opaqueDepth;
+uniform int mode; // 0 linear alpha, 1 exp texture, 2 exact (optical depth)
+uniform vec3 smokeColor;
+#ifdef FV_EXP_TABLE
+uniform sampler1D expTable;
+uniform float expTableMax;
+#endif
+
+void main()
+{
+  vec2 tc = (gl_FragCoord.xy - viewportOrigin) / viewportSize;
+  vec2 ndc = tc * 2.0 - 1.0;
+  vec4 a = DCVC * vec4(ndc, -1.0, 1.0);
+  vec4 b = DCVC * vec4(ndc, 1.0, 1.0);
+  a /= a.w;
+  b /= b.w;
+  vec3 o = a.xyz;
+  vec3 dir = normalize(b.xyz - a.xyz);
+  float tin = 0.0;
+  float tout = 3.0e38;
+  vec4 P[4] = vec4[4](plane0, plane1, plane2, plane3);
+  for (int k = 0; k < 4; ++k)
+  {
+    float denom = dot(P[k].xyz, dir);
+    float num = P[k].w - dot(P[k].xyz, o);
+    if (denom > 0.0)
+    {
+      tout = min(tout, num / denom);
+    }
+    else if (denom < 0.0)
+    {
+      tin = max(tin, num / denom);
+    }
+    else if (num < 0.0)
+    {
+      discard;
+    }
+  }
+  float depth = texture(opaqueDepth, tc).r;
+  if (depth < 1.0)
+  {
+    vec4 s = DCVC * vec4(ndc, 2.0 * depth - 1.0, 1.0);
+    s /= s.w;
+    tout = min(tout, dot(s.xyz - o, dir));
+  }
+  float l = tout - tin;
+  if (!(l > 0.0))
+  {
+    discard;
+  }
+  float x = tauCell * l;
+  if (mode == 2)
+  {
+    gl_FragData[0] = vec4(x, 0.0, 0.0, 1.0);
+  }
+#ifdef FV_EXP_TABLE
+  else if (mode == 1)
+  {
+    gl_FragData[0] = vec4(smokeColor, texture(expTable, x / expTableMax).r);
+  }
+#endif
+  else
+  {
+    float alpha = (1.0 - exp(-tauCell * lmaxCell)) * min(1.0, l / max(lmaxCell, 1.0e-30));
+    gl_FragData[0] = vec4(smokeColor, alpha);
+  }
+}

@@ -1,0 +1,588 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFlowVolumeMapper.h"
+
+#include "vtkFlowVolumeResolveFS.h"
+#include "vtkFlowVolumeTetFS.h"
+#include "vtkFlowVolumeTetGS.h"
+#include "vtkFlowVolumeTetVS.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLCamera.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkPoints.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkVolume.h>
+#include <vtk_glew.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkFlowVolumeMapper);
+
+//------------------------------------------------------------------------------
+struct vtkFlowVolumeMapper::Internals
+{
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkNew<vtkOpenGLBufferObject> Points;
+  vtkNew<vtkOpenGLBufferObject> Indices;
+  vtkNew<vtkOpenGLBufferObject> CellBuffer;
+  vtkNew<vtkTextureObject> CellTexture;
+  vtkNew<vtkTextureObject> Depth;
+  vtkNew<vtkTextureObject> Accumulation;
+  vtkNew<vtkTextureObject> ExpTable;
+  vtkNew<vtkOpenGLFramebufferObject> FBO;
+  vtkNew<vtkOpenGLFramebufferObject> DepthFBO;
+  int DepthFormat = -1;
+  std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
+  vtkShaderProgram* BoundProgram = nullptr; // program the VAO was set up for
+  vtkTimeStamp UploadTime;
+  vtkDataObject* UploadedInput = nullptr;
+  bool CellDataUploaded = false;
+  std::string CellDataKey; // what the cell buffer holds
+  bool Valid = false;
+  std::string LastError;
+  double Shift[3] = { 0, 0, 0 };
+  vtkIdType Tets = 0;
+  int DepthSize[2] = { 0, 0 };
+  int AccumulationSize[2] = { 0, 0 };
+  vtkOpenGLRenderWindow* Context = nullptr;
+};
+
+namespace
+{
+constexpr float ExpTableMax = 16.0f;
+constexpr int ExpTableSize = 4096;
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeMapper::vtkFlowVolumeMapper()
+  : Internal(new Internals)
+{
+  this->SetDensityArrayName("DensityScale");
+  this->SetStepArrayName("StepIndex");
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeMapper::~vtkFlowVolumeMapper()
+{
+  this->SetDensityArrayName(nullptr);
+  this->SetStepArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::IsSupported(vtkRenderWindow* rw)
+{
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(rw);
+  if (!renWin)
+  {
+    return false;
+  }
+  renWin->Initialize();
+  renWin->MakeCurrent();
+  if (!renWin->SupportsOpenGL())
+  {
+    return false;
+  }
+  // Geometry shaders, texture buffers, float render targets: OpenGL 3.2 core.
+  return glewIsSupported("GL_VERSION_3_2") != 0 ||
+    (GLEW_ARB_geometry_shader4 && GLEW_ARB_texture_buffer_object && GLEW_ARB_texture_float);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  Internals& in = *this->Internal;
+  in.VAO->ReleaseGraphicsResources();
+  in.Points->ReleaseGraphicsResources();
+  in.Indices->ReleaseGraphicsResources();
+  in.CellBuffer->ReleaseGraphicsResources();
+  in.CellTexture->ReleaseGraphicsResources(win);
+  in.Depth->ReleaseGraphicsResources(win);
+  in.Accumulation->ReleaseGraphicsResources(win);
+  in.ExpTable->ReleaseGraphicsResources(win);
+  in.FBO->ReleaseGraphicsResources(win);
+  in.DepthFBO->ReleaseGraphicsResources(win);
+  in.DepthFormat = -1;
+  if (in.Resolve)
+  {
+    in.Resolve->ReleaseGraphicsResources(win);
+    in.Resolve.reset();
+  }
+  in.BoundProgram = nullptr;
+  in.UploadTime = vtkTimeStamp();
+  in.UploadedInput = nullptr;
+  in.CellDataUploaded = false;
+  in.Valid = false;
+  in.Tets = 0;
+  in.DepthSize[0] = in.DepthSize[1] = 0;
+  in.AccumulationSize[0] = in.AccumulationSize[1] = 0;
+  in.Context = nullptr;
+  this->NumberOfUploadedTets = 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h)
+{
+  Internals& in = *this->Internal;
+  vtkOpenGLState* ostate = renWin->GetState();
+  GLint readFB = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFB);
+  const GLenum attachment = readFB ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  GLint type = GL_NONE, bits = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  const int format = type == GL_FLOAT ? vtkTextureObject::Float32
+                                      : (bits >= 32 ? vtkTextureObject::Fixed32
+                                                    : (bits >= 24 ? vtkTextureObject::Fixed24
+                                                                  : vtkTextureObject::Fixed16));
+  in.Depth->SetContext(renWin);
+  if (in.DepthSize[0] != w || in.DepthSize[1] != h || in.DepthFormat != format)
+  {
+    in.Depth->AllocateDepth(w, h, format);
+    in.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.Depth->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.Depth->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.DepthSize[0] = w;
+    in.DepthSize[1] = h;
+    in.DepthFormat = format;
+    ostate->PushFramebufferBindings();
+    in.DepthFBO->SetContext(renWin);
+    in.DepthFBO->Bind();
+    in.DepthFBO->AddDepthAttachment(in.Depth);
+    in.DepthFBO->DeactivateDrawBuffers();
+    ostate->PopFramebufferBindings();
+  }
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  ostate->PushDrawFramebufferBinding();
+  in.DepthFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  glBlitFramebuffer(x0, y0, x0 + w, y0 + h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  ostate->PopDrawFramebufferBinding();
+  if (glGetError() != GL_NO_ERROR)
+  {
+    const std::string msg = "cannot read the scene's depth buffer; nothing is drawn.";
+    if (msg != in.LastError)
+    {
+      in.LastError = msg;
+      vtkErrorMacro(<< msg);
+    }
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  auto* cam = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
+  auto report = [&](const std::string& msg, bool error) {
+    if (msg != in.LastError)
+    {
+      in.LastError = msg;
+      if (error)
+      {
+        vtkErrorMacro(<< msg);
+      }
+      else
+      {
+        vtkWarningMacro(<< msg);
+      }
+    }
+  };
+  if (!renWin || !cam)
+  {
+    report("vtkFlowVolumeMapper needs an OpenGL render window.", true);
+    return;
+  }
+  if (in.Context && in.Context != renWin)
+  {
+    this->ReleaseGraphicsResources(in.Context);
+  }
+  in.Context = renWin;
+  if (!(this->Tau >= 0.0) || !std::isfinite(this->Tau))
+  {
+    report("Tau must be a finite value >= 0 (it is " + std::to_string(this->Tau) +
+        "); nothing is drawn.",
+      false);
+    return;
+  }
+  if (this->Puffs && !(this->PuffPeriod > 0.0))
+  {
+    report("PuffPeriod must be positive; nothing is drawn.", false);
+    return;
+  }
+
+  // Upload when the data (or what the cell buffer must hold) changed.
+  vtkUnstructuredGridBase* input = this->GetInput();
+  const bool needCellData = this->Compressible || this->Puffs;
+  const std::string cellKey = std::string(this->Compressible ? "C" : "") +
+    (this->DensityArrayName ? this->DensityArrayName : "") + "|" + (this->Puffs ? "P" : "") +
+    (this->StepArrayName ? this->StepArrayName : "");
+  if (!input)
+  {
+    in.Valid = false;
+    this->NumberOfUploadedTets = 0;
+    return;
+  }
+  if (in.UploadedInput != input || input->GetMTime() > in.UploadTime ||
+    (needCellData && (!in.CellDataUploaded || in.CellDataKey != cellKey)))
+  {
+    in.Valid = false;
+    in.Tets = 0;
+    this->NumberOfUploadedTets = 0;
+    in.UploadedInput = input;
+    in.UploadTime.Modified();
+    const vtkIdType nCells = input->GetNumberOfCells();
+    const vtkIdType nPts = input->GetNumberOfPoints();
+    if (nCells == 0 || nPts == 0)
+    {
+      return; // nothing to draw, nothing to say
+    }
+    vtkIdType other = 0;
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      other += input->GetCellType(c) != VTK_TETRA;
+    }
+    if (other)
+    {
+      report("vtkFlowVolumeMapper draws tetrahedra only: " + std::to_string(other) + " of " +
+          std::to_string(nCells) + " cells are not VTK_TETRA; nothing is drawn.",
+        true);
+      return;
+    }
+    if (nPts > 0xffffffffLL)
+    {
+      report("too many points for 32-bit indices; nothing is drawn.", true);
+      return;
+    }
+    double b[6];
+    input->GetBounds(b);
+    for (double x : b)
+    {
+      if (!std::isfinite(x))
+      {
+        report("the points are not finite (NaN or Inf); nothing is drawn.", true);
+        return;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      in.Shift[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
+    }
+    std::vector<float> pts(static_cast<std::size_t>(3 * nPts));
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      double x[3];
+      input->GetPoint(i, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        pts[3 * i + k] = static_cast<float>(x[k] - in.Shift[k]);
+      }
+    }
+    std::vector<unsigned int> ids(static_cast<std::size_t>(4 * nCells));
+    vtkNew<vtkIdList> cell;
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      input->GetCellPoints(c, cell);
+      for (int k = 0; k < 4; ++k)
+      {
+        ids[4 * c + k] = static_cast<unsigned int>(cell->GetId(k));
+      }
+    }
+    in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer);
+    in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer);
+    in.BoundProgram = nullptr;
+    in.CellDataUploaded = false;
+    if (needCellData)
+    {
+      vtkDataArray* density = this->Compressible && this->DensityArrayName
+        ? input->GetCellData()->GetArray(this->DensityArrayName)
+        : nullptr;
+      vtkDataArray* step = this->Puffs && this->StepArrayName
+        ? input->GetCellData()->GetArray(this->StepArrayName)
+        : nullptr;
+      if (this->Compressible && !density)
+      {
+        report(std::string("Compressible: no cell array '") +
+            (this->DensityArrayName ? this->DensityArrayName : "") + "'; a scale of 1 is used.",
+          false);
+      }
+      if (this->Puffs && !step)
+      {
+        report(std::string("Puffs: no cell array '") +
+            (this->StepArrayName ? this->StepArrayName : "") + "'; every tet is in layer 0.",
+          false);
+      }
+      std::vector<float> cd(static_cast<std::size_t>(2 * nCells));
+      for (vtkIdType c = 0; c < nCells; ++c)
+      {
+        double s = density ? density->GetComponent(c, 0) : 1.0;
+        s = std::isfinite(s) && s > 0.0 ? s : 0.0;
+        const double n = step ? step->GetComponent(c, 0) : 0.0;
+        cd[2 * c] = static_cast<float>(s);
+        cd[2 * c + 1] = static_cast<float>(std::isfinite(n) ? n : 0.0);
+      }
+      in.CellBuffer->Upload(cd, vtkOpenGLBufferObject::TextureBuffer);
+      in.CellTexture->SetContext(renWin);
+      in.CellTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(nCells), 2, VTK_FLOAT, in.CellBuffer);
+      in.CellDataUploaded = true;
+      in.CellDataKey = cellKey;
+    }
+    in.Tets = nCells;
+    in.Valid = true;
+    in.LastError.clear();
+    this->NumberOfUploadedTets = nCells;
+  }
+  if (!in.Valid || in.Tets == 0 || this->Tau == 0.0)
+  {
+    return;
+  }
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  int w, h, x0, y0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (w <= 0 || h <= 0)
+  {
+    return;
+  }
+
+  // The opaque scene's depth, read per pixel to clip the smoke. The scene's
+  // framebuffer may be multisampled: blit (resolve) its depth into a texture
+  // of the same depth format.
+  if (!this->CopyDepth(renWin, x0, y0, w, h))
+  {
+    return;
+  }
+
+  // Matrices: model (with the upload shift) to view, and clip back to view.
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* norms;
+  cam->GetKeyMatrices(ren, wcvc, norms, vcdc, wcdc);
+  vtkNew<vtkMatrix4x4> mcwc;
+  mcwc->DeepCopy(vol->GetMatrix());
+  vtkNew<vtkMatrix4x4> shift;
+  for (int k = 0; k < 3; ++k)
+  {
+    shift->SetElement(k, 3, in.Shift[k]);
+  }
+  vtkMatrix4x4::Multiply4x4(mcwc, shift, mcwc);
+  mcwc->Transpose(); // key matrices are transposed for the shaders
+  vtkNew<vtkMatrix4x4> mcvc;
+  vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
+  vtkNew<vtkMatrix4x4> dcvc;
+  vtkMatrix4x4::Invert(vcdc, dcvc);
+
+  // Shader variants: only the samplers a scene uses are declared (two
+  // samplers of different types on one texture unit make draws invalid).
+  std::string defines;
+  if (needCellData)
+  {
+    defines += "#define FV_CELL_DATA\n";
+  }
+  if (this->CompositeMode == EXP_TEXTURE)
+  {
+    defines += "#define FV_EXP_TABLE\n";
+  }
+  std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
+  vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
+  vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
+  vtkShaderProgram* prog = renWin->GetShaderCache()->ReadyShaderProgram(
+    vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
+  if (!prog)
+  {
+    report("cannot compile the smoke shaders.", true);
+    return;
+  }
+  if (in.BoundProgram != prog)
+  {
+    in.VAO->Bind();
+    in.VAO->ReleaseGraphicsResources();
+    in.VAO->Bind();
+    if (!in.VAO->AddAttributeArray(prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3,
+          false))
+    {
+      report("cannot bind the vertex array.", true);
+      return;
+    }
+    in.BoundProgram = prog;
+  }
+
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate funcSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglDepthMask(GL_FALSE);
+
+  const bool exact = this->CompositeMode == EXACT;
+  prog->SetUniformMatrix("MCVC", mcvc);
+  prog->SetUniformMatrix("VCDC", vcdc);
+  prog->SetUniformMatrix("DCVC", dcvc);
+  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
+  prog->SetUniformf("tau", static_cast<float>(this->Tau));
+  prog->SetUniformi("compressible", this->Compressible ? 1 : 0);
+  prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
+  prog->SetUniformf("puffPeriod", static_cast<float>(this->PuffPeriod));
+  prog->SetUniformf("puffDuty", static_cast<float>(this->PuffDutyCycle));
+  prog->SetUniformf("puffPhase", static_cast<float>(this->PuffPhase));
+  prog->SetUniformi("linearAlpha", this->CompositeMode == LINEAR_ALPHA ? 1 : 0);
+  prog->SetUniformi("mode", this->CompositeMode);
+  prog->SetUniform3f("smokeColor", this->SmokeColor);
+  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  prog->SetUniform2f("viewportSize", size);
+  in.Depth->Activate();
+  prog->SetUniformi("opaqueDepth", in.Depth->GetTextureUnit());
+  if (needCellData)
+  {
+    in.CellTexture->Activate();
+    prog->SetUniformi("cellData", in.CellTexture->GetTextureUnit());
+  }
+  if (this->CompositeMode == EXP_TEXTURE)
+  {
+    if (!in.ExpTable->GetHandle())
+    {
+      std::vector<float> table(ExpTableSize);
+      for (int i = 0; i < ExpTableSize; ++i)
+      {
+        table[i] = static_cast<float>(1.0 - std::exp(-double(ExpTableMax) * i / (ExpTableSize - 1)));
+      }
+      in.ExpTable->SetContext(renWin);
+      in.ExpTable->Create1DFromRaw(ExpTableSize, 1, VTK_FLOAT, table.data());
+      in.ExpTable->SetMinificationFilter(vtkTextureObject::Linear);
+      in.ExpTable->SetMagnificationFilter(vtkTextureObject::Linear);
+      in.ExpTable->SetWrapS(vtkTextureObject::ClampToEdge);
+    }
+    in.ExpTable->Activate();
+    prog->SetUniformi("expTable", in.ExpTable->GetTextureUnit());
+    prog->SetUniformf("expTableMax", ExpTableMax);
+  }
+
+  auto draw = [&]() {
+    in.VAO->Bind();
+    in.Indices->Bind();
+    glDrawElements(GL_LINES_ADJACENCY, static_cast<GLsizei>(4 * in.Tets), GL_UNSIGNED_INT, nullptr);
+    in.Indices->Release();
+    in.VAO->Release();
+  };
+
+  if (exact)
+  {
+    // Optical depth, additively, in a 32-bit float target.
+    in.Accumulation->SetContext(renWin);
+    if (in.AccumulationSize[0] != w || in.AccumulationSize[1] != h)
+    {
+      in.Accumulation->Allocate2D(w, h, 1, VTK_FLOAT);
+      in.Accumulation->SetMinificationFilter(vtkTextureObject::Nearest);
+      in.Accumulation->SetMagnificationFilter(vtkTextureObject::Nearest);
+      in.AccumulationSize[0] = w;
+      in.AccumulationSize[1] = h;
+    }
+    const float origin[2] = { 0.0f, 0.0f };
+    prog->SetUniform2f("viewportOrigin", origin);
+    ostate->PushFramebufferBindings();
+    in.FBO->SetContext(renWin);
+    in.FBO->Bind();
+    in.FBO->AddColorAttachment(0U, in.Accumulation);
+    in.FBO->ActivateDrawBuffer(0U);
+    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    draw();
+    ostate->PopFramebufferBindings();
+    in.Depth->Deactivate();
+    if (needCellData)
+    {
+      in.CellTexture->Deactivate();
+    }
+
+    // Resolve once: C (1 - exp(-D)) over the scene.
+    if (!in.Resolve)
+    {
+      in.Resolve.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkFlowVolumeResolveFS, ""));
+    }
+    else
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(in.Resolve->Program);
+    }
+    if (!in.Resolve->Program)
+    {
+      report("cannot compile the resolve shader.", true);
+      return;
+    }
+    ostate->vtkglViewport(x0, y0, w, h);
+    ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    in.Accumulation->Activate();
+    in.Resolve->Program->SetUniformi("opticalDepth", in.Accumulation->GetTextureUnit());
+    in.Resolve->Program->SetUniform3f("smokeColor", this->SmokeColor);
+    in.Resolve->Render();
+    in.Accumulation->Deactivate();
+  }
+  else
+  {
+    // Straight into the 8-bit frame, as the paper's hardware did.
+    const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
+    prog->SetUniform2f("viewportOrigin", origin);
+    ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    draw();
+    in.Depth->Deactivate();
+    if (needCellData)
+    {
+      in.CellTexture->Deactivate();
+    }
+    if (this->CompositeMode == EXP_TEXTURE)
+    {
+      in.ExpTable->Deactivate();
+    }
+  }
+  vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* modes[] = { "LinearAlpha", "ExpTexture", "Exact" };
+  os << indent << "CompositeMode: " << modes[this->CompositeMode] << "\n";
+  os << indent << "SmokeColor: " << this->SmokeColor[0] << " " << this->SmokeColor[1] << " "
+     << this->SmokeColor[2] << "\n";
+  os << indent << "Tau: " << this->Tau << "\n";
+  os << indent << "Compressible: " << (this->Compressible ? "On" : "Off") << "\n";
+  os << indent << "DensityArrayName: " << (this->DensityArrayName ? this->DensityArrayName : "(none)")
+     << "\n";
+  os << indent << "Puffs: " << (this->Puffs ? "On" : "Off") << "\n";
+  os << indent << "PuffPeriod: " << this->PuffPeriod << "\n";
+  os << indent << "PuffDutyCycle: " << this->PuffDutyCycle << "\n";
+  os << indent << "PuffPhase: " << this->PuffPhase << "\n";
+  os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)") << "\n";
+  os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
+}

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFlowVolumeMapper
+ * @brief Draws a flow volume's tetrahedra as unsorted smoke of one colour
+ * (Max, Becker, Crawfis 1993): Shirley-Tuchman projected tetrahedra, done per
+ * fragment on the GPU.
+ *
+ * Input: a vtkUnstructuredGrid of VTK_TETRA (vtkFlowVolumeFilter's output);
+ * other cell types are an error and nothing is drawn. No scalars are needed:
+ * the smoke colour (SmokeColor) and the differential opacity Tau, per unit
+ * length, are the mapper's own properties (the vtkVolumeProperty is not
+ * used). Optional cell arrays: a tau scale (DensityArrayName, used when
+ * Compressible is on) and the layer index (StepArrayName, used by Puffs).
+ *
+ * Rendering: the geometry is uploaded once (and again only when the data
+ * change): points as floats relative to the data's centre, 4 indices per tet
+ * drawn as one lines_adjacency primitive. A geometry shader classifies each
+ * tet for the current view (no CPU pass over the cells when only the camera
+ * moves) and emits its back faces, which cover its projection exactly once,
+ * also with the camera inside it; each fragment intersects its pixel's ray
+ * with the tet's four face planes, clips the segment by the near plane and by
+ * the opaque geometry's depth (copied from the depth buffer), and gets the
+ * exact, perspective-correct thickness l. Because the smoke has one colour,
+ * compositing is order-independent (the paper's eq. 2): nothing is sorted.
+ *
+ * CompositeMode:
+ *  - LINEAR_ALPHA: the paper's untextured method: alpha 1 - exp(-tau l) at
+ *    the thick vertex (the thickest point of the projection), interpolated
+ *    linearly to 0 at the silhouette; composited in 8 bits. Kept so its
+ *    artifacts can be measured.
+ *  - EXP_TEXTURE: the paper's method: alpha = 1 - exp(-tau l) per pixel from
+ *    a 1D texture, composited in 8 bits (round-off accumulates with many
+ *    thin layers).
+ *  - EXACT (default): the optical depth sum(tau l) is accumulated additively
+ *    in a 32-bit float target and resolved once as C (1 - exp(-D)) over the
+ *    scene: exact up to float precision and one final 8-bit rounding.
+ *
+ * Depth: the smoke is drawn after opaque geometry, never writes depth, and
+ * is clipped per pixel where an opaque surface lies inside a tet.
+ *
+ * @sa vtkFlowVolumeFilter vtkFlowVolumeRayIntegrator vtkProjectedTetrahedraMapper
+ */
+#ifndef vtkFlowVolumeMapper_h
+#define vtkFlowVolumeMapper_h
+
+#include "FlowVolumesRenderingModule.h" // for export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkOpenGLRenderWindow;
+class vtkRenderWindow;
+
+class FLOWVOLUMESRENDERING_EXPORT vtkFlowVolumeMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkFlowVolumeMapper* New();
+  vtkTypeMacro(vtkFlowVolumeMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CompositeModes
+  {
+    LINEAR_ALPHA = 0,
+    EXP_TEXTURE = 1,
+    EXACT = 2
+  };
+
+  ///@{
+  /**
+   * How fragments are composited (see the class description). Default: EXACT.
+   */
+  vtkSetClampMacro(CompositeMode, int, LINEAR_ALPHA, EXACT);
+  vtkGetMacro(CompositeMode, int);
+  void SetCompositeModeToLinearAlpha() { this->SetCompositeMode(LINEAR_ALPHA); }
+  void SetCompositeModeToExpTexture() { this->SetCompositeMode(EXP_TEXTURE); }
+  void SetCompositeModeToExact() { this->SetCompositeMode(EXACT); }
+  ///@}
+
+  ///@{
+  /**
+   * The smoke colour C (RGB in [0, 1]). Default: (1, 1, 1).
+   */
+  vtkSetVector3Macro(SmokeColor, double);
+  vtkGetVector3Macro(SmokeColor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Differential opacity tau per unit length (world units): a ray through a
+   * thickness l of smoke keeps exp(-tau l) of the light behind it. 0 draws
+   * nothing; a negative value is a warning and draws nothing. Default: 1.
+   */
+  vtkSetMacro(Tau, double);
+  vtkGetMacro(Tau, double);
+  ///@}
+
+  ///@{
+  /**
+   * Compressible flow: tau of each tet is multiplied by the cell array
+   * DensityArrayName (vtkFlowVolumeFilter's "DensityScale"). Default: off.
+   */
+  vtkSetMacro(Compressible, vtkTypeBool);
+  vtkGetMacro(Compressible, vtkTypeBool);
+  vtkBooleanMacro(Compressible, vtkTypeBool);
+  vtkSetStringMacro(DensityArrayName);
+  vtkGetStringMacro(DensityArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Smoke puffs: a tet of layer n (cell array StepArrayName) is drawn when
+   * fract((n - PuffPhase) / PuffPeriod) < PuffDutyCycle. Changing the phase
+   * only changes a uniform: no upload. Defaults: off, period 10 layers,
+   * duty cycle 0.5, phase 0, array "StepIndex".
+   */
+  vtkSetMacro(Puffs, vtkTypeBool);
+  vtkGetMacro(Puffs, vtkTypeBool);
+  vtkBooleanMacro(Puffs, vtkTypeBool);
+  vtkSetMacro(PuffPeriod, double);
+  vtkGetMacro(PuffPeriod, double);
+  vtkSetClampMacro(PuffDutyCycle, double, 0.0, 1.0);
+  vtkGetMacro(PuffDutyCycle, double);
+  vtkSetMacro(PuffPhase, double);
+  vtkGetMacro(PuffPhase, double);
+  vtkSetStringMacro(StepArrayName);
+  vtkGetStringMacro(StepArrayName);
+  ///@}
+
+  /**
+   * Whether the context of renWin has what the mapper needs (OpenGL 3.2:
+   * geometry shaders, float render targets, texture buffers). Tests skip
+   * (return 125) when it has not.
+   */
+  static bool IsSupported(vtkRenderWindow* renWin);
+
+  /**
+   * Number of tetrahedra currently uploaded (0 when the last input was
+   * rejected or empty).
+   */
+  vtkGetMacro(NumberOfUploadedTets, vtkIdType);
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* win) override;
+
+protected:
+  vtkFlowVolumeMapper();
+  ~vtkFlowVolumeMapper() override;
+
+  int CompositeMode = EXACT;
+  double SmokeColor[3] = { 1.0, 1.0, 1.0 };
+  double Tau = 1.0;
+  vtkTypeBool Compressible = 0;
+  char* DensityArrayName = nullptr;
+  vtkTypeBool Puffs = 0;
+  double PuffPeriod = 10.0;
+  double PuffDutyCycle = 0.5;
+  double PuffPhase = 0.0;
+  char* StepArrayName = nullptr;
+  vtkIdType NumberOfUploadedTets = 0;
+
+private:
+  bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+
+  vtkFlowVolumeMapper(const vtkFlowVolumeMapper&) = delete;
+  void operator=(const vtkFlowVolumeMapper&) = delete;
+};
+
+#endif

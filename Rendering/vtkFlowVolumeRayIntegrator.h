@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkFlowVolumeRayIntegrator
+ * @brief Exact CPU reference for flow-volume smoke: per pixel, the optical
+ * depth D = sum(tau_i l_i) over the ray's intersections with the tetrahedra.
+ *
+ * For each pixel centre of a renderer's viewport, the ray of the renderer's
+ * active camera (parallel or perspective) through it is intersected with
+ * every tetrahedron whose screen bounding box holds the pixel, in double
+ * precision; the smoke colour over a background is then C (1 - exp(-D)) +
+ * exp(-D) background. Used by the tests and benchmarks as the independent
+ * reference of vtkFlowVolumeMapper.
+ *
+ * @sa vtkFlowVolumeMapper
+ */
+#ifndef vtkFlowVolumeRayIntegrator_h
+#define vtkFlowVolumeRayIntegrator_h
+
+#include "FlowVolumesRenderingModule.h" // for export macro
+#include "vtkObject.h"
+
+class vtkDoubleArray;
+class vtkRenderer;
+class vtkUnsignedCharArray;
+class vtkUnstructuredGrid;
+
+class FLOWVOLUMESRENDERING_EXPORT vtkFlowVolumeRayIntegrator : public vtkObject
+{
+public:
+  static vtkFlowVolumeRayIntegrator* New();
+  vtkTypeMacro(vtkFlowVolumeRayIntegrator, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Differential opacity per unit length. Default: 1.
+   */
+  vtkSetMacro(Tau, double);
+  vtkGetMacro(Tau, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cell array multiplying tau per tet (compressible smoke); nullptr: none.
+   * Default: nullptr.
+   */
+  vtkSetStringMacro(ScaleArrayName);
+  vtkGetStringMacro(ScaleArrayName);
+  ///@}
+
+  /**
+   * Optical depth of every pixel of ren's viewport (width x height values,
+   * row by row from the bottom) for the tetrahedra of grid. Returns false
+   * when the grid has cells other than tetrahedra.
+   */
+  bool ComputeOpticalDepth(vtkUnstructuredGrid* grid, vtkRenderer* ren, vtkDoubleArray* depth);
+
+  /**
+   * RGB image (unsigned char, 3 components) of smoke colour c over a uniform
+   * background from an optical depth, rounded as an 8-bit frame buffer would.
+   */
+  static void Composite(vtkDoubleArray* depth, const double c[3], const double background[3],
+    vtkUnsignedCharArray* rgb);
+
+protected:
+  vtkFlowVolumeRayIntegrator() = default;
+  ~vtkFlowVolumeRayIntegrator() override;
+
+  double Tau = 1.0;
+  char* ScaleArrayName = nullptr;
+
+private:
+  vtkFlowVolumeRayIntegrator(const vtkFlowVolumeRayIntegrator&) = delete;
+  void operator=(const vtkFlowVolumeRayIntegrator&) = delete;
+};
+
+#endif
