@@ -6,6 +6,7 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -24,6 +25,20 @@ vtkStandardNewMacro(vtkFlowVolumeRayIntegrator);
 vtkFlowVolumeRayIntegrator::~vtkFlowVolumeRayIntegrator()
 {
   this->SetScaleArrayName(nullptr);
+  if (this->HitCounts)
+  {
+    this->HitCounts->Delete();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIntArray* vtkFlowVolumeRayIntegrator::GetHitCounts()
+{
+  if (!this->HitCounts)
+  {
+    this->HitCounts = vtkIntArray::New();
+  }
+  return this->HitCounts;
 }
 
 //------------------------------------------------------------------------------
@@ -35,6 +50,10 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
   out->SetNumberOfComponents(1);
   out->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   out->Fill(0.0);
+  vtkIntArray* hits = this->GetHitCounts();
+  hits->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  hits->Fill(0);
+  int* H = hits->GetPointer(0);
   const vtkIdType n = grid->GetNumberOfCells();
   for (vtkIdType c = 0; c < n; ++c)
   {
@@ -185,6 +204,7 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
         if (!miss && tout > tin)
         {
           D[static_cast<std::size_t>(j) * w + i] += tau * (tout - tin);
+          ++H[static_cast<std::size_t>(j) * w + i];
         }
       }
     }

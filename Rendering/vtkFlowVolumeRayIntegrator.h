@@ -20,6 +20,7 @@
 #include "vtkObject.h"
 
 class vtkDoubleArray;
+class vtkIntArray;
 class vtkRenderer;
 class vtkUnsignedCharArray;
 class vtkUnstructuredGrid;
@@ -56,6 +57,12 @@ public:
   bool ComputeOpticalDepth(vtkUnstructuredGrid* grid, vtkRenderer* ren, vtkDoubleArray* depth);
 
   /**
+   * The number of tetrahedra each pixel's ray crossed in the last
+   * ComputeOpticalDepth (the fragments an 8-bit compositor rounds).
+   */
+  vtkIntArray* GetHitCounts();
+
+  /**
    * RGB image (unsigned char, 3 components) of smoke colour c over a uniform
    * background from an optical depth, rounded as an 8-bit frame buffer would.
    */
@@ -68,6 +75,7 @@ protected:
 
   double Tau = 1.0;
   char* ScaleArrayName = nullptr;
+  vtkIntArray* HitCounts = nullptr;
 
 private:
   vtkFlowVolumeRayIntegrator(const vtkFlowVolumeRayIntegrator&) = delete;

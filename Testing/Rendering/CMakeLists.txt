@@ -1,0 +1,35 @@
+# Rendering tests: need an X server (the test command runs CTest under xvfb-run);
+# they return 125 (skipped) when the OpenGL context lacks a feature.
+set(tests
+  TestFlowVolumeMapperReference)
+set(test_sources)
+foreach (t IN LISTS tests)
+  list(APPEND test_sources ${t}.cxx)
+endforeach ()
+create_test_sourcelist(driver_sources FlowVolumesRenderingTests.cxx ${test_sources})
+add_executable(FlowVolumesRenderingTests ${driver_sources})
+target_link_libraries(FlowVolumesRenderingTests
+  PRIVATE
+    FlowVolumes::Filters
+    FlowVolumes::Rendering
+    VTK::CommonCore
+    VTK::FiltersSources
+    VTK::IOImage
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2
+    VTK::TestingRendering
+    VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+foreach (t IN LISTS tests)
+  add_test(NAME FlowVolumes.Rendering.${t}
+    COMMAND FlowVolumesRenderingTests ${t}
+      -V "${baselines}/${t}.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(FlowVolumes.Rendering.${t} PROPERTIES
+    SKIP_RETURN_CODE 125
+    TIMEOUT 300
+    LABELS "FlowVolumes;Rendering")
+endforeach ()

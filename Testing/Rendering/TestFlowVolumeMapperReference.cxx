@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The mapper against an exact CPU ray integral of the same tets
+// (vtkFlowVolumeRayIntegrator, double precision, orthographic): Exact mode
+// within 1/255 at every pixel away from the silhouette; ExpTexture within a
+// documented bound; LinearAlpha's error reported. Shuffling the cell order
+// leaves the Exact image unchanged within 1/255 (order independence).
+#include "vtkFlowVolumeRayIntegrator.h"
+
+#include "FlowVolumeRenderingTestUtilities.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkMinimalStandardRandomSequence.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace
+{
+struct Stats
+{
+  int Max = 0;
+  double Mean = 0.0;
+  long Pixels = 0;
+  double MaxPerHit = 0.0; // error / (tets the ray crossed)
+  int MaxHits = 0;
+};
+
+// Compare two RGB images on the pixels whose 3x3 neighbourhood is entirely
+// inside or entirely outside the smoke (away from the silhouette).
+Stats Compare(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkDoubleArray* depth,
+  vtkIntArray* hits, int w, int h)
+{
+  Stats s;
+  double sum = 0.0;
+  for (int j = 1; j + 1 < h; ++j)
+  {
+    for (int i = 1; i + 1 < w; ++i)
+    {
+      bool any = false, all = true;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          const bool in = depth->GetValue((j + dj) * w + i + di) > 0.0;
+          any = any || in;
+          all = all && in;
+        }
+      }
+      if (any && !all)
+      {
+        continue; // silhouette
+      }
+      const vtkIdType p = static_cast<vtkIdType>(j) * w + i;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int d = std::abs(int(a->GetValue(3 * p + k)) - int(b->GetValue(3 * p + k)));
+        s.Max = std::max(s.Max, d);
+        sum += d;
+        const int nk = hits->GetValue(p);
+        s.MaxHits = std::max(s.MaxHits, nk);
+        if (nk > 0)
+        {
+          s.MaxPerHit = std::max(s.MaxPerHit, double(d - 1) / nk);
+        }
+      }
+      ++s.Pixels;
+    }
+  }
+  s.Mean = sum / std::max(1L, 3 * s.Pixels);
+  return s;
+}
+}
+
+int TestFlowVolumeMapperReference(int, char*[])
+{
+  const int w = 320, h = 240;
+  const double color[3] = { 1.0, 0.6, 0.2 }, bg[3] = { 0.0, 0.0, 0.0 };
+  auto tets = fvrtest::TornadoVolume();
+
+  vtkNew<vtkFlowVolumeMapper> mapper;
+  mapper->SetInputData(tets);
+  mapper->SetSmokeColor(color[0], color[1], color[2]);
+  mapper->SetTau(6.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(bg[0], bg[1], bg[2]);
+  ren->AddVolume(volume);
+  vtkNew<vtkRenderWindow> rw;
+  rw->SetMultiSamples(0);
+  rw->SetSize(w, h);
+  rw->AddRenderer(ren);
+  if (!vtkFlowVolumeMapper::IsSupported(rw))
+  {
+    std::printf("SKIP: the OpenGL context lacks what vtkFlowVolumeMapper needs\n");
+    return 125;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  cam->SetFocalPoint(0.6, 0.65, 0.06);
+  cam->SetPosition(0.9, -0.1, 0.6);
+  cam->SetViewUp(0, 0, 1);
+  ren->ResetCamera();
+  ren->ResetCameraClippingRange();
+
+  // The exact reference.
+  vtkNew<vtkFlowVolumeRayIntegrator> ray;
+  ray->SetTau(6.0);
+  vtkNew<vtkDoubleArray> depth;
+  rw->Render();
+  if (!ray->ComputeOpticalDepth(tets, ren, depth))
+  {
+    std::printf("FAILED: reference refused the grid\n");
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkUnsignedCharArray> reference;
+  vtkFlowVolumeRayIntegrator::Composite(depth, color, bg, reference);
+  double dmax = 0.0;
+  for (vtkIdType i = 0; i < depth->GetNumberOfTuples(); ++i)
+  {
+    dmax = std::max(dmax, depth->GetValue(i));
+  }
+
+  const char* names[] = { "LinearAlpha", "ExpTexture", "Exact" };
+  Stats s[3];
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    mapper->SetCompositeMode(mode);
+    rw->Render();
+    auto px = fvrtest::Pixels(rw);
+    s[mode] = Compare(px, reference, depth, ray->GetHitCounts(), w, h);
+    std::printf("%s against the exact ray integral (%d tets, max optical depth %.3g): max error "
+                "%d/255, mean %.3f/255 over %ld pixels; up to %d tets per ray, (error - 1) / tets "
+                "<= %.3f\n",
+      names[mode], static_cast<int>(tets->GetNumberOfCells()), dmax, s[mode].Max, s[mode].Mean,
+      s[mode].Pixels, s[mode].MaxHits, s[mode].MaxPerHit);
+  }
+  int rc = EXIT_SUCCESS;
+  if (s[2].Max > 1)
+  {
+    std::printf("FAILED: Exact mode differs by %d/255 (bound 1/255)\n", s[2].Max);
+    rc = EXIT_FAILURE;
+  }
+  // ExpTexture composites each of the k tets a ray crosses in 8 bits, and
+  // every blend rounds: the documented bound is 1 + k levels (one level per
+  // fragment), checked pixel by pixel.
+  if (s[1].MaxPerHit > 1.0)
+  {
+    std::printf("FAILED: ExpTexture error above 1 + (tets crossed) levels (%.3f per tet)\n",
+      s[1].MaxPerHit);
+    rc = EXIT_FAILURE;
+  }
+
+  // Order independence: the same tets, shuffled.
+  vtkNew<vtkUnstructuredGrid> shuffled;
+  shuffled->DeepCopy(tets);
+  {
+    const vtkIdType n = tets->GetNumberOfCells();
+    std::vector<vtkIdType> order(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      order[i] = i;
+    }
+    vtkNew<vtkMinimalStandardRandomSequence> rnd;
+    rnd->SetSeed(7);
+    for (vtkIdType i = n - 1; i > 0; --i)
+    {
+      rnd->Next();
+      std::swap(order[i], order[static_cast<vtkIdType>(rnd->GetValue() * (i + 1)) % (i + 1)]);
+    }
+    vtkNew<vtkCellArray> cells;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      tets->GetCellPoints(order[i], ids);
+      cells->InsertNextCell(ids);
+    }
+    shuffled->SetCells(VTK_TETRA, cells);
+    shuffled->GetCellData()->Initialize();
+  }
+  mapper->SetCompositeModeToExact();
+  mapper->SetInputData(tets);
+  rw->Render();
+  auto first = fvrtest::Pixels(rw);
+  mapper->SetInputData(shuffled);
+  rw->Render();
+  auto second = fvrtest::Pixels(rw);
+  int worst = 0;
+  for (vtkIdType i = 0; i < first->GetNumberOfValues(); ++i)
+  {
+    worst = std::max(worst, std::abs(int(first->GetValue(i)) - int(second->GetValue(i))));
+  }
+  std::printf("shuffled cell order: max difference %d/255 over the whole image\n", worst);
+  if (worst > 1)
+  {
+    std::printf("FAILED: order dependence %d/255\n", worst);
+    rc = EXIT_FAILURE;
+  }
+  return rc;
+}
