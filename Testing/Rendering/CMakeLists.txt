@@ -1,7 +1,8 @@
 # Rendering tests: need an X server (the test command runs CTest under xvfb-run);
 # they return 125 (skipped) when the OpenGL context lacks a feature.
 set(tests
-  TestFlowVolumeMapperReference)
+  TestFlowVolumeMapperReference
+  TestFlowVolumeMapperScenes)
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
@@ -24,11 +25,18 @@ vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
 target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
-foreach (t IN LISTS tests)
-  add_test(NAME FlowVolumes.Rendering.${t}
-    COMMAND FlowVolumesRenderingTests ${t}
-      -V "${baselines}/${t}.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
-  set_tests_properties(FlowVolumes.Rendering.${t} PROPERTIES
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperReference)
+set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs)
+set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference)
+foreach (scene IN LISTS scenes)
+  add_test(NAME FlowVolumes.Rendering.Scene.${scene}
+    COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperScenes ${scene}
+      -V "${baselines}/TestFlowVolumeMapper_${scene}.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  list(APPEND rendering_tests FlowVolumes.Rendering.Scene.${scene})
+endforeach ()
+foreach (t IN LISTS rendering_tests)
+  set_tests_properties(${t} PROPERTIES
     SKIP_RETURN_CODE 125
     TIMEOUT 300
     LABELS "FlowVolumes;Rendering")
