@@ -31,6 +31,7 @@
 #include <vtkVolume.h>
 #include <vtk_glew.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -279,14 +280,25 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       report("too many points for 32-bit indices; nothing is drawn.", true);
       return;
     }
-    double b[6];
-    input->GetBounds(b);
-    for (double x : b)
+    // Bounds (for the float shift) and a finiteness check of every point:
+    // vtkPoints' own bounds skip NaN.
+    double b[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (vtkIdType i = 0; i < nPts; ++i)
     {
-      if (!std::isfinite(x))
+      double x[3];
+      input->GetPoint(i, x);
+      for (int k = 0; k < 3; ++k)
       {
-        report("the points are not finite (NaN or Inf); nothing is drawn.", true);
-        return;
+        if (!std::isfinite(x[k]))
+        {
+          report("point " + std::to_string(i) +
+              " is not finite (NaN or Inf); nothing is drawn.",
+            true);
+          return;
+        }
+        b[2 * k] = std::min(b[2 * k], x[k]);
+        b[2 * k + 1] = std::max(b[2 * k + 1], x[k]);
       }
     }
     for (int k = 0; k < 3; ++k)

@@ -1,6 +1,7 @@
 # Rendering tests: need an X server (the test command runs CTest under xvfb-run);
 # they return 125 (skipped) when the OpenGL context lacks a feature.
 set(tests
+  TestFlowVolumeMapperBadInput
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes)
 set(test_sources)
@@ -28,7 +29,10 @@ set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperReference)
 set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs)
-set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference)
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperBadInput)
+set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
+  FlowVolumes.Rendering.TestFlowVolumeMapperBadInput)
 foreach (scene IN LISTS scenes)
   add_test(NAME FlowVolumes.Rendering.Scene.${scene}
     COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperScenes ${scene}
