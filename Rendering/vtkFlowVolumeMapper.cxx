@@ -24,6 +24,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
 #include <vtkPoints.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -52,6 +53,7 @@ struct vtkFlowVolumeMapper::Internals
   vtkNew<vtkOpenGLFramebufferObject> FBO;
   vtkNew<vtkOpenGLFramebufferObject> DepthFBO;
   int DepthFormat = -1;
+  bool WarnedTranslucent = false;
   std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
   vtkShaderProgram* BoundProgram = nullptr; // program the VAO was set up for
   vtkTimeStamp UploadTime;
@@ -325,6 +327,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         ids[4 * c + k] = static_cast<unsigned int>(cell->GetId(k));
       }
     }
+    ++this->NumberOfUploads;
     in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer);
     in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer);
     in.BoundProgram = nullptr;
@@ -373,6 +376,27 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!in.Valid || in.Tets == 0 || this->Tau == 0.0)
   {
     return;
+  }
+
+  // Translucent surfaces cannot be interleaved with the smoke: it is
+  // composited after them. Say so once.
+  {
+    bool translucent = false;
+    vtkPropCollection* props = ren->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* p = props->GetNextProp(it))
+    {
+      translucent = translucent ||
+        (p != vol && p->GetVisibility() && !vtkVolume::SafeDownCast(p) &&
+          p->HasTranslucentPolygonalGeometry());
+    }
+    if (translucent && !in.WarnedTranslucent)
+    {
+      vtkWarningMacro("The scene has translucent geometry: the smoke is composited after it, "
+                      "so translucent surfaces in front of the smoke appear behind it.");
+    }
+    in.WarnedTranslucent = translucent;
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
@@ -597,4 +621,5 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PuffPhase: " << this->PuffPhase << "\n";
   os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)") << "\n";
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
+  os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";
 }

@@ -139,6 +139,12 @@ public:
    */
   vtkGetMacro(NumberOfUploadedTets, vtkIdType);
 
+  /**
+   * How many times geometry was uploaded to the GPU so far (camera moves,
+   * colour, tau and puff phase changes do not upload).
+   */
+  vtkGetMacro(NumberOfUploads, int);
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
 
@@ -157,6 +163,7 @@ protected:
   double PuffPhase = 0.0;
   char* StepArrayName = nullptr;
   vtkIdType NumberOfUploadedTets = 0;
+  int NumberOfUploads = 0;
 
 private:
   bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);

@@ -158,6 +158,59 @@ int TestFlowVolumeMapperReference(int, char*[])
     rc = EXIT_FAILURE;
   }
 
+  // Perspective: the thickness is computed per pixel along the true ray, so
+  // Exact mode matches the reference there too.
+  {
+    cam->ParallelProjectionOff();
+    ren->ResetCamera();
+    ren->ResetCameraClippingRange();
+    mapper->SetCompositeModeToExact();
+    rw->Render();
+    vtkNew<vtkDoubleArray> pdepth;
+    ray->ComputeOpticalDepth(tets, ren, pdepth);
+    vtkNew<vtkUnsignedCharArray> pref;
+    vtkFlowVolumeRayIntegrator::Composite(pdepth, color, bg, pref);
+    auto px = fvrtest::Pixels(rw);
+    const Stats sp = Compare(px, pref, pdepth, ray->GetHitCounts(), w, h);
+    std::printf("Exact, perspective: max error %d/255, mean %.3f/255 over %ld pixels\n", sp.Max,
+      sp.Mean, sp.Pixels);
+    if (sp.Max > 1)
+    {
+      std::printf("FAILED: perspective Exact differs by %d/255\n", sp.Max);
+      rc = EXIT_FAILURE;
+    }
+    // Puff phase and colour changes draw differently without an upload.
+    const int uploads = mapper->GetNumberOfUploads();
+    mapper->PuffsOn();
+    rw->Render();
+    const int withPuffs = mapper->GetNumberOfUploads(); // the step array is uploaded once
+    auto a = fvrtest::Pixels(rw);
+    mapper->SetPuffPhase(2.5);
+    mapper->SetSmokeColor(0.3, 0.8, 1.0);
+    cam->Azimuth(10);
+    rw->Render();
+    auto b = fvrtest::Pixels(rw);
+    int changed = 0;
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    {
+      changed += a->GetValue(i) != b->GetValue(i);
+    }
+    std::printf("uploads: %d before puffs, %d with puffs, %d after phase/colour/camera changes; "
+                "%d values changed\n",
+      uploads, withPuffs, mapper->GetNumberOfUploads(), changed);
+    if (mapper->GetNumberOfUploads() != withPuffs || changed == 0)
+    {
+      std::printf("FAILED: a phase or camera change re-uploaded, or changed nothing\n");
+      rc = EXIT_FAILURE;
+    }
+    mapper->PuffsOff();
+    mapper->SetSmokeColor(color[0], color[1], color[2]);
+    cam->Azimuth(-10);
+    cam->ParallelProjectionOn();
+    ren->ResetCamera();
+    ren->ResetCameraClippingRange();
+  }
+
   // Order independence: the same tets, shuffled.
   vtkNew<vtkUnstructuredGrid> shuffled;
   shuffled->DeepCopy(tets);
