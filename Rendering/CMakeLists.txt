@@ -4,6 +4,8 @@ set(classes
 
 # Shaders as .glsl files, embedded as strings.
 set(shader_files
+  glsl/vtkFlowVolumeFaceFS.glsl
+  glsl/vtkFlowVolumeFaceVS.glsl
   glsl/vtkFlowVolumeTetVS.glsl
   glsl/vtkFlowVolumeTetGS.glsl
   glsl/vtkFlowVolumeTetFS.glsl

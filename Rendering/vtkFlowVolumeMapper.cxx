@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeMapper.h"
 
+#include "vtkFlowVolumeFaceFS.h"
+#include "vtkFlowVolumeFaceVS.h"
 #include "vtkFlowVolumeResolveFS.h"
 #include "vtkFlowVolumeTetFS.h"
 #include "vtkFlowVolumeTetGS.h"
@@ -44,7 +46,12 @@ struct vtkFlowVolumeMapper::Internals
 {
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkNew<vtkOpenGLBufferObject> Points;
-  vtkNew<vtkOpenGLBufferObject> Indices;
+  vtkNew<vtkOpenGLBufferObject> Indices;      // 4 per tet (lines_adjacency, LinearAlpha)
+  vtkNew<vtkOpenGLBufferObject> FaceIndices;  // 12 per tet (outward faces, fast path)
+  vtkNew<vtkOpenGLBufferObject> PlaneBuffer;  // 4 planes per tet
+  vtkNew<vtkTextureObject> PlaneTexture;
+  vtkNew<vtkOpenGLVertexArrayObject> FaceVAO;
+  vtkShaderProgram* FaceProgram = nullptr;
   vtkNew<vtkOpenGLBufferObject> CellBuffer;
   vtkNew<vtkTextureObject> CellTexture;
   vtkNew<vtkTextureObject> Depth;
@@ -116,6 +123,11 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.VAO->ReleaseGraphicsResources();
   in.Points->ReleaseGraphicsResources();
   in.Indices->ReleaseGraphicsResources();
+  in.FaceIndices->ReleaseGraphicsResources();
+  in.PlaneBuffer->ReleaseGraphicsResources();
+  in.PlaneTexture->ReleaseGraphicsResources(win);
+  in.FaceVAO->ReleaseGraphicsResources();
+  in.FaceProgram = nullptr;
   in.CellBuffer->ReleaseGraphicsResources();
   in.CellTexture->ReleaseGraphicsResources(win);
   in.Depth->ReleaseGraphicsResources(win);
@@ -317,19 +329,102 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         pts[3 * i + k] = static_cast<float>(x[k] - in.Shift[k]);
       }
     }
-    std::vector<unsigned int> ids(static_cast<std::size_t>(4 * nCells));
+    // Non-degenerate tets, positively oriented; per tet its four outward
+    // faces (fast path), its four vertices (LinearAlpha) and its face planes.
+    std::vector<unsigned int> ids, faces;
+    std::vector<float> planes;
+    std::vector<vtkIdType> cellOf;
+    ids.reserve(static_cast<std::size_t>(4 * nCells));
+    faces.reserve(static_cast<std::size_t>(12 * nCells));
+    planes.reserve(static_cast<std::size_t>(16 * nCells));
+    cellOf.reserve(static_cast<std::size_t>(nCells));
     vtkNew<vtkIdList> cell;
     for (vtkIdType c = 0; c < nCells; ++c)
     {
       input->GetCellPoints(c, cell);
+      vtkIdType v[4] = { cell->GetId(0), cell->GetId(1), cell->GetId(2), cell->GetId(3) };
+      double p[4][3];
       for (int k = 0; k < 4; ++k)
       {
-        ids[4 * c + k] = static_cast<unsigned int>(cell->GetId(k));
+        input->GetPoint(v[k], p[k]);
+        for (int d = 0; d < 3; ++d)
+        {
+          p[k][d] -= in.Shift[d];
+        }
+      }
+      auto sub = [](const double* a, const double* b, double* r) {
+        r[0] = a[0] - b[0];
+        r[1] = a[1] - b[1];
+        r[2] = a[2] - b[2];
+      };
+      double e1[3], e2[3], e3[3];
+      sub(p[1], p[0], e1);
+      sub(p[2], p[0], e2);
+      sub(p[3], p[0], e3);
+      double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] };
+      const double vol6 = n[0] * e3[0] + n[1] * e3[1] + n[2] * e3[2];
+      double l2 = 0.0;
+      for (int a = 0; a < 4; ++a)
+      {
+        for (int b = a + 1; b < 4; ++b)
+        {
+          double e[3];
+          sub(p[b], p[a], e);
+          l2 = std::max(l2, e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        }
+      }
+      if (!(std::abs(vol6) > 1e-12 * l2 * std::sqrt(l2)))
+      {
+        continue; // degenerate: covers no pixel
+      }
+      if (vol6 < 0.0)
+      {
+        std::swap(v[0], v[1]);
+        for (int d = 0; d < 3; ++d)
+        {
+          std::swap(p[0][d], p[1][d]);
+        }
+      }
+      cellOf.push_back(c);
+      for (int k = 0; k < 4; ++k)
+      {
+        ids.push_back(static_cast<unsigned int>(v[k]));
+      }
+      // Outward faces of a positive tet (0,1,2,3), and their planes, in the
+      // order the fragment shader reads them (gl_PrimitiveID / 4 = tet).
+      static const int F[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+      for (const auto& f : F)
+      {
+        double u[3], w[3];
+        sub(p[f[1]], p[f[0]], u);
+        sub(p[f[2]], p[f[0]], w);
+        double m[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+          u[0] * w[1] - u[1] * w[0] };
+        const double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+        for (int d = 0; d < 3; ++d)
+        {
+          m[d] /= len;
+        }
+        planes.push_back(static_cast<float>(m[0]));
+        planes.push_back(static_cast<float>(m[1]));
+        planes.push_back(static_cast<float>(m[2]));
+        planes.push_back(static_cast<float>(m[0] * p[f[0]][0] + m[1] * p[f[0]][1] + m[2] * p[f[0]][2]));
+        for (int k = 0; k < 3; ++k)
+        {
+          faces.push_back(static_cast<unsigned int>(v[f[k]]));
+        }
       }
     }
-    ++this->NumberOfUploads;
+    const vtkIdType kept = static_cast<vtkIdType>(cellOf.size());
     in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer);
     in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer);
+    in.FaceIndices->Upload(faces, vtkOpenGLBufferObject::ElementArrayBuffer);
+    in.PlaneBuffer->Upload(planes, vtkOpenGLBufferObject::TextureBuffer);
+    in.PlaneTexture->SetContext(renWin);
+    in.PlaneTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(4 * std::max<vtkIdType>(kept, 1)), 4, VTK_FLOAT, in.PlaneBuffer);
+    in.FaceProgram = nullptr;
     in.BoundProgram = nullptr;
     in.CellDataUploaded = false;
     if (needCellData)
@@ -352,26 +447,27 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
             (this->StepArrayName ? this->StepArrayName : "") + "'; every tet is in layer 0.",
           false);
       }
-      std::vector<float> cd(static_cast<std::size_t>(2 * nCells));
-      for (vtkIdType c = 0; c < nCells; ++c)
+      std::vector<float> cd(static_cast<std::size_t>(2 * std::max<vtkIdType>(kept, 1)));
+      for (vtkIdType k = 0; k < kept; ++k)
       {
+        const vtkIdType c = cellOf[k];
         double s = density ? density->GetComponent(c, 0) : 1.0;
         s = std::isfinite(s) && s > 0.0 ? s : 0.0;
         const double n = step ? step->GetComponent(c, 0) : 0.0;
-        cd[2 * c] = static_cast<float>(s);
-        cd[2 * c + 1] = static_cast<float>(std::isfinite(n) ? n : 0.0);
+        cd[2 * k] = static_cast<float>(s);
+        cd[2 * k + 1] = static_cast<float>(std::isfinite(n) ? n : 0.0);
       }
       in.CellBuffer->Upload(cd, vtkOpenGLBufferObject::TextureBuffer);
       in.CellTexture->SetContext(renWin);
       in.CellTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(nCells), 2, VTK_FLOAT, in.CellBuffer);
+        static_cast<unsigned int>(std::max<vtkIdType>(kept, 1)), 2, VTK_FLOAT, in.CellBuffer);
       in.CellDataUploaded = true;
       in.CellDataKey = cellKey;
     }
-    in.Tets = nCells;
+    in.Tets = kept;
     in.Valid = true;
     in.LastError.clear();
-    this->NumberOfUploadedTets = nCells;
+    this->NumberOfUploadedTets = kept;
   }
   if (!in.Valid || in.Tets == 0 || this->Tau == 0.0)
   {
@@ -415,26 +511,31 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // Matrices: model (with the upload shift) to view, and clip back to view.
+  // Matrices. VTK's key matrices are transposed for the shaders; products
+  // of transposes are taken in reverse order.
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* norms;
   cam->GetKeyMatrices(ren, wcvc, norms, vcdc, wcdc);
-  vtkNew<vtkMatrix4x4> mcwc;
-  mcwc->DeepCopy(vol->GetMatrix());
-  vtkNew<vtkMatrix4x4> shift;
-  for (int k = 0; k < 3; ++k)
+  vtkNew<vtkMatrix4x4> mcwcRaw; // model (with the upload shift) to world, not transposed
   {
-    shift->SetElement(k, 3, in.Shift[k]);
+    vtkNew<vtkMatrix4x4> shift;
+    for (int k = 0; k < 3; ++k)
+    {
+      shift->SetElement(k, 3, in.Shift[k]);
+    }
+    vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), shift, mcwcRaw);
   }
-  vtkMatrix4x4::Multiply4x4(mcwc, shift, mcwc);
-  mcwc->Transpose(); // key matrices are transposed for the shaders
-  vtkNew<vtkMatrix4x4> mcvc;
+  vtkNew<vtkMatrix4x4> mcwc;
+  vtkMatrix4x4::Transpose(mcwcRaw, mcwc);
+  vtkNew<vtkMatrix4x4> mcvc, mcdc, dcvc, dcmc;
   vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
-  vtkNew<vtkMatrix4x4> dcvc;
+  vtkMatrix4x4::Multiply4x4(mcvc, vcdc, mcdc);
   vtkMatrix4x4::Invert(vcdc, dcvc);
+  vtkMatrix4x4::Invert(mcdc, dcmc);
 
   // Shader variants: only the samplers a scene uses are declared (two
   // samplers of different types on one texture unit make draws invalid).
+  const bool linearAlpha = this->CompositeMode == LINEAR_ALPHA;
   std::string defines;
   if (needCellData)
   {
@@ -444,28 +545,47 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     defines += "#define FV_EXP_TABLE\n";
   }
-  std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
-  vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
-  vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
-  vtkShaderProgram* prog = renWin->GetShaderCache()->ReadyShaderProgram(
-    vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
+  vtkShaderProgram* prog = nullptr;
+  vtkOpenGLVertexArrayObject* vao = nullptr;
+  if (linearAlpha)
+  {
+    // Per-view thick vertex: the geometry-shader path.
+    std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
+    vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
+    vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
+    prog = renWin->GetShaderCache()->ReadyShaderProgram(
+      vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
+    vao = in.VAO;
+    if (prog && in.BoundProgram != prog)
+    {
+      in.VAO->Bind();
+      in.VAO->ReleaseGraphicsResources();
+      in.VAO->Bind();
+      in.VAO->AddAttributeArray(prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+      in.BoundProgram = prog;
+    }
+  }
+  else
+  {
+    // Back faces with precomputed planes: no geometry shader.
+    std::string fsCode = vtkFlowVolumeFaceFS;
+    vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
+    prog = renWin->GetShaderCache()->ReadyShaderProgram(vtkFlowVolumeFaceVS, fsCode.c_str(), "");
+    vao = in.FaceVAO;
+    if (prog && in.FaceProgram != prog)
+    {
+      in.FaceVAO->Bind();
+      in.FaceVAO->ReleaseGraphicsResources();
+      in.FaceVAO->Bind();
+      in.FaceVAO->AddAttributeArray(
+        prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+      in.FaceProgram = prog;
+    }
+  }
   if (!prog)
   {
     report("cannot compile the smoke shaders.", true);
     return;
-  }
-  if (in.BoundProgram != prog)
-  {
-    in.VAO->Bind();
-    in.VAO->ReleaseGraphicsResources();
-    in.VAO->Bind();
-    if (!in.VAO->AddAttributeArray(prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3,
-          false))
-    {
-      report("cannot bind the vertex array.", true);
-      return;
-    }
-    in.BoundProgram = prog;
   }
 
   vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
@@ -476,25 +596,65 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_CULL_FACE);
   ostate->vtkglDepthMask(GL_FALSE);
+  GLint cullMode = GL_BACK;
+  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
+  if (linearAlpha)
+  {
+    ostate->vtkglDisable(GL_CULL_FACE);
+  }
+  else
+  {
+    // Keep the back faces (a mirroring model matrix flips the winding).
+    ostate->vtkglEnable(GL_CULL_FACE);
+    glCullFace(mcwcRaw->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
+  }
 
   const bool exact = this->CompositeMode == EXACT;
-  prog->SetUniformMatrix("MCVC", mcvc);
-  prog->SetUniformMatrix("VCDC", vcdc);
-  prog->SetUniformMatrix("DCVC", dcvc);
-  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
   prog->SetUniformf("tau", static_cast<float>(this->Tau));
   prog->SetUniformi("compressible", this->Compressible ? 1 : 0);
   prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
   prog->SetUniformf("puffPeriod", static_cast<float>(this->PuffPeriod));
   prog->SetUniformf("puffDuty", static_cast<float>(this->PuffDutyCycle));
   prog->SetUniformf("puffPhase", static_cast<float>(this->PuffPhase));
-  prog->SetUniformi("linearAlpha", this->CompositeMode == LINEAR_ALPHA ? 1 : 0);
+  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
   prog->SetUniformi("mode", this->CompositeMode);
   prog->SetUniform3f("smokeColor", this->SmokeColor);
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
   prog->SetUniform2f("viewportSize", size);
+  if (linearAlpha)
+  {
+    prog->SetUniformMatrix("MCVC", mcvc);
+    prog->SetUniformMatrix("VCDC", vcdc);
+    prog->SetUniformMatrix("DCVC", dcvc);
+    prog->SetUniformi("linearAlpha", 1);
+  }
+  else
+  {
+    prog->SetUniformMatrix("MCDC", mcdc);
+    prog->SetUniformMatrix("DCMC", dcmc);
+    prog->SetUniformMatrix("MCWC", mcwc);
+    // Eye and view direction in (shifted) model coordinates.
+    vtkNew<vtkMatrix4x4> wcmc;
+    vtkMatrix4x4::Invert(mcwcRaw, wcmc);
+    const double* eye = cam->GetPosition();
+    const double e4[4] = { eye[0], eye[1], eye[2], 1.0 };
+    double emc[4];
+    wcmc->MultiplyPoint(e4, emc);
+    const float eyeMC[3] = { static_cast<float>(emc[0] / emc[3]),
+      static_cast<float>(emc[1] / emc[3]), static_cast<float>(emc[2] / emc[3]) };
+    const double* dop = cam->GetDirectionOfProjection();
+    const double d4[4] = { dop[0], dop[1], dop[2], 0.0 };
+    double dmc[4];
+    wcmc->MultiplyPoint(d4, dmc);
+    const double dl = std::sqrt(dmc[0] * dmc[0] + dmc[1] * dmc[1] + dmc[2] * dmc[2]);
+    const float dirMC[3] = { static_cast<float>(dmc[0] / dl), static_cast<float>(dmc[1] / dl),
+      static_cast<float>(dmc[2] / dl) };
+    prog->SetUniform3f("eyeMC", eyeMC);
+    prog->SetUniform3f("viewDirMC", dirMC);
+    in.PlaneTexture->Activate();
+    prog->SetUniformi("planes", in.PlaneTexture->GetTextureUnit());
+  }
   in.Depth->Activate();
   prog->SetUniformi("opaqueDepth", in.Depth->GetTextureUnit());
   if (needCellData)
@@ -523,11 +683,35 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   auto draw = [&]() {
-    in.VAO->Bind();
-    in.Indices->Bind();
-    glDrawElements(GL_LINES_ADJACENCY, static_cast<GLsizei>(4 * in.Tets), GL_UNSIGNED_INT, nullptr);
-    in.Indices->Release();
-    in.VAO->Release();
+    vao->Bind();
+    if (linearAlpha)
+    {
+      in.Indices->Bind();
+      glDrawElements(GL_LINES_ADJACENCY, static_cast<GLsizei>(4 * in.Tets), GL_UNSIGNED_INT, nullptr);
+      in.Indices->Release();
+    }
+    else
+    {
+      in.FaceIndices->Bind();
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(12 * in.Tets), GL_UNSIGNED_INT, nullptr);
+      in.FaceIndices->Release();
+    }
+    vao->Release();
+  };
+  auto releaseTextures = [&]() {
+    in.Depth->Deactivate();
+    if (needCellData)
+    {
+      in.CellTexture->Deactivate();
+    }
+    if (!linearAlpha)
+    {
+      in.PlaneTexture->Deactivate();
+    }
+    if (this->CompositeMode == EXP_TEXTURE)
+    {
+      in.ExpTable->Deactivate();
+    }
   };
 
   if (exact)
@@ -555,11 +739,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     draw();
     ostate->PopFramebufferBindings();
-    in.Depth->Deactivate();
-    if (needCellData)
-    {
-      in.CellTexture->Deactivate();
-    }
+    releaseTextures();
 
     // Resolve once: C (1 - exp(-D)) over the scene.
     if (!in.Resolve)
@@ -573,8 +753,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (!in.Resolve->Program)
     {
       report("cannot compile the resolve shader.", true);
+      glCullFace(cullMode);
       return;
     }
+    ostate->vtkglDisable(GL_CULL_FACE);
     ostate->vtkglViewport(x0, y0, w, h);
     ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     in.Accumulation->Activate();
@@ -590,16 +772,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniform2f("viewportOrigin", origin);
     ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     draw();
-    in.Depth->Deactivate();
-    if (needCellData)
-    {
-      in.CellTexture->Deactivate();
-    }
-    if (this->CompositeMode == EXP_TEXTURE)
-    {
-      in.ExpTable->Deactivate();
-    }
+    releaseTextures();
   }
+  glCullFace(cullMode);
   vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
 }
 

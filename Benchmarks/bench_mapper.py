@@ -1,0 +1,183 @@
+"""vtkFlowVolumeMapper benchmark: frame time and error against an exact ray
+integral, for each composite mode and for VTK's
+vtkOpenGLProjectedTetrahedraMapper on the same tets, same 800x600 window,
+same run, at about 1e4, 1e5 and 1e6 tets.
+
+    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a python3 Benchmarks/bench_mapper.py [--quick]
+
+Frame time: the median of several renders, the camera turned between them
+(so the peer re-sorts and re-classifies, and ours re-classifies on the GPU).
+Error: 8-bit RGB levels against vtkFlowVolumeRayIntegrator (double
+precision), parallel projection, max and mean over pixels away from the
+silhouette. The peer runs on VTK's best SMP backend of the two (STDThread).
+"""
+import argparse
+import math
+import os
+import platform
+import statistics
+import time
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkSMPTools, vtkUnsignedCharArray, vtkFloatArray
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
+                                         vtkVolume, vtkVolumeProperty)
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
+
+from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
+from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper, vtkFlowVolumeRayIntegrator
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--quick", action="store_true")
+args = parser.parse_args()
+W, H = (320, 240) if args.quick else (800, 600)
+TAU = 6.0
+COLOR = (1.0, 0.6, 0.2)
+
+
+def tets_of(target):
+    """A flow volume of solid-body rotation with about `target` tets."""
+    rot = vtkAnalyticFlowSource()
+    rot.SetFlowTypeToRotation()
+    rot.SetModelBounds(-1, 1, -1, 1, -1, 1)
+    rot.SetDimensions(9, 9, 9)
+    sides = max(8, int(round(math.sqrt(target / 40.0) * 3)))
+    fv = vtkFlowVolumeFilter()
+    fv.SetInputConnection(rot.GetOutputPort())
+    fv.SetSeedCenter(0.5, 0, 0)
+    fv.SetSeedRadius(0.25)
+    fv.SetNumberOfSides(sides)
+    fv.SetRefinement(0)
+    fv.SetNumberOfSteps(1)
+    fv.Update()
+    per_layer = fv.GetOutput().GetNumberOfCells()
+    steps = max(1, int(round(target / per_layer)))
+    fv.SetNumberOfSteps(steps)
+    fv.SetTimeStep(4.5 / steps)
+    fv.Update()
+    out = fv.GetOutput()
+    ones = vtkFloatArray()
+    ones.SetName("One")
+    ones.SetNumberOfTuples(out.GetNumberOfPoints())
+    ones.Fill(1.0)
+    out.GetPointData().SetScalars(ones)
+    return out
+
+
+def pixels(rw):
+    px = vtkUnsignedCharArray()
+    rw.GetPixelData(0, 0, W - 1, H - 1, 0, px, 0)
+    return px
+
+
+def error(px, ref, depth):
+    worst, total, n = 0, 0, 0
+    for j in range(1, H - 1):
+        for i in range(1, W - 1):
+            p = j * W + i
+            inside = [depth.GetValue(q) > 0 for q in (p - 1, p + 1, p - W, p + W)]
+            if any(inside) and not all(inside):
+                continue
+            for k in range(3):
+                d = abs(px.GetValue(3 * p + k) - ref.GetValue(3 * p + k))
+                worst = max(worst, d)
+                total += d
+            n += 1
+    return worst, total / max(1, 3 * n)
+
+
+def frame_time(rw, ren, frames):
+    cam = ren.GetActiveCamera()
+    times = []
+    for _ in range(frames):
+        cam.Azimuth(1.0)
+        t = time.perf_counter()
+        rw.Render()
+        pixels(rw).GetValue(0)  # wait for the frame
+        times.append(time.perf_counter() - t)
+    cam.Azimuth(-float(frames))
+    return statistics.median(times)
+
+
+print("# vtkFlowVolumeMapper benchmark (%dx%d)" % (W, H))
+print("machine: %s, %d cores, Mesa llvmpipe under Xvfb" % (platform.processor() or platform.machine(), os.cpu_count()))
+start = time.perf_counter()
+sizes = [1e4, 1e5] if args.quick else [1e4, 1e5, 1e6]
+print("\n| tets | renderer | frame (s) | tets/s | max error | mean error |")
+print("|---|---|---|---|---|---|")
+summary = []
+for target in sizes:
+    grid = tets_of(target)
+    n = grid.GetNumberOfCells()
+    ren = vtkRenderer()
+    ren.SetBackground(0, 0, 0)
+    rw = vtkRenderWindow()
+    rw.SetMultiSamples(0)
+    rw.SetSize(W, H)
+    rw.SetOffScreenRendering(1)
+    rw.AddRenderer(ren)
+    cam = ren.GetActiveCamera()
+    cam.ParallelProjectionOn()
+    cam.SetPosition(0.3, -3.0, 2.0)
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetViewUp(0, 0, 1)
+    mapper = vtkFlowVolumeMapper()
+    mapper.SetInputData(grid)
+    mapper.SetTau(TAU)
+    mapper.SetSmokeColor(*COLOR)
+    vol = vtkVolume()
+    vol.SetMapper(mapper)
+    ren.AddVolume(vol)
+    ren.ResetCamera()
+    rw.Render()
+    ray = vtkFlowVolumeRayIntegrator()
+    ray.SetTau(TAU)
+    depth = vtkDoubleArray()
+    ray.ComputeOpticalDepth(grid, ren, depth)
+    ref = vtkUnsignedCharArray()
+    vtkFlowVolumeRayIntegrator.Composite(depth, COLOR, (0, 0, 0), ref)
+    frames = 5 if n < 5e5 else 3
+    rows = {}
+    for mode, name in ((2, "Exact"), (1, "ExpTexture"), (0, "LinearAlpha")):
+        mapper.SetCompositeMode(mode)
+        rw.Render()
+        e = error(pixels(rw), ref, depth) if n <= 2e5 or not args.quick else (float("nan"),) * 2
+        t = frame_time(rw, ren, frames)
+        rows[name] = t
+        print("| %d | vtkFlowVolumeMapper %s | %.4f | %.3g | %d/255 | %.3f/255 |" % (n, name, t, n / t, e[0], e[1]))
+    # The peer: same tets, constant scalar, opacity per unit length TAU.
+    ren.RemoveVolume(vol)
+    pt = vtkOpenGLProjectedTetrahedraMapper()
+    pt.SetInputData(grid)
+    prop = vtkVolumeProperty()
+    ctf = vtkColorTransferFunction()
+    ctf.AddRGBPoint(0.0, *COLOR)
+    ctf.AddRGBPoint(2.0, *COLOR)
+    otf = vtkPiecewiseFunction()
+    a = 1.0 - math.exp(-TAU)
+    otf.AddPoint(0.0, a)
+    otf.AddPoint(2.0, a)
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetScalarOpacityUnitDistance(1.0)
+    pvol = vtkVolume()
+    pvol.SetMapper(pt)
+    pvol.SetProperty(prop)
+    ren.AddVolume(pvol)
+    best = None
+    for backend in ("Sequential", "STDThread"):
+        vtkSMPTools.SetBackend(backend)
+        rw.Render()
+        t = frame_time(rw, ren, 2 if n > 5e5 else frames)
+        best = t if best is None else min(best, t)
+        e = error(pixels(rw), ref, depth) if backend == "STDThread" else None
+        print("| %d | vtkOpenGLProjectedTetrahedraMapper (%s) | %.4f | %.3g | %s | %s |" % (
+            n, backend, t, n / t, "%d/255" % e[0] if e else "", "%.3f/255" % e[1] if e else ""))
+    vtkSMPTools.SetBackend("Sequential")
+    summary.append((n, best / rows["Exact"]))
+    rw.Finalize()
+print()
+for n, r in summary:
+    print("%d tets: Exact mode %.1fx faster than vtkOpenGLProjectedTetrahedraMapper's best" % (n, r))
+print("wall time of the benchmark: %.1f s" % (time.perf_counter() - start))

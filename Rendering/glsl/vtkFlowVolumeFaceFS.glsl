@@ -1,0 +1,92 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+//FV::Defines
+// FlowVolumes (fast path): from the back-face point P, march toward the eye
+// to the tet's entry plane (face planes precomputed per tet, model
+// coordinates), clipped by the near plane and the opaque depth.
+in vec3 posMC;
+
+uniform samplerBuffer planes; // 4 texels per tet: outward unit normal, offset
+#ifdef FV_CELL_DATA
+uniform samplerBuffer cellData; // per tet: density scale, step index
+#endif
+uniform int compressible;
+uniform int puffs;
+uniform float puffPeriod;
+uniform float puffDuty;
+uniform float puffPhase;
+uniform float tau;
+uniform int parallelProjection;
+uniform vec3 eyeMC;
+uniform vec3 viewDirMC;
+uniform mat4 DCMC;
+uniform mat4 MCWC;
+uniform vec2 viewportOrigin;
+uniform vec2 viewportSize;
+uniform sampler2D opaqueDepth;
+uniform int mode; // 1 exp texture, 2 exact
+uniform vec3 smokeColor;
+#ifdef FV_EXP_TABLE
+uniform sampler1D expTable;
+uniform float expTableMax;
+#endif
+
+void main()
+{
+  int tet = gl_PrimitiveID >> 2;
+  float t = tau;
+#ifdef FV_CELL_DATA
+  vec2 cd = texelFetch(cellData, tet).rg;
+  if (compressible == 1)
+  {
+    t *= cd.r;
+  }
+  if (puffs == 1 && fract((cd.g - puffPhase) / puffPeriod) >= puffDuty)
+  {
+    discard;
+  }
+#endif
+  if (!(t > 0.0))
+  {
+    discard;
+  }
+  vec3 dir = parallelProjection == 1 ? viewDirMC : normalize(posMC - eyeMC);
+  float sIn = 3.0e38;
+  for (int k = 0; k < 4; ++k)
+  {
+    vec4 pl = texelFetch(planes, 4 * tet + k);
+    float den = -dot(pl.xyz, dir);
+    if (den > 0.0)
+    {
+      sIn = min(sIn, (pl.w - dot(pl.xyz, posMC)) / den);
+    }
+  }
+  vec2 tc = (gl_FragCoord.xy - viewportOrigin) / viewportSize;
+  vec2 ndc = tc * 2.0 - 1.0;
+  vec4 nearP = DCMC * vec4(ndc, -1.0, 1.0);
+  sIn = min(sIn, dot(posMC - nearP.xyz / nearP.w, dir));
+  float sOut = 0.0;
+  float depth = texture(opaqueDepth, tc).r;
+  if (depth < 1.0)
+  {
+    vec4 o = DCMC * vec4(ndc, 2.0 * depth - 1.0, 1.0);
+    sOut = max(0.0, dot(posMC - o.xyz / o.w, dir));
+  }
+  float l = sIn - sOut;
+  if (!(l > 0.0))
+  {
+    discard;
+  }
+  l *= length((MCWC * vec4(dir, 0.0)).xyz); // model to world length
+  float x = t * l;
+  if (mode == 2)
+  {
+    gl_FragData[0] = vec4(x, 0.0, 0.0, 1.0);
+  }
+#ifdef FV_EXP_TABLE
+  else
+  {
+    gl_FragData[0] = vec4(smokeColor, texture(expTable, x / expTableMax).r);
+  }
+#endif
+}
