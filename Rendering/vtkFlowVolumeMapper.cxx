@@ -607,7 +607,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // Keep the back faces (a mirroring model matrix flips the winding).
     ostate->vtkglEnable(GL_CULL_FACE);
-    glCullFace(mcwcRaw->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
+    ostate->vtkglCullFace(mcwcRaw->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
   }
 
   const bool exact = this->CompositeMode == EXACT;
@@ -650,6 +650,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const double dl = std::sqrt(dmc[0] * dmc[0] + dmc[1] * dmc[1] + dmc[2] * dmc[2]);
     const float dirMC[3] = { static_cast<float>(dmc[0] / dl), static_cast<float>(dmc[1] / dl),
       static_cast<float>(dmc[2] / dl) };
+    // Near plane distance in model units (the model matrix may scale).
+    const double* range = cam->GetClippingRange();
+    prog->SetUniformf("nearMC", static_cast<float>(range[0] / dl));
     prog->SetUniform3f("eyeMC", eyeMC);
     prog->SetUniform3f("viewDirMC", dirMC);
     in.PlaneTexture->Activate();
@@ -753,7 +756,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (!in.Resolve->Program)
     {
       report("cannot compile the resolve shader.", true);
-      glCullFace(cullMode);
+      ostate->vtkglCullFace(cullMode);
       return;
     }
     ostate->vtkglDisable(GL_CULL_FACE);
@@ -774,7 +777,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     draw();
     releaseTextures();
   }
-  glCullFace(cullMode);
+  ostate->vtkglCullFace(cullMode);
   vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
 }
 

@@ -19,6 +19,7 @@ uniform float tau;
 uniform int parallelProjection;
 uniform vec3 eyeMC;
 uniform vec3 viewDirMC;
+uniform float nearMC; // near-plane distance from the eye, model units
 uniform mat4 DCMC;
 uniform mat4 MCWC;
 uniform vec2 viewportOrigin;
@@ -63,8 +64,8 @@ void main()
   }
   vec2 tc = (gl_FragCoord.xy - viewportOrigin) / viewportSize;
   vec2 ndc = tc * 2.0 - 1.0;
-  vec4 nearP = DCMC * vec4(ndc, -1.0, 1.0);
-  sIn = min(sIn, dot(posMC - nearP.xyz / nearP.w, dir));
+  // Near plane: points X with dot(X - eyeMC, viewDirMC) = nearMC.
+  sIn = min(sIn, (dot(posMC - eyeMC, viewDirMC) - nearMC) / dot(dir, viewDirMC));
   float sOut = 0.0;
   float depth = texture(opaqueDepth, tc).r;
   if (depth < 1.0)
