@@ -1,13 +1,17 @@
 """The FlowVolumes main job: a flow volume of Crawfis' tornado (built in, no
-downloads), written as a .vtu and rendered to a PNG.
+downloads), written as a .vtu and rendered to PNGs.
 
     pvbatch Examples/tornado.py --plugin <FlowVolumes.so> --output <dir> [--small]
 
-Until FlowVolumes' own smoke mapper lands, the PNG uses ParaView's stock
-volume representation (VTK's projected-tetrahedra mapper) for the smoke.
+tornado-smoke.png is drawn by FlowVolumes' own mapper (vtkFlowVolumeMapper,
+exact float compositing) through VTK's Python API inside pvbatch;
+tornado.png by ParaView's stock volume representation (VTK's projected
+tetrahedra, coloured by layer). The ParaView "Flow Volume" representation
+comes with the ParaView integration.
 """
 import argparse
 import os
+import sys
 import time
 
 from paraview import servermanager
@@ -75,3 +79,54 @@ view.CameraViewAngle = 22
 png = os.path.join(args.output, "tornado.png")
 SaveScreenshot(png, view, ImageResolution=[800, 600])
 print("wrote", png)
+
+# The same flow volume as smoke, drawn by vtkFlowVolumeMapper. Its Python
+# module sits in the build tree beside the plugin.
+build_lib = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(args.plugin)), "..", "..", ".."))
+sys.path.insert(0, os.path.join(build_lib, "python3", "dist-packages"))
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume, vtkActor, vtkPolyDataMapper, vtkWindowToImageFilter
+from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
+from vtkmodules.vtkIOImage import vtkPNGWriter
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper
+
+ren = vtkRenderer()
+ren.SetBackground(0.08, 0.09, 0.12)
+mapper = vtkFlowVolumeMapper()
+mapper.SetInputData(data)
+mapper.SetSmokeColor(1.0, 0.62, 0.25)
+mapper.SetTau(25.0)
+smoke_volume = vtkVolume()
+smoke_volume.SetMapper(mapper)
+ren.AddVolume(smoke_volume)
+outline_filter = vtkOutlineFilter()
+outline_filter.SetInputData(servermanager.Fetch(field))
+outline_mapper = vtkPolyDataMapper()
+outline_mapper.SetInputConnection(outline_filter.GetOutputPort())
+outline_actor = vtkActor()
+outline_actor.SetMapper(outline_mapper)
+outline_actor.GetProperty().SetColor(0.6, 0.6, 0.65)
+ren.AddActor(outline_actor)
+rw = vtkRenderWindow()
+rw.SetOffScreenRendering(1)
+rw.SetSize(800, 600)
+rw.AddRenderer(ren)
+cam = ren.GetActiveCamera()
+cam.SetFocalPoint(centre)
+cam.SetPosition(centre[0] + 1.5, centre[1] - 1.3, centre[2] + 0.8)
+cam.SetViewUp(0.0, 0.0, 1.0)
+cam.SetViewAngle(22)
+ren.ResetCameraClippingRange()
+start = time.perf_counter()
+rw.Render()
+print("smoke: %d tets drawn in %.3f s (first frame, upload included)" % (
+    mapper.GetNumberOfUploadedTets(), time.perf_counter() - start))
+grab = vtkWindowToImageFilter()
+grab.SetInput(rw)
+grab.Update()
+writer = vtkPNGWriter()
+smoke_png = os.path.join(args.output, "tornado-smoke.png")
+writer.SetFileName(smoke_png)
+writer.SetInputConnection(grab.GetOutputPort())
+writer.Write()
+print("wrote", smoke_png)

@@ -40,3 +40,13 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     TIMEOUT 300
     LABELS "FlowVolumes;Benchmark")
 endif ()
+
+# The mapper benchmark in its quick configuration (prints figures only).
+if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
+  add_test(NAME FlowVolumes.Benchmark.MapperQuick
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
+  set_tests_properties(FlowVolumes.Benchmark.MapperQuick PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${flowvolumes_python_dir}"
+    TIMEOUT 300
+    LABELS "FlowVolumes;Benchmark")
+endif ()

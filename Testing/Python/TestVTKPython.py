@@ -66,3 +66,37 @@ fv2.Update()
 if not errors or fv2.GetOutput().GetNumberOfCells() != 0:
     fail("no error for a field without vectors")
 print("OK")
+
+# The smoke mapper from plain VTK Python (needs an X server: the test command
+# runs CTest under xvfb-run).
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper
+
+fv.ComputeDensityScaleOn()
+fv.Update()
+mapper = vtkFlowVolumeMapper()
+mapper.SetInputConnection(fv.GetOutputPort())
+mapper.SetTau(20.0)
+mapper.SetSmokeColor(1.0, 0.5, 0.0)
+volume = vtkVolume()
+volume.SetMapper(mapper)
+ren = vtkRenderer()
+ren.AddVolume(volume)
+rw = vtkRenderWindow()
+rw.SetOffScreenRendering(1)
+rw.SetSize(120, 90)
+rw.AddRenderer(ren)
+if vtkFlowVolumeMapper.IsSupported(rw):
+    ren.ResetCamera()
+    rw.Render()
+    px = vtkUnsignedCharArray()
+    rw.GetPixelData(0, 0, 119, 89, 0, px, 0)
+    red = sum(1 for i in range(0, px.GetNumberOfValues(), 3) if px.GetValue(i) > 20)
+    print(mapper.GetNumberOfUploadedTets(), "tets drawn,", red, "smoke pixels")
+    if red == 0 or mapper.GetNumberOfUploadedTets() != fv.GetOutput().GetNumberOfCells():
+        fail("the mapper drew nothing")
+else:
+    print("mapper not supported by this context: skipped its check")
+print("OK (mapper)")
