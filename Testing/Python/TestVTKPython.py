@@ -100,3 +100,30 @@ if vtkFlowVolumeMapper.IsSupported(rw):
 else:
     print("mapper not supported by this context: skipped its check")
 print("OK (mapper)")
+
+# Depth peeling (ParaView's default for translucent scenes) with no
+# translucent geometry: the same image as without it (the smoke is drawn once).
+if vtkFlowVolumeMapper.IsSupported(rw):
+    def frame(peel):
+        r2 = vtkRenderer()
+        v2 = vtkVolume()
+        v2.SetMapper(mapper)
+        r2.AddVolume(v2)
+        r2.SetUseDepthPeeling(peel)
+        r2.SetUseDepthPeelingForVolumes(peel)
+        w2 = vtkRenderWindow()
+        w2.SetOffScreenRendering(1)
+        w2.SetMultiSamples(0)
+        w2.SetSize(120, 90)
+        w2.AddRenderer(r2)
+        r2.ResetCamera()
+        w2.Render()
+        p = vtkUnsignedCharArray()
+        w2.GetPixelData(0, 0, 119, 89, 0, p, 0)
+        return [p.GetValue(i) for i in range(p.GetNumberOfValues())]
+    plain, peeled = frame(0), frame(1)
+    diff = max(abs(a - b) for a, b in zip(plain, peeled))
+    print("depth peeling: max difference", diff)
+    if diff > 1 or max(plain) == 0:
+        fail("depth peeling changes the smoke (drawn twice?)")
+print("OK (depth peeling)")
