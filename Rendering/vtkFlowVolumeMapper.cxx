@@ -627,7 +627,6 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniformMatrix("MCVC", mcvc);
     prog->SetUniformMatrix("VCDC", vcdc);
     prog->SetUniformMatrix("DCVC", dcvc);
-    prog->SetUniformi("linearAlpha", 1);
   }
   else
   {

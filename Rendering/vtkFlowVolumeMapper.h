@@ -13,21 +13,22 @@
  * Compressible is on) and the layer index (StepArrayName, used by Puffs).
  *
  * Rendering: the geometry is uploaded once (and again only when the data
- * change): points as floats relative to the data's centre, 4 indices per tet
- * drawn as one lines_adjacency primitive. A geometry shader classifies each
- * tet for the current view (no CPU pass over the cells when only the camera
- * moves) and emits its back faces, which cover its projection exactly once,
- * also with the camera inside it; each fragment intersects its pixel's ray
- * with the tet's four face planes, clips the segment by the near plane and by
- * the opaque geometry's depth (copied from the depth buffer), and gets the
- * exact, perspective-correct thickness l. Because the smoke has one colour,
- * compositing is order-independent (the paper's eq. 2): nothing is sorted.
+ * change): points as floats relative to the data's centre, per tet its four
+ * outward faces and its four face planes (a texture buffer). Classification
+ * per view happens on the GPU, with no CPU pass over the cells when only the
+ * camera moves: front faces are culled, so each pixel of a tet's projection
+ * gets one fragment on its back face (also with the camera inside it), and
+ * the fragment intersects its pixel's ray with the tet's planes: the exact,
+ * perspective-correct thickness l, clipped by the near plane and by the
+ * opaque geometry's depth (blitted from the framebuffer). Because the smoke
+ * has one colour, compositing is order-independent (the paper's eq. 2):
+ * nothing is sorted.
  *
  * CompositeMode:
  *  - LINEAR_ALPHA: the paper's untextured method: alpha 1 - exp(-tau l) at
- *    the thick vertex (the thickest point of the projection), interpolated
- *    linearly to 0 at the silhouette; composited in 8 bits. Kept so its
- *    artifacts can be measured.
+ *    the thick vertex (the thickest point of the projection, found per view
+ *    in a geometry shader), interpolated linearly to 0 at the silhouette;
+ *    composited in 8 bits. Kept so its artifacts can be measured.
  *  - EXP_TEXTURE: the paper's method: alpha = 1 - exp(-tau l) per pixel from
  *    a 1D texture, composited in 8 bits (round-off accumulates with many
  *    thin layers).

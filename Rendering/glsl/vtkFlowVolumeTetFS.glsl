@@ -1,8 +1,9 @@
 //VTK::System::Dec
 //FV::Defines
 //VTK::Output::Dec
-// FlowVolumes: the exact ray segment through one tetrahedron at this pixel,
-// clipped by the near plane and by the opaque geometry's depth.
+// FlowVolumes, LinearAlpha mode (the paper's untextured method): alpha of
+// the thick vertex, 1 - exp(-tau lmax), scaled by l / lmax, where l is this
+// pixel's exact segment, clipped by the near plane and the opaque depth.
 flat in vec4 plane0;
 flat in vec4 plane1;
 flat in vec4 plane2;
@@ -63,20 +64,6 @@ void main()
   {
     discard;
   }
-  float x = tauCell * l;
-  if (mode == 2)
-  {
-    gl_FragData[0] = vec4(x, 0.0, 0.0, 1.0);
-  }
-#ifdef FV_EXP_TABLE
-  else if (mode == 1)
-  {
-    gl_FragData[0] = vec4(smokeColor, texture(expTable, x / expTableMax).r);
-  }
-#endif
-  else
-  {
-    float alpha = (1.0 - exp(-tauCell * lmaxCell)) * min(1.0, l / max(lmaxCell, 1.0e-30));
-    gl_FragData[0] = vec4(smokeColor, alpha);
-  }
+  float alpha = (1.0 - exp(-tauCell * lmaxCell)) * min(1.0, l / max(lmaxCell, 1.0e-30));
+  gl_FragData[0] = vec4(smokeColor, alpha);
 }

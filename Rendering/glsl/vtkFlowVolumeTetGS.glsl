@@ -1,9 +1,10 @@
 //VTK::System::Dec
 //FV::Defines
-// FlowVolumes: per-view classification of one tetrahedron, on the GPU.
-// Emits the back faces of the tetrahedron: they cover its projection exactly
-// once (also when the camera is inside it) and each fragment recomputes the
-// exact ray segment from the four face planes passed flat.
+// FlowVolumes, LinearAlpha mode: per-view classification of one
+// tetrahedron on the GPU. Finds the Shirley-Tuchman thick vertex (the
+// thickest ray through a projected vertex or a crossing of two projected
+// edges) and emits the tet's back faces, which cover its projection exactly
+// once (also with the camera inside it), with the four face planes flat.
 layout(lines_adjacency) in;
 layout(triangle_strip, max_vertices = 12) out;
 
@@ -21,7 +22,6 @@ uniform int puffs;
 uniform float puffPeriod;
 uniform float puffDuty;
 uniform float puffPhase;
-uniform int linearAlpha;
 
 flat out vec4 plane0;
 flat out vec4 plane1;
@@ -118,7 +118,6 @@ void main()
     P[k] = vec4(n, dot(n, a));
   }
   float lmax = 0.0;
-  if (linearAlpha == 1)
   {
     // The thick vertex of Shirley-Tuchman: the thickest ray through a
     // projected vertex or through the crossing of two projected edges.
