@@ -6,6 +6,8 @@ set(classes
 set(shader_files
   glsl/vtkFlowVolumeFaceFS.glsl
   glsl/vtkFlowVolumeFaceVS.glsl
+  glsl/vtkFlowVolumeJumpFS.glsl
+  glsl/vtkFlowVolumeJumpVS.glsl
   glsl/vtkFlowVolumeTetVS.glsl
   glsl/vtkFlowVolumeTetGS.glsl
   glsl/vtkFlowVolumeTetFS.glsl

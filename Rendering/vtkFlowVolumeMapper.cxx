@@ -3,6 +3,8 @@
 
 #include "vtkFlowVolumeFaceFS.h"
 #include "vtkFlowVolumeFaceVS.h"
+#include "vtkFlowVolumeJumpFS.h"
+#include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeResolveFS.h"
 #include "vtkFlowVolumeTetFS.h"
 #include "vtkFlowVolumeTetGS.h"
@@ -35,6 +37,7 @@
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -52,6 +55,15 @@ struct vtkFlowVolumeMapper::Internals
   vtkNew<vtkTextureObject> PlaneTexture;
   vtkNew<vtkOpenGLVertexArrayObject> FaceVAO;
   vtkShaderProgram* FaceProgram = nullptr;
+  // Exact mode: the faces where tau jumps (3 vertices each), their planes and tets.
+  vtkNew<vtkOpenGLBufferObject> JumpVertices;
+  vtkNew<vtkOpenGLBufferObject> JumpPlaneBuffer;
+  vtkNew<vtkTextureObject> JumpPlaneTexture;
+  vtkNew<vtkOpenGLBufferObject> JumpTetBuffer;
+  vtkNew<vtkTextureObject> JumpTetTexture;
+  vtkNew<vtkOpenGLVertexArrayObject> JumpVAO;
+  vtkShaderProgram* JumpProgram = nullptr;
+  vtkIdType JumpFaces = 0;
   vtkNew<vtkOpenGLBufferObject> CellBuffer;
   vtkNew<vtkTextureObject> CellTexture;
   vtkNew<vtkTextureObject> Depth;
@@ -128,6 +140,14 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.PlaneTexture->ReleaseGraphicsResources(win);
   in.FaceVAO->ReleaseGraphicsResources();
   in.FaceProgram = nullptr;
+  in.JumpVertices->ReleaseGraphicsResources();
+  in.JumpPlaneBuffer->ReleaseGraphicsResources();
+  in.JumpPlaneTexture->ReleaseGraphicsResources(win);
+  in.JumpTetBuffer->ReleaseGraphicsResources();
+  in.JumpTetTexture->ReleaseGraphicsResources(win);
+  in.JumpVAO->ReleaseGraphicsResources();
+  in.JumpProgram = nullptr;
+  in.JumpFaces = 0;
   in.CellBuffer->ReleaseGraphicsResources();
   in.CellTexture->ReleaseGraphicsResources(win);
   in.Depth->ReleaseGraphicsResources(win);
@@ -417,6 +437,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
     const vtkIdType kept = static_cast<vtkIdType>(cellOf.size());
+    ++this->NumberOfUploads;
     in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer);
     in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer);
     in.FaceIndices->Upload(faces, vtkOpenGLBufferObject::ElementArrayBuffer);
@@ -426,6 +447,93 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       static_cast<unsigned int>(4 * std::max<vtkIdType>(kept, 1)), 4, VTK_FLOAT, in.PlaneBuffer);
     in.FaceProgram = nullptr;
     in.BoundProgram = nullptr;
+
+    // Faces of the tet mesh, paired by sorting: a face of one tet is on the
+    // boundary, a face of two is interior. With uniform tau only the
+    // boundary can change the optical depth (see vtkFlowVolumeJumpVS.glsl).
+    {
+      static const int F[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+      struct Ref
+      {
+        std::array<unsigned int, 3> Key;
+        unsigned int Tet;
+        unsigned char Face;
+      };
+      std::vector<Ref> refs(static_cast<std::size_t>(4 * kept));
+      for (vtkIdType k = 0; k < kept; ++k)
+      {
+        for (int f = 0; f < 4; ++f)
+        {
+          Ref& r = refs[4 * k + f];
+          for (int j = 0; j < 3; ++j)
+          {
+            r.Key[j] = ids[4 * k + F[f][j]];
+          }
+          std::sort(r.Key.begin(), r.Key.end());
+          r.Tet = static_cast<unsigned int>(k);
+          r.Face = static_cast<unsigned char>(f);
+        }
+      }
+      std::sort(refs.begin(), refs.end(), [](const Ref& a, const Ref& b) {
+        return a.Key != b.Key ? a.Key < b.Key : a.Tet < b.Tet;
+      });
+      std::vector<float> jv, jp, jt;
+      for (std::size_t i = 0; i < refs.size();)
+      {
+        std::size_t j = i + 1;
+        while (j < refs.size() && refs[j].Key == refs[i].Key)
+        {
+          ++j;
+        }
+        const bool boundary = j - i == 1;
+        if (boundary || needCellData)
+        {
+          const Ref& r = refs[i];
+          double q[3][3];
+          for (int m = 0; m < 3; ++m)
+          {
+            input->GetPoint(ids[4 * r.Tet + F[r.Face][m]], q[m]);
+            for (int d = 0; d < 3; ++d)
+            {
+              q[m][d] -= in.Shift[d];
+              jv.push_back(static_cast<float>(q[m][d]));
+            }
+          }
+          const double u[3] = { q[1][0] - q[0][0], q[1][1] - q[0][1], q[1][2] - q[0][2] };
+          const double w2[3] = { q[2][0] - q[0][0], q[2][1] - q[0][1], q[2][2] - q[0][2] };
+          double nn[3] = { u[1] * w2[2] - u[2] * w2[1], u[2] * w2[0] - u[0] * w2[2],
+            u[0] * w2[1] - u[1] * w2[0] };
+          const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+          for (double& x : nn)
+          {
+            x /= len;
+          }
+          jp.insert(jp.end(),
+            { static_cast<float>(nn[0]), static_cast<float>(nn[1]), static_cast<float>(nn[2]),
+              static_cast<float>(nn[0] * q[0][0] + nn[1] * q[0][1] + nn[2] * q[0][2]) });
+          jt.push_back(static_cast<float>(r.Tet));
+          jt.push_back(boundary ? -1.0f : static_cast<float>(refs[i + 1].Tet));
+        }
+        i = j;
+      }
+      in.JumpFaces = static_cast<vtkIdType>(jt.size() / 2);
+      if (in.JumpFaces == 0)
+      {
+        jv.assign(9, 0.0f);
+        jp.assign(4, 0.0f);
+        jt.assign(2, -1.0f);
+      }
+      in.JumpVertices->Upload(jv, vtkOpenGLBufferObject::ArrayBuffer);
+      in.JumpPlaneBuffer->Upload(jp, vtkOpenGLBufferObject::TextureBuffer);
+      in.JumpPlaneTexture->SetContext(renWin);
+      in.JumpPlaneTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(jp.size() / 4), 4, VTK_FLOAT, in.JumpPlaneBuffer);
+      in.JumpTetBuffer->Upload(jt, vtkOpenGLBufferObject::TextureBuffer);
+      in.JumpTetTexture->SetContext(renWin);
+      in.JumpTetTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(jt.size() / 2), 2, VTK_FLOAT, in.JumpTetBuffer);
+      in.JumpProgram = nullptr;
+    }
     in.CellDataUploaded = false;
     if (needCellData)
     {
@@ -565,6 +673,24 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       in.BoundProgram = prog;
     }
   }
+  else if (this->CompositeMode == EXACT)
+  {
+    // Only the faces where tau jumps: the optical depth is a signed sum of
+    // their distances along the ray (see vtkFlowVolumeJumpVS.glsl).
+    std::string vsCode = vtkFlowVolumeJumpVS;
+    vtkShaderProgram::Substitute(vsCode, "//FV::Defines", defines);
+    prog = renWin->GetShaderCache()->ReadyShaderProgram(vsCode.c_str(), vtkFlowVolumeJumpFS, "");
+    vao = in.JumpVAO;
+    if (prog && in.JumpProgram != prog)
+    {
+      in.JumpVAO->Bind();
+      in.JumpVAO->ReleaseGraphicsResources();
+      in.JumpVAO->Bind();
+      in.JumpVAO->AddAttributeArray(
+        prog, in.JumpVertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+      in.JumpProgram = prog;
+    }
+  }
   else
   {
     // Back faces with precomputed planes: no geometry shader.
@@ -599,7 +725,8 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   ostate->vtkglDepthMask(GL_FALSE);
   GLint cullMode = GL_BACK;
   glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
-  if (linearAlpha)
+  const bool exact = this->CompositeMode == EXACT;
+  if (linearAlpha || exact)
   {
     ostate->vtkglDisable(GL_CULL_FACE);
   }
@@ -610,7 +737,6 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglCullFace(mcwcRaw->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
   }
 
-  const bool exact = this->CompositeMode == EXACT;
   prog->SetUniformf("tau", static_cast<float>(this->Tau));
   prog->SetUniformi("compressible", this->Compressible ? 1 : 0);
   prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
@@ -654,8 +780,18 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniformf("nearMC", static_cast<float>(range[0] / dl));
     prog->SetUniform3f("eyeMC", eyeMC);
     prog->SetUniform3f("viewDirMC", dirMC);
-    in.PlaneTexture->Activate();
-    prog->SetUniformi("planes", in.PlaneTexture->GetTextureUnit());
+    if (exact)
+    {
+      in.JumpPlaneTexture->Activate();
+      prog->SetUniformi("facePlanes", in.JumpPlaneTexture->GetTextureUnit());
+      in.JumpTetTexture->Activate();
+      prog->SetUniformi("faceTets", in.JumpTetTexture->GetTextureUnit());
+    }
+    else
+    {
+      in.PlaneTexture->Activate();
+      prog->SetUniformi("planes", in.PlaneTexture->GetTextureUnit());
+    }
   }
   in.Depth->Activate();
   prog->SetUniformi("opaqueDepth", in.Depth->GetTextureUnit());
@@ -692,6 +828,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       glDrawElements(GL_LINES_ADJACENCY, static_cast<GLsizei>(4 * in.Tets), GL_UNSIGNED_INT, nullptr);
       in.Indices->Release();
     }
+    else if (exact)
+    {
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * in.JumpFaces));
+    }
     else
     {
       in.FaceIndices->Bind();
@@ -706,7 +846,12 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       in.CellTexture->Deactivate();
     }
-    if (!linearAlpha)
+    if (exact)
+    {
+      in.JumpPlaneTexture->Deactivate();
+      in.JumpTetTexture->Deactivate();
+    }
+    else if (!linearAlpha)
     {
       in.PlaneTexture->Deactivate();
     }

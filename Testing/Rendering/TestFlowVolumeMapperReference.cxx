@@ -198,13 +198,34 @@ int TestFlowVolumeMapperReference(int, char*[])
     std::printf("uploads: %d before puffs, %d with puffs, %d after phase/colour/camera changes; "
                 "%d values changed\n",
       uploads, withPuffs, mapper->GetNumberOfUploads(), changed);
-    if (mapper->GetNumberOfUploads() != withPuffs || changed == 0)
+    if (uploads < 1 || mapper->GetNumberOfUploads() != withPuffs || changed == 0)
     {
       std::printf("FAILED: a phase or camera change re-uploaded, or changed nothing\n");
       rc = EXIT_FAILURE;
     }
     mapper->PuffsOff();
     mapper->SetSmokeColor(color[0], color[1], color[2]);
+    // Compressible: tau times DensityScale per tet; every interior face
+    // carries a jump of tau, and the sum still matches the exact integral.
+    mapper->CompressibleOn();
+    rw->Render();
+    vtkNew<vtkFlowVolumeRayIntegrator> cray;
+    cray->SetTau(6.0);
+    cray->SetScaleArrayName("DensityScale");
+    vtkNew<vtkDoubleArray> cdepth;
+    cray->ComputeOpticalDepth(tets, ren, cdepth);
+    vtkNew<vtkUnsignedCharArray> cref;
+    vtkFlowVolumeRayIntegrator::Composite(cdepth, color, bg, cref);
+    auto cpx = fvrtest::Pixels(rw);
+    const Stats sc = Compare(cpx, cref, cdepth, cray->GetHitCounts(), w, h);
+    std::printf("Exact, compressible, perspective: max error %d/255, mean %.3f/255\n", sc.Max,
+      sc.Mean);
+    if (sc.Max > 1)
+    {
+      std::printf("FAILED: compressible Exact differs by %d/255\n", sc.Max);
+      rc = EXIT_FAILURE;
+    }
+    mapper->CompressibleOff();
     cam->Azimuth(-10);
     cam->ParallelProjectionOn();
     ren->ResetCamera();
