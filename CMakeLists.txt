@@ -43,7 +43,8 @@ vtk_module_scan(
   ENABLE_TESTS        OFF)
 vtk_module_build(
   MODULES             ${flowvolumes_modules}
-  INSTALL_EXPORT      FlowVolumes
+  PACKAGE             FlowVolumesVTK
+  INSTALL_EXPORT      FlowVolumesVTK
   INSTALL_HEADERS     OFF
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/FlowVolumes"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"

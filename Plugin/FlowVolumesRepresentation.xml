@@ -1,0 +1,89 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="FlowVolumeRepresentation"
+      class="vtkFlowVolumeRepresentation"
+      processes="client|renderserver|dataserver"
+      base_proxygroup="representations"
+      base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation short_help="Flow volume smoke.">
+        Draws the tetrahedra of a flow volume as semi-transparent smoke of one
+        colour with FlowVolumes' mapper: unsorted projected tetrahedra, exact
+        per-pixel thickness, hidden by opaque geometry. No scalar array is needed.
+      </Documentation>
+      <DoubleVectorProperty name="SmokeColor" command="SetSmokeColor"
+        number_of_elements="3" default_values="1.0 0.6 0.2" label="Smoke Color">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>The one colour of the smoke.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Representation" value="Flow Volume"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Tau" command="SetTau" number_of_elements="1"
+        default_values="1.0" label="Smoke Opacity (tau)">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Differential opacity per unit length: a ray through a thickness l of smoke keeps exp(-tau l) of the light behind it.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CompositeMode" command="SetCompositeMode"
+        number_of_elements="1" default_values="2" label="Smoke Compositing">
+        <EnumerationDomain name="enum">
+          <Entry value="2" text="Exact"/>
+          <Entry value="1" text="ExpTexture"/>
+          <Entry value="0" text="LinearAlpha"/>
+        </EnumerationDomain>
+        <Documentation>Exact: optical depth in a float target, resolved once (no 8-bit round-off). ExpTexture and LinearAlpha: the paper's 8-bit methods (textured, untextured), kept to compare.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Compressible" command="SetCompressible"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Multiply tau by the cell array DensityScale (the filter's compressible-flow density).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Puffs" command="SetPuffs" number_of_elements="1"
+        default_values="0" label="Smoke Puffs">
+        <BooleanDomain name="bool"/>
+        <Documentation>Intermittent smoke: a tet of layer n is drawn when fract((n - phase) / period) is below the duty cycle.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PuffPeriod" command="SetPuffPeriod"
+        number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Layers from one puff to the next.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PuffDutyCycle" command="SetPuffDutyCycle"
+        number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Fraction of each period with smoke.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PuffPhase" command="SetPuffPhase"
+        number_of_elements="1" default_values="0">
+        <Documentation>Phase of the puffs at time 0, in layers.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PuffSpeed" command="SetPuffSpeed"
+        number_of_elements="1" default_values="0">
+        <Documentation>Layers the puffs advance per unit of animation time (0: still); they move with Play without re-executing the filter.</Documentation>
+      </DoubleVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="FlowVolumeRepresentation" text="Flow Volume"/>
+      <SubProxy>
+        <Proxy name="FlowVolumeRepresentation" proxygroup="representations"
+          proxyname="FlowVolumeRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <Property name="SmokeColor"/>
+          <Property name="Tau"/>
+          <Property name="CompositeMode"/>
+          <Property name="Compressible"/>
+          <Property name="Puffs"/>
+          <Property name="PuffPeriod"/>
+          <Property name="PuffDutyCycle"/>
+          <Property name="PuffPhase"/>
+          <Property name="PuffSpeed"/>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkFlowVolumeRepresentation.h"
+
+#include "vtkFlowVolumeMapper.h"
+
+#include <vtkInformation.h>
+#include <vtkObjectFactory.h>
+#include <vtkPVLODVolume.h>
+#include <vtkPVView.h>
+
+vtkStandardNewMacro(vtkFlowVolumeRepresentation);
+
+namespace
+{
+const char* const MapperName = "Flow Volume";
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeRepresentation::vtkFlowVolumeRepresentation()
+  : FlowMapper(vtkFlowVolumeMapper::New())
+{
+  this->FlowMapper->SetSmokeColor(1.0, 0.6, 0.2);
+  this->FlowMapper->SetTau(1.0);
+  this->AddVolumeMapper(MapperName, this->FlowMapper);
+  this->Superclass::SetActiveVolumeMapper(MapperName);
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeRepresentation::~vtkFlowVolumeRepresentation()
+{
+  this->FlowMapper->Delete();
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumeMapper* vtkFlowVolumeRepresentation::GetFlowVolumeMapper()
+{
+  return this->FlowMapper;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetActiveVolumeMapper(const char*)
+{
+  this->Superclass::SetActiveVolumeMapper(MapperName);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  this->Actor->SetMapper(this->FlowMapper);
+}
+
+#define FV_FORWARD(name, type)                                                                     \
+  void vtkFlowVolumeRepresentation::Set##name(type value)                                          \
+  {                                                                                                \
+    this->FlowMapper->Set##name(value);                                                            \
+    this->Modified();                                                                              \
+  }
+FV_FORWARD(Tau, double)
+FV_FORWARD(CompositeMode, int)
+FV_FORWARD(Compressible, int)
+FV_FORWARD(Puffs, int)
+FV_FORWARD(PuffPeriod, double)
+FV_FORWARD(PuffDutyCycle, double)
+#undef FV_FORWARD
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetSmokeColor(double r, double g, double b)
+{
+  this->FlowMapper->SetSmokeColor(r, g, b);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetPuffPhase(double phase)
+{
+  this->PuffPhase = phase;
+  this->FlowMapper->SetPuffPhase(phase);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetPuffSpeed(double speed)
+{
+  this->PuffSpeed = speed;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // The puffs blow with the animation: only a uniform changes.
+    double t = 0.0;
+    if (auto* view = vtkPVView::SafeDownCast(this->GetView()))
+    {
+      t = view->GetViewTime();
+    }
+    this->FlowMapper->SetPuffPhase(this->PuffPhase + this->PuffSpeed * t);
+  }
+  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PuffPhase: " << this->PuffPhase << "\n";
+  os << indent << "PuffSpeed: " << this->PuffSpeed << "\n";
+  os << indent << "FlowMapper:\n";
+  this->FlowMapper->PrintSelf(os, indent.GetNextIndent());
+}
