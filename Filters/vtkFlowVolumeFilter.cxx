@@ -251,6 +251,7 @@ vtkFlowVolumeFilter::vtkFlowVolumeFilter()
   : Cache(new FieldCache)
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
     vtkDataSetAttributes::VECTORS);
 }
@@ -284,12 +285,24 @@ int vtkFlowVolumeFilter::FillInputPortInformation(int port, vtkInformation* info
 }
 
 //------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkPolyData" : "vtkUnstructuredGrid");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   output->Initialize();
+  vtkPolyData* seedOutput = vtkPolyData::GetData(outputVector, 1);
+  if (seedOutput)
+  {
+    seedOutput->Initialize();
+  }
   if (!input)
   {
     vtkErrorMacro("No input field.");
@@ -378,11 +391,18 @@ int vtkFlowVolumeFilter::RequestData(
       vtkErrorMacro("NumberOfSides must be at least 3 (it is " << this->NumberOfSides << ").");
       return 0;
     }
-    const double* c = this->SeedCenter;
+    double c[3] = { this->SeedCenter[0], this->SeedCenter[1], this->SeedCenter[2] };
     if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
     {
       vtkErrorMacro("SeedCenter is not finite.");
       return 0;
+    }
+    if (this->ClampSeedToBounds)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = std::min(std::max(c[k], bounds[2 * k]), bounds[2 * k + 1]);
+      }
     }
     double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
     double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -525,6 +545,27 @@ int vtkFlowVolumeFilter::RequestData(
     }
   }
 
+  // The seed used, as polydata.
+  if (seedOutput)
+  {
+    vtkNew<vtkPoints> sp;
+    sp->SetDataTypeToDouble();
+    const vtkIdType nsp = static_cast<vtkIdType>(seed.Points.size() / 3);
+    sp->SetNumberOfPoints(nsp);
+    for (vtkIdType i = 0; i < nsp; ++i)
+    {
+      sp->SetPoint(i, &seed.Points[3 * i]);
+    }
+    vtkNew<vtkCellArray> tris;
+    for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
+    {
+      const vtkIdType tri[3] = { seed.Triangles[t], seed.Triangles[t + 1], seed.Triangles[t + 2] };
+      tris->InsertNextCell(3, tri);
+    }
+    seedOutput->SetPoints(sp);
+    seedOutput->SetPolys(tris);
+  }
+
   // Hand the buffers to VTK arrays (no copies).
   const vtkIdType nPts = out.GetNumberOfPoints();
   const vtkIdType nTets = out.GetNumberOfTets();
@@ -626,6 +667,7 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedRadius: " << this->SeedRadius << "\n";
   os << indent << "NumberOfSides: " << this->NumberOfSides << "\n";
   os << indent << "AlignSeedWithFlow: " << (this->AlignSeedWithFlow ? "On" : "Off") << "\n";
+  os << indent << "ClampSeedToBounds: " << (this->ClampSeedToBounds ? "On" : "Off") << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "Integrator: "

@@ -27,7 +27,10 @@
  * crossing, found by bisection, and are flagged; zero-volume tetrahedra are
  * dropped, inverted ones counted.
  *
- * Output (vtkUnstructuredGrid of VTK_TETRA):
+ * Output 1 is the seed actually used (a vtkPolyData of triangles: the
+ * built-in polygon turned along the flow, or the triangulated source).
+ *
+ * Output 0 (vtkUnstructuredGrid of VTK_TETRA):
  *  - point arrays: "Time" (the point's time, n TimeStep unless it stopped
  *    earlier), "StepIndex" (n of S_n), "VertexState" (0 moving, 1 left the
  *    field, 2 non-finite velocity, 3 sub-step cap), optionally "SeedPoint"
@@ -131,6 +134,18 @@ public:
    */
   vtkSetMacro(NumberOfSides, int);
   vtkGetMacro(NumberOfSides, int);
+  ///@}
+
+  ///@{
+  /**
+   * Keep the built-in polygon's centre inside the field's bounds, as the
+   * paper's cursor is: a centre outside is moved to the nearest point of
+   * the bounding box. Off: a seed outside is an error. Default: off (on in
+   * ParaView).
+   */
+  vtkSetMacro(ClampSeedToBounds, vtkTypeBool);
+  vtkGetMacro(ClampSeedToBounds, vtkTypeBool);
+  vtkBooleanMacro(ClampSeedToBounds, vtkTypeBool);
   ///@}
 
   ///@{
@@ -320,6 +335,7 @@ protected:
   ~vtkFlowVolumeFilter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SeedType = POLYGON;
@@ -328,6 +344,7 @@ protected:
   double SeedRadius = 0.1;
   int NumberOfSides = 24;
   vtkTypeBool AlignSeedWithFlow = 1;
+  vtkTypeBool ClampSeedToBounds = 0;
   double TimeStep = 0.05;
   int NumberOfSteps = 20;
   int Integrator = DORMAND_PRINCE_5;

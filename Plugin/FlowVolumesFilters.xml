@@ -78,6 +78,10 @@
         <IntRangeDomain name="range" min="3" max="512"/>
         <Documentation>Number of sides of the seed polygon, triangulated as a fan about its centre.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ClampSeedToBounds" command="SetClampSeedToBounds" number_of_elements="1" default_values="1" label="Clamp Seed To Bounds" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the seed centre inside the field's bounding box (moved to the nearest point of it), as the paper's cursor is constrained to the domain.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AlignSeedWithFlow" command="SetAlignSeedWithFlow" number_of_elements="1" default_values="1" label="Align Seed With Flow">
         <BooleanDomain name="bool"/>
         <Documentation>Turn the seed polygon normal to the flow at its centre, as the paper's cursor does.</Documentation>
@@ -165,11 +169,18 @@
       <PropertyGroup label="Seed">
         <Property name="SeedType"/>
         <Property name="Source"/>
-        <Property name="SeedCenter"/>
-        <Property name="SeedNormal"/>
         <Property name="SeedRadius"/>
         <Property name="NumberOfSides"/>
         <Property name="AlignSeedWithFlow"/>
+        <Property name="ClampSeedToBounds"/>
+      </PropertyGroup>
+      <PropertyGroup label="Seed Plane" panel_widget="InteractivePlane">
+        <Property function="Origin" name="SeedCenter"/>
+        <Property function="Normal" name="SeedNormal"/>
+        <Property function="Input" name="Input"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
       </PropertyGroup>
       <PropertyGroup label="Integration">
         <Property name="TimeStep"/>
@@ -195,8 +206,12 @@
         <Property name="ComputeSeedPoints"/>
         <Property name="NumberOfThreads"/>
       </PropertyGroup>
+      <OutputPort name="Flow Volume" index="0"/>
+      <OutputPort name="Seed" index="1"/>
       <Hints>
         <ShowInMenu category="Flow Volumes"/>
+        <RepresentationType view="RenderView" type="Flow Volume" port="0"/>
+        <RepresentationType view="RenderView" type="Wireframe" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

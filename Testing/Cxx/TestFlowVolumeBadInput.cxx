@@ -223,6 +223,32 @@ int TestFlowVolumeBadInput(int, char*[])
     // The patch starts at the cell whose far corner is NaN: x = 0.5.
     FV_CHECK(std::isfinite(b[1]) && b[1] <= 0.5 + 1e-9, "partial NaN: xmax %g", b[1]);
   }
+  // ClampSeedToBounds: the same outside centre is moved onto the field's
+  // bounding box; output 1 is the seed used.
+  {
+    vtkNew<vtkFlowVolumeFilter> fv;
+    vtkNew<fvtest::Observer> obs;
+    obs->Watch(fv);
+    fv->SetInputData(good);
+    fv->SetSeedCenter(0.5, 0.5, 5.0);
+    fv->SetSeedRadius(0.1);
+    fv->SetTimeStep(0.05);
+    fv->SetNumberOfSteps(3);
+    fv->ClampSeedToBoundsOn();
+    fv->Update();
+    vtkPolyData* used = vtkPolyData::SafeDownCast(fv->GetOutputDataObject(1));
+    double c[3] = { 0, 0, 0 };
+    if (used && used->GetNumberOfPoints() > 0)
+    {
+      used->GetPoint(0, c);
+    }
+    std::printf("clamped seed: centre %g %g %g, %lld seed triangles, %lld tets, %d errors\n", c[0],
+      c[1], c[2], used ? static_cast<long long>(used->GetNumberOfPolys()) : -1LL,
+      static_cast<long long>(fv->GetOutput()->GetNumberOfCells()), obs->Errors);
+    FV_CHECK(obs->Errors == 0 && fv->GetOutput()->GetNumberOfCells() > 0, "clamped seed: no output");
+    FV_CHECK(used && used->GetNumberOfPolys() > 0 && std::abs(c[2] - 1.0) < 1e-12,
+      "clamped seed: centre z %g", c[2]);
+  }
   // Zero velocity at the seed centre (on the axis of a rotation): a warning,
   // and the given normal is used.
   {
