@@ -28,6 +28,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
 #include <vtkPoints.h>
+#include <vtkProp3D.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
@@ -591,9 +592,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     props->InitTraversal(it);
     while (vtkProp* p = props->GetNextProp(it))
     {
+      // Only 3D geometry matters (not text, not other volumes).
       translucent = translucent ||
-        (p != vol && p->GetVisibility() && !vtkVolume::SafeDownCast(p) &&
-          p->HasTranslucentPolygonalGeometry());
+        (p != vol && p->GetVisibility() && vtkProp3D::SafeDownCast(p) &&
+          !vtkVolume::SafeDownCast(p) && p->HasTranslucentPolygonalGeometry());
     }
     if (translucent && !in.WarnedTranslucent)
     {

@@ -17,7 +17,8 @@ find_program(FLOWVOLUMES_PVPYTHON NAMES pvpython HINTS "${ParaView_PREFIX_PATH}/
 if (FLOWVOLUMES_PVPYTHON)
   add_test(NAME FlowVolumes.Python.PVPython
     COMMAND "${FLOWVOLUMES_PVPYTHON}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestPVPython.py" "$<TARGET_FILE:FlowVolumes>")
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestPVPython.py" "$<TARGET_FILE:FlowVolumes>"
+      "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline" "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(FlowVolumes.Python.PVPython PROPERTIES
     TIMEOUT 300
     LABELS "FlowVolumes;Python;ParaView")

@@ -64,3 +64,81 @@ fv.UpdatePipeline()
 if servermanager.Fetch(fv).GetNumberOfCells() == 0:
     fail("pipeline unusable after bad input")
 print("OK")
+
+# The "Flow Volume" representation: the filter's default in a render view,
+# its smoke properties, an image against a baseline, and puffs that follow
+# the view time without re-executing the filter.
+import os
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+baseline_dir, temp_dir = sys.argv[2], sys.argv[3]
+os.makedirs(temp_dir, exist_ok=True)
+fv.NumberOfSteps = 40
+fv.SeedCenter = [0.4, 0.6, 0.05]
+fv.SeedRadius = 0.04
+fv.TimeStep = 0.06
+fv.Integrator = "Dormand-Prince 5(4)"
+view = CreateView("RenderView")
+view.ViewSize = [400, 300]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.14]
+disp = Show(fv, view)
+if disp.Representation != "Flow Volume":
+    fail("default representation %s" % disp.Representation)
+seed_disp = Show(OutputPort(fv, 1), view)
+if seed_disp.Representation != "Wireframe":
+    fail("seed output representation %s" % seed_disp.Representation)
+seed = servermanager.Fetch(fv, None, 1) if False else fv.GetClientSideObject().GetOutputDataObject(1)
+if seed.GetNumberOfPolys() == 0:
+    fail("the seed output is empty")
+for name in ("SmokeColor", "Tau", "CompositeMode", "Compressible", "Puffs", "PuffPeriod",
+             "PuffDutyCycle", "PuffPhase", "PuffSpeed"):
+    if disp.GetProperty(name) is None:
+        fail("representation property %s missing" % name)
+disp.SmokeColor = [1.0, 0.55, 0.15]
+disp.Tau = 12.0
+view.CameraPosition = [1.0, -0.2, 0.7]
+view.CameraFocalPoint = [0.6, 0.65, 0.06]
+view.CameraViewUp = [0, 0, 1]
+view.ResetCamera(False)
+
+
+def compare(name):
+    png = os.path.join(temp_dir, name + ".png")
+    SaveScreenshot(png, view, ImageResolution=[400, 300])
+    t = vtkTesting()
+    for a in ("-V", os.path.join(baseline_dir, name + ".png"), "-T", temp_dir):
+        t.AddArgument(a)
+    r = vtkPNGReader()
+    r.SetFileName(png)
+    r.Update()
+    return t.RegressionTest(r, 0.05)
+
+
+if compare("TestPVPythonFlowVolume") != vtkTesting.PASSED:
+    fail("the Flow Volume representation differs from its baseline")
+
+producer = fv.GetClientSideObject()
+before = producer.GetOutputDataObject(0).GetMTime()
+disp.Puffs = 1
+disp.PuffPeriod = 8
+disp.PuffSpeed = 4.0
+view.ViewTime = 0.0
+png0 = os.path.join(temp_dir, "puffs0.png")
+SaveScreenshot(png0, view, ImageResolution=[400, 300])
+view.ViewTime = 1.0
+if compare("TestPVPythonFlowVolumePuffs") != vtkTesting.PASSED:
+    fail("puffs at time 1 differ from their baseline")
+if producer.GetOutputDataObject(0).GetMTime() != before:
+    fail("the filter re-executed for a puff phase change")
+r0, r1 = vtkPNGReader(), vtkPNGReader()
+r0.SetFileName(png0)
+r1.SetFileName(os.path.join(temp_dir, "TestPVPythonFlowVolumePuffs.png"))
+r0.Update()
+r1.Update()
+a0, a1 = r0.GetOutput().GetPointData().GetScalars(), r1.GetOutput().GetPointData().GetScalars()
+if all(a0.GetValue(i) == a1.GetValue(i) for i in range(a0.GetNumberOfValues())):
+    fail("the puffs did not move with the view time")
+print("OK (representation)")
