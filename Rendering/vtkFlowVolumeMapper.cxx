@@ -56,10 +56,8 @@ struct vtkFlowVolumeMapper::Internals
   vtkNew<vtkTextureObject> PlaneTexture;
   vtkNew<vtkOpenGLVertexArrayObject> FaceVAO;
   vtkShaderProgram* FaceProgram = nullptr;
-  // Exact mode: the faces where tau jumps (3 vertices each), their planes and tets.
+  // Exact mode: the faces where tau can jump (3 vertices each) and their tets.
   vtkNew<vtkOpenGLBufferObject> JumpVertices;
-  vtkNew<vtkOpenGLBufferObject> JumpPlaneBuffer;
-  vtkNew<vtkTextureObject> JumpPlaneTexture;
   vtkNew<vtkOpenGLBufferObject> JumpTetBuffer;
   vtkNew<vtkTextureObject> JumpTetTexture;
   vtkNew<vtkOpenGLVertexArrayObject> JumpVAO;
@@ -142,8 +140,6 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   in.FaceVAO->ReleaseGraphicsResources();
   in.FaceProgram = nullptr;
   in.JumpVertices->ReleaseGraphicsResources();
-  in.JumpPlaneBuffer->ReleaseGraphicsResources();
-  in.JumpPlaneTexture->ReleaseGraphicsResources(win);
   in.JumpTetBuffer->ReleaseGraphicsResources();
   in.JumpTetTexture->ReleaseGraphicsResources(win);
   in.JumpVAO->ReleaseGraphicsResources();
@@ -478,7 +474,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       std::sort(refs.begin(), refs.end(), [](const Ref& a, const Ref& b) {
         return a.Key != b.Key ? a.Key < b.Key : a.Tet < b.Tet;
       });
-      std::vector<float> jv, jp, jt;
+      std::vector<float> jv, jt;
       for (std::size_t i = 0; i < refs.size();)
       {
         std::size_t j = i + 1;
@@ -487,9 +483,26 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
           ++j;
         }
         const bool boundary = j - i == 1;
-        if (boundary || needCellData)
+        const Ref& r = refs[i];
+        // Is the second tet across the face (the usual case) or on the same
+        // side (a fold: an inverted tet)? Decided combinatorially, from the
+        // two tets' own outward orderings of the face: the same cyclic order
+        // means the same outward normal. (A geometric side test is
+        // ill-conditioned on slivers, and a wrong answer costs 2 tau t.)
+        bool fold = false;
+        if (!boundary)
         {
-          const Ref& r = refs[i];
+          const Ref& r1 = refs[i + 1];
+          const unsigned int* f0 = &ids[4 * r.Tet];
+          const unsigned int* f1 = &ids[4 * r1.Tet];
+          const unsigned int a0 = f0[F[r.Face][0]], b0 = f0[F[r.Face][1]], c0 = f0[F[r.Face][2]];
+          const unsigned int a1 = f1[F[r1.Face][0]], b1 = f1[F[r1.Face][1]];
+          fold = (a1 == a0 && b1 == b0) || (a1 == b0 && b1 == c0) || (a1 == c0 && b1 == a0);
+        }
+        // Faces that can carry a jump: the boundary, folds (tau0 + tau1
+        // there), and, when tau varies per tet, every face.
+        if (boundary || fold || needCellData)
+        {
           double q[3][3];
           for (int m = 0; m < 3; ++m)
           {
@@ -500,20 +513,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
               jv.push_back(static_cast<float>(q[m][d]));
             }
           }
-          const double u[3] = { q[1][0] - q[0][0], q[1][1] - q[0][1], q[1][2] - q[0][2] };
-          const double w2[3] = { q[2][0] - q[0][0], q[2][1] - q[0][1], q[2][2] - q[0][2] };
-          double nn[3] = { u[1] * w2[2] - u[2] * w2[1], u[2] * w2[0] - u[0] * w2[2],
-            u[0] * w2[1] - u[1] * w2[0] };
-          const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-          for (double& x : nn)
-          {
-            x /= len;
-          }
-          jp.insert(jp.end(),
-            { static_cast<float>(nn[0]), static_cast<float>(nn[1]), static_cast<float>(nn[2]),
-              static_cast<float>(nn[0] * q[0][0] + nn[1] * q[0][1] + nn[2] * q[0][2]) });
+          const float second =
+            boundary ? 0.0f : static_cast<float>(refs[i + 1].Tet + 1) * (fold ? -1.0f : 1.0f);
           jt.push_back(static_cast<float>(r.Tet));
-          jt.push_back(boundary ? -1.0f : static_cast<float>(refs[i + 1].Tet));
+          jt.push_back(second);
         }
         i = j;
       }
@@ -521,14 +524,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       if (in.JumpFaces == 0)
       {
         jv.assign(9, 0.0f);
-        jp.assign(4, 0.0f);
-        jt.assign(2, -1.0f);
+        jt.assign(2, 0.0f);
       }
       in.JumpVertices->Upload(jv, vtkOpenGLBufferObject::ArrayBuffer);
-      in.JumpPlaneBuffer->Upload(jp, vtkOpenGLBufferObject::TextureBuffer);
-      in.JumpPlaneTexture->SetContext(renWin);
-      in.JumpPlaneTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(jp.size() / 4), 4, VTK_FLOAT, in.JumpPlaneBuffer);
       in.JumpTetBuffer->Upload(jt, vtkOpenGLBufferObject::TextureBuffer);
       in.JumpTetTexture->SetContext(renWin);
       in.JumpTetTexture->CreateTextureBuffer(
@@ -784,8 +782,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniform3f("viewDirMC", dirMC);
     if (exact)
     {
-      in.JumpPlaneTexture->Activate();
-      prog->SetUniformi("facePlanes", in.JumpPlaneTexture->GetTextureUnit());
+      prog->SetUniformi("mirrored", mcwcRaw->Determinant() < 0.0 ? 1 : 0);
       in.JumpTetTexture->Activate();
       prog->SetUniformi("faceTets", in.JumpTetTexture->GetTextureUnit());
     }
@@ -850,7 +847,6 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     if (exact)
     {
-      in.JumpPlaneTexture->Deactivate();
       in.JumpTetTexture->Deactivate();
     }
     else if (!linearAlpha)

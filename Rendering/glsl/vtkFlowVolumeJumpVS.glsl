@@ -2,14 +2,15 @@
 //FV::Defines
 // FlowVolumes, Exact mode: the optical depth of a ray is
 //   D = sum_i tau_i (t_exit,i - t_enter,i) = sum_faces (tau_front - tau_back) t_face
-// so only faces where tau jumps contribute: the flow volume's boundary when
+// (each tet adds +tau t where the ray leaves it, -tau t where it enters), so
+// only faces where tau jumps contribute: the flow volume's boundary when
 // tau is uniform, more with compressible smoke or puffs. Three vertices per
-// face, in order: face = gl_VertexID / 3. The jump is computed here, per
-// view (which side faces the eye), and a face without a jump is culled.
+// face, in order (wound outward from tet0): face = gl_VertexID / 3. A face
+// without a jump is culled here; the fragment shader signs the rest.
 in vec3 vertexMC;
 uniform mat4 MCDC;
-uniform samplerBuffer facePlanes; // per face: unit normal (from tet0 into tet1), offset
-uniform samplerBuffer faceTets;   // per face: tet0, tet1 (-1: outside), as exact floats
+uniform samplerBuffer faceTets;   // per face: tet0, and (tet1 + 1) (0: outside;
+                                  // negative: tet1 on tet0's side, a fold), as exact floats
 #ifdef FV_CELL_DATA
 uniform samplerBuffer cellData; // per tet: density scale, step index
 #endif
@@ -19,11 +20,9 @@ uniform float puffPeriod;
 uniform float puffDuty;
 uniform float puffPhase;
 uniform float tau;
-uniform int parallelProjection;
-uniform vec3 eyeMC;
-uniform vec3 viewDirMC;
 out vec3 posMC;
-flat out float jump;
+flat out float tau0; // tau of tet0, whose outward winding the face has
+flat out float tau1; // tau of tet1, negated when tet1 is on tet0's side (a fold)
 
 float tauOf(int tet)
 {
@@ -49,12 +48,17 @@ float tauOf(int tet)
 void main()
 {
   int face = gl_VertexID / 3;
-  vec4 pl = texelFetch(facePlanes, face);
-  ivec2 tets = ivec2(floor(texelFetch(faceTets, face).rg + 0.5));
-  // Viewer on the normal side (tet1's side): the ray goes from tet1 to tet0.
-  float side = parallelProjection == 1 ? -dot(pl.xyz, viewDirMC) : dot(pl.xyz, eyeMC) - pl.w;
-  float t0 = tauOf(tets.x), t1 = tauOf(tets.y);
-  jump = side > 0.0 ? t1 - t0 : t0 - t1;
+  vec2 ft = floor(texelFetch(faceTets, face).rg + 0.5);
+  int tet0 = int(ft.x);
+  int tet1 = int(abs(ft.y)) - 1;
+  bool folded = ft.y < 0.0;
+  // Which way the ray crosses is left to the rasterizer (gl_FrontFacing in
+  // the fragment shader): a sign from the plane here would be wrong on faces
+  // seen edge-on, and a wrong sign costs 2 tau t.
+  tau0 = tauOf(tet0);
+  tau1 = (folded ? -1.0 : 1.0) * tauOf(tet1);
+  float never = tau0 - tau1; // the jump's size when the ray leaves tet0
   posMC = vertexMC;
-  gl_Position = jump == 0.0 ? vec4(2.0, 2.0, 2.0, 1.0) : MCDC * vec4(vertexMC, 1.0);
+  // No jump, nothing to add: culled.
+  gl_Position = never == 0.0 ? vec4(2.0, 2.0, 2.0, 1.0) : MCDC * vec4(vertexMC, 1.0);
 }

@@ -14,6 +14,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkMinimalStandardRandomSequence.h>
+#include <vtkPoints.h>
 
 #include <algorithm>
 #include <cmath>
@@ -228,6 +229,47 @@ int TestFlowVolumeMapperReference(int, char*[])
     mapper->CompressibleOff();
     cam->Azimuth(-10);
     cam->ParallelProjectionOn();
+    ren->ResetCamera();
+    ren->ResetCameraClippingRange();
+  }
+
+  // A folded mesh (what inverted tets make): two tets on the same side of
+  // their shared face, one given with negative orientation. Exact mode must
+  // count the overlap twice, as the per-tet integral does.
+  {
+    vtkNew<vtkUnstructuredGrid> fold;
+    vtkNew<vtkPoints> p;
+    p->SetDataTypeToDouble();
+    p->InsertNextPoint(0.45, 0.55, 0.0);
+    p->InsertNextPoint(0.75, 0.55, 0.0);
+    p->InsertNextPoint(0.6, 0.8, 0.0);
+    p->InsertNextPoint(0.6, 0.62, 0.12);
+    p->InsertNextPoint(0.62, 0.66, 0.06);
+    fold->SetPoints(p);
+    const vtkIdType a[4] = { 0, 1, 2, 3 };
+    const vtkIdType b[4] = { 1, 0, 2, 4 }; // negative orientation on purpose
+    fold->InsertNextCell(VTK_TETRA, 4, a);
+    fold->InsertNextCell(VTK_TETRA, 4, b);
+    mapper->SetInputData(fold);
+    mapper->SetCompositeModeToExact();
+    ren->ResetCamera();
+    ren->ResetCameraClippingRange();
+    rw->Render();
+    vtkNew<vtkDoubleArray> fdepth;
+    ray->ComputeOpticalDepth(fold, ren, fdepth);
+    vtkNew<vtkUnsignedCharArray> fref;
+    vtkFlowVolumeRayIntegrator::Composite(fdepth, color, bg, fref);
+    auto fpx = fvrtest::Pixels(rw);
+    const Stats sf = Compare(fpx, fref, fdepth, ray->GetHitCounts(), w, h);
+    std::printf("Exact, folded mesh: max error %d/255, mean %.3f/255 over %ld pixels (up to %d "
+                "tets per ray)\n",
+      sf.Max, sf.Mean, sf.Pixels, sf.MaxHits);
+    if (sf.Max > 1 || sf.MaxHits < 2)
+    {
+      std::printf("FAILED: folded mesh\n");
+      rc = EXIT_FAILURE;
+    }
+    mapper->SetInputData(tets);
     ren->ResetCamera();
     ren->ResetCameraClippingRange();
   }
