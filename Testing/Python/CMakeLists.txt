@@ -51,3 +51,13 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     TIMEOUT 300
     LABELS "FlowVolumes;Benchmark")
 endif ()
+
+# The interactive-loop benchmark (pvpython), quick mode: keeps the script working.
+if (FLOWVOLUMES_PVPYTHON)
+  add_test(NAME FlowVolumes.Benchmark.InteractiveQuick
+    COMMAND "${FLOWVOLUMES_PVPYTHON}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Benchmarks/bench_interactive.py" --plugin "$<TARGET_FILE:FlowVolumes>" --quick)
+  set_tests_properties(FlowVolumes.Benchmark.InteractiveQuick PROPERTIES
+    TIMEOUT 300
+    LABELS "FlowVolumes;Benchmark;ParaView")
+endif ()
