@@ -1,3 +1,4 @@
 add_subdirectory(Cxx)
 add_subdirectory(Rendering)
+add_subdirectory(GUI)
 add_subdirectory(Python)
