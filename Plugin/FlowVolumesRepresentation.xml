@@ -11,7 +11,8 @@
         per-pixel thickness, hidden by opaque geometry. No scalar array is needed.
       </Documentation>
       <DoubleVectorProperty name="SmokeColor" command="SetSmokeColor"
-        number_of_elements="3" default_values="1.0 0.6 0.2" label="Smoke Color">
+        number_of_elements="3" default_values="1.0 0.6 0.2" label="Smoke Color"
+        panel_widget="color_selector">
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
         <Documentation>The one colour of the smoke.</Documentation>
         <Hints>

@@ -6,6 +6,7 @@
 #include <vtkInformation.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVLODVolume.h>
+#include <vtkPVRenderView.h>
 #include <vtkPVView.h>
 
 vtkStandardNewMacro(vtkFlowVolumeRepresentation);
@@ -100,7 +101,15 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
     }
     this->FlowMapper->SetPuffPhase(this->PuffPhase + this->PuffSpeed * t);
   }
-  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  const int result = this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // One smoke colour composites in any order (the paper's eq. 2): in
+    // parallel, each rank draws its own tets and no redistribution is
+    // needed, unlike other volumes.
+    outInfo->Remove(vtkPVRenderView::NEED_ORDERED_COMPOSITING());
+  }
+  return result;
 }
 
 //------------------------------------------------------------------------------

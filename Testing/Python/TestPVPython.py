@@ -44,6 +44,14 @@ for name in ("VelocityEvaluations", "Splits", "FrozenVertices", "DroppedTets", "
         fail("field data %s missing" % name)
 n1 = out.GetNumberOfCells()
 
+# Changing the seed origin (what the plane widget does) re-executes.
+fv.SeedCenter = [0.36, 0.45, 0.4]
+fv.UpdatePipeline()
+moved = servermanager.Fetch(fv)
+if moved.GetNumberOfCells() == 0 or moved.GetPoints().GetBounds() == out.GetPoints().GetBounds():
+    fail("moving the seed origin did not re-execute")
+fv.SeedCenter = [0.35, 0.45, 0.4]
+
 # Changing the seed re-executes.
 fv.SeedRadius = 0.02
 fv.Integrator = "Runge-Kutta 4"
