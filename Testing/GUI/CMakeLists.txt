@@ -5,6 +5,7 @@
 find_program(FLOWVOLUMES_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin")
 if (FLOWVOLUMES_PARAVIEW)
   set(BASELINE "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUI.xml")
   file(READ "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUI.xml" gui_events)
   string(REPLACE "$BASELINE" "${BASELINE}" gui_events "${gui_events}")
   file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUI.xml" CONTENT "${gui_events}")
