@@ -61,3 +61,14 @@ if (FLOWVOLUMES_PVPYTHON)
     TIMEOUT 300
     LABELS "FlowVolumes;Benchmark;ParaView")
 endif ()
+
+# The shipped state file loads.
+if (FLOWVOLUMES_PVPYTHON)
+  add_test(NAME FlowVolumes.Python.StateFile
+    COMMAND "${FLOWVOLUMES_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
+      "${PROJECT_SOURCE_DIR}/Examples/tornado.pvsm")
+  set_tests_properties(FlowVolumes.Python.StateFile PROPERTIES
+    TIMEOUT 300
+    LABELS "FlowVolumes;Python;ParaView")
+endif ()
