@@ -37,17 +37,15 @@
       <InputProperty name="Source" command="SetSourceConnection" label="Seed Source">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
-          <Group name="filters"/>
         </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="sources" name="PlaneSource"/>
+        </ProxyListDomain>
         <Hints>
-          <Optional/>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="1"/>
         </Hints>
-        <Documentation>Polygons to use as the seed S0 when Seed Type is Source.</Documentation>
+        <Documentation>The seed surface when Seed Type is Source: a plane (a quadrilateral grid with Origin, Point1, Point2 and resolution) whose polygons are triangulated, as Stream Tracer offers point and line seeds.</Documentation>
       </InputProperty>
-
       <IntVectorProperty name="SeedType" command="SetSeedType" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Polygon"/>

@@ -60,6 +60,20 @@ out2 = servermanager.Fetch(fv)
 if out2.GetNumberOfCells() == 0 or out2.GetPoints().GetBounds() == out.GetPoints().GetBounds():
     fail("the filter did not re-execute")
 
+# A seed source from the list (a plane) instead of the built-in polygon.
+fv2 = FlowVolume(Input=src)
+fv2.SeedType = "Source"
+fv2.SeedSource.Origin = [0.35, 0.55, 0.1]
+fv2.SeedSource.Point1 = [0.45, 0.55, 0.1]
+fv2.SeedSource.Point2 = [0.35, 0.65, 0.1]
+fv2.SeedSource.XResolution = 4
+fv2.SeedSource.YResolution = 4
+fv2.NumberOfSteps = 5
+fv2.UpdatePipeline()
+if servermanager.Fetch(fv2).GetNumberOfCells() == 0:
+    fail("no flow volume from a plane seed source")
+Delete(fv2)
+
 # Bad input: a field without vectors. An error, an empty output, and the
 # pipeline still works afterwards.
 wavelet = Wavelet()
