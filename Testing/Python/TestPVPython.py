@@ -61,7 +61,7 @@ if out2.GetNumberOfCells() == 0 or out2.GetPoints().GetBounds() == out.GetPoints
     fail("the filter did not re-execute")
 
 # A seed source from the list (a plane) instead of the built-in polygon.
-fv2 = FlowVolume(Input=src)
+fv2 = FlowVolume(Input=src, Vectors=["POINTS", "Velocity"])
 fv2.SeedType = "Source"
 fv2.SeedSource.Origin = [0.35, 0.55, 0.1]
 fv2.SeedSource.Point1 = [0.45, 0.55, 0.1]
