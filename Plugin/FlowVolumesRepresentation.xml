@@ -62,6 +62,12 @@
         number_of_elements="1" default_values="0">
         <Documentation>Layers the puffs advance per unit of animation time (0: still); they move with Play without re-executing the filter.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SuspendWhileInteracting" command="SetSuspendWhileInteracting"
+        number_of_elements="1" default_values="0" label="Suspend Smoke While Interacting"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Draw no smoke while the camera or a widget moves (interactive renders), for big flow volumes; it comes back when the interaction ends.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -83,6 +89,7 @@
           <Property name="PuffDutyCycle"/>
           <Property name="PuffPhase"/>
           <Property name="PuffSpeed"/>
+          <Property name="SuspendWhileInteracting"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

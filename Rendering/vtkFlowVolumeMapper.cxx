@@ -580,6 +580,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  if (this->SuspendWhileInteracting && renWin->GetDesiredUpdateRate() > 1.0)
+  {
+    return; // interactive render: no smoke until the next still render
+  }
 
   // Translucent surfaces cannot be interleaved with the smoke: it is
   // composited after them. Say so once.
@@ -942,4 +946,6 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)") << "\n";
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
   os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";
+  os << indent << "SuspendWhileInteracting: " << (this->SuspendWhileInteracting ? "On" : "Off")
+     << "\n";
 }

@@ -127,6 +127,19 @@ public:
   vtkGetStringMacro(StepArrayName);
   ///@}
 
+  ///@{
+  /**
+   * Draw no smoke during interactive renders (the render window's
+   * DesiredUpdateRate above 1 frame/s, as VTK's interactors and ParaView set
+   * it while the camera or a widget moves), as the paper offers for faster
+   * interaction; the smoke comes back with the next still render. Default:
+   * off.
+   */
+  vtkSetMacro(SuspendWhileInteracting, vtkTypeBool);
+  vtkGetMacro(SuspendWhileInteracting, vtkTypeBool);
+  vtkBooleanMacro(SuspendWhileInteracting, vtkTypeBool);
+  ///@}
+
   /**
    * Whether the context of renWin has what the mapper needs (OpenGL 3.2:
    * geometry shaders, float render targets, texture buffers). Tests skip
@@ -165,6 +178,7 @@ protected:
   char* StepArrayName = nullptr;
   vtkIdType NumberOfUploadedTets = 0;
   int NumberOfUploads = 0;
+  vtkTypeBool SuspendWhileInteracting = 0;
 
 private:
   bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);

@@ -63,6 +63,7 @@ FV_FORWARD(Compressible, int)
 FV_FORWARD(Puffs, int)
 FV_FORWARD(PuffPeriod, double)
 FV_FORWARD(PuffDutyCycle, double)
+FV_FORWARD(SuspendWhileInteracting, int)
 #undef FV_FORWARD
 
 //------------------------------------------------------------------------------

@@ -46,6 +46,7 @@ public:
   void SetPuffs(int on);
   void SetPuffPeriod(double period);
   void SetPuffDutyCycle(double duty);
+  void SetSuspendWhileInteracting(int on);
   ///@}
 
   ///@{

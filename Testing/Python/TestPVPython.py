@@ -163,4 +163,28 @@ r1.Update()
 a0, a1 = r0.GetOutput().GetPointData().GetScalars(), r1.GetOutput().GetPointData().GetScalars()
 if all(a0.GetValue(i) == a1.GetValue(i) for i in range(a0.GetNumberOfValues())):
     fail("the puffs did not move with the view time")
+# Suspend Smoke While Interacting: no smoke in interactive renders (the
+# paper's option for faster interaction), smoke again in still renders.
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+disp.Puffs = 0
+disp.SuspendWhileInteracting = 1
+rw = view.GetRenderWindow()
+
+
+def smoke_pixels():
+    w, h = rw.GetSize()
+    px = vtkUnsignedCharArray()
+    rw.GetPixelData(0, 0, w - 1, h - 1, 0, px, 0)
+    # orange smoke, not the white seed wireframe
+    return sum(1 for i in range(0, px.GetNumberOfValues(), 3)
+               if px.GetValue(i) > 120 and px.GetValue(i + 2) < 90)
+
+
+view.InteractiveRender()
+moving = smoke_pixels()
+Render(view)
+still = smoke_pixels()
+print("smoke pixels: %d while interacting, %d still" % (moving, still))
+if moving != 0 or still == 0:
+    fail("SuspendWhileInteracting")
 print("OK (representation)")
