@@ -19,4 +19,24 @@ if (FLOWVOLUMES_PARAVIEW)
     TIMEOUT 300
     RUN_SERIAL ON
     LABELS "FlowVolumes;GUI;ParaView")
+
+  # Bad input in the GUI path: the error must reach the output, and the
+  # pipeline must go on to draw a good flow volume.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUIBadInput.xml")
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUIBadInput.xml" gui_bad_events)
+  string(REPLACE "$BASELINE" "${BASELINE}" gui_bad_events "${gui_bad_events}")
+  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUIBadInput.xml"
+    CONTENT "${gui_bad_events}")
+  add_test(NAME FlowVolumes.GUI.BadInput
+    COMMAND "${FLOWVOLUMES_PARAVIEW}" --dr
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUIBadInput.xml"
+      "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary" --exit)
+  set_tests_properties(FlowVolumes.GUI.BadInput PROPERTIES
+    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:FlowVolumes>"
+    PASS_REGULAR_EXPRESSION "the seed lies entirely outside the field"
+    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;ImageNotFound"
+    TIMEOUT 300
+    RUN_SERIAL ON
+    LABELS "FlowVolumes;GUI;ParaView")
 endif ()
