@@ -59,8 +59,8 @@
         <Documentation>Phase of the puffs at time 0, in layers.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PuffSpeed" command="SetPuffSpeed"
-        number_of_elements="1" default_values="0">
-        <Documentation>Layers the puffs advance per unit of animation time (0: still); they move with Play without re-executing the filter.</Documentation>
+        number_of_elements="1" default_values="10">
+        <Documentation>Layers the puffs advance per unit of animation time (0: still). The default moves them one period (10 layers) over ParaView's default animation (time 0 to 1), with Play, without re-executing the filter.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SuspendWhileInteracting" command="SetSuspendWhileInteracting"
         number_of_elements="1" default_values="0" label="Suspend Smoke While Interacting"
