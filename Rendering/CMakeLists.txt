@@ -11,7 +11,8 @@ set(shader_files
   glsl/vtkFlowVolumeTetVS.glsl
   glsl/vtkFlowVolumeTetGS.glsl
   glsl/vtkFlowVolumeTetFS.glsl
-  glsl/vtkFlowVolumeResolveFS.glsl)
+  glsl/vtkFlowVolumeResolveFS.glsl
+  glsl/vtkFlowVolumeTau.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (file IN LISTS shader_files)

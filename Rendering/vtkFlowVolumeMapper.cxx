@@ -6,6 +6,7 @@
 #include "vtkFlowVolumeJumpFS.h"
 #include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeResolveFS.h"
+#include "vtkFlowVolumeTau.h"
 #include "vtkFlowVolumeTetFS.h"
 #include "vtkFlowVolumeTetGS.h"
 #include "vtkFlowVolumeTetVS.h"
@@ -664,6 +665,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Per-view thick vertex: the geometry-shader path.
     std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
     vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
+    vtkShaderProgram::Substitute(gsCode, "//FV::Tau", vtkFlowVolumeTau);
     vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(
       vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
@@ -683,6 +685,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // their distances along the ray (see vtkFlowVolumeJumpVS.glsl).
     std::string vsCode = vtkFlowVolumeJumpVS;
     vtkShaderProgram::Substitute(vsCode, "//FV::Defines", defines);
+    vtkShaderProgram::Substitute(vsCode, "//FV::Tau", vtkFlowVolumeTau);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(vsCode.c_str(), vtkFlowVolumeJumpFS, "");
     vao = in.JumpVAO;
     if (prog && in.JumpProgram != prog)
@@ -700,6 +703,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Back faces with precomputed planes: no geometry shader.
     std::string fsCode = vtkFlowVolumeFaceFS;
     vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
+    vtkShaderProgram::Substitute(fsCode, "//FV::Tau", vtkFlowVolumeTau);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(vtkFlowVolumeFaceVS, fsCode.c_str(), "");
     vao = in.FaceVAO;
     if (prog && in.FaceProgram != prog)

@@ -1,21 +1,14 @@
 //VTK::System::Dec
 //VTK::Output::Dec
 //FV::Defines
-// FlowVolumes (fast path): from the back-face point P, march toward the eye
-// to the tet's entry plane (face planes precomputed per tet, model
-// coordinates), clipped by the near plane and the opaque depth.
+// FlowVolumes, ExpTexture mode: from the back-face point P, march toward the
+// eye to the tet's entry plane (face planes precomputed per tet, model
+// coordinates), clipped by the near plane and the opaque depth; alpha =
+// 1 - exp(-tau l) from the 1D texture.
 in vec3 posMC;
+//FV::Tau
 
 uniform samplerBuffer planes; // 4 texels per tet: outward unit normal, offset
-#ifdef FV_CELL_DATA
-uniform samplerBuffer cellData; // per tet: density scale, step index
-#endif
-uniform int compressible;
-uniform int puffs;
-uniform float puffPeriod;
-uniform float puffDuty;
-uniform float puffPhase;
-uniform float tau;
 uniform int parallelProjection;
 uniform vec3 eyeMC;
 uniform vec3 viewDirMC;
@@ -25,28 +18,14 @@ uniform mat4 MCWC;
 uniform vec2 viewportOrigin;
 uniform vec2 viewportSize;
 uniform sampler2D opaqueDepth;
-uniform int mode; // 1 exp texture, 2 exact
 uniform vec3 smokeColor;
-#ifdef FV_EXP_TABLE
 uniform sampler1D expTable;
 uniform float expTableMax;
-#endif
 
 void main()
 {
   int tet = gl_PrimitiveID >> 2;
-  float t = tau;
-#ifdef FV_CELL_DATA
-  vec2 cd = texelFetch(cellData, tet).rg;
-  if (compressible == 1)
-  {
-    t *= cd.r;
-  }
-  if (puffs == 1 && fract((cd.g - puffPhase) / puffPeriod) >= puffDuty)
-  {
-    discard;
-  }
-#endif
+  float t = fvTauOf(tet);
   if (!(t > 0.0))
   {
     discard;
@@ -79,15 +58,5 @@ void main()
     discard;
   }
   l *= length((MCWC * vec4(dir, 0.0)).xyz); // model to world length
-  float x = t * l;
-  if (mode == 2)
-  {
-    gl_FragData[0] = vec4(x, 0.0, 0.0, 1.0);
-  }
-#ifdef FV_EXP_TABLE
-  else
-  {
-    gl_FragData[0] = vec4(smokeColor, texture(expTable, x / expTableMax).r);
-  }
-#endif
+  gl_FragData[0] = vec4(smokeColor, texture(expTable, t * l / expTableMax).r);
 }

@@ -11,39 +11,11 @@ in vec3 vertexMC;
 uniform mat4 MCDC;
 uniform samplerBuffer faceTets;   // per face: tet0, and (tet1 + 1) (0: outside;
                                   // negative: tet1 on tet0's side, a fold), as exact floats
-#ifdef FV_CELL_DATA
-uniform samplerBuffer cellData; // per tet: density scale, step index
-#endif
-uniform int compressible;
-uniform int puffs;
-uniform float puffPeriod;
-uniform float puffDuty;
-uniform float puffPhase;
-uniform float tau;
 out vec3 posMC;
 flat out float tau0; // tau of tet0, whose outward winding the face has
 flat out float tau1; // tau of tet1, negated when tet1 is on tet0's side (a fold)
 
-float tauOf(int tet)
-{
-  if (tet < 0)
-  {
-    return 0.0;
-  }
-  float t = tau;
-#ifdef FV_CELL_DATA
-  vec2 cd = texelFetch(cellData, tet).rg;
-  if (compressible == 1)
-  {
-    t *= cd.r;
-  }
-  if (puffs == 1 && fract((cd.g - puffPhase) / puffPeriod) >= puffDuty)
-  {
-    t = 0.0;
-  }
-#endif
-  return t;
-}
+//FV::Tau
 
 void main()
 {
@@ -55,8 +27,8 @@ void main()
   // Which way the ray crosses is left to the rasterizer (gl_FrontFacing in
   // the fragment shader): a sign from the plane here would be wrong on faces
   // seen edge-on, and a wrong sign costs 2 tau t.
-  tau0 = tauOf(tet0);
-  tau1 = (folded ? -1.0 : 1.0) * tauOf(tet1);
+  tau0 = fvTauOf(tet0);
+  tau1 = (folded ? -1.0 : 1.0) * fvTauOf(tet1);
   float never = tau0 - tau1; // the jump's size when the ray leaves tet0
   posMC = vertexMC;
   // No jump, nothing to add: culled.

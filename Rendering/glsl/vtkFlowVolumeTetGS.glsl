@@ -9,19 +9,11 @@ layout(lines_adjacency) in;
 layout(triangle_strip, max_vertices = 12) out;
 
 in vec4 vertexVCVSOutput[];
+//FV::Tau
 
 uniform mat4 VCDC;
 uniform mat4 DCVC;
 uniform int parallelProjection;
-uniform float tau;
-#ifdef FV_CELL_DATA
-uniform samplerBuffer cellData; // per tet: density scale, step index
-#endif
-uniform int compressible;
-uniform int puffs;
-uniform float puffPeriod;
-uniform float puffDuty;
-uniform float puffPhase;
 
 flat out vec4 plane0;
 flat out vec4 plane1;
@@ -73,20 +65,7 @@ void main()
   {
     v[i] = vertexVCVSOutput[i].xyz / vertexVCVSOutput[i].w;
   }
-  float t = tau;
-#ifdef FV_CELL_DATA
-  {
-    vec2 cd = texelFetch(cellData, gl_PrimitiveIDIn).rg;
-    if (compressible == 1)
-    {
-      t *= cd.r;
-    }
-    if (puffs == 1 && fract((cd.g - puffPhase) / puffPeriod) >= puffDuty)
-    {
-      t = 0.0;
-    }
-  }
-#endif
+  float t = fvTauOf(gl_PrimitiveIDIn);
   if (!(t > 0.0))
   {
     return;
