@@ -7,7 +7,8 @@ set(tests
   TestFlowVolumeDataSets
   TestFlowVolumeThreads
   TestFlowVolumeBadInput
-  TestFlowVolumeRealData)
+  TestFlowVolumeRealData
+  TestFlowVolumeFuzz)
 
 set(test_sources)
 foreach (t IN LISTS tests)
