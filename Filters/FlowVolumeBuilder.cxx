@@ -213,7 +213,6 @@ private:
   void ComputeImages(const std::vector<int>& ids)
   {
     std::vector<int> tmp;
-    std::vector<Particle> saved;
     for (int id : ids)
     {
       if (!this->PHasImg1[id])

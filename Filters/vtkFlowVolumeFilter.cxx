@@ -567,7 +567,6 @@ int vtkFlowVolumeFilter::RequestData(
   }
 
   // Hand the buffers to VTK arrays (no copies).
-  const vtkIdType nPts = out.GetNumberOfPoints();
   const vtkIdType nTets = out.GetNumberOfTets();
   vtkNew<vtkPoints> points;
   points->SetData(Adopt<vtkDoubleArray>(out.Points, "Points", 3));
@@ -625,7 +624,6 @@ int vtkFlowVolumeFilter::RequestData(
     cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
     cd->SetActiveScalars("DensityScale");
   }
-  (void)nPts;
 
   const fv::BuilderCounters& n = out.Counters;
   vtkFieldData* fd = output->GetFieldData();

@@ -7,5 +7,5 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${FLOWVOLUMES_BUILD_DIR:-$root/build}
 out=${1:-$root/flowvolumes-output}
 "$root/Scripts/setup.sh"
-xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch "$root/Examples/tornado.py" \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvbatch "$root/Examples/tornado.py" \
   --plugin "$build/lib/paraview-5.11/plugins/FlowVolumes/FlowVolumes.so" --output "$out"
