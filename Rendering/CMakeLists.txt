@@ -12,7 +12,8 @@ set(shader_files
   glsl/vtkFlowVolumeTetGS.glsl
   glsl/vtkFlowVolumeTetFS.glsl
   glsl/vtkFlowVolumeResolveFS.glsl
-  glsl/vtkFlowVolumeTau.glsl)
+  glsl/vtkFlowVolumeTau.glsl
+  glsl/vtkFlowVolumeRayInTet.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (file IN LISTS shader_files)

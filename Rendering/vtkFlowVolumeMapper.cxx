@@ -6,6 +6,7 @@
 #include "vtkFlowVolumeJumpFS.h"
 #include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeResolveFS.h"
+#include "vtkFlowVolumeRayInTet.h"
 #include "vtkFlowVolumeTau.h"
 #include "vtkFlowVolumeTetFS.h"
 #include "vtkFlowVolumeTetGS.h"
@@ -666,7 +667,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
     vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
     vtkShaderProgram::Substitute(gsCode, "//FV::Tau", vtkFlowVolumeTau);
+    vtkShaderProgram::Substitute(gsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
     vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
+    vtkShaderProgram::Substitute(fsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(
       vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
     vao = in.VAO;

@@ -21,6 +21,7 @@ uniform vec3 smokeColor;
 uniform sampler1D expTable;
 uniform float expTableMax;
 #endif
+//FV::RayInTet
 
 void main()
 {
@@ -32,25 +33,11 @@ void main()
   b /= b.w;
   vec3 o = a.xyz;
   vec3 dir = normalize(b.xyz - a.xyz);
-  float tin = 0.0;
-  float tout = 3.0e38;
   vec4 P[4] = vec4[4](plane0, plane1, plane2, plane3);
-  for (int k = 0; k < 4; ++k)
+  float tin, tout;
+  if (!fvRayInTet(P, o, dir, tin, tout))
   {
-    float denom = dot(P[k].xyz, dir);
-    float num = P[k].w - dot(P[k].xyz, o);
-    if (denom > 0.0)
-    {
-      tout = min(tout, num / denom);
-    }
-    else if (denom < 0.0)
-    {
-      tin = max(tin, num / denom);
-    }
-    else if (num < 0.0)
-    {
-      discard;
-    }
+    discard;
   }
   float depth = texture(opaqueDepth, tc).r;
   if (depth < 1.0)

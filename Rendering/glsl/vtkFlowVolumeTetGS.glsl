@@ -24,29 +24,13 @@ flat out float lmaxCell;
 
 vec4 P[4];
 
+//FV::RayInTet
+
 // Length of the part of the ray o + t dir (t >= 0) inside the tetrahedron.
 float thickness(vec3 o, vec3 dir)
 {
-  float tin = 0.0;
-  float tout = 3.0e38;
-  for (int k = 0; k < 4; ++k)
-  {
-    float denom = dot(P[k].xyz, dir);
-    float num = P[k].w - dot(P[k].xyz, o);
-    if (denom > 0.0)
-    {
-      tout = min(tout, num / denom);
-    }
-    else if (denom < 0.0)
-    {
-      tin = max(tin, num / denom);
-    }
-    else if (num < 0.0)
-    {
-      return 0.0;
-    }
-  }
-  return max(0.0, tout - tin);
+  float tin, tout;
+  return fvRayInTet(P, o, dir, tin, tout) ? max(0.0, tout - tin) : 0.0;
 }
 
 float thicknessAt(vec2 ndc)
