@@ -77,6 +77,20 @@ Stats Compare(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkDoubleArray* 
   s.Mean = sum / std::max(1L, 3 * s.Pixels);
   return s;
 }
+// The exact reference for what `ren` shows of `grid`: the optical depth per
+// pixel (hit counts in `ray`) and its composited RGB image. False, with a
+// message, when the integrator refuses the grid.
+bool ExactImage(vtkFlowVolumeRayIntegrator* ray, vtkUnstructuredGrid* grid, vtkRenderer* ren,
+  const double color[3], const double bg[3], vtkDoubleArray* depth, vtkUnsignedCharArray* image)
+{
+  if (!ray->ComputeOpticalDepth(grid, ren, depth))
+  {
+    std::printf("FAILED: the reference refused the grid\n");
+    return false;
+  }
+  vtkFlowVolumeRayIntegrator::Composite(depth, color, bg, image);
+  return true;
+}
 }
 
 int TestFlowVolumeMapperReference(int, char*[])
@@ -116,13 +130,11 @@ int TestFlowVolumeMapperReference(int, char*[])
   ray->SetTau(6.0);
   vtkNew<vtkDoubleArray> depth;
   rw->Render();
-  if (!ray->ComputeOpticalDepth(tets, ren, depth))
+  vtkNew<vtkUnsignedCharArray> reference;
+  if (!ExactImage(ray, tets, ren, color, bg, depth, reference))
   {
-    std::printf("FAILED: reference refused the grid\n");
     return EXIT_FAILURE;
   }
-  vtkNew<vtkUnsignedCharArray> reference;
-  vtkFlowVolumeRayIntegrator::Composite(depth, color, bg, reference);
   double dmax = 0.0;
   for (vtkIdType i = 0; i < depth->GetNumberOfTuples(); ++i)
   {
@@ -135,8 +147,7 @@ int TestFlowVolumeMapperReference(int, char*[])
   {
     mapper->SetCompositeMode(mode);
     rw->Render();
-    auto px = fvrtest::Pixels(rw);
-    s[mode] = Compare(px, reference, depth, ray->GetHitCounts(), w, h);
+    s[mode] = Compare(fvrtest::Pixels(rw), reference, depth, ray->GetHitCounts(), w, h);
     std::printf("%s against the exact ray integral (%d tets, max optical depth %.3g): max error "
                 "%d/255, mean %.3f/255 over %ld pixels; up to %d tets per ray, (error - 1) / tets "
                 "<= %.3f\n",
@@ -168,11 +179,12 @@ int TestFlowVolumeMapperReference(int, char*[])
     mapper->SetCompositeModeToExact();
     rw->Render();
     vtkNew<vtkDoubleArray> pdepth;
-    ray->ComputeOpticalDepth(tets, ren, pdepth);
     vtkNew<vtkUnsignedCharArray> pref;
-    vtkFlowVolumeRayIntegrator::Composite(pdepth, color, bg, pref);
-    auto px = fvrtest::Pixels(rw);
-    const Stats sp = Compare(px, pref, pdepth, ray->GetHitCounts(), w, h);
+    if (!ExactImage(ray, tets, ren, color, bg, pdepth, pref))
+    {
+      return EXIT_FAILURE;
+    }
+    const Stats sp = Compare(fvrtest::Pixels(rw), pref, pdepth, ray->GetHitCounts(), w, h);
     std::printf("Exact, perspective: max error %d/255, mean %.3f/255 over %ld pixels\n", sp.Max,
       sp.Mean, sp.Pixels);
     if (sp.Max > 1)
@@ -214,11 +226,12 @@ int TestFlowVolumeMapperReference(int, char*[])
     cray->SetTau(6.0);
     cray->SetScaleArrayName("DensityScale");
     vtkNew<vtkDoubleArray> cdepth;
-    cray->ComputeOpticalDepth(tets, ren, cdepth);
     vtkNew<vtkUnsignedCharArray> cref;
-    vtkFlowVolumeRayIntegrator::Composite(cdepth, color, bg, cref);
-    auto cpx = fvrtest::Pixels(rw);
-    const Stats sc = Compare(cpx, cref, cdepth, cray->GetHitCounts(), w, h);
+    if (!ExactImage(cray, tets, ren, color, bg, cdepth, cref))
+    {
+      return EXIT_FAILURE;
+    }
+    const Stats sc = Compare(fvrtest::Pixels(rw), cref, cdepth, cray->GetHitCounts(), w, h);
     std::printf("Exact, compressible, perspective: max error %d/255, mean %.3f/255\n", sc.Max,
       sc.Mean);
     if (sc.Max > 1)
@@ -256,11 +269,12 @@ int TestFlowVolumeMapperReference(int, char*[])
     ren->ResetCameraClippingRange();
     rw->Render();
     vtkNew<vtkDoubleArray> fdepth;
-    ray->ComputeOpticalDepth(fold, ren, fdepth);
     vtkNew<vtkUnsignedCharArray> fref;
-    vtkFlowVolumeRayIntegrator::Composite(fdepth, color, bg, fref);
-    auto fpx = fvrtest::Pixels(rw);
-    const Stats sf = Compare(fpx, fref, fdepth, ray->GetHitCounts(), w, h);
+    if (!ExactImage(ray, fold, ren, color, bg, fdepth, fref))
+    {
+      return EXIT_FAILURE;
+    }
+    const Stats sf = Compare(fvrtest::Pixels(rw), fref, fdepth, ray->GetHitCounts(), w, h);
     std::printf("Exact, folded mesh: max error %d/255, mean %.3f/255 over %ld pixels (up to %d "
                 "tets per ray)\n",
       sf.Max, sf.Mean, sf.Pixels, sf.MaxHits);
