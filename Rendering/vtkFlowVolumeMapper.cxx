@@ -93,6 +93,22 @@ namespace
 {
 constexpr float ExpTableMax = 16.0f;
 constexpr int ExpTableSize = 4096;
+
+// Sets `buffer` up as the vertexMC attribute of `vao` for `prog`, once per
+// program (`bound` remembers the program the VAO was set up for).
+void BindVertices(vtkOpenGLVertexArrayObject* vao, vtkOpenGLBufferObject* buffer,
+  vtkShaderProgram* prog, vtkShaderProgram*& bound)
+{
+  if (!prog || bound == prog)
+  {
+    return;
+  }
+  vao->Bind();
+  vao->ReleaseGraphicsResources();
+  vao->Bind();
+  vao->AddAttributeArray(prog, buffer, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  bound = prog;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -673,14 +689,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog = renWin->GetShaderCache()->ReadyShaderProgram(
       vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
     vao = in.VAO;
-    if (prog && in.BoundProgram != prog)
-    {
-      in.VAO->Bind();
-      in.VAO->ReleaseGraphicsResources();
-      in.VAO->Bind();
-      in.VAO->AddAttributeArray(prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-      in.BoundProgram = prog;
-    }
+    BindVertices(in.VAO, in.Points, prog, in.BoundProgram);
   }
   else if (this->CompositeMode == EXACT)
   {
@@ -691,15 +700,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkShaderProgram::Substitute(vsCode, "//FV::Tau", vtkFlowVolumeTau);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(vsCode.c_str(), vtkFlowVolumeJumpFS, "");
     vao = in.JumpVAO;
-    if (prog && in.JumpProgram != prog)
-    {
-      in.JumpVAO->Bind();
-      in.JumpVAO->ReleaseGraphicsResources();
-      in.JumpVAO->Bind();
-      in.JumpVAO->AddAttributeArray(
-        prog, in.JumpVertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-      in.JumpProgram = prog;
-    }
+    BindVertices(in.JumpVAO, in.JumpVertices, prog, in.JumpProgram);
   }
   else
   {
@@ -709,15 +710,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkShaderProgram::Substitute(fsCode, "//FV::Tau", vtkFlowVolumeTau);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(vtkFlowVolumeFaceVS, fsCode.c_str(), "");
     vao = in.FaceVAO;
-    if (prog && in.FaceProgram != prog)
-    {
-      in.FaceVAO->Bind();
-      in.FaceVAO->ReleaseGraphicsResources();
-      in.FaceVAO->Bind();
-      in.FaceVAO->AddAttributeArray(
-        prog, in.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-      in.FaceProgram = prog;
-    }
+    BindVertices(in.FaceVAO, in.Points, prog, in.FaceProgram);
   }
   if (!prog)
   {
