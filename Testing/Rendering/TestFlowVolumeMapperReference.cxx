@@ -91,6 +91,22 @@ bool ExactImage(vtkFlowVolumeRayIntegrator* ray, vtkUnstructuredGrid* grid, vtkR
   vtkFlowVolumeRayIntegrator::Composite(depth, color, bg, image);
   return true;
 }
+
+// The image in `rw` against the exact reference for what `ren` shows of
+// `grid` (see ExactImage).
+bool CompareWithExact(vtkRenderWindow* rw, vtkRenderer* ren, vtkFlowVolumeRayIntegrator* ray,
+  vtkUnstructuredGrid* grid, const double color[3], const double bg[3], Stats& s)
+{
+  vtkNew<vtkDoubleArray> depth;
+  vtkNew<vtkUnsignedCharArray> image;
+  if (!ExactImage(ray, grid, ren, color, bg, depth, image))
+  {
+    return false;
+  }
+  const int* size = rw->GetSize();
+  s = Compare(fvrtest::Pixels(rw), image, depth, ray->GetHitCounts(), size[0], size[1]);
+  return true;
+}
 }
 
 int TestFlowVolumeMapperReference(int, char*[])
@@ -178,13 +194,11 @@ int TestFlowVolumeMapperReference(int, char*[])
     ren->ResetCameraClippingRange();
     mapper->SetCompositeModeToExact();
     rw->Render();
-    vtkNew<vtkDoubleArray> pdepth;
-    vtkNew<vtkUnsignedCharArray> pref;
-    if (!ExactImage(ray, tets, ren, color, bg, pdepth, pref))
+    Stats sp;
+    if (!CompareWithExact(rw, ren, ray, tets, color, bg, sp))
     {
       return EXIT_FAILURE;
     }
-    const Stats sp = Compare(fvrtest::Pixels(rw), pref, pdepth, ray->GetHitCounts(), w, h);
     std::printf("Exact, perspective: max error %d/255, mean %.3f/255 over %ld pixels\n", sp.Max,
       sp.Mean, sp.Pixels);
     if (sp.Max > 1)
@@ -225,13 +239,11 @@ int TestFlowVolumeMapperReference(int, char*[])
     vtkNew<vtkFlowVolumeRayIntegrator> cray;
     cray->SetTau(6.0);
     cray->SetScaleArrayName("DensityScale");
-    vtkNew<vtkDoubleArray> cdepth;
-    vtkNew<vtkUnsignedCharArray> cref;
-    if (!ExactImage(cray, tets, ren, color, bg, cdepth, cref))
+    Stats sc;
+    if (!CompareWithExact(rw, ren, cray, tets, color, bg, sc))
     {
       return EXIT_FAILURE;
     }
-    const Stats sc = Compare(fvrtest::Pixels(rw), cref, cdepth, cray->GetHitCounts(), w, h);
     std::printf("Exact, compressible, perspective: max error %d/255, mean %.3f/255\n", sc.Max,
       sc.Mean);
     if (sc.Max > 1)
@@ -268,13 +280,11 @@ int TestFlowVolumeMapperReference(int, char*[])
     ren->ResetCamera();
     ren->ResetCameraClippingRange();
     rw->Render();
-    vtkNew<vtkDoubleArray> fdepth;
-    vtkNew<vtkUnsignedCharArray> fref;
-    if (!ExactImage(ray, fold, ren, color, bg, fdepth, fref))
+    Stats sf;
+    if (!CompareWithExact(rw, ren, ray, fold, color, bg, sf))
     {
       return EXIT_FAILURE;
     }
-    const Stats sf = Compare(fvrtest::Pixels(rw), fref, fdepth, ray->GetHitCounts(), w, h);
     std::printf("Exact, folded mesh: max error %d/255, mean %.3f/255 over %ld pixels (up to %d "
                 "tets per ray)\n",
       sf.Max, sf.Mean, sf.Pixels, sf.MaxHits);
