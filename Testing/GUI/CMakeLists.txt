@@ -3,40 +3,35 @@
 # differences do not change paraview's exit code in 5.11, so the test also
 # fails on their messages.
 find_program(FLOWVOLUMES_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin")
-if (FLOWVOLUMES_PARAVIEW)
-  set(BASELINE "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUI.xml")
-  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUI.xml" gui_events)
-  string(REPLACE "$BASELINE" "${BASELINE}" gui_events "${gui_events}")
-  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUI.xml" CONTENT "${gui_events}")
-  add_test(NAME FlowVolumes.GUI.FlowVolume
+
+# flowvolumes_add_gui_test(<name> <recording.xml> [<pass regex>]): plays the
+# recording, with $BASELINE in it replaced by the baseline folder.
+function (flowvolumes_add_gui_test name recording)
+  set(baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/${recording}")
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/${recording}" events)
+  string(REPLACE "$BASELINE" "${baseline}" events "${events}")
+  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${recording}" CONTENT "${events}")
+  add_test(NAME "${name}"
     COMMAND "${FLOWVOLUMES_PARAVIEW}" --dr
-      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUI.xml"
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/${recording}"
       "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary" --exit)
-  set_tests_properties(FlowVolumes.GUI.FlowVolume PROPERTIES
+  set_tests_properties("${name}" PROPERTIES
     ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:FlowVolumes>"
     FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;ImageNotFound"
     TIMEOUT 300
     RUN_SERIAL ON
     LABELS "FlowVolumes;GUI;ParaView")
+  if (ARGC GREATER 2)
+    set_tests_properties("${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${ARGV2}")
+  endif ()
+endfunction ()
 
+if (FLOWVOLUMES_PARAVIEW)
+  flowvolumes_add_gui_test(FlowVolumes.GUI.FlowVolume FlowVolumeGUI.xml)
   # Bad input in the GUI path: the error must reach the output, and the
   # pipeline must go on to draw a good flow volume.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-    "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUIBadInput.xml")
-  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/FlowVolumeGUIBadInput.xml" gui_bad_events)
-  string(REPLACE "$BASELINE" "${BASELINE}" gui_bad_events "${gui_bad_events}")
-  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUIBadInput.xml"
-    CONTENT "${gui_bad_events}")
-  add_test(NAME FlowVolumes.GUI.BadInput
-    COMMAND "${FLOWVOLUMES_PARAVIEW}" --dr
-      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/FlowVolumeGUIBadInput.xml"
-      "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary" --exit)
-  set_tests_properties(FlowVolumes.GUI.BadInput PROPERTIES
-    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:FlowVolumes>"
-    PASS_REGULAR_EXPRESSION "the seed lies entirely outside the field"
-    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;ImageNotFound"
-    TIMEOUT 300
-    RUN_SERIAL ON
-    LABELS "FlowVolumes;GUI;ParaView")
+  flowvolumes_add_gui_test(FlowVolumes.GUI.BadInput FlowVolumeGUIBadInput.xml
+    "the seed lies entirely outside the field")
 endif ()
