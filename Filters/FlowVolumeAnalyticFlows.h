@@ -100,6 +100,42 @@ inline void Hill(const double p[3], double v[3], double U = 1.0, double a = 1.0)
   v[2] = uz;
 }
 
+/**
+ * The parameters of one analytic flow as a flat list, the layout of the
+ * field-data array "AnalyticFlow" that vtkAnalyticFlowSource attaches to its
+ * output: type (0 tornado, 1 rotation, 2 linear, 3 ABC, 4 Hill, 5 uniform),
+ * tornado time, omega, the 3x3 matrix (row-major), the uniform vector.
+ */
+constexpr int NumberOfParameters = 16;
+
+/// v(x) of the flow described by `params` (see NumberOfParameters).
+inline void Evaluate(const double params[NumberOfParameters], const double p[3], double v[3])
+{
+  switch (static_cast<int>(params[0]))
+  {
+    case 0:
+      Tornado(p, v, params[1]);
+      break;
+    case 1:
+      Rotation(p, v, params[2]);
+      break;
+    case 2:
+      Linear(params + 3, p, v);
+      break;
+    case 3:
+      ABC(p, v);
+      break;
+    case 4:
+      Hill(p, v);
+      break;
+    default:
+      v[0] = params[12];
+      v[1] = params[13];
+      v[2] = params[14];
+      break;
+  }
+}
+
 } // namespace flows
 } // namespace flowvolumes
 

@@ -4,6 +4,7 @@
 #include "FlowVolumeAnalyticFlows.h"
 
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -49,28 +50,20 @@ vtkAnalyticFlowSource::vtkAnalyticFlowSource()
 //------------------------------------------------------------------------------
 void vtkAnalyticFlowSource::Evaluate(const double x[3], double v[3]) const
 {
-  namespace f = flowvolumes::flows;
-  switch (this->FlowType)
-  {
-    case TORNADO:
-      f::Tornado(x, v, this->TornadoTime);
-      break;
-    case ROTATION:
-      f::Rotation(x, v, this->Omega);
-      break;
-    case LINEAR:
-      f::Linear(this->Matrix, x, v);
-      break;
-    case ABC:
-      f::ABC(x, v);
-      break;
-    case HILL:
-      f::Hill(x, v);
-      break;
-    default:
-      std::copy(this->UniformVector, this->UniformVector + 3, v);
-      break;
-  }
+  double params[flowvolumes::flows::NumberOfParameters];
+  this->GetParameters(params);
+  flowvolumes::flows::Evaluate(params, x, v);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnalyticFlowSource::GetParameters(double params[16]) const
+{
+  params[0] = this->FlowType;
+  params[1] = this->TornadoTime;
+  params[2] = this->Omega;
+  std::copy(this->Matrix, this->Matrix + 9, params + 3);
+  std::copy(this->UniformVector, this->UniformVector + 3, params + 12);
+  params[15] = 0.0;
 }
 
 //------------------------------------------------------------------------------
@@ -112,6 +105,8 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   speed->SetName("Speed");
   speed->SetNumberOfTuples(n);
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
+  double params[flowvolumes::flows::NumberOfParameters];
+  this->GetParameters(params);
   double* v = vel->GetPointer(0);
   double* s = speed->GetPointer(0);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
@@ -121,13 +116,20 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
         ext[2] + static_cast<int>((id / nx) % ny), ext[4] + static_cast<int>(id / (nx * ny)) };
       double x[3];
       img->TransformIndexToPhysicalPoint(ijk, x);
-      this->Evaluate(x, v + 3 * id);
+      flowvolumes::flows::Evaluate(params, x, v + 3 * id);
       s[id] = std::sqrt(v[3 * id] * v[3 * id] + v[3 * id + 1] * v[3 * id + 1] +
         v[3 * id + 2] * v[3 * id + 2]);
     }
   });
   img->GetPointData()->SetVectors(vel);
   img->GetPointData()->AddArray(speed);
+  // The closed form travels with the samples (vtkFlowVolumeFilter's
+  // UseAnalyticField evaluates it instead of interpolating).
+  vtkNew<vtkDoubleArray> flow;
+  flow->SetName("AnalyticFlow");
+  flow->SetNumberOfTuples(flowvolumes::flows::NumberOfParameters);
+  std::copy(params, params + flowvolumes::flows::NumberOfParameters, flow->GetPointer(0));
+  img->GetFieldData()->AddArray(flow);
 }
 
 //------------------------------------------------------------------------------

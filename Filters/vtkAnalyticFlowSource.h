@@ -116,6 +116,12 @@ public:
    */
   void Evaluate(const double x[3], double v[3]) const;
 
+  /**
+   * The current flow as 16 numbers (type, tornado time, omega, matrix,
+   * uniform vector, 0): the field-data array "AnalyticFlow" of the output.
+   */
+  void GetParameters(double params[16]) const;
+
 protected:
   vtkAnalyticFlowSource();
   ~vtkAnalyticFlowSource() override = default;

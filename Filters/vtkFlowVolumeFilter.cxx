@@ -2,6 +2,7 @@
 #include "vtkFlowVolumeFilter.h"
 
 #include "FlowVolumeBuilder.h"
+#include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeDataSetField.h"
 
 #include <vtkCellArray.h>
@@ -15,6 +16,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -31,6 +33,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -241,7 +244,47 @@ struct vtkFlowVolumeFilter::FieldCache
   vtkDataObject* Input = nullptr;
   vtkMTimeType InputTime = 0;
   vtkMTimeType FilterTime = 0; // the array selection lives in the filter's MTime
+  bool Analytic = false;
 };
+
+namespace
+{
+/// The closed form carried by vtkAnalyticFlowSource's output (field-data
+/// array "AnalyticFlow"), defined inside the image's bounds; nullptr (and why)
+/// when the input does not carry one.
+std::unique_ptr<fv::Field> MakeAnalyticField(
+  vtkDataObject* input, fv::DataSetFieldInfo& info, std::string& error)
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(input);
+  vtkDataArray* flow = image && image->GetFieldData()
+    ? image->GetFieldData()->GetArray("AnalyticFlow")
+    : nullptr;
+  if (!flow || flow->GetNumberOfComponents() != 1 ||
+    flow->GetNumberOfTuples() != fv::flows::NumberOfParameters)
+  {
+    error = "UseAnalyticField needs the output of vtkAnalyticFlowSource (image data with the "
+            "field-data array 'AnalyticFlow')";
+    return nullptr;
+  }
+  std::array<double, fv::flows::NumberOfParameters> params;
+  for (int i = 0; i < fv::flows::NumberOfParameters; ++i)
+  {
+    params[i] = flow->GetComponent(i, 0);
+    if (!std::isfinite(params[i]))
+    {
+      error = "the 'AnalyticFlow' parameters are not finite";
+      return nullptr;
+    }
+  }
+  info = fv::DataSetFieldInfo();
+  info.Blocks = 1;
+  info.Vectors = 1;
+  info.ArrayName = "AnalyticFlow";
+  return std::make_unique<fv::FunctionField>(
+    [params](const double x[3], double v[3]) { fv::flows::Evaluate(params.data(), x, v); },
+    image->GetBounds());
+}
+}
 
 //------------------------------------------------------------------------------
 vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
@@ -324,13 +367,16 @@ int vtkFlowVolumeFilter::RequestData(
   FieldCache& cache = *this->Cache;
   vtkMTimeType inputTime = input->GetMTime();
   if (!cache.Field || cache.Input != input || cache.InputTime != inputTime ||
-    cache.FilterTime != this->GetInputArrayInformation(0)->GetMTime())
+    cache.FilterTime != this->GetInputArrayInformation(0)->GetMTime() ||
+    cache.Analytic != (this->UseAnalyticField != 0))
   {
     cache.Field.reset();
     auto select = [this](vtkDataSet* ds, int& association) {
       return this->GetInputArrayToProcess(0, ds, association);
     };
-    cache.Field = fv::MakeDataSetField(input, select, cache.Info, error);
+    cache.Analytic = this->UseAnalyticField != 0;
+    cache.Field = cache.Analytic ? MakeAnalyticField(input, cache.Info, error)
+                                 : fv::MakeDataSetField(input, select, cache.Info, error);
     cache.Input = input;
     cache.InputTime = inputTime;
     cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
@@ -686,4 +732,5 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeVolume: " << (this->ComputeVolume ? "On" : "Off") << "\n";
   os << indent << "ComputeSeedPoints: " << (this->ComputeSeedPoints ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "UseAnalyticField: " << (this->UseAnalyticField ? "On" : "Off") << "\n";
 }

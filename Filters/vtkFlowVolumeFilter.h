@@ -330,6 +330,18 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Evaluate the closed form of a vtkAnalyticFlowSource output (its
+   * field-data array "AnalyticFlow") instead of interpolating its samples,
+   * inside the same bounds: integration error without sampling error, for
+   * accuracy studies. Any other input is an error. Default: off.
+   */
+  vtkSetMacro(UseAnalyticField, vtkTypeBool);
+  vtkGetMacro(UseAnalyticField, vtkTypeBool);
+  vtkBooleanMacro(UseAnalyticField, vtkTypeBool);
+  ///@}
+
 protected:
   vtkFlowVolumeFilter();
   ~vtkFlowVolumeFilter() override;
@@ -363,6 +375,7 @@ protected:
   vtkTypeBool ComputeVolume = 1;
   vtkTypeBool ComputeSeedPoints = 0;
   int NumberOfThreads = 0;
+  vtkTypeBool UseAnalyticField = 0;
 
 private:
   // The sampler of the field (locator, array views) is kept between runs and

@@ -163,6 +163,10 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Threads for the integration: 0 all cores, 1 serial. With VTK's Sequential SMP backend the filter uses STDThread unless VTK_SMP_BACKEND_IN_USE is set.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UseAnalyticField" command="SetUseAnalyticField" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>For accuracy studies: when the input is an Analytic Flow, evaluate its closed form instead of interpolating its samples (integration error without sampling error). Any other input is an error.</Documentation>
+      </IntVectorProperty>
 
       <PropertyGroup label="Seed">
         <Property name="SeedType"/>
@@ -203,6 +207,7 @@
         <Property name="ComputeVolume"/>
         <Property name="ComputeSeedPoints"/>
         <Property name="NumberOfThreads"/>
+        <Property name="UseAnalyticField"/>
       </PropertyGroup>
       <OutputPort name="Flow Volume" index="0"/>
       <OutputPort name="Seed" index="1"/>

@@ -33,6 +33,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.MapperQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
+  # The work-precision report, smoke configuration: every section runs and its
+  # exact-answer checks (convergence, errors against closed forms) must hold.
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/work_precision.py" --smoke
+    --output "${CMAKE_CURRENT_BINARY_DIR}/work-precision-smoke")
 endif ()
 
 find_program(FLOWVOLUMES_PVPYTHON NAMES pvpython HINTS "${ParaView_PREFIX_PATH}/bin")
