@@ -117,18 +117,102 @@ def _rk4(f, x, t, m):
     return y
 
 
+def _march(f, x, times, h, m_scale):
+    """Positions of x (k x 3, starting at t = 0) at each of the sorted times,
+    classic RK4 with about m_scale steps per h."""
+    out = np.empty((len(times), len(x), 3))
+    y, t0 = x.copy(), 0.0
+    for j, t1 in enumerate(times):
+        if t1 > t0:
+            m = max(1, int(math.ceil((t1 - t0) / h))) * m_scale
+            y = _rk4(f, y, np.full(len(y), t1 - t0), m)
+        out[j] = y
+        t0 = t1
+    return out
+
+
 def reference(f, x, t, h=2e-3):
     """phi_t(x) for the velocity f by classic RK4 with steps of about h, at h
     and h/2, Richardson-extrapolated. Returns (positions, estimated error of
-    the positions: max over points of |y_h/2 - y_h| / 15)."""
-    m = max(1, int(math.ceil(np.max(t) / h)))
-    y1 = _rk4(f, x, t, m)
-    y2 = _rk4(f, x, t, 2 * m)
+    the positions: max over points of |y_h/2 - y_h| / 15). Points sharing a
+    start point are integrated once through all their times."""
+    t = np.asarray(t, dtype=float)
+    if len(t) == 0:
+        return x.copy(), 0.0
+    starts, which = np.unique(x, axis=0, return_inverse=True)
+    times, when = np.unique(t, return_inverse=True)
+    which = which.reshape(-1)
+    if len(times) > 256:  # many distinct times: integrate every point alone
+        m = max(1, int(math.ceil(np.max(t) / h)))
+        y1 = _rk4(f, x, t, m)
+        y2 = _rk4(f, x, t, 2 * m)
+    else:
+        y1 = _march(f, starts, times, h, 1)[when, which]
+        y2 = _march(f, starts, times, h, 2)[when, which]
     est = np.linalg.norm(y2 - y1, axis=1) / 15.0
-    return y2 + (y2 - y1) / 15.0, float(est.max()) if len(est) else 0.0
+    return y2 + (y2 - y1) / 15.0, float(est.max())
 
 
 def tet_volumes(points, tets):
     a = points[tets[:, 0]]
     return np.einsum("ij,ij->i", np.cross(points[tets[:, 1]] - a, points[tets[:, 2]] - a),
                      points[tets[:, 3]] - a) / 6.0
+
+
+def surface_distance(images, lo, h, p, uv, iterations=10):
+    """Distance from points p (m x 3) to a surface given by the images
+    (n x n x 3) of a square grid of pre-images (lower corner lo, spacing h
+    in the pre-image plane's coordinates uv). uv (m x 2): starting pre-image
+    coordinates. Gauss-Newton on the bilinear patches, moving across cells.
+    Returns the distances, the pre-images of the nearest points and the
+    surface tangents there (d/du, d/dv of the images)."""
+    n = images.shape[0]
+    uv = np.array(uv, dtype=float)
+    for _ in range(iterations + 1):
+        g = (uv - lo) / h
+        ij = np.clip(np.floor(g).astype(np.int64), 0, n - 2)
+        a = (g[:, 0] - ij[:, 0])[:, None]
+        b = (g[:, 1] - ij[:, 1])[:, None]
+        x00 = images[ij[:, 0], ij[:, 1]]
+        x10 = images[ij[:, 0] + 1, ij[:, 1]]
+        x01 = images[ij[:, 0], ij[:, 1] + 1]
+        x11 = images[ij[:, 0] + 1, ij[:, 1] + 1]
+        x = (1 - a) * (1 - b) * x00 + a * (1 - b) * x10 + (1 - a) * b * x01 + a * b * x11
+        da = ((1 - b) * (x10 - x00) + b * (x11 - x01)) / h
+        db = ((1 - a) * (x01 - x00) + a * (x11 - x10)) / h
+        r = p - x
+        jtj = np.stack([np.einsum("ij,ij->i", da, da), np.einsum("ij,ij->i", da, db),
+                        np.einsum("ij,ij->i", db, db)], axis=1)
+        jtr = np.stack([np.einsum("ij,ij->i", da, r), np.einsum("ij,ij->i", db, r)], axis=1)
+        det = jtj[:, 0] * jtj[:, 2] - jtj[:, 1] ** 2
+        det = np.where(np.abs(det) > 1e-300, det, 1e-300)
+        du = (jtj[:, 2] * jtr[:, 0] - jtj[:, 1] * jtr[:, 1]) / det
+        dv = (jtj[:, 0] * jtr[:, 1] - jtj[:, 1] * jtr[:, 0]) / det
+        # Stay within one cell per iteration.
+        du = np.clip(du, -h, h)
+        dv = np.clip(dv, -h, h)
+        uv = uv + np.stack([du, dv], axis=1)
+    return np.linalg.norm(r, axis=1), uv, da, db
+
+
+def gauss_newton_step(p, y, da, db):
+    """The pre-image correction (du, dv) that moves the image y towards p
+    along the surface (tangents da, db)."""
+    r = p - y
+    a11 = np.einsum("ij,ij->i", da, da)
+    a12 = np.einsum("ij,ij->i", da, db)
+    a22 = np.einsum("ij,ij->i", db, db)
+    b1 = np.einsum("ij,ij->i", da, r)
+    b2 = np.einsum("ij,ij->i", db, r)
+    det = a11 * a22 - a12 ** 2
+    det = np.where(np.abs(det) > 1e-300, det, 1e-300)
+    return np.stack([(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det], axis=1)
+
+
+def plane_basis(normal):
+    n = np.asarray(normal, dtype=float)
+    n = n / np.linalg.norm(n)
+    a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = np.cross(n, a)
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(n, e1)

@@ -65,6 +65,55 @@ fv2.SetInputData(img)
 fv2.Update()
 if not errors or fv2.GetOutput().GetNumberOfCells() != 0:
     fail("no error for a field without vectors")
+
+# UseAnalyticField: the closed form of an Analytic Flow instead of its samples.
+# ABC on 8^3 samples has a large interpolation error, so the outputs differ,
+# and the closed-form S_1 matches a Taylor step of the source's own Evaluate.
+abc = vtkAnalyticFlowSource()
+abc.SetFlowTypeToABC()
+abc.SetModelBounds(-4, 4, -4, 4, -4, 4)
+abc.SetDimensions(8, 8, 8)
+params = [0.0] * 16
+abc.GetParameters(params)
+if params[0] != vtkAnalyticFlowSource.ABC:
+    fail("GetParameters: type %r" % params[0])
+fa = vtkFlowVolumeFilter()
+fa.SetInputConnection(abc.GetOutputPort())
+fa.SetSeedCenter(0.1, 0.2, 0.3)
+fa.SetSeedRadius(0.2)
+fa.SetTimeStep(1e-3)
+fa.SetNumberOfSteps(1)
+fa.SetRefinement(0)
+fa.SetComputeSeedPoints(1)
+worst = {}
+for analytic in (1, 0):
+    fa.SetUseAnalyticField(analytic)
+    fa.Update()
+    o = fa.GetOutput()
+    step = o.GetPointData().GetArray("StepIndex")
+    seed = o.GetPointData().GetArray("SeedPoint")
+    v = [0.0, 0.0, 0.0]
+    err = 0.0
+    for i in range(o.GetNumberOfPoints()):
+        if step.GetValue(i) == 1:
+            x0 = seed.GetTuple3(i)
+            abc.Evaluate(x0, v)
+            err = max(err, max(abs(o.GetPoint(i)[k] - (x0[k] + 1e-3 * v[k])) for k in range(3)))
+    worst[analytic] = err
+print("S_1 against x0 + v dt: closed form %.2e, sampled %.2e" % (worst[1], worst[0]))
+if not worst[1] < 1e-5:  # O(dt^2 |grad v| |v|), about 1e-5
+    fail("UseAnalyticField: S_1 is %g from x0 + v dt" % worst[1])
+if not worst[0] > 10 * worst[1]:
+    fail("UseAnalyticField: no better than the 8^3 samples")
+# On an input that is not an Analytic Flow: an error and an empty output.
+errors = []
+fb = vtkFlowVolumeFilter()
+fb.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+fb.SetInputData(src.GetOutput().NewInstance())
+fb.SetUseAnalyticField(1)
+fb.Update()
+if not errors or fb.GetOutput().GetNumberOfCells() != 0:
+    fail("UseAnalyticField on plain image data: no error")
 print("OK")
 
 # The smoke mapper from plain VTK Python (needs an X server: the test command
