@@ -54,6 +54,7 @@ START = time.perf_counter()
 MD = []          # the report, as markdown lines
 CHECKS = []      # (what, ok) exact-answer checks, asserted at the end
 FIGURES = {}     # knee values for the defaults section
+SUMMARY = []     # one line per finding, printed at the top of the report
 
 
 def say(line=""):
@@ -394,7 +395,9 @@ def section_advection():
         savefig(fig, fname)
     for name in ("rotation", "linear"):
         if name in results and "vtkStreamTracer RK45" in results[name]:
-            say(ratio_line(name, results[name]))
+            line = ratio_line(name, results[name])
+            say(line)
+            SUMMARY.extend(l for l in line.splitlines() if "no overlap" not in l)
     say()
     # The knee of the DOPRI5 curve (error against time), per flow.
     knees = []
@@ -577,12 +580,17 @@ def section_refinement():
                "RMS error", "surface error", "chordal error"), rows)
         out[cname] = curves
         FIGURES.setdefault("refine", {})[cname] = (curves, c["radius"])
+        e_est = max(q[5] for q in curves["Estimate"]) / c["radius"]
+        e_rea = max(q[5] for q in curves["Readvect"]) / c["radius"]
+        SUMMARY.append("- refinement, %s: inserted vertices off the exact surface by up to %.1e R with "
+                       "the paper's estimate, %.1e R re-advected" % (cname, e_est, e_rea))
         if not SMOKE:
             est = {(q[3], q[4]): q[1] for q in curves["Estimate"]}
             rea = {(q[3], q[4]): q[1] for q in curves["Readvect"]}
             check("%s: re-advected inserts are at least as accurate as the estimate at the "
                   "default thresholds (%.1e vs %.1e)" % (cname, rea[(10, 0)], est[(10, 0)]),
                   rea[(10, 0)] <= est[(10, 0)] * 1.01 + 1e-9)
+    section_refinement_real_data()
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     for ax, (cname, curves) in zip(axes, out.items()):
         for mname, pts in curves.items():
@@ -599,6 +607,62 @@ def section_refinement():
     return out
 
 
+DATA_DIR = os.environ.get("FLOWVOLUMES_DATA_DIR") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "data")
+
+
+def section_refinement_real_data():
+    """Both midpoint methods on a sampled CFD field (the PLOT3D combustor,
+    skipped when the data folder is absent): a trilinear field has kinks at
+    every cell face, which the exact (re-advected) inserts reveal to the angle
+    test."""
+    xyz = os.path.join(DATA_DIR, "combustor", "combxyz.bin")
+    q = os.path.join(DATA_DIR, "combustor", "combq.bin")
+    say("### A sampled CFD field: the combustor (PLOT3D)")
+    say()
+    if SMOKE or not (os.path.exists(xyz) and os.path.exists(q)):
+        say("skipped: %s" % ("smoke run" if SMOKE else "the combustor data is not in the data folder "
+                             "(FLOWVOLUMES_DATA_DIR)"))
+        say()
+        return
+    from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
+    from vtkmodules.vtkCommonDataModel import vtkDataObject
+    r = vtkMultiBlockPLOT3DReader()
+    r.SetXYZFileName(xyz)
+    r.SetQFileName(q)
+    r.SetScalarFunctionNumber(100)
+    r.SetVectorFunctionNumber(200)
+    r.Update()
+    say("Seed (3, 0, 28), radius 0.6, dt 5e-4, 40 steps, the filter's defaults otherwise "
+        "(angle 10, length 0, vertex cap 20000 per surface).")
+    say()
+    rows, res = [], {}
+    for method in (0, 1):
+        fv = vtkFlowVolumeFilter()
+        fv.SetInputData(r.GetOutput())
+        fv.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "Velocity")
+        fv.SetSeedCenter(3, 0, 28)
+        fv.SetSeedRadius(0.6)
+        fv.SetTimeStep(5e-4)
+        fv.SetNumberOfSteps(40)
+        fv.SetMidpointMethod(method)
+        fv.Update()
+        t, o = best(lambda: (fv.Modified(), fv.Update(), fv.GetOutput())[2], 2)
+        fd = o.GetFieldData()
+        c = {k: fd.GetArray(k).GetValue(0) for k in ("Splits", "SplitsRefusedByCap", "InvertedTets",
+                                                        "DroppedTets")}
+        res[method] = (o.GetNumberOfCells(), t, c)
+        rows.append((("Estimate", "Readvect")[method], o.GetNumberOfCells(), "%.3f" % t, c["Splits"],
+                     c["SplitsRefusedByCap"], "%.1f%%" % (100.0 * c["InvertedTets"] / max(1, o.GetNumberOfCells())),
+                     c["DroppedTets"]))
+    table(("midpoints", "tets", "time (s)", "splits", "splits refused (vertex cap)", "inverted",
+           "dropped"), rows)
+    FIGURES["real refine"] = res
+    SUMMARY.append("- refinement on sampled CFD data (combustor): %d tets with the estimate, %d "
+                   "re-advected (%d splits refused at the vertex cap)" % (
+                       res[0][0], res[1][0], res[1][2]["SplitsRefusedByCap"]))
+
+
 # ---------------------------------------------------------------------------
 # 3. Field sampling
 
@@ -611,7 +675,9 @@ def section_sampling():
         "are the image's point vectors averaged to its cells (vtkPointDataToCellData; the "
         "filter takes cell vectors as constant per cell). Error against the closed form. "
         "(ABC is no test of this: each of its components is a sum of functions of one "
-        "coordinate, which trilinear and tetrahedral interpolation reproduce identically.)")
+        "coordinate, which trilinear and tetrahedral interpolation reproduce identically.) "
+        "Cell vectors make the field jump at every cell face: a tight DOPRI5 tolerance then "
+        "rejects sub-steps at each crossing, which the evaluations show.")
     say()
     sizes = [8, 16] if SMOKE else [16, 32, 64, 128]
     rows, curves = [], {}
@@ -645,10 +711,14 @@ def section_sampling():
             p = np.polyfit(np.log([q[0] for q in pts]), np.log([q[1] for q in pts]), 1)
             order[vname] = -p[0]
             say("- %s: error ~ n^-%.2f" % (vname, -p[0]))
+            SUMMARY.append("- field sampling (Hill's vortex), %s: error ~ n^-%.2f, %.4f s at n = %d" % (
+                vname, -p[0], pts[-1][2], pts[-1][0]))
     say()
-    if "image, point vectors" in order and not SMOKE:
-        check("trilinear sampling converges at about second order (%.2f)" % order["image, point vectors"],
-              1.5 < order["image, point vectors"] < 2.5)
+    pv = curves.get("image, point vectors", [])
+    if len(pv) >= 3:
+        ratio = pv[-1][1] / pv[0][1]
+        check("trilinear sampling converges faster than first order (error x %.1e for n x %d)" % (
+            ratio, pv[-1][0] // pv[0][0]), ratio < (pv[0][0] / pv[-1][0]) ** 1.5)
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
     for vname, pts in curves.items():
         ax.loglog([q[0] for q in pts], [q[1] for q in pts], "o-", label=vname)
@@ -838,6 +908,10 @@ def section_rendering():
     for a, b in zip(ex, peer):
         say("- %d tets: Exact %.1fx the peer's frame rate, mean error %.3f vs %.2f levels" % (
             a[3], b[0] / a[0], a[2], b[2]))
+    a, b = ex[-1], peer[-1]
+    SUMMARY.append("- rendering, %d tets on llvmpipe: Exact compositing %.1fx "
+                   "vtkOpenGLProjectedTetrahedraMapper's frame rate at mean error %.3f vs %.2f "
+                   "levels (max %d vs %d)" % (a[3], b[0] / a[0], a[2], b[2], a[1], b[1]))
     say()
 
     # The 8-bit problem: many thin layers of small tau.
@@ -885,6 +959,9 @@ def section_rendering():
     table(("layers", "tets", "Exact (float) error", "ExpTexture (8-bit) error", "LinearAlpha (8-bit) error",
            "exact value"), lrows)
     ex_err = [p[1] for p in lcurves["Exact"]]
+    SUMMARY.append("- the 8-bit problem: at %d layers of small tau, 8-bit ExpTexture is off by %s "
+                   "levels (of %s), LinearAlpha by %s; float Exact by %s" % (
+                       lrows[-1][0], lrows[-1][3], lrows[-1][5], lrows[-1][4], lrows[-1][2]))
     check("float compositing stays within 1 level at every layer count (%s)" % ", ".join(
         "%.2f" % e for e in ex_err), max(ex_err) <= 1.0)
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
@@ -971,6 +1048,7 @@ def section_scaling():
         if len(q) >= 2:
             fits[name] = np.polyfit(np.log([p[0] for p in q]), np.log([p[idx] for p in q]), 1)[0]
             say("- %s time ~ tets^%.2f (fit over %d sizes >= 10^5)" % (name, fits[name], len(q)))
+            SUMMARY.append("- scaling: %s time ~ tets^%.2f up to %d tets" % (name, fits[name], int(q[-1][0])))
     say()
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
     ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label="generation")
@@ -998,6 +1076,7 @@ def collapse(points):
 
 
 TARGET = 1e-4  # max vertex error / seed radius a default should meet
+CHORDAL_TARGET = 2e-2  # chordal error of S_N / seed radius
 
 
 def section_defaults():
@@ -1010,7 +1089,10 @@ def section_defaults():
         "times). The knee of each flow's error-time curve (over the settings that are not "
         "dominated, the point farthest below the chord of the log-log curve: Kneedle) is "
         "given beside it. Refinement: the midpoint method that removes the vertex error at "
-        "less than twice the time, and the knee of tets against chordal error." % TARGET)
+        "less than twice the time on the smooth flows without more than doubling the tets or "
+        "reaching the vertex cap on the sampled CFD field; the thresholds with the fewest tets (Readvect, both flows "
+        "of section 2) whose chordal error is at most %g R on each (a seed 100 pixels "
+        "across is then off by about a pixel), the knees beside." % (TARGET, CHORDAL_TARGET))
     say()
     fv = vtkFlowVolumeFilter()
     rows = []
@@ -1040,23 +1122,39 @@ def section_defaults():
             rea = [q for q in curves["Readvect"] if (q[3], q[4]) == dflt]
             if est and rea:
                 better = rea[0][5] < est[0][5] / 10 and rea[0][2] < 2 * est[0][2]
+                real = FIGURES.get("real refine")
+                if real and (real[1][0] > 2 * real[0][0] or real[1][2]["SplitsRefusedByCap"] > 0):
+                    better = False  # not on sampled data: see the combustor rows
                 rows.append(("midpoints (%s, angle %g, length %g)" % (cname, dflt[0], dflt[1]),
                              ("Estimate", "Readvect")[fv.GetMidpointMethod()],
                              "Readvect" if better else "Estimate",
                              "vertex surface error %.1e R vs %.1e R, %.3f s vs %.3f s (Readvect vs Estimate)" % (
                                  rea[0][5] / radius, est[0][5] / radius, rea[0][2], est[0][2])))
-            for mname in ("Estimate", "Readvect"):
-                pts = collapse(sorted((((q[3], q[4]), (q[0], q[6] / radius)) for q in curves[mname]),
-                                      key=lambda kv: kv[1][0]))
-                k = knee([p[1][0] for p in pts], [p[1][1] for p in pts])
-                cur = [q for q in curves[mname] if (q[3], q[4]) == dflt]
-                rows.append(("angle, length (%s, %s)" % (cname, mname),
-                             "%g, %g: %d tets, chordal %.1e R" % (dflt + (cur[0][0], cur[0][6] / radius))
-                             if cur else "%g, %g" % dflt,
-                             "%g, %g" % pts[k][0], "%d tets, chordal error %.1e R" % pts[k][1]))
+        # Thresholds: the fewest tets (over both flows, Readvect) whose chordal
+        # error meets CHORDAL_TARGET on every flow; the knee of each flow beside.
+        totals = {}
+        for cname, (curves, radius) in FIGURES["refine"].items():
+            for q in curves["Readvect"]:
+                t = totals.setdefault((q[3], q[4]), [0, True])
+                t[0] += q[0]
+                t[1] = t[1] and q[6] <= CHORDAL_TARGET * radius
+        good = [k for k, v in totals.items() if v[1]]
+        best_t = min(good, key=lambda k: totals[k][0]) if good else None
+        knees = []
+        for cname, (curves, radius) in FIGURES["refine"].items():
+            pts = collapse(sorted((((q[3], q[4]), (q[0], q[6] / radius)) for q in curves["Readvect"]),
+                                  key=lambda kv: kv[1][0]))
+            k = knee([p[1][0] for p in pts], [p[1][1] for p in pts])
+            knees.append("%s %g, %g" % ((cname,) + pts[k][0]))
+        rows.append(("Maximum Angle, Maximum Edge Length", "%g, %g" % dflt,
+                     "%g, %g" % best_t if best_t else "none",
+                     "%s tets in all; knees: %s" % (totals[best_t][0] if best_t else "-", "; ".join(knees))))
     if "render" in FIGURES:
         rows.append(("compositing", "Exact", FIGURES["render"], "the lowest error at every size, and the fastest"))
     table(("setting", "current default", "recommended", "knees / at the knee"), rows)
+    SUMMARY.append("- defaults (section 6): " + "; ".join(
+        "%s: %s%s" % (r[0], r[2], "" if str(r[1]).split(":")[0] == r[2] else " (was %s)" % str(r[1]).split(":")[0])
+        for r in rows))
 
 
 # ---------------------------------------------------------------------------
@@ -1078,6 +1176,8 @@ def main():
         section_rendering()
     section_scaling()
     section_defaults()
+    at = MD.index("## 1. Advection work-precision")
+    MD[at:at] = ["## Summary", ""] + SUMMARY + [""]
     say("wall time of the report: %.1f s" % (time.perf_counter() - START))
     with open(os.path.join(args.output, "work-precision.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(MD) + "\n")

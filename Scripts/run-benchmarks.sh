@@ -2,7 +2,7 @@
 # Set up (Scripts/setup.sh) and run every benchmark: the work-precision report
 # (docs/work-precision.md and its plots), the filter and mapper benchmarks
 # (printed; their tables are in docs/benchmarks.md and docs/rendering.md).
-# About 15 minutes on 2 cores; needs no GPU (Mesa llvmpipe under Xvfb).
+# About 9 minutes on 2 cores; needs no GPU (Mesa llvmpipe under Xvfb).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${FLOWVOLUMES_BUILD_DIR:-$root/build}
