@@ -294,6 +294,12 @@ private:
   bool Refine;
   double CosAngle;
   double MaxLength2;
+  /// Longest seed edge, squared, and the squared length below which geometry
+  /// is collapsed (a sink): 1e-9 seed edge, or 10x the DOPRI5 absolute
+  /// tolerance, below which positions are integration noise. Such edges are
+  /// not split, such tetrahedra are dropped.
+  double SeedEdge2 = 0.0;
+  double Collapsed2 = 0.0;
   bool CapWarned = false;
 
   std::vector<Particle> P;
@@ -362,6 +368,7 @@ bool Impl::SetupSeed(const SeedSurface& seed)
       Cross(u, v, n);
       const double l2 = std::max({ Dist2(a, b), Dist2(b, c), Dist2(c, a) });
       const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      this->SeedEdge2 = std::max(this->SeedEdge2, l2);
       ok = ids[0] != ids[1] && ids[1] != ids[2] && ids[2] != ids[0] && l2 > 0.0 &&
         area2 > 1e-24 * l2 * l2;
     }
@@ -586,7 +593,12 @@ std::vector<int> Impl::ChooseSplits(int step)
     {
       continue;
     }
-    bool split = Dist2(a.X, b.X) > this->MaxLength2;
+    const double ab2 = Dist2(a.X, b.X);
+    if (ab2 < this->Collapsed2)
+    {
+      continue;
+    }
+    bool split = ab2 > this->MaxLength2;
     if (!split && this->CosAngle > -1.5)
     {
       const double u[3] = { d.X[0] - a.X[0], d.X[1] - a.X[1], d.X[2] - a.X[2] };
@@ -800,7 +812,7 @@ void Impl::FinishLayer(int step)
         }
       }
       const double v6 = Volume6(p[0], p[1], p[2], p[3]);
-      if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)))
+      if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)) || l2 < this->Collapsed2)
       {
         this->TetFlag[i] = 1;
         continue;
@@ -892,6 +904,13 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
   {
     return Builder::Failure;
   }
+  {
+    const double noise = this->IOpt.Method == IntegratorOptions::DOPRI5
+      ? 10.0 * this->IOpt.AbsoluteTolerance
+      : 0.0;
+    this->Collapsed2 = std::max(1e-18 * this->SeedEdge2, noise * noise);
+  }
+
   this->FirstNewVertex = static_cast<int>(this->VParticle.size());
 
   // Refine S0 itself to the length limit (it is its own pre-image, so
@@ -1159,6 +1178,12 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
   {
     w << this->Out.Counters.VerticesStalled
       << " vertices stopped: the sub-step cap per layer was reached\n";
+  }
+  if (this->Out.Counters.Integration.StabilityLimited > 0)
+  {
+    w << this->Out.Counters.Integration.StabilityLimited
+      << " RK4 sub-steps were beyond the stability limit of the field (stiff): the step was "
+         "shortened; DOPRI5 or a smaller time step is cheaper\n";
   }
   if (this->Out.Counters.Integration.ForcedMinimum > 0)
   {

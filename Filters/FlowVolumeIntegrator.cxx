@@ -237,6 +237,38 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
       failStatus = r.Status;
       continue;
     }
+    // Stability: the secant Lipschitz estimate along the step, |dv| / |dx|,
+    // bounds the step an explicit method can take (h rho below about 2.78
+    // for RK4, 3.3 for DOPRI5 on the real axis). Beyond it the step is
+    // rejected and the step size limited; and a failure met with a step of
+    // h rho > 1 (where no explicit step is accurate) says nothing about the
+    // trajectory — a stiff sink overshooting out of the field — and is
+    // forgotten instead of bisected as a boundary crossing.
+    {
+      double dx2 = 0.0, dv2 = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        dx2 += (r.X[i] - p.X[i]) * (r.X[i] - p.X[i]);
+        dv2 += (r.V[i] - p.V[i]) * (r.V[i] - p.V[i]);
+      }
+      const double rho = dx2 > 0.0 ? std::sqrt(dv2 / dx2) : 0.0;
+      const double limit = opt.Method == IntegratorOptions::RK4 ? 2.5 : 3.0;
+      if (rho > 0.0 && std::isfinite(rho))
+      {
+        const double hStable = limit / rho;
+        if (failAt < HUGE_VAL && failAt * rho > 1.0)
+        {
+          failAt = HUGE_VAL;
+          failStatus = SampleStatus::Ok;
+        }
+        if (h > hStable && opt.Method == IntegratorOptions::RK4)
+        {
+          ++counters.StabilityLimited;
+          hNominal = 0.9 * hStable;
+          continue;
+        }
+      }
+    }
     if (opt.Method == IntegratorOptions::DOPRI5)
     {
       const double err = r.Error;

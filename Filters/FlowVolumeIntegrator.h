@@ -14,7 +14,11 @@
  *    step, again and again (bisection), so the particle creeps to the
  *    boundary crossing and stops there, flagged LeftDomain or
  *    InvalidVelocity, its time T telling when;
- *  - more sub-steps than the cap in one layer stop it as Stalled.
+ *  - more sub-steps than the cap in one layer stop it as Stalled;
+ *  - a step beyond the method's stability limit (h |dv|/|dx| above 2.5 for
+ *    RK4) is rejected and the step size limited (counted), so fixed-step RK4
+ *    on a stiff field sub-steps instead of blowing up; a failure met by an
+ *    unstable step is not taken for a boundary crossing.
  */
 #ifndef FlowVolumeIntegrator_h
 #define FlowVolumeIntegrator_h
@@ -76,6 +80,7 @@ struct IntegratorCounters
   std::int64_t Rejected = 0;      ///< sub-steps rejected by the error control
   std::int64_t ForcedMinimum = 0; ///< sub-steps accepted at the minimum step with error > tolerance
   std::int64_t BoundaryRetries = 0; ///< sub-steps retried because a stage left the domain / met NaN
+  std::int64_t StabilityLimited = 0; ///< RK4 sub-steps rejected as unstable (h |dv|/|dx| > 2.5)
 
   IntegratorCounters& operator+=(const IntegratorCounters& o)
   {
@@ -84,6 +89,7 @@ struct IntegratorCounters
     this->Rejected += o.Rejected;
     this->ForcedMinimum += o.ForcedMinimum;
     this->BoundaryRetries += o.BoundaryRetries;
+    this->StabilityLimited += o.StabilityLimited;
     return *this;
   }
 };

@@ -678,6 +678,7 @@ int vtkFlowVolumeFilter::RequestData(
   AddCount(fd, "RejectedSubSteps", n.Integration.Rejected);
   AddCount(fd, "ForcedMinimumSubSteps", n.Integration.ForcedMinimum);
   AddCount(fd, "BoundaryRetries", n.Integration.BoundaryRetries);
+  AddCount(fd, "StabilityLimitedSubSteps", n.Integration.StabilityLimited);
   AddCount(fd, "Splits", n.Splits);
   AddCount(fd, "SplitsRefusedByCap", n.SplitsRefusedByCap);
   AddCount(fd, "FrozenVertices", n.FrozenVertices());
