@@ -143,14 +143,13 @@ void Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
  * of radius r), triangulated in concentric rings so that the triangles are
  * close to equilateral (a fan of thin triangles shears into inverted
  * prisms much sooner). Ring k of R has about ns k / R points; the outer ring
- * is the polygon.
+ * is the polygon. About ns (R + 1) / 2 + 1 points in all.
  */
 void Disk(const double c[3], const double n[3], const double u[3], const double w[3], double r,
-  int ns, fv::SeedSurface& seed)
+  int ns, int rings, fv::SeedSurface& seed)
 {
   (void)n;
   const double twoPi = 2.0 * 3.14159265358979323846;
-  const int rings = std::max(1, static_cast<int>(std::lround(ns / twoPi)));
   std::vector<int> first, count;
   seed.Points.assign(c, c + 3);
   first.push_back(0);
@@ -437,6 +436,13 @@ int vtkFlowVolumeFilter::RequestData(
       vtkErrorMacro("NumberOfSides must be at least 3 (it is " << this->NumberOfSides << ").");
       return 0;
     }
+    if (this->NumberOfSides > this->MaximumNumberOfVertices - 1)
+    {
+      vtkErrorMacro("NumberOfSides (" << this->NumberOfSides
+                                      << ") exceeds MaximumNumberOfVertices - 1 ("
+                                      << this->MaximumNumberOfVertices - 1 << ").");
+      return 0;
+    }
     double c[3] = { this->SeedCenter[0], this->SeedCenter[1], this->SeedCenter[2] };
     if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
     {
@@ -498,7 +504,20 @@ int vtkFlowVolumeFilter::RequestData(
     }
     const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
       n[0] * u[1] - n[1] * u[0] };
-    Disk(c, n, u, w, r, this->NumberOfSides, seed);
+    // Rings for near-equilateral triangles (ns / 2 pi), fewer when the seed
+    // would exceed the vertex cap (its triangles are then elongated radially).
+    const int ns = this->NumberOfSides;
+    int rings = std::max(1, static_cast<int>(std::lround(ns / (2.0 * 3.14159265358979323846))));
+    const double capRings = 2.0 * static_cast<double>(this->MaximumNumberOfVertices - 1) / ns - 1.0;
+    if (rings > capRings)
+    {
+      const int fewer = std::max(1, static_cast<int>(capRings));
+      vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
+                                   << "MaximumNumberOfVertices (" << this->MaximumNumberOfVertices
+                                   << "): triangulated in " << fewer << " rings instead.");
+      rings = fewer;
+    }
+    Disk(c, n, u, w, r, ns, rings, seed);
   }
 
   // Options.
@@ -696,6 +715,15 @@ int vtkFlowVolumeFilter::RequestData(
     sn->SetNumberOfComponents(3);
     sn->InsertNextTuple(normalUsed);
     fd->AddArray(sn);
+  }
+  if (output->GetNumberOfCells() == 0)
+  {
+    // No tetrahedron (the builder warned why): no stray points either; the
+    // counts stay, they say what happened.
+    vtkNew<vtkFieldData> counts;
+    counts->ShallowCopy(fd);
+    output->Initialize();
+    output->GetFieldData()->ShallowCopy(counts);
   }
   return 1;
 }

@@ -8,6 +8,7 @@ set(tests
   TestFlowVolumeThreads
   TestFlowVolumeBadInput
   TestFlowVolumeRealData
+  TestFlowVolumeStability
   TestFlowVolumeFuzz)
 
 set(test_sources)

@@ -43,7 +43,8 @@ namespace fvtest
     }                                                                                              \
   } while (0)
 
-/// Counts error and warning events of an object, keeps the last text.
+/// Counts error and warning events of an object, keeps the last text (and
+/// all of them, one per line, in All).
 class Observer : public vtkCommand
 {
 public:
@@ -52,6 +53,7 @@ public:
   {
     (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
     this->Text = data ? static_cast<const char*>(data) : "";
+    this->All += this->Text + "\n";
   }
   void Watch(vtkObject* o)
   {
@@ -62,10 +64,12 @@ public:
   {
     this->Errors = this->Warnings = 0;
     this->Text.clear();
+    this->All.clear();
   }
   int Errors = 0;
   int Warnings = 0;
   std::string Text;
+  std::string All;
 };
 
 inline double Count(vtkUnstructuredGrid* ug, const char* name)
