@@ -8,6 +8,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataObject.h>
 #include <vtkDataSet.h>
@@ -27,6 +28,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 #include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -244,10 +247,38 @@ struct vtkFlowVolumeFilter::FieldCache
   vtkMTimeType InputTime = 0;
   vtkMTimeType FilterTime = 0; // the array selection lives in the filter's MTime
   bool Analytic = false;
+  int WarnedTimes = 0;
+  vtkDataObject* WarnedInput = nullptr;
 };
 
 namespace
 {
+/// Cells flagged HIDDENCELL in the ghost arrays of input's datasets.
+vtkIdType CountHiddenCells(vtkDataObject* input)
+{
+  auto count = [](vtkDataSet* ds) {
+    vtkIdType n = 0;
+    vtkUnsignedCharArray* ghost = ds ? ds->GetCellGhostArray() : nullptr;
+    for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfTuples(); ++i)
+    {
+      n += (ghost->GetValue(i) & vtkDataSetAttributes::HIDDENCELL) != 0;
+    }
+    return n;
+  };
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkIdType n = 0;
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      n += count(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+    return n;
+  }
+  return count(vtkDataSet::SafeDownCast(input));
+}
+
 /// The closed form carried by vtkAnalyticFlowSource's output (field-data
 /// array "AnalyticFlow"), defined inside the image's bounds; nullptr (and why)
 /// when the input does not carry one.
@@ -397,6 +428,33 @@ int vtkFlowVolumeFilter::RequestData(
     vtkWarningMacro(<< info.NonFiniteVectors << " of " << info.Vectors << " vectors of '"
                     << info.ArrayName
                     << "' are NaN or infinite; vertices that reach them stop there.");
+  }
+  // A time-varying input: the field at the requested time is taken as
+  // steady (said once per input and number of time steps).
+  {
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    const int nTimes = inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
+      ? inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
+      : 0;
+    if (nTimes > 1 && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
+    {
+      const double t = input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
+        ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+        : 0.0;
+      vtkWarningMacro("The input has " << nTimes << " time steps: the field at time " << t
+                                       << " is taken as steady (flow volumes follow a steady "
+                                          "field; unsteady advection is not supported).");
+      cache.WarnedTimes = nTimes;
+      cache.WarnedInput = input;
+    }
+  }
+  // Blanked (hidden) cells: their vectors are used as they are.
+  if (const vtkIdType hidden = CountHiddenCells(input))
+  {
+    vtkWarningMacro(<< hidden << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
+                             "the flow volume does not skip them: their vectors are interpolated "
+                             "like any other. Remove them first (for example with Extract Ghost "
+                             "Cells / Threshold) if their vectors are not valid.");
   }
   double bounds[6];
   field->GetBounds(bounds);

@@ -27,6 +27,8 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   flowvolumes_add_python_test(FlowVolumes.Python.VTK "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKPython.py")
+  flowvolumes_add_python_test(FlowVolumes.Python.BadInput "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
