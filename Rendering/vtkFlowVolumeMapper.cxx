@@ -329,6 +329,28 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       report("too many points for 32-bit indices; nothing is drawn.", true);
       return;
     }
+    // Buffer limits: 4 plane texels per tet, up to 4 jump faces per tet, 4
+    // indices per tet in 32 bits.
+    {
+      GLint maxTexels = 0;
+      glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+      vtkIdType limit = static_cast<vtkIdType>(maxTexels);
+      if (this->MaximumTextureBufferTexels > 0)
+      {
+        limit = limit > 0 ? std::min(limit, this->MaximumTextureBufferTexels)
+                          : this->MaximumTextureBufferTexels;
+      }
+      const vtkIdType need = 4 * nCells;
+      if ((limit > 0 && need > limit) || need > 0xffffffffLL)
+      {
+        report(std::to_string(nCells) + " tetrahedra need " + std::to_string(need) +
+            " texels of texture buffer, more than the limit of " + std::to_string(limit) +
+            " (GL_MAX_TEXTURE_BUFFER_SIZE, or MaximumTextureBufferTexels); nothing is drawn. "
+            "Split the flow volume (fewer steps per piece) or run it in parallel.",
+          true);
+        return;
+      }
+    }
     // Bounds (for the float shift) and a finiteness check of every point:
     // vtkPoints' own bounds skip NaN.
     double b[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
@@ -453,10 +475,16 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     const vtkIdType kept = static_cast<vtkIdType>(cellOf.size());
     ++this->NumberOfUploads;
-    in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer);
-    in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer);
-    in.FaceIndices->Upload(faces, vtkOpenGLBufferObject::ElementArrayBuffer);
-    in.PlaneBuffer->Upload(planes, vtkOpenGLBufferObject::TextureBuffer);
+    if (!in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer) ||
+      !in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer) ||
+      !in.FaceIndices->Upload(faces, vtkOpenGLBufferObject::ElementArrayBuffer) ||
+      !in.PlaneBuffer->Upload(planes, vtkOpenGLBufferObject::TextureBuffer))
+    {
+      report("the GPU could not take the " + std::to_string(kept) +
+          " tetrahedra (buffer upload failed: out of GPU memory?); nothing is drawn.",
+        true);
+      return;
+    }
     in.PlaneTexture->SetContext(renWin);
     in.PlaneTexture->CreateTextureBuffer(
       static_cast<unsigned int>(4 * std::max<vtkIdType>(kept, 1)), 4, VTK_FLOAT, in.PlaneBuffer);
@@ -946,6 +974,7 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)") << "\n";
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
   os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";
+  os << indent << "MaximumTextureBufferTexels: " << this->MaximumTextureBufferTexels << "\n";
   os << indent << "SuspendWhileInteracting: " << (this->SuspendWhileInteracting ? "On" : "Off")
      << "\n";
 }

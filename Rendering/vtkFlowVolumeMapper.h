@@ -159,6 +159,17 @@ public:
    */
   vtkGetMacro(NumberOfUploads, int);
 
+  ///@{
+  /**
+   * Largest texture buffer (in texels) the mapper will use; 0 (the default):
+   * the context's GL_MAX_TEXTURE_BUFFER_SIZE. A mesh whose per-tet buffers
+   * (4 texels per tet for the face planes) need more is not drawn, with an
+   * error saying so. Lower it to test that path without a huge mesh.
+   */
+  vtkSetClampMacro(MaximumTextureBufferTexels, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumTextureBufferTexels, vtkIdType);
+  ///@}
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
 
@@ -179,6 +190,7 @@ protected:
   vtkIdType NumberOfUploadedTets = 0;
   int NumberOfUploads = 0;
   vtkTypeBool SuspendWhileInteracting = 0;
+  vtkIdType MaximumTextureBufferTexels = 0;
 
 private:
   bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);

@@ -41,6 +41,23 @@ vtkIntArray* vtkFlowVolumeRayIntegrator::GetHitCounts()
   return this->HitCounts;
 }
 
+namespace
+{
+/// Of the two opposite outward normals of a shared face, exactly one is
+/// "positive": its first non-zero component is positive.
+bool Owns(const double n[4])
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    if (n[d] != 0.0)
+    {
+      return n[d] > 0.0;
+    }
+  }
+  return false;
+}
+}
+
 //------------------------------------------------------------------------------
 bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
   vtkUnstructuredGrid* grid, vtkRenderer* ren, vtkDoubleArray* out)
@@ -157,6 +174,15 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
     {
       continue;
     }
+    // Distances below this (1e-12 of the tet's size) are "on a face plane".
+    double extent2 = 0.0;
+    for (int k = 1; k < 4; ++k)
+    {
+      extent2 = std::max(extent2,
+        (v[k][0] - v[0][0]) * (v[k][0] - v[0][0]) + (v[k][1] - v[0][1]) * (v[k][1] - v[0][1]) +
+          (v[k][2] - v[0][2]) * (v[k][2] - v[0][2]));
+    }
+    const double onPlane = 1e-12 * std::sqrt(extent2);
     // Pixels to test: the screen box (all of it if the tet reaches behind the eye).
     int i0 = 0, i1 = w - 1, j0 = 0, j1 = h - 1;
     if (front)
@@ -188,17 +214,24 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
         {
           const double den = P[k][0] * d[0] + P[k][1] * d[1] + P[k][2] * d[2];
           const double num = P[k][3] - (P[k][0] * o[0] + P[k][1] * o[1] + P[k][2] * o[2]);
-          if (den > 0.0)
+          if (std::abs(den) <= 1e-12)
+          {
+            // Parallel to the face (within round-off): outside it, or in its
+            // plane, where the two tets sharing the face would both claim
+            // the ray: the one whose outward normal is lexicographically
+            // positive does.
+            if (num < -onPlane || (num <= onPlane && !Owns(P[k])))
+            {
+              miss = true;
+            }
+          }
+          else if (den > 0.0)
           {
             tout = std::min(tout, num / den);
           }
-          else if (den < 0.0)
+          else
           {
             tin = std::max(tin, num / den);
-          }
-          else if (num < 0.0)
-          {
-            miss = true;
           }
         }
         if (!miss && tout > tin)

@@ -8,3 +8,8 @@ build=${FLOWVOLUMES_BUILD_DIR:-$root/build}
 "$root/Scripts/setup.sh"
 cd "$build"
 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j 2 "$@"
+# The C++ tests again under AddressSanitizer + UBSan (build-asan/, about 4
+# minutes); FLOWVOLUMES_SKIP_SANITIZERS=1 leaves them out.
+if [ -z "${FLOWVOLUMES_SKIP_SANITIZERS:-}" ]; then
+  "$root/Scripts/run-sanitizers.sh"
+fi

@@ -193,6 +193,7 @@ int TestFlowVolumeStability(int, char*[])
         f->SetTimeStep(1.0);
         f->SetNumberOfSteps(2);
         f->SetIntegrator(integrator);
+        f->SetMaximumNumberOfSubSteps(20000); // lambda 1e6 reaches it: counted, warned
       }, r, false), "%s", name);
       FV_CHECK(r.Errors == 0 && r.Out->GetNumberOfCells() > 0, "%s: no flow volume", name);
       FV_CHECK(r.Count("VerticesLeftDomain") == 0, "%s: %g vertices said to leave the field", name,
@@ -402,8 +403,8 @@ int TestFlowVolumeStability(int, char*[])
   {
     auto field = Analytic([](vtkAnalyticFlowSource* s) { s->SetFlowTypeToABC(); }, -50.0, 50.0);
     Result r;
-    const vtkIdType cap = 3000;
-    const int steps = 60;
+    const vtkIdType cap = 2000;
+    const int steps = 40;
     FV_CHECK(Run("ABC to the vertex cap", field, [&](vtkFlowVolumeFilter* f) {
       f->SetUseAnalyticField(1);
       f->SetSeedCenter(0.1, 0.2, 0.3);

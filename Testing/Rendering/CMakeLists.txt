@@ -3,7 +3,8 @@
 set(tests
   TestFlowVolumeMapperBadInput
   TestFlowVolumeMapperReference
-  TestFlowVolumeMapperScenes)
+  TestFlowVolumeMapperScenes
+  TestFlowVolumeMapperStability)
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
@@ -31,8 +32,11 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
 set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperBadInput)
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperStability)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
-  FlowVolumes.Rendering.TestFlowVolumeMapperBadInput)
+  FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
+  FlowVolumes.Rendering.TestFlowVolumeMapperStability)
 foreach (scene IN LISTS scenes)
   add_test(NAME FlowVolumes.Rendering.Scene.${scene}
     COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperScenes ${scene}

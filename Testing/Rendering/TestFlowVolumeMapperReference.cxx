@@ -22,92 +22,10 @@
 #include <cstdlib>
 #include <vector>
 
-namespace
-{
-struct Stats
-{
-  int Max = 0;
-  double Mean = 0.0;
-  long Pixels = 0;
-  double MaxPerHit = 0.0; // error / (tets the ray crossed)
-  int MaxHits = 0;
-};
-
-// Compare two RGB images on the pixels whose 3x3 neighbourhood is entirely
-// inside or entirely outside the smoke (away from the silhouette).
-Stats Compare(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtkDoubleArray* depth,
-  vtkIntArray* hits, int w, int h)
-{
-  Stats s;
-  double sum = 0.0;
-  for (int j = 1; j + 1 < h; ++j)
-  {
-    for (int i = 1; i + 1 < w; ++i)
-    {
-      bool any = false, all = true;
-      for (int dj = -1; dj <= 1; ++dj)
-      {
-        for (int di = -1; di <= 1; ++di)
-        {
-          const bool in = depth->GetValue((j + dj) * w + i + di) > 0.0;
-          any = any || in;
-          all = all && in;
-        }
-      }
-      if (any && !all)
-      {
-        continue; // silhouette
-      }
-      const vtkIdType p = static_cast<vtkIdType>(j) * w + i;
-      for (int k = 0; k < 3; ++k)
-      {
-        const int d = std::abs(int(a->GetValue(3 * p + k)) - int(b->GetValue(3 * p + k)));
-        s.Max = std::max(s.Max, d);
-        sum += d;
-        const int nk = hits->GetValue(p);
-        s.MaxHits = std::max(s.MaxHits, nk);
-        if (nk > 0)
-        {
-          s.MaxPerHit = std::max(s.MaxPerHit, double(d - 1) / nk);
-        }
-      }
-      ++s.Pixels;
-    }
-  }
-  s.Mean = sum / std::max(1L, 3 * s.Pixels);
-  return s;
-}
-// The exact reference for what `ren` shows of `grid`: the optical depth per
-// pixel (hit counts in `ray`) and its composited RGB image. False, with a
-// message, when the integrator refuses the grid.
-bool ExactImage(vtkFlowVolumeRayIntegrator* ray, vtkUnstructuredGrid* grid, vtkRenderer* ren,
-  const double color[3], const double bg[3], vtkDoubleArray* depth, vtkUnsignedCharArray* image)
-{
-  if (!ray->ComputeOpticalDepth(grid, ren, depth))
-  {
-    std::printf("FAILED: the reference refused the grid\n");
-    return false;
-  }
-  vtkFlowVolumeRayIntegrator::Composite(depth, color, bg, image);
-  return true;
-}
-
-// The image in `rw` against the exact reference for what `ren` shows of
-// `grid` (see ExactImage).
-bool CompareWithExact(vtkRenderWindow* rw, vtkRenderer* ren, vtkFlowVolumeRayIntegrator* ray,
-  vtkUnstructuredGrid* grid, const double color[3], const double bg[3], Stats& s)
-{
-  vtkNew<vtkDoubleArray> depth;
-  vtkNew<vtkUnsignedCharArray> image;
-  if (!ExactImage(ray, grid, ren, color, bg, depth, image))
-  {
-    return false;
-  }
-  const int* size = rw->GetSize();
-  s = Compare(fvrtest::Pixels(rw), image, depth, ray->GetHitCounts(), size[0], size[1]);
-  return true;
-}
-}
+using fvrtest::Compare;
+using fvrtest::CompareWithExact;
+using fvrtest::ExactImage;
+using fvrtest::Stats;
 
 int TestFlowVolumeMapperReference(int, char*[])
 {
