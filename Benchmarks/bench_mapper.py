@@ -12,20 +12,17 @@ precision), parallel projection, max and mean over pixels away from the
 silhouette. The peer runs on VTK's best SMP backend of the two (STDThread).
 """
 import argparse
-import math
 import os
 import platform
-import statistics
+import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkSMPTools, vtkUnsignedCharArray, vtkFloatArray
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
-                                         vtkVolume, vtkVolumeProperty)
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkSMPTools, vtkUnsignedCharArray
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
 
-from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fvbench  # noqa: E402
 from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper, vtkFlowVolumeRayIntegrator
 
 parser = argparse.ArgumentParser()
@@ -38,31 +35,7 @@ COLOR = (1.0, 0.6, 0.2)
 
 def tets_of(target):
     """A flow volume of solid-body rotation with about `target` tets."""
-    rot = vtkAnalyticFlowSource()
-    rot.SetFlowTypeToRotation()
-    rot.SetModelBounds(-1, 1, -1, 1, -1, 1)
-    rot.SetDimensions(9, 9, 9)
-    sides = max(8, int(round(math.sqrt(target / 40.0) * 3)))
-    fv = vtkFlowVolumeFilter()
-    fv.SetInputConnection(rot.GetOutputPort())
-    fv.SetSeedCenter(0.5, 0, 0)
-    fv.SetSeedRadius(0.25)
-    fv.SetNumberOfSides(sides)
-    fv.SetRefinement(0)
-    fv.SetNumberOfSteps(1)
-    fv.Update()
-    per_layer = fv.GetOutput().GetNumberOfCells()
-    steps = max(1, int(round(target / per_layer)))
-    fv.SetNumberOfSteps(steps)
-    fv.SetTimeStep(4.5 / steps)
-    fv.Update()
-    out = fv.GetOutput()
-    ones = vtkFloatArray()
-    ones.SetName("One")
-    ones.SetNumberOfTuples(out.GetNumberOfPoints())
-    ones.Fill(1.0)
-    out.GetPointData().SetScalars(ones)
-    return out
+    return fvbench.rotation_volume(target)
 
 
 def pixels(rw):
@@ -88,16 +61,7 @@ def error(px, ref, depth):
 
 
 def frame_time(rw, ren, frames):
-    cam = ren.GetActiveCamera()
-    times = []
-    for _ in range(frames):
-        cam.Azimuth(1.0)
-        t = time.perf_counter()
-        rw.Render()
-        pixels(rw).GetValue(0)  # wait for the frame
-        times.append(time.perf_counter() - t)
-    cam.Azimuth(-float(frames))
-    return statistics.median(times)
+    return fvbench.frame_time(rw, ren, lambda: pixels(rw).GetValue(0), frames)
 
 
 print("# vtkFlowVolumeMapper benchmark (%dx%d)" % (W, H))
@@ -148,23 +112,7 @@ for target in sizes:
         print("| %d | vtkFlowVolumeMapper %s | %.4f | %.3g | %d/255 | %.3f/255 |" % (n, name, t, n / t, e[0], e[1]))
     # The peer: same tets, constant scalar, opacity per unit length TAU.
     ren.RemoveVolume(vol)
-    pt = vtkOpenGLProjectedTetrahedraMapper()
-    pt.SetInputData(grid)
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(0.0, *COLOR)
-    ctf.AddRGBPoint(2.0, *COLOR)
-    otf = vtkPiecewiseFunction()
-    a = 1.0 - math.exp(-TAU)
-    otf.AddPoint(0.0, a)
-    otf.AddPoint(2.0, a)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(1.0)
-    pvol = vtkVolume()
-    pvol.SetMapper(pt)
-    pvol.SetProperty(prop)
-    ren.AddVolume(pvol)
+    ren.AddVolume(fvbench.peer_volume(grid, TAU, COLOR))
     best = None
     for backend in ("Sequential", "STDThread"):
         vtkSMPTools.SetBackend(backend)

@@ -15,22 +15,6 @@ def rotation(x, t, omega=1.0):
     return np.stack([c * x[:, 0] - s * x[:, 1], s * x[:, 0] + c * x[:, 1], x[:, 2]], axis=1)
 
 
-def expm(a):
-    """exp(a) of a 3x3 matrix: scaling and squaring with a degree-24 Taylor
-    polynomial (round-off level for the norms used here)."""
-    a = np.asarray(a, dtype=float)
-    norm = np.abs(a).sum(axis=1).max()
-    k = max(0, int(math.ceil(math.log2(norm))) + 4) if norm > 0 else 0
-    b = a / 2.0 ** k
-    term, out = np.eye(3), np.eye(3)
-    for i in range(1, 25):
-        term = term @ b / i
-        out = out + term
-    for _ in range(k):
-        out = out @ out
-    return out
-
-
 def expm_batch(m):
     """exp of a stack of 3x3 matrices (n x 3 x 3), the same scaling and
     squaring for all."""

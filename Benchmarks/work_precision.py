@@ -17,7 +17,6 @@ its own error estimate printed) for ABC, Hill's vortex and the tornado.
 import argparse
 import math
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -40,6 +39,7 @@ from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter  # noqa: E402
 from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fvbench  # noqa: E402
 import fvexact  # noqa: E402
 
 parser = argparse.ArgumentParser()
@@ -75,33 +75,11 @@ def check(what, ok):
     print("check: %s: %s" % (what, "ok" if ok else "FAILED"), flush=True)
 
 
-def best(f, repeat=3):
-    times, r = [], None
-    for _ in range(repeat):
-        s = time.perf_counter()
-        r = f()
-        times.append(time.perf_counter() - s)
-    return min(times), r
+best = fvbench.best
 
 
 def machine():
-    cpu = platform.machine()
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    mem = 0
-    try:
-        for line in open("/proc/meminfo"):
-            if line.startswith("MemTotal"):
-                mem = int(line.split()[1]) / 2 ** 20
-    except OSError:
-        pass
-    return "%s, %d cores, %.0f GiB, %s, Python %s" % (
-        cpu, os.cpu_count(), mem, platform.platform(terse=True), platform.python_version())
+    return fvbench.machine()
 
 
 def savefig(fig, name):
@@ -785,42 +763,16 @@ def reference_image(grid, ren, tau, color, w, h):
 
 
 def frame_time(rw, ren, w, h, frames):
-    cam = ren.GetActiveCamera()
-    times = []
-    for _ in range(frames):
-        cam.Azimuth(1.0)
-        t = time.perf_counter()
-        rw.Render()
-        pixels(rw, w, h)
-        times.append(time.perf_counter() - t)
-    cam.Azimuth(-float(frames))
-    return statistics.median(times)
+    return fvbench.frame_time(rw, ren, lambda: pixels(rw, w, h), frames)
 
 
-def rotation_volume(target):
-    rot = analytic("Rotation", (-1, 1, -1, 1, -1, 1))
-    sides = max(8, int(round(math.sqrt(target / 40.0) * 3)))
-    fv = make_filter(rot, (0.5, 0, 0), 0.25, 0.05, 1, sides)
-    fv.Update()
-    per = fv.GetOutput().GetNumberOfCells()
-    steps = max(1, int(round(target / per)))
-    fv.SetNumberOfSteps(steps)
-    fv.SetTimeStep(4.5 / steps)
-    fv.Update()
-    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
-    g = vtkUnstructuredGrid()
-    g.ShallowCopy(fv.GetOutput())
-    return g
+rotation_volume = fvbench.rotation_volume
 
 
 MODES = ((2, "Exact"), (1, "ExpTexture"), (0, "LinearAlpha"))
 
 
 def section_rendering():
-    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolume, vtkVolumeProperty
-    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
-    from vtkmodules.vtkCommonCore import vtkFloatArray
     say("## 4. Rendering: image error against an exact ray integral, and frame time")
     say()
     w, h = (200, 150) if SMOKE else (800, 600)
@@ -837,11 +789,6 @@ def section_rendering():
     for target in sizes:
         grid = rotation_volume(target)
         n = grid.GetNumberOfCells()
-        one = vtkFloatArray()
-        one.SetName("One")
-        one.SetNumberOfTuples(grid.GetNumberOfPoints())
-        one.Fill(1.0)
-        grid.GetPointData().SetScalars(one)
         rw, ren, mapper, vol = render_setup(grid, w, h)
         mapper.SetTau(tau)
         mapper.SetSmokeColor(*color)
@@ -865,22 +812,7 @@ def section_rendering():
                 check("Exact compositing within 3/255 of the exact ray integral at %d tets (%d)" % (n, e.max()),
                       e.max() <= 3)
         ren.RemoveVolume(vol)
-        pt = vtkOpenGLProjectedTetrahedraMapper()
-        pt.SetInputData(grid)
-        prop = vtkVolumeProperty()
-        ctf = vtkColorTransferFunction()
-        ctf.AddRGBPoint(0.0, *color)
-        ctf.AddRGBPoint(2.0, *color)
-        otf = vtkPiecewiseFunction()
-        otf.AddPoint(0.0, 1.0 - math.exp(-tau))
-        otf.AddPoint(2.0, 1.0 - math.exp(-tau))
-        prop.SetColor(ctf)
-        prop.SetScalarOpacity(otf)
-        prop.SetScalarOpacityUnitDistance(1.0)
-        pvol = vtkVolume()
-        pvol.SetMapper(pt)
-        pvol.SetProperty(prop)
-        ren.AddVolume(pvol)
+        ren.AddVolume(fvbench.peer_volume(grid, tau, color))
         vtkSMPTools.SetBackend("STDThread")
         rw.Render()
         e = np.abs(pixels(rw, w, h) - ref)[mask]
