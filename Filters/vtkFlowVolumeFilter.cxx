@@ -22,6 +22,8 @@
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkCommunicator.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -253,6 +255,27 @@ struct vtkFlowVolumeFilter::FieldCache
 
 namespace
 {
+/// Whether input (a dataset or composite) has any point.
+bool HasPoints(vtkDataObject* input)
+{
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+      if (ds && ds->GetNumberOfPoints() > 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  auto* ds = vtkDataSet::SafeDownCast(input);
+  return ds && ds->GetNumberOfPoints() > 0;
+}
+
 /// Cells flagged HIDDENCELL in the ghost arrays of input's datasets.
 vtkIdType CountHiddenCells(vtkDataObject* input)
 {
@@ -390,6 +413,34 @@ int vtkFlowVolumeFilter::RequestData(
   {
     vtkErrorMacro("NumberOfSteps must be at least 1 (it is " << this->NumberOfSteps << ").");
     return 0;
+  }
+
+  // In a parallel run (pvbatch / pvserver on several ranks): how many ranks
+  // hold a piece of the field. A rank without one produces an empty output
+  // quietly; a field spread over several ranks is advected piece by piece
+  // (not across pieces yet), which is said.
+  if (vtkMultiProcessController* ctrl = vtkMultiProcessController::GetGlobalController())
+  {
+    if (ctrl->GetNumberOfProcesses() > 1)
+    {
+      int local = HasPoints(input) ? 1 : 0, ranks = 0;
+      ctrl->AllReduce(&local, &ranks, 1, vtkCommunicator::SUM_OP);
+      if (ranks > 1 && ctrl->GetLocalProcessId() == 0 && this->WarnedRanks != ranks)
+      {
+        vtkWarningMacro("The field is distributed over " << ranks
+                                                          << " ranks: each rank advects the seed "
+                                                             "through its own piece only, so the "
+                                                             "flow volume stops at piece "
+                                                             "boundaries. Give the field to one "
+                                                             "rank (e.g. Merge Blocks, or a "
+                                                             "serial reader) for a whole one.");
+        this->WarnedRanks = ranks;
+      }
+      if (!local && ranks > 0)
+      {
+        return 1; // another rank holds the field
+      }
+    }
   }
 
   // The field: reused while neither the input nor the array selection changed.

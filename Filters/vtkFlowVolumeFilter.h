@@ -376,6 +376,7 @@ protected:
   vtkTypeBool ComputeSeedPoints = 0;
   int NumberOfThreads = 0;
   vtkTypeBool UseAnalyticField = 0;
+  int WarnedRanks = 0; // the distributed-field warning was given for this many ranks
 
 private:
   // The sampler of the field (locator, array views) is kept between runs and
