@@ -5,7 +5,7 @@
 # (it runs it first). The build goes to build-asan/ (FLOWVOLUMES_ASAN_DIR).
 #
 #   bash Scripts/run-sanitizers.sh            # about 4 minutes on 2 cores
-#   FLOWVOLUMES_FUZZ_CASES=1000000 bash Scripts/run-sanitizers.sh   # the long fuzz run too
+#   FLOWVOLUMES_FUZZ_CASES=100000 bash Scripts/run-sanitizers.sh   # a long fuzz run too (4.5 min per 10^5)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan=${FLOWVOLUMES_ASAN_DIR:-$root/build-asan}
