@@ -296,8 +296,8 @@ private:
   double MaxLength2;
   /// Longest seed edge, squared, and the squared length below which geometry
   /// is collapsed (a sink): 1e-9 seed edge, or 10x the DOPRI5 absolute
-  /// tolerance, below which positions are integration noise. Such edges are
-  /// not split, such tetrahedra are dropped.
+  /// tolerance (positions below it are integration noise) but at most 1e-3
+  /// seed edge. Such edges are not split, such tetrahedra are dropped.
   double SeedEdge2 = 0.0;
   double Collapsed2 = 0.0;
   bool CapWarned = false;
@@ -908,7 +908,9 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
     const double noise = this->IOpt.Method == IntegratorOptions::DOPRI5
       ? 10.0 * this->IOpt.AbsoluteTolerance
       : 0.0;
-    this->Collapsed2 = std::max(1e-18 * this->SeedEdge2, noise * noise);
+    // The noise scale counts only up to 1e-3 of the seed's edge: a loose
+    // tolerance must not drop a flow volume that is merely small.
+    this->Collapsed2 = std::max(1e-18 * this->SeedEdge2, std::min(noise * noise, 1e-6 * this->SeedEdge2));
   }
 
   this->FirstNewVertex = static_cast<int>(this->VParticle.size());

@@ -514,6 +514,24 @@ int TestFlowVolumeStability(int, char*[])
     FV_CHECK(rel[1] < 10.0 * rel[0] + 1e-9, "1e6 offset: relative error %g vs %g", rel[1], rel[0]);
     FV_CHECK(rel[2] < 10.0 * rel[0] + 1e-12, "1e-6 scale: relative error %g vs %g", rel[2], rel[0]);
   }
+  // 11. A small seed under a loose tolerance is small, not collapsed: the
+  //     collapse scale (10x the absolute tolerance, 0.07 here) is capped at
+  //     1e-3 of the seed's edge, so nothing is dropped.
+  {
+    auto field = Analytic([](vtkAnalyticFlowSource* s) { s->SetFlowTypeToRotation(); }, -2.0, 2.0);
+    Result r;
+    FV_CHECK(Run("small seed, loose tolerance", field, [](vtkFlowVolumeFilter* f) {
+      f->SetSeedCenter(1.0, 0.0, 0.0);
+      f->SetSeedRadius(0.01);
+      f->SetNumberOfSides(64);
+      f->SetTimeStep(0.1);
+      f->SetNumberOfSteps(10);
+      f->SetAbsoluteTolerance(1e-2);
+      f->SetRelativeTolerance(1e-2);
+    }, r), "small seed");
+    FV_CHECK(r.Out->GetNumberOfCells() > 0 && r.Count("DroppedTets") == 0,
+      "small seed, loose tolerance: %g tets dropped", r.Count("DroppedTets"));
+  }
   std::printf("OK\n");
   return EXIT_SUCCESS;
 }
