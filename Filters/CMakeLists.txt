@@ -5,12 +5,14 @@ set(classes
 # The algorithmic core: plain C++ (no VTK types in its interfaces), not wrapped.
 set(sources
   FlowVolumeBuilder.cxx
+  FlowVolumeCollectiveField.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeIntegrator.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
   FlowVolumeBuffer.h
   FlowVolumeBuilder.h
+  FlowVolumeCollectiveField.h
   FlowVolumeDataSetField.h
   FlowVolumeField.h
   FlowVolumeIntegrator.h)

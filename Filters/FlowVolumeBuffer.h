@@ -10,6 +10,7 @@
 #define FlowVolumeBuffer_h
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdlib>
 #include <new>
 #include <type_traits>
@@ -73,6 +74,9 @@ public:
   }
 
   void clear() { this->Size = 0; }
+
+  /// Keep the first n elements (n <= size()).
+  void truncate(std::size_t n) { this->Size = std::min(n, this->Size); }
 
   /// Give the memory away (shrunk to fit); the buffer becomes empty. The
   /// caller frees it with free(). Returns nullptr when empty.

@@ -104,6 +104,157 @@ private:
   vtkSMPThreadLocal<IntegratorCounters> Counts;
 };
 
+/// The replayed samples of one particle in collective advection: the
+/// answers fetched so far for its current trial step, the point it waits for.
+struct ReplaySlot
+{
+  std::vector<double> V;             ///< velocities of the answers, 3 per sample
+  std::vector<SampleStatus> S;       ///< their statuses
+  std::size_t K = 0;                 ///< answers consumed by the replay in progress
+  bool Resuming = false;             ///< the next BeginStep starts the replayed step
+  bool Waiting = false;              ///< the particle waits for PendingX
+  double PendingX[3] = { 0, 0, 0 };
+  AdvanceState State;
+  Particle Work;
+};
+
+/// The cache of ReplayField: the slot of the particle being replayed.
+struct ReplayCache : public FieldCache
+{
+  ReplaySlot* Slot = nullptr;
+  void BeginStep() override
+  {
+    ReplaySlot& s = *this->Slot;
+    s.K = 0;
+    if (s.Resuming)
+    {
+      s.Resuming = false; // replay the stored answers of this step
+    }
+    else
+    {
+      s.V.clear(); // a new step: the stored answers were for the last one
+      s.S.clear();
+    }
+  }
+};
+
+/// A field that answers from a slot's stored answers, and Pending past them.
+class ReplayField : public Field
+{
+public:
+  explicit ReplayField(const Field& f)
+    : F(f)
+  {
+  }
+  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override
+  {
+    ReplaySlot& s = *static_cast<ReplayCache&>(cache).Slot;
+    if (s.K < s.S.size())
+    {
+      std::copy(&s.V[3 * s.K], &s.V[3 * s.K] + 3, v);
+      return s.S[s.K++];
+    }
+    std::copy(x, x + 3, s.PendingX);
+    s.Waiting = true;
+    return SampleStatus::Pending;
+  }
+  void GetBounds(double bounds[6]) const override { this->F.GetBounds(bounds); }
+
+private:
+  const Field& F;
+};
+
+/// Advance particles P[ids] to tEnd in a collective field, in lockstep: every
+/// particle runs the integrator until it needs a sample it does not have; the
+/// pending samples of all particles are fetched in one collective SampleMany;
+/// the integrators resume (replaying the current step). Every rank runs the
+/// same rounds (the particles are replicated), and the answers are the serial
+/// samples, so the particles end where the serial run puts them, with the
+/// same counts. Returns the number of rounds (exchanges).
+std::int64_t AdvanceCollective(const Field& f, FieldCache& fcache, const IntegratorOptions& opt,
+  std::vector<Particle>& P, const std::vector<int>& ids, double tEnd,
+  IntegratorCounters& counters)
+{
+  const std::size_t n = ids.size();
+  std::vector<ReplaySlot> slots(n);
+  std::vector<int> active(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    slots[i].Work = P[ids[i]];
+    active[i] = static_cast<int>(i);
+  }
+  const ReplayField replay(f);
+  std::vector<double> x, v;
+  std::vector<SampleStatus> status;
+  std::vector<long long> hints;
+  std::vector<int> pieces;
+  std::int64_t rounds = 0;
+  vtkSMPThreadLocal<IntegratorCounters> localCounts;
+  while (!active.empty())
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()), [&](vtkIdType b, vtkIdType e) {
+      ReplayCache cache;
+      IntegratorCounters& c = localCounts.Local();
+      for (vtkIdType a = b; a < e; ++a)
+      {
+        ReplaySlot& s = slots[active[a]];
+        cache.Slot = &s;
+        // The stored answers are replayed: only the newest is new work.
+        const std::int64_t replayed = s.S.empty() ? 0 : static_cast<std::int64_t>(s.S.size()) - 1;
+        s.Resuming = !s.S.empty();
+        s.Waiting = false;
+        AdvanceResumable(replay, cache, opt, s.Work, tEnd, c, s.State);
+        c.Evaluations -= replayed + (s.Waiting ? 1 : 0);
+      }
+    });
+    // The particles still waiting, and their sample points (in slot order,
+    // the same on every rank).
+    std::size_t w = 0;
+    x.clear();
+    hints.clear();
+    pieces.clear();
+    for (int i : active)
+    {
+      if (slots[i].Waiting)
+      {
+        active[w++] = i;
+        x.insert(x.end(), slots[i].PendingX, slots[i].PendingX + 3);
+        hints.push_back(slots[i].Work.CellHint);
+        pieces.push_back(slots[i].Work.Piece);
+      }
+      else
+      {
+        P[ids[i]] = slots[i].Work;
+      }
+    }
+    active.resize(w);
+    if (w == 0)
+    {
+      break;
+    }
+    v.resize(3 * w);
+    status.resize(w);
+    // Each particle keeps its own last cell (this rank's cell ids: a hint
+    // for speed that never changes an answer) and the rank that answered it
+    // (the same on every rank: it is tried first next time).
+    f.SampleMany(w, x.data(), v.data(), status.data(), fcache, hints.data(), pieces.data());
+    ++rounds;
+    for (std::size_t k = 0; k < w; ++k)
+    {
+      ReplaySlot& s = slots[active[k]];
+      s.Work.CellHint = hints[k];
+      s.Work.Piece = pieces[k];
+      s.S.push_back(status[k]);
+      s.V.insert(s.V.end(), &v[3 * k], &v[3 * k] + 3);
+    }
+  }
+  for (auto& c : localCounts)
+  {
+    counters += c;
+  }
+  return rounds;
+}
+
 struct EdgeRec
 {
   int A, B;   // vertex ids
@@ -204,7 +355,20 @@ private:
     {
       return;
     }
-    AdvectFunctor fn(this->F, this->IOpt, this->P, ids, tEnd);
+    this->AdvectList(this->P, ids, tEnd);
+  }
+
+  /// Advance particles[ids] to tEnd: threaded, or in lockstep rounds when the
+  /// field is collective (a parallel run).
+  void AdvectList(std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd)
+  {
+    if (this->F.IsCollective())
+    {
+      AdvanceCollective(
+        this->F, *this->Cache, this->IOpt, particles, ids, tEnd, this->Out.Counters.Integration);
+      return;
+    }
+    AdvectFunctor fn(this->F, this->IOpt, particles, ids, tEnd);
     vtkSMPTools::For(0, static_cast<vtkIdType>(ids.size()), fn);
     this->Out.Counters.Integration += fn.Total;
   }
@@ -238,9 +402,7 @@ private:
       copies[i] = q;
       idx[i] = static_cast<int>(i);
     }
-    AdvectFunctor fn(this->F, this->IOpt, copies, idx, this->Opt.TimeStep);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(idx.size()), fn);
-    this->Out.Counters.Integration += fn.Total;
+    this->AdvectList(copies, idx, this->Opt.TimeStep);
     for (std::size_t i = 0; i < tmp.size(); ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -401,11 +563,19 @@ bool Impl::SetupSeed(const SeedSurface& seed)
   }
   // Velocity at every seed vertex; those outside the field stop right away.
   std::int64_t inside = 0;
+  std::vector<double> xs(3 * static_cast<std::size_t>(nv)), vs(xs.size());
+  std::vector<SampleStatus> ss(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    std::copy(this->X(v), this->X(v) + 3, &xs[3 * v]);
+  }
+  this->F.SampleMany(nv, xs.data(), vs.data(), ss.data(), *this->Cache);
   for (int v = 0; v < nv; ++v)
   {
     Particle& p = this->P[this->VParticle[v]];
     ++this->Out.Counters.Integration.Evaluations;
-    const SampleStatus s = this->F.Sample(p.X, p.V, *this->Cache);
+    std::copy(&vs[3 * v], &vs[3 * v] + 3, p.V);
+    const SampleStatus s = ss[v];
     if (s == SampleStatus::Ok)
     {
       p.HasV = true;
@@ -423,9 +593,26 @@ bool Impl::SetupSeed(const SeedSurface& seed)
     this->Msg = "the seed lies entirely outside the field (or where its velocity is not finite)";
     return false;
   }
-  // Orient each triangle so that its normal points along the flow.
-  for (const auto& t : tris)
+  // Orient each triangle so that its normal points along the flow (the
+  // velocity at its centroid, all sampled at once).
+  const std::size_t ntri = tris.size();
+  xs.assign(3 * ntri, 0.0);
+  vs.assign(3 * ntri, 0.0);
+  ss.assign(ntri, SampleStatus::Ok);
+  for (std::size_t i = 0; i < ntri; ++i)
   {
+    const auto& t = tris[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      xs[3 * i + k] = (this->X(vertexOf[t[0]])[k] + this->X(vertexOf[t[1]])[k] +
+                        this->X(vertexOf[t[2]])[k]) /
+        3.0;
+    }
+  }
+  this->F.SampleMany(ntri, xs.data(), vs.data(), ss.data(), *this->Cache);
+  for (std::size_t i = 0; i < ntri; ++i)
+  {
+    const auto& t = tris[i];
     Tri tri = { vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]] };
     const double* a = this->X(tri[0]);
     const double* b = this->X(tri[1]);
@@ -434,13 +621,9 @@ bool Impl::SetupSeed(const SeedSurface& seed)
     const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     double n[3];
     Cross(u, w, n);
-    double centroid[3], vel[3] = { 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      centroid[k] = (a[k] + b[k] + c[k]) / 3.0;
-    }
+    double vel[3] = { vs[3 * i], vs[3 * i + 1], vs[3 * i + 2] };
     ++this->Out.Counters.Integration.Evaluations;
-    if (this->F.Sample(centroid, vel, *this->Cache) != SampleStatus::Ok)
+    if (ss[i] != SampleStatus::Ok)
     {
       vel[0] = vel[1] = vel[2] = 0.0;
       for (int k = 0; k < 3; ++k)
@@ -944,11 +1127,22 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
       }
       this->Split(splits, 0, false);
       this->Front.assign(this->CT.begin(), this->CT.end());
-      for (int v = this->FirstNewVertex; v < static_cast<int>(this->VParticle.size()); ++v)
+      const int first = this->FirstNewVertex;
+      const int nNew = static_cast<int>(this->VParticle.size()) - first;
+      std::vector<double> xs(3 * static_cast<std::size_t>(std::max(0, nNew)));
+      std::vector<double> vs(xs.size());
+      std::vector<SampleStatus> ss(std::max(0, nNew));
+      for (int v = 0; v < nNew; ++v)
+      {
+        std::copy(this->X(first + v), this->X(first + v) + 3, &xs[3 * v]);
+      }
+      this->F.SampleMany(ss.size(), xs.data(), vs.data(), ss.data(), *this->Cache);
+      for (int v = first; v < static_cast<int>(this->VParticle.size()); ++v)
       {
         Particle& p = this->P[this->VParticle[v]];
         ++this->Out.Counters.Integration.Evaluations;
-        const SampleStatus s = this->F.Sample(p.X, p.V, *this->Cache);
+        std::copy(&vs[3 * (v - first)], &vs[3 * (v - first)] + 3, p.V);
+        const SampleStatus s = ss[v - first];
         p.HasV = s == SampleStatus::Ok;
         if (!p.HasV)
         {

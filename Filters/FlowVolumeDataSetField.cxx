@@ -174,7 +174,7 @@ public:
   }
 
   /// Axis-aligned 3D grid with point vectors: the common case, unrolled.
-  SampleStatus SampleFast(const double x[3], double v[3]) const
+  SampleStatus SampleFast(const double x[3], double v[3], FieldCache& cache) const
   {
     const int nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
     const double fx = (x[0] - this->Origin[0]) * this->Minv[0] - this->ExtMin[0];
@@ -187,6 +187,9 @@ public:
     const int i = std::min(static_cast<int>(fx), nx - 2);
     const int j = std::min(static_cast<int>(fy), ny - 2);
     const int k = std::min(static_cast<int>(fz), nz - 2);
+    // On the upper face of the image the cell below answers (u = 1); the
+    // whole field (and so a neighbouring piece) takes the cell above.
+    cache.Claim = (fx >= nx - 1 || fy >= ny - 1 || fz >= nz - 1) ? 1.0 : -HUGE_VAL;
     const double u = fx - i, w = fy - j, t = fz - k;
     const long long sy = 3LL * nx, sz = 3LL * nx * ny;
     const T* p = this->Vec.Data + 3 * (i + static_cast<long long>(nx) * (j + static_cast<long long>(ny) * k));
@@ -203,12 +206,13 @@ public:
     return Check(v);
   }
 
-  SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
+  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override
   {
     if (this->Fast)
     {
-      return this->SampleFast(x, v);
+      return this->SampleFast(x, v, cache);
     }
+    cache.Claim = -HUGE_VAL;
     const double d[3] = { x[0] - this->Origin[0], x[1] - this->Origin[1], x[2] - this->Origin[2] };
     int i[3];
     double f[3];
@@ -221,6 +225,10 @@ public:
       if (!Axis(xi, this->Dims[r], i[r], f[r]))
       {
         return SampleStatus::Outside;
+      }
+      if (xi >= this->Dims[r] - 1)
+      {
+        cache.Claim = 1.0; // on the upper face: the next piece's cell first
       }
     }
     Interpolate(this->Vec, this->Cell, this->Dims, i, f, v);
@@ -309,6 +317,10 @@ struct LocatorCache : public FieldCache
   vtkNew<vtkGenericCell> Cell;
   vtkIdType CellId = -1; // the cell loaded in Cell
   std::vector<double> Weights = std::vector<double>(64);
+  // The canonical search near faces.
+  vtkNew<vtkIdList> Candidates;
+  vtkNew<vtkGenericCell> Candidate;
+  std::vector<double> CandidateWeights = std::vector<double>(64);
 };
 
 template <typename T>
@@ -329,6 +341,7 @@ public:
                  dz = this->Bounds[5] - this->Bounds[4];
     const double diag2 = dx * dx + dy * dy + dz * dz;
     this->Tol2 = 1e-20 * diag2;
+    this->Diag = std::sqrt(diag2);
     // Thread-safe GetCell(id, vtkGenericCell*) needs one serial call first.
     vtkNew<vtkGenericCell> warm;
     if (ds->GetNumberOfCells() > 0)
@@ -359,6 +372,8 @@ public:
     double pc[3], closest[3], dist2;
     int subId;
     double xx[3] = { x[0], x[1], x[2] };
+    // 1. The cell the particle (or this thread) was last in, when x lies
+    // clearly inside it: no other cell contains x then.
     bool found = false;
     if (c.Hint >= 0 && c.Hint != c.CellId && c.Hint < this->DS->GetNumberOfCells())
     {
@@ -367,18 +382,57 @@ public:
     }
     if (c.CellId >= 0)
     {
-      found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data()) == 1;
+      found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data()) == 1 &&
+        dist2 <= this->Tol2 && MinWeight(c.Weights.data(), c.Cell->GetNumberOfPoints()) >= Band;
     }
+    base.Claim = -HUGE_VAL;
     if (!found)
     {
-      const vtkIdType id =
-        this->Locator->FindCell(xx, this->Tol2, c.Cell, subId, pc, c.Weights.data());
-      if (id < 0)
+      // 2. Near a face (or not in that cell): every cell whose box holds x,
+      // and the canonical one of those that contain it, so the answer does
+      // not depend on the search order, the hint or the piece of a parallel
+      // run. Clearly inside beats near a face; near a face, the smallest key
+      // (a fixed function of the cell's points); last, a point just outside
+      // the mesh (within the cell's own tolerance) goes to the nearest cell.
+      const double e = 1e-9 * this->Diag;
+      double box[6] = { x[0] - e, x[0] + e, x[1] - e, x[1] + e, x[2] - e, x[2] + e };
+      this->Locator->FindCellsWithinBounds(box, c.Candidates);
+      vtkIdType best = -1;
+      int bestClass = 3;
+      double bestKey = HUGE_VAL;
+      for (vtkIdType k = 0; k < c.Candidates->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType id = c.Candidates->GetId(k);
+        this->DS->GetCell(id, c.Candidate);
+        if (c.Candidate->EvaluatePosition(
+              xx, closest, subId, pc, dist2, c.CandidateWeights.data()) != 1 ||
+          dist2 > this->Tol2)
+        {
+          continue;
+        }
+        const double mw = MinWeight(c.CandidateWeights.data(), c.Candidate->GetNumberOfPoints());
+        const int cls = mw >= Band ? 0 : (mw >= -Band ? 1 : 2);
+        const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(c.Candidate) : -mw);
+        if (cls < bestClass || (cls == bestClass && key < bestKey))
+        {
+          best = id;
+          bestClass = cls;
+          bestKey = key;
+          if (cls == 0)
+          {
+            break;
+          }
+        }
+      }
+      if (best < 0)
       {
         c.CellId = -1;
         return SampleStatus::Outside;
       }
-      c.CellId = id;
+      this->DS->GetCell(best, c.Cell);
+      c.CellId = best;
+      c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data());
+      base.Claim = bestClass == 0 ? -HUGE_VAL : (bestClass == 1 ? bestKey : HUGE_VAL);
     }
     c.Hint = c.CellId;
     if (this->Cell)
@@ -404,12 +458,45 @@ public:
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
 private:
+  /// Interpolation weights above Band: clearly inside (Newton's parametric
+  /// coordinates are good to about 1e-6); within +-Band: on a face.
+  static constexpr double Band = 1e-4;
+
+  static double MinWeight(const double* w, vtkIdType n)
+  {
+    double m = HUGE_VAL;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      m = std::min(m, w[i]);
+    }
+    return m;
+  }
+
+  /// A fixed function of a cell's points (the same for a cell and its copy
+  /// in another piece): orders the cells that share a face.
+  static double Key(vtkCell* cell)
+  {
+    vtkPoints* pts = cell->GetPoints();
+    const vtkIdType n = pts->GetNumberOfPoints();
+    double s[3] = { 0, 0, 0 };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      pts->GetPoint(i, p);
+      s[0] += p[0];
+      s[1] += p[1];
+      s[2] += p[2];
+    }
+    return (s[0] + 1.4142135623730951 * s[1] + 1.7320508075688772 * s[2]) / static_cast<double>(n);
+  }
+
   vtkSmartPointer<vtkDataSet> DS;
   Vectors<T> Vec;
   bool Cell;
   vtkNew<vtkStaticCellLocator> Locator;
+  double Diag = 1.0;
+  double Tol2 = 0.0; // squared distance from a cell (a 2D cell's plane) still inside
   double Bounds[6];
-  double Tol2;
   int MaxCellSize;
 };
 
@@ -455,9 +542,16 @@ public:
     CompositeCache& c = static_cast<CompositeCache&>(base);
     const int n = static_cast<int>(this->Blocks.size());
     SampleStatus result = SampleStatus::Outside;
+    // The hint is (cell in block) * n + block: the particle's own last cell.
+    int start = c.Last;
+    if (base.Hint >= 0)
+    {
+      start = static_cast<int>(base.Hint % n);
+      c.Caches[start]->Hint = base.Hint / n;
+    }
     for (int k = 0; k < n; ++k)
     {
-      const int b = (c.Last + k) % n;
+      const int b = (start + k) % n;
       const auto& bb = this->BlockBounds[b];
       if (!(x[0] >= bb[0] && x[0] <= bb[1] && x[1] >= bb[2] && x[1] <= bb[3] && x[2] >= bb[4] &&
             x[2] <= bb[5]))
@@ -465,9 +559,11 @@ public:
         continue;
       }
       const SampleStatus s = this->Blocks[b]->Sample(x, v, *c.Caches[b]);
+      base.Claim = c.Caches[b]->Claim;
       if (s == SampleStatus::Ok)
       {
         c.Last = b;
+        base.Hint = c.Caches[b]->Hint >= 0 ? c.Caches[b]->Hint * n + b : -1;
         return s;
       }
       if (s == SampleStatus::Invalid)

@@ -12,6 +12,8 @@
 #ifndef FlowVolumeField_h
 #define FlowVolumeField_h
 
+#include <cmath>
+#include <cstddef>
 #include <functional>
 #include <memory>
 
@@ -23,7 +25,9 @@ enum class SampleStatus : unsigned char
 {
   Ok = 0,      ///< v is valid and finite
   Outside = 1, ///< x is outside the field's domain
-  Invalid = 2  ///< x is inside but the velocity there is not finite (NaN/Inf)
+  Invalid = 2, ///< x is inside but the velocity there is not finite (NaN/Inf)
+  Pending = 3  ///< not known yet: a collective sample to be fetched from the ranks (see
+               ///< AdvanceResumable); never leaves the integrator
 };
 
 /// Per-thread scratch space of a field (cached cell, weights, ...).
@@ -34,6 +38,18 @@ struct FieldCache
   /// integrator loads it from the particle before sampling and stores it
   /// back, so point-set fields start their search where the particle was.
   long long Hint = -1;
+  /// Set by Sample: where the answering cell stands in the field's canonical
+  /// order of the cells that contain x (lower first). A collective field
+  /// takes the answer of the piece with the lowest claim, so the cell chosen
+  /// across pieces is the one the whole field would choose. -inf (the
+  /// default, left by fields whose cell is never ambiguous): the cell
+  /// clearly holds x, the answer is final.
+  double Claim = -HUGE_VAL;
+
+  /// Called by the integrator before each trial step (and before the first
+  /// sample of a particle). Collective sampling uses it to replay a step
+  /// whose samples were pending; a plain field ignores it.
+  virtual void BeginStep() {}
 };
 
 /// A steady vector field v(x).
@@ -47,6 +63,34 @@ public:
 
   /// Sample v at x. Must be thread-safe when each thread uses its own cache.
   virtual SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const = 0;
+
+  /// Sample n points x[3 n] into v[3 n] and status[n]. hints (optional):
+  /// the FieldCache::Hint of each point, in and out (a particle's last
+  /// cell). pieces (optional): per point, the piece (rank) that answered it
+  /// last, in and out (-1: none); fields of one piece ignore it. The default
+  /// samples the points one by one; a collective field fetches them all in
+  /// one exchange.
+  virtual void SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
+    FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (hints)
+      {
+        cache.Hint = hints[i];
+      }
+      status[i] = this->Sample(x + 3 * i, v + 3 * i, cache);
+      if (hints)
+      {
+        hints[i] = cache.Hint;
+      }
+    }
+  }
+
+  /// True when Sample and SampleMany are collective over the ranks of a
+  /// parallel run: every rank must then make the same calls in the same
+  /// order, from one thread (the builder, replicated on every rank, does).
+  virtual bool IsCollective() const { return false; }
 
   /// Axis-aligned bounds of the domain (xmin, xmax, ymin, ymax, zmin, zmax).
   virtual void GetBounds(double bounds[6]) const = 0;

@@ -140,9 +140,16 @@ inline ParticleState StateOf(SampleStatus s)
 void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
   double tEnd, IntegratorCounters& counters)
 {
+  AdvanceState state;
+  AdvanceResumable(f, cache, opt, p, tEnd, counters, state);
+}
+
+bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions& opt,
+  Particle& p, double tEnd, IntegratorCounters& counters, AdvanceState& st)
+{
   if (p.State != ParticleState::Active)
   {
-    return;
+    return true;
   }
   Stepper stepper(f, cache, opt, counters);
   cache.Hint = p.CellHint;
@@ -152,50 +159,61 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
     Particle& P;
     ~KeepHint() { this->P.CellHint = this->C.Hint; }
   } keepHint{ cache, p };
-  if (!p.HasV)
+  if (!st.Started)
   {
-    const SampleStatus s = stepper.Eval(p.X, p.V);
-    if (s != SampleStatus::Ok)
+    if (!p.HasV)
     {
-      p.State = StateOf(s);
-      return;
+      cache.BeginStep();
+      const SampleStatus s = stepper.Eval(p.X, p.V);
+      if (s == SampleStatus::Pending)
+      {
+        return false;
+      }
+      if (s != SampleStatus::Ok)
+      {
+        p.State = StateOf(s);
+        return true;
+      }
+      p.HasV = true;
     }
-    p.HasV = true;
+    const double span = tEnd - p.T;
+    if (!(span > 0.0))
+    {
+      return true;
+    }
+    const double dt = opt.LayerTime > 0.0 ? opt.LayerTime : span;
+    const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
+    st.MaxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
+    // Time below which a retry toward a known failure is pointless.
+    st.Tiny = 1e-12 * std::max(std::abs(tEnd), dt);
+    // RK4: fixed; DOPRI5: proposal of the error control
+    if (opt.Method == IntegratorOptions::RK4)
+    {
+      st.HNominal = dt / std::max(1, opt.SubSteps);
+    }
+    else
+    {
+      st.HMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
+      st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
+      st.HNominal = p.H > 0.0 ? std::min(p.H, st.HMax) : std::min(st.HMax, 0.1 * dt);
+    }
+    st.FailAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
+    st.FailStatus = SampleStatus::Ok;
+    st.SubSteps = 0.0;
+    st.Started = true;
   }
-  const double span = tEnd - p.T;
-  if (!(span > 0.0))
-  {
-    return;
-  }
-  const double dt = opt.LayerTime > 0.0 ? opt.LayerTime : span;
-  const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
-  const double maxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
-  // Time below which a retry toward a known failure is pointless.
-  const double tiny = 1e-12 * std::max(std::abs(tEnd), dt);
-
-  double hNominal; // RK4: fixed; DOPRI5: proposal of the error control
-  double hMin = 0.0, hMax = 0.0;
-  if (opt.Method == IntegratorOptions::RK4)
-  {
-    hNominal = dt / std::max(1, opt.SubSteps);
-  }
-  else
-  {
-    hMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
-    hMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
-    hNominal = p.H > 0.0 ? std::min(p.H, hMax) : std::min(hMax, 0.1 * dt);
-  }
-
-  double failAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
-  SampleStatus failStatus = SampleStatus::Ok;
-  double subSteps = 0.0;
+  const double hMin = st.HMin, hMax = st.HMax, tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
+  double& hNominal = st.HNominal;
+  double& failAt = st.FailAt;
+  SampleStatus& failStatus = st.FailStatus;
+  double& subSteps = st.SubSteps;
   StepResult r;
   while (p.T < tEnd)
   {
     if (++subSteps > maxSubSteps)
     {
       p.State = ParticleState::Stalled;
-      return;
+      return true;
     }
     const double remaining = tEnd - p.T;
     double h = std::min(hNominal, remaining);
@@ -211,7 +229,7 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
       {
         // The crossing is found to within round-off: stop here.
         p.State = StateOf(failStatus);
-        return;
+        return true;
       }
       if (h >= failAt)
       {
@@ -221,6 +239,7 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
       }
     }
 
+    cache.BeginStep();
     if (opt.Method == IntegratorOptions::RK4)
     {
       stepper.RK4(p.X, p.V, h, r);
@@ -230,6 +249,11 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
       stepper.DOPRI5(p.X, p.V, h, r);
     }
 
+    if (r.Status == SampleStatus::Pending)
+    {
+      --subSteps; // the step is tried again when resumed
+      return false;
+    }
     if (r.Status != SampleStatus::Ok)
     {
       ++counters.BoundaryRetries;
@@ -305,6 +329,8 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
   {
     p.H = hNominal;
   }
+  return true;
 }
+
 
 } // namespace flowvolumes

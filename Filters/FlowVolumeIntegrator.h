@@ -49,6 +49,7 @@ struct Particle
   double T = 0.0;
   double H = 0.0;
   long long CellHint = -1; ///< last cell of a point-set field (see FieldCache::Hint)
+  int Piece = -1;          ///< collective fields: the rank that answered its last sample
   ParticleState State = ParticleState::Active;
   bool HasV = false;
 };
@@ -98,6 +99,28 @@ struct IntegratorCounters
 /// not Active is left alone.
 FLOWVOLUMESFILTERS_EXPORT void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
   double tEnd, IntegratorCounters& counters);
+
+/// The loop state of an advance in progress (see AdvanceResumable).
+struct AdvanceState
+{
+  bool Started = false;
+  double HNominal = 0.0, HMin = 0.0, HMax = 0.0;
+  double FailAt = 0.0;
+  double SubSteps = 0.0, MaxSubSteps = 0.0;
+  double Tiny = 0.0;
+  SampleStatus FailStatus = SampleStatus::Ok;
+};
+
+/// Advance, resumable: when f answers a sample SampleStatus::Pending, the
+/// trial step is abandoned and false returned, with p and state as they were
+/// before that step (p.V excepted while !p.HasV); calling again with the same
+/// p and state, once the field can answer, replays the step (the cache's
+/// BeginStep marks each trial) and goes on. The arithmetic is Advance's, so
+/// the same answers give the same particle, bit for bit. Returns true when
+/// done. Counters count every call's work (replays included).
+FLOWVOLUMESFILTERS_EXPORT bool AdvanceResumable(const Field& f, FieldCache& cache,
+  const IntegratorOptions& opt, Particle& p, double tEnd, IntegratorCounters& counters,
+  AdvanceState& state);
 
 } // namespace flowvolumes
 

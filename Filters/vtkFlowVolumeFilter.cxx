@@ -2,6 +2,7 @@
 #include "vtkFlowVolumeFilter.h"
 
 #include "FlowVolumeBuilder.h"
+#include "FlowVolumeCollectiveField.h"
 #include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeDataSetField.h"
 
@@ -337,6 +338,121 @@ std::unique_ptr<fv::Field> MakeAnalyticField(
     [params](const double x[3], double v[3]) { fv::flows::Evaluate(params.data(), x, v); },
     image->GetBounds());
 }
+
+/// fv::Communicator on a vtkMultiProcessController.
+class ControllerCommunicator : public fv::Communicator
+{
+public:
+  explicit ControllerCommunicator(vtkMultiProcessController* c)
+    : C(c)
+  {
+  }
+  int GetRank() const override { return this->C->GetLocalProcessId(); }
+  int GetSize() const override { return this->C->GetNumberOfProcesses(); }
+  void AllReduceMin(int* values, std::size_t n) override
+  {
+    if (n > 0)
+    {
+      std::vector<int> in(values, values + n);
+      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
+    }
+  }
+  void AllReduceMin(double* values, std::size_t n) override
+  {
+    if (n > 0)
+    {
+      std::vector<double> in(values, values + n);
+      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
+    }
+  }
+  void AllReduceSum(double* values, std::size_t n) override
+  {
+    if (n > 0)
+    {
+      std::vector<double> in(values, values + n);
+      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
+    }
+  }
+
+private:
+  vtkMultiProcessController* C;
+};
+
+/// Keep the tets [first, last) of out, and the points they use (in their
+/// order): this rank's share of a flow volume built on every rank.
+void KeepTets(fv::BuilderOutput& out, std::int64_t first, std::int64_t last, bool use32)
+{
+  const std::int64_t np = out.GetNumberOfPoints();
+  const std::int64_t nt = out.GetNumberOfTets();
+  first = std::max<std::int64_t>(0, std::min(first, nt));
+  last = std::max(first, std::min(last, nt));
+  auto conn = [&](std::int64_t i) -> std::int64_t {
+    return use32 ? out.Connectivity32[i] : out.Connectivity[i];
+  };
+  std::vector<std::int64_t> map(np, -1);
+  for (std::int64_t i = 4 * first; i < 4 * last; ++i)
+  {
+    map[conn(i)] = 0;
+  }
+  std::int64_t kept = 0;
+  for (std::int64_t p = 0; p < np; ++p)
+  {
+    if (map[p] == 0)
+    {
+      map[p] = kept;
+      for (int k = 0; k < 3; ++k)
+      {
+        out.Points[3 * kept + k] = out.Points[3 * p + k];
+      }
+      out.PointTime[kept] = out.PointTime[p];
+      out.PointStep[kept] = out.PointStep[p];
+      out.PointState[kept] = out.PointState[p];
+      if (out.SeedPoints.size() > 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          out.SeedPoints[3 * kept + k] = out.SeedPoints[3 * p + k];
+        }
+      }
+      ++kept;
+    }
+  }
+  out.Points.truncate(3 * kept);
+  out.PointTime.truncate(kept);
+  out.PointStep.truncate(kept);
+  out.PointState.truncate(kept);
+  out.SeedPoints.truncate(out.SeedPoints.size() > 0 ? 3 * kept : 0);
+  for (std::int64_t t = first; t < last; ++t)
+  {
+    const std::int64_t d = t - first;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (use32)
+      {
+        out.Connectivity32[4 * d + k] = static_cast<std::int32_t>(map[out.Connectivity32[4 * t + k]]);
+      }
+      else
+      {
+        out.Connectivity[4 * d + k] = map[out.Connectivity[4 * t + k]];
+      }
+    }
+    out.CellStep[d] = out.CellStep[t];
+    if (out.Volume.size() > 0)
+    {
+      out.Volume[d] = out.Volume[t];
+    }
+    if (out.Density.size() > 0)
+    {
+      out.Density[d] = out.Density[t];
+    }
+  }
+  const std::size_t n = static_cast<std::size_t>(last - first);
+  (use32 ? static_cast<void>(out.Connectivity32.truncate(4 * n))
+         : static_cast<void>(out.Connectivity.truncate(4 * n)));
+  out.CellStep.truncate(n);
+  out.Volume.truncate(out.Volume.size() > 0 ? n : 0);
+  out.Density.truncate(out.Density.size() > 0 ? n : 0);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -388,6 +504,23 @@ int vtkFlowVolumeFilter::FillOutputPortInformation(int port, vtkInformation* inf
 }
 
 //------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The field: the piece asked of the output (the executive's default copy,
+  // distributed in parallel).
+  // The seed: whole, on every rank (every rank builds the whole front).
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    vtkInformation* seedInfo = inputVector[1]->GetInformationObject(0);
+    seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -416,38 +549,49 @@ int vtkFlowVolumeFilter::RequestData(
   }
 
   // In a parallel run (pvbatch / pvserver on several ranks): how many ranks
-  // hold a piece of the field. A rank without one produces an empty output
-  // quietly; a field spread over several ranks is advected piece by piece
-  // (not across pieces yet), which is said.
-  if (vtkMultiProcessController* ctrl = vtkMultiProcessController::GetGlobalController())
+  // hold a piece of the field. One: it works alone, the others output
+  // nothing. Several: the field is sampled collectively (every rank builds
+  // the same front, each samples inside its own piece) and every rank takes
+  // part, with or without a piece.
+  vtkMultiProcessController* ctrl = vtkMultiProcessController::GetGlobalController();
+  const bool hasPiece = HasPoints(input) != 0;
+  bool collective = false;
+  if (ctrl && ctrl->GetNumberOfProcesses() > 1)
   {
-    if (ctrl->GetNumberOfProcesses() > 1)
+    int local = hasPiece ? 1 : 0, ranks = 0;
+    ctrl->AllReduce(&local, &ranks, 1, vtkCommunicator::SUM_OP);
+    if (ranks <= 1 && !local && ranks > 0)
     {
-      int local = HasPoints(input) ? 1 : 0, ranks = 0;
-      ctrl->AllReduce(&local, &ranks, 1, vtkCommunicator::SUM_OP);
-      if (ranks > 1 && ctrl->GetLocalProcessId() == 0 && this->WarnedRanks != ranks)
-      {
-        vtkWarningMacro("The field is distributed over " << ranks
-                                                          << " ranks: each rank advects the seed "
-                                                             "through its own piece only, so the "
-                                                             "flow volume stops at piece "
-                                                             "boundaries. Give the field to one "
-                                                             "rank (e.g. Merge Blocks, or a "
-                                                             "serial reader) for a whole one.");
-        this->WarnedRanks = ranks;
-      }
-      if (!local && ranks > 0)
-      {
-        return 1; // another rank holds the field
-      }
+      return 1; // another rank holds the field
     }
+    collective = ranks > 1;
   }
+  const int rank = collective ? ctrl->GetLocalProcessId() : 0;
+  const int nRanks = collective ? ctrl->GetNumberOfProcesses() : 1;
+  const bool speak = rank == 0; // warnings about the whole run: once
+  // Every rank agrees on success before going on (a collective run must not
+  // leave a rank behind); a rank that failed says why, rank 0 says so else.
+  auto allOk = [&](bool ok) {
+    if (!collective)
+    {
+      return ok;
+    }
+    int mine = ok ? 1 : 0, all = 0;
+    ctrl->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+    return all == 1;
+  };
 
   // The field: reused while neither the input nor the array selection changed.
   std::string error;
   FieldCache& cache = *this->Cache;
   vtkMTimeType inputTime = input->GetMTime();
-  if (!cache.Field || cache.Input != input || cache.InputTime != inputTime ||
+  if (!hasPiece && collective)
+  {
+    cache.Field.reset(); // no piece here: this rank samples nothing
+    cache.Info = fv::DataSetFieldInfo();
+    cache.Input = nullptr;
+  }
+  else if (!cache.Field || cache.Input != input || cache.InputTime != inputTime ||
     cache.FilterTime != this->GetInputArrayInformation(0)->GetMTime() ||
     cache.Analytic != (this->UseAnalyticField != 0))
   {
@@ -462,19 +606,57 @@ int vtkFlowVolumeFilter::RequestData(
     cache.InputTime = inputTime;
     cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
   }
-  const fv::DataSetFieldInfo& info = cache.Info;
-  fv::Field* field = cache.Field.get();
-  if (!field)
+  const bool fieldOk = cache.Field || (collective && !hasPiece);
+  if (!fieldOk)
   {
     vtkErrorMacro("Cannot use the input as a vector field: " << error << ".");
+  }
+  if (!allOk(fieldOk))
+  {
+    if (fieldOk && rank == 0)
+    {
+      vtkErrorMacro("Cannot use the field: the piece of another rank is not a vector field.");
+    }
     return 0;
+  }
+  fv::DataSetFieldInfo info = cache.Info;
+  fv::Field* field = cache.Field.get();
+  // Collective: counts and bounds of the whole field, and the field that
+  // samples it across the ranks.
+  ControllerCommunicator comm(ctrl);
+  std::unique_ptr<fv::CollectiveField> collectiveField;
+  if (collective)
+  {
+    double counts[2] = { static_cast<double>(info.Vectors),
+      static_cast<double>(info.NonFiniteVectors) };
+    double all[2] = { 0, 0 };
+    ctrl->AllReduce(counts, all, 2, vtkCommunicator::SUM_OP);
+    info.Vectors = static_cast<vtkIdType>(all[0]);
+    info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
+    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    if (field)
+    {
+      double b[6];
+      field->GetBounds(b);
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = b[2 * k];
+        hi[k] = b[2 * k + 1];
+      }
+    }
+    double glo[3], ghi[3];
+    ctrl->AllReduce(lo, glo, 3, vtkCommunicator::MIN_OP);
+    ctrl->AllReduce(hi, ghi, 3, vtkCommunicator::MAX_OP);
+    const double gb[6] = { glo[0], ghi[0], glo[1], ghi[1], glo[2], ghi[2] };
+    collectiveField = std::make_unique<fv::CollectiveField>(field, comm, gb);
+    field = collectiveField.get();
   }
   if (info.NonFiniteVectors == info.Vectors)
   {
     vtkErrorMacro("Every vector of '" << info.ArrayName << "' is NaN or infinite.");
     return 0;
   }
-  if (info.NonFiniteVectors > 0)
+  if (info.NonFiniteVectors > 0 && speak)
   {
     vtkWarningMacro(<< info.NonFiniteVectors << " of " << info.Vectors << " vectors of '"
                     << info.ArrayName
@@ -487,7 +669,7 @@ int vtkFlowVolumeFilter::RequestData(
     const int nTimes = inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
       ? inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
       : 0;
-    if (nTimes > 1 && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
+    if (nTimes > 1 && speak && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
     {
       const double t = input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
         ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
@@ -530,6 +712,21 @@ int vtkFlowVolumeFilter::RequestData(
     {
       vtkErrorMacro("The seed source has no polygons.");
       return 0;
+    }
+    if (collective)
+    {
+      // Every rank builds the whole front: the seeds must agree.
+      double mine[2] = { static_cast<double>(seed.Points.size()),
+        static_cast<double>(seed.Triangles.size()) };
+      double lo[2], hi[2];
+      ctrl->AllReduce(mine, lo, 2, vtkCommunicator::MIN_OP);
+      ctrl->AllReduce(mine, hi, 2, vtkCommunicator::MAX_OP);
+      if (lo[0] != hi[0] || lo[1] != hi[1])
+      {
+        vtkErrorMacro("The seed source differs between the ranks (a distributed seed?): every "
+                      "rank needs the whole seed.");
+        return 0;
+      }
     }
   }
   else
@@ -578,7 +775,7 @@ int vtkFlowVolumeFilter::RequestData(
         std::copy(v, v + 3, n);
         len = speed;
       }
-      else
+      else if (speak)
       {
         vtkWarningMacro("Cannot align the seed with the flow: the velocity at the seed centre ("
           << c[0] << ", " << c[1] << ", " << c[2] << ") is "
@@ -621,9 +818,12 @@ int vtkFlowVolumeFilter::RequestData(
     if (rings > capRings)
     {
       const int fewer = std::max(1, static_cast<int>(capRings));
-      vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
+      if (speak)
+      {
+        vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
                                    << "MaximumNumberOfVertices (" << this->MaximumNumberOfVertices
                                    << "): triangulated in " << fewer << " rings instead.");
+      }
       rings = fewer;
     }
     Disk(c, n, u, w, r, ns, rings, seed);
@@ -676,9 +876,16 @@ int vtkFlowVolumeFilter::RequestData(
   fv::BuilderOutput out;
   std::string message;
   fv::Builder::Result result = fv::Builder::Failure;
-  auto progress = [this](double f) {
+  auto progress = [&](double f) {
     this->UpdateProgress(f);
-    return !this->CheckAbort();
+    int abort = this->CheckAbort() ? 1 : 0;
+    if (collective)
+    {
+      int any = 0; // every rank stops together
+      ctrl->AllReduce(&abort, &any, 1, vtkCommunicator::MAX_OP);
+      abort = any;
+    }
+    return abort == 0;
   };
   auto run = [&]() { result = fv::Builder::Run(*field, seed, opt, out, message, progress); };
   std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
@@ -706,12 +913,12 @@ int vtkFlowVolumeFilter::RequestData(
     output->Initialize();
     return 1;
   }
-  if (skippedCells > 0)
+  if (skippedCells > 0 && speak)
   {
     vtkWarningMacro(<< skippedCells << " seed cells with fewer than 3 points were skipped.");
   }
   std::istringstream lines(message);
-  for (std::string line; std::getline(lines, line);)
+  for (std::string line; speak && std::getline(lines, line);)
   {
     if (!line.empty())
     {
@@ -719,8 +926,15 @@ int vtkFlowVolumeFilter::RequestData(
     }
   }
 
-  // The seed used, as polydata.
-  if (seedOutput)
+  // Collective: this rank's contiguous share of the tets (layer order).
+  if (collective)
+  {
+    const std::int64_t nt = out.GetNumberOfTets();
+    KeepTets(out, nt * rank / nRanks, nt * (rank + 1) / nRanks, opt.Use32BitIds);
+  }
+
+  // The seed used, as polydata (once: on rank 0).
+  if (seedOutput && speak)
   {
     vtkNew<vtkPoints> sp;
     sp->SetDataTypeToDouble();
@@ -817,6 +1031,16 @@ int vtkFlowVolumeFilter::RequestData(
   AddCount(fd, "InvertedTets", n.InvertedTets);
   AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedCells);
   AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
+  if (collectiveField)
+  {
+    const fv::CollectiveCounters& c = collectiveField->GetCounters();
+    AddCount(fd, "CollectiveExchanges", c.Exchanges);
+    AddCount(fd, "CollectiveReductions", c.Reductions);
+    AddCount(fd, "CollectivePoints", c.Points);
+    AddCount(fd, "CollectiveFirstTry", c.FirstTry);
+    AddCount(fd, "LocalSamples", c.LocalSamples);
+    AddCount(fd, "CollectiveBytes", c.Bytes);
+  }
   if (this->SeedType == POLYGON)
   {
     vtkNew<vtkDoubleArray> sn;

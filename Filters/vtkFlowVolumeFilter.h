@@ -49,6 +49,19 @@
  * backend unless the environment variable VTK_SMP_BACKEND_IN_USE names a
  * backend explicitly. Results do not depend on the number of threads.
  *
+ * Parallel runs (pvbatch / pvserver on several ranks, the global
+ * vtkMultiProcessController): a field held by one rank is processed there
+ * alone. A field distributed over several ranks (a parallel reader, an
+ * extent-splitting source, RedistributeDataSet) is sampled collectively:
+ * every rank runs the same front builder on the whole seed, and each velocity
+ * sample is taken by the rank whose piece holds the point and shared with an
+ * all-reduce, so no rank needs the whole field, the seed may span pieces,
+ * and the flow volume is the serial one. Each rank then outputs a contiguous
+ * share of the tetrahedra (in layer order; their union, in rank order, is the
+ * serial output) with the counts, and "CollectiveExchanges",
+ * "CollectivePoints", "LocalSamples" and "CollectiveBytes" (this rank's
+ * share of the traffic). Rank 0 outputs the seed and says the warnings.
+ *
  * @sa vtkAnalyticFlowSource vtkStreamTracer vtkStreamSurface
  */
 #ifndef vtkFlowVolumeFilter_h
@@ -349,6 +362,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The whole seed on every rank (as vtkStreamTracer asks for its source).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SeedType = POLYGON;
   double SeedCenter[3] = { 0.0, 0.0, 0.0 };
@@ -376,7 +391,6 @@ protected:
   vtkTypeBool ComputeSeedPoints = 0;
   int NumberOfThreads = 0;
   vtkTypeBool UseAnalyticField = 0;
-  int WarnedRanks = 0; // the distributed-field warning was given for this many ranks
 
 private:
   // The sampler of the field (locator, array views) is kept between runs and

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeRepresentation.h"
 
+#include <vtkDataSet.h>
+
 #include "vtkFlowVolumeMapper.h"
 
 #include <vtkInformation.h>
@@ -105,10 +107,21 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
   const int result = this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
-    // One smoke colour composites in any order (the paper's eq. 2): in
-    // parallel, each rank draws its own tets and no redistribution is
-    // needed, unlike other volumes.
-    outInfo->Remove(vtkPVRenderView::NEED_ORDERED_COMPOSITING());
+    // The smoke writes no depth, so parallel compositing must blend, not
+    // z-test (z-compositing dropped it: a black image on 2 ranks). Blending
+    // is what ordered compositing does; one smoke colour composites in any
+    // order (the paper's eq. 2), so the data stays where it is: the ranks
+    // are ordered by this representation's local bounds, nothing is moved.
+    // (Configuration 0 made ParaView 5.11's kd-tree assert; letting it
+    // redistribute the data fails in Debian's build.)
+    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+    double b[6] = { 0, -1, 0, -1, 0, -1 };
+    if (auto* ds = vtkDataSet::SafeDownCast(this->GetRenderedDataObject(0)))
+    {
+      ds->GetBounds(b);
+    }
+    vtkPVRenderView::SetOrderedCompositingConfiguration(
+      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, b);
   }
   return result;
 }

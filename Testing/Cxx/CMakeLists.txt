@@ -9,13 +9,15 @@ set(tests
   TestFlowVolumeBadInput
   TestFlowVolumeRealData
   TestFlowVolumeStability
-  TestFlowVolumeFuzz)
+  TestFlowVolumeFuzz
+  TestFlowVolumeCollective)
 
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
 endforeach ()
 create_test_sourcelist(driver_sources FlowVolumesCxxTests.cxx ${test_sources})
+find_package(Threads REQUIRED)
 add_executable(FlowVolumesCxxTests ${driver_sources})
 target_link_libraries(FlowVolumesCxxTests
   PRIVATE
@@ -23,9 +25,12 @@ target_link_libraries(FlowVolumesCxxTests
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore
+    VTK::FiltersExtraction
     VTK::FiltersGeneral
     VTK::IOExodus
-    VTK::IOParallel)
+    VTK::IOParallel
+    VTK::ImagingCore
+    Threads::Threads)
 target_include_directories(FlowVolumesCxxTests PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}"
   "${PROJECT_SOURCE_DIR}/Filters")

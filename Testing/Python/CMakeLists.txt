@@ -54,13 +54,16 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
     "${PROJECT_SOURCE_DIR}/Examples/tornado.pvsm")
-  # pvbatch on 2 MPI ranks against the serial run.
+  # Distributed runs: pvbatch on 2 and 3 MPI ranks against the serial run.
   find_program(FLOWVOLUMES_MPIRUN NAMES mpirun mpiexec)
   find_program(FLOWVOLUMES_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
   if (FLOWVOLUMES_MPIRUN AND FLOWVOLUMES_PVBATCH AND TARGET VTK::Python)
-    flowvolumes_add_python_test(FlowVolumes.Python.MPI "FlowVolumes;Python;ParaView;MPI"
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
-      "$<TARGET_FILE:FlowVolumes>")
+    foreach (case IN ITEMS tornado combustor gap)
+      flowvolumes_add_python_test(FlowVolumes.Python.MPI.${case} "FlowVolumes;Python;ParaView;MPI"
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
+        "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}
+        "${FLOWVOLUMES_DATA_DIR}")
+    endforeach ()
   endif ()
   # The interactive-loop benchmark, quick mode: keeps the script working.
   flowvolumes_add_pvpython_test(FlowVolumes.Benchmark.InteractiveQuick

@@ -1,23 +1,123 @@
-"""pvbatch script for TestMPI.py: a flow volume of the tornado (the Analytic
-Flow source, which produces its image on one rank) or of a field distributed
-over the ranks (Wavelet + Calculator, split by extent); prints the reduced
-counts and bounds."""
+"""pvbatch script for TestMPI.py: one flow volume, serial or on several MPI
+ranks, written out for comparison.
+
+    [mpirun -np N] pvbatch MPIFlowVolume.py <FlowVolumes.so> <case> <output prefix>
+        [data folder (combustor) | extents (gap, serial)]
+
+Cases (every field is distributed over the ranks by ParaView itself):
+- tornado: the Analytic Flow source (split by extent); also renders the
+  Flow Volume representation to <prefix>.png;
+- combustor: the PLOT3D combustor in the data folder (the reader splits the
+  curvilinear grid, with overlapping layers);
+- gap: an ABC flow whose last rank's piece is dropped (with 3 ranks), so that
+  rank holds nothing; the seed is centred on the boundary plane between the
+  first two pieces. Serially, the extents (6 ints per piece, as the parallel
+  run printed them) give the same pieces as blocks of one dataset.
+
+Each rank writes its share of the flow volume to <prefix>-<rank>.vtu; the
+script prints "RESULT cells points" (summed over the ranks) and, for gap, each
+rank's piece of the field.
+"""
+import os
 import sys
 
 from paraview.simple import *
 
 LoadPlugin(sys.argv[1], ns=globals())
-case = sys.argv[2]
-if case == "one-rank-field":
+case, prefix = sys.argv[2], sys.argv[3]
+# combustor: the data folder; gap, serially: the pieces kept by the parallel
+# run (6 ints each).
+data = sys.argv[4] if case == "combustor" else None
+ext = [int(v) for v in sys.argv[4:]] if case == "gap" else []
+pieces = [ext[i:i + 6] for i in range(0, len(ext), 6)]
+
+if case == "tornado":
     field = AnalyticFlow(FlowType="Tornado", Dimensions=[32, 32, 32])
-    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.05],
+    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.45],
                     SeedRadius=0.04, TimeStep=0.06, NumberOfSteps=20)
+elif case == "combustor":
+    d = os.path.join(data, "combustor")
+    field = PLOT3DReader(FileName=os.path.join(d, "combxyz.bin"),
+                         QFileName=[os.path.join(d, "combq.bin")], Functions=[200, 110])
+    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[3.0, 0.0, 28.0],
+                    SeedRadius=0.6, TimeStep=0.0005, NumberOfSteps=40)
 else:
-    w = Wavelet(WholeExtent=[-10, 10, -10, 10, -10, 10])
-    field = Calculator(Input=w, Function="-coordsY*iHat + coordsX*jHat + 2*kHat", ResultArrayName="V")
-    fv = FlowVolume(Input=field, Vectors=["POINTS", "V"], SeedCenter=[5, 0, -8], SeedRadius=1.0,
-                    TimeStep=0.2, NumberOfSteps=30)
+    field = AnalyticFlow(FlowType="ABC", Dimensions=[24, 24, 24])
+    keep = ProgrammableFilter(Input=field)
+    if pieces:
+        # Serial: the pieces the parallel run kept, as blocks (the first
+        # holding a point answers, as the lowest rank does in parallel).
+        keep.OutputDataSetType = "vtkMultiblockDataSet"
+        keep.Script = """
+from vtkmodules.vtkImagingCore import vtkExtractVOI
+from vtkmodules.vtkCommonDataModel import vtkImageData
+pieces = %r
+out = self.GetOutput()
+out.SetNumberOfBlocks(len(pieces))
+for i, e in enumerate(pieces):
+    x = vtkExtractVOI()
+    x.SetInputData(self.GetInput())
+    x.SetVOI(*e)
+    x.Update()
+    b = vtkImageData()
+    b.ShallowCopy(x.GetOutput())
+    out.SetBlock(i, b)
+""" % (pieces,)
+    else:
+        # Parallel: the last of 3 ranks drops its piece and holds nothing.
+        keep.Script = """
+from paraview.vtk import vtkMultiProcessController as C
+c = C.GetGlobalController()
+inp = self.GetInput()
+rank, n = c.GetLocalProcessId(), c.GetNumberOfProcesses()
+print("PIECE %d %s" % (rank, " ".join(str(e) for e in inp.GetExtent())), flush=True)
+if n == 3 and rank == 2:
+    self.GetOutput().Initialize()
+else:
+    self.GetOutput().ShallowCopy(inp)
+"""
+    field = keep
+    # Centred on the boundary plane z = 7/23 between the first two pieces
+    # (3 ranks split the 24^3 image at z index 7, then at y index 11).
+    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"],
+                    SeedCenter=[0.5, 0.3, 7.0 / 23.0], SeedRadius=0.12, TimeStep=0.02,
+                    NumberOfSteps=30, ClampSeedToBounds=0)
+if os.environ.get("FV_THREADS"):
+    fv.NumberOfThreads = int(os.environ["FV_THREADS"])
 fv.UpdatePipeline()
+
+if case == "tornado":
+    # The smoke through ParaView's parallel rendering (IceT on several ranks).
+    view = CreateView("RenderView")
+    view.ViewSize = [320, 240]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0, 0, 0]
+    smoke = Show(fv, view)
+    smoke.Tau = 20.0
+    smoke.SmokeColor = [1.0, 0.6, 0.2]
+    view.CameraPosition = [0.48, -0.2, 0.25]
+    view.CameraFocalPoint = [0.48, 0.67, 0.05]
+    view.CameraViewUp = [0, 0, 1]
+    view.ResetCamera(False)
+    SaveScreenshot(prefix + ".png", view, ImageResolution=[320, 240])
+
+# Each rank writes its own share: <prefix>-<rank>.vtu (the driver
+# concatenates them in rank order).
+dump = ProgrammableFilter(Input=fv)
+dump.Script = """
+from paraview.vtk import vtkMultiProcessController as C
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+c = C.GetGlobalController()
+rank = c.GetLocalProcessId() if c else 0
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+w = vtkXMLUnstructuredGridWriter()
+w.SetFileName("%s-%%d.vtu" %% rank)
+w.SetInputData(out)
+w.SetDataModeToBinary()
+w.Write()
+""" % prefix
+dump.UpdatePipeline()
 info = fv.GetDataInformation()
-print("RESULT %d %d %s" % (info.GetNumberOfCells(), info.GetNumberOfPoints(),
-                           " ".join("%.12g" % b for b in info.GetBounds())))
+print("RESULT %d %d" % (info.GetNumberOfCells(), info.GetNumberOfPoints()))
