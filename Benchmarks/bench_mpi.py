@@ -9,10 +9,9 @@ and per rank, samples per rank, peak memory per rank. The machine has 2
 cores: beyond 2 ranks the figures show correctness and traffic, not speed.
 
     python3 Benchmarks/bench_mpi.py --plugin <FlowVolumes.so> [--data <folder>]
-        [--ranks 1 2 3 4] [--markdown <file>] [--plot <png>]
+        [--ranks 1 2 3 4] [--threads T] [--markdown <file>] [--plot <png>]
 """
 import argparse
-import glob
 import json
 import os
 import shutil
@@ -26,6 +25,8 @@ p.add_argument("--plugin", required=True)
 p.add_argument("--data", default=os.path.join(here, "..", "..", "shared", "data"))
 p.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 3, 4])
 p.add_argument("--cases", nargs="+", default=["tornado", "combustor"])
+p.add_argument("--threads", type=int, default=0,
+               help="threads per rank for the filter (0: all cores, as by default)")
 p.add_argument("--markdown")
 p.add_argument("--plot")
 args = p.parse_args()
@@ -41,15 +42,17 @@ for case in args.cases:
     for n in args.ranks:
         prefix = os.path.join(tmp, "%s-%d" % (case, n))
         cmd = [pvbatch, os.path.join(here, "mpi_case.py"), args.plugin, case, prefix, args.data]
+        env = dict(os.environ, FLOWVOLUMES_BENCH_THREADS=str(args.threads))
         if n > 1:
-            cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(n)] + cmd
-        r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+            cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-x",
+                   "FLOWVOLUMES_BENCH_THREADS", "-np", str(n)] + cmd
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
         out = r.stdout + r.stderr
         if r.returncode != 0 or "DONE" not in out:
             print(out)
             sys.exit("%s on %d ranks failed" % (case, n))
         times = {l.split()[1]: float(l.split()[2]) for l in out.splitlines() if l.startswith("TIME")}
-        ranks = [json.load(open(f)) for f in sorted(glob.glob(prefix + "-*.json"))]
+        ranks = [json.load(open("%s-%d.json" % (prefix, k))) for k in range(n)]
         r0 = ranks[0]
         row = dict(case=case, ranks=n, fv=times["flowvolume"], tracer=times["streamtracer"],
                    field=times["field"], tets=sum(x["Tets"] for x in ranks),
@@ -59,6 +62,8 @@ for case in args.cases:
                    bytes=r0.get("CollectiveBytes", 0),
                    samples=[x.get("LocalSamples", x.get("VelocityEvaluations", 0)) for x in ranks],
                    rss=[x["PeakRSSKiB"] / 1024.0 for x in ranks],
+                   fieldmem=[x["FieldKiB"] / 1024.0 for x in ranks],
+                   outmem=[x["OutputKiB"] / 1024.0 for x in ranks],
                    share=[x["Tets"] for x in ranks])
         rows.append(row)
         print("%s, %d ranks: flow volume %.2f s, stream tracer %.2f s, %d tets" % (
@@ -67,12 +72,13 @@ for case in args.cases:
 layers = {"tornado": 20, "combustor": 40}
 lines = ["| field | ranks | flow volume (s) | speed-up | stream tracer (s) | speed-up | "
          "exchanges / layer | answered first try | bytes / layer / rank | samples per rank | "
-         "tets per rank | peak memory per rank (MiB) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "tets per rank | field piece (MiB) | flow volume share (MiB) | "
+         "peak memory (MiB) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for row in rows:
     base = [r for r in rows if r["case"] == row["case"] and r["ranks"] == 1][0]
     L = layers[row["case"]]
-    lines.append("| %s | %d | %.2f | %.2f | %.2f | %.2f | %s | %s | %s | %s | %s | %s |" % (
+    lines.append("| %s | %d | %.2f | %.2f | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
         row["case"], row["ranks"], row["fv"], base["fv"] / row["fv"], row["tracer"],
         base["tracer"] / row["tracer"],
         "%.0f" % (row["exchanges"] / L) if row["exchanges"] else "-",
@@ -80,6 +86,8 @@ for row in rows:
         "%.0f k" % (row["bytes"] / L / 1e3) if row["bytes"] else "-",
         " / ".join(str(s) for s in row["samples"]),
         " / ".join(str(s) for s in row["share"]),
+        " / ".join("%.1f" % m for m in row["fieldmem"]),
+        " / ".join("%.1f" % m for m in row["outmem"]),
         " / ".join("%.0f" % m for m in row["rss"])))
 table = "\n".join(lines)
 print()
@@ -103,7 +111,8 @@ if args.plot:
     ax.set_ylabel("time (s)")
     ax.set_xticks(sorted(set(r["ranks"] for r in rows)))
     ax.legend(fontsize=7)
-    ax.set_title("Strong scaling on 2 cores (pvbatch)")
+    ax.set_title("Strong scaling on 2 cores (pvbatch, %s)" % (
+        "%d thread per rank" % args.threads if args.threads else "all cores per rank"))
     fig.tight_layout()
     fig.savefig(args.plot, dpi=110)
 shutil.rmtree(tmp)

@@ -7,7 +7,8 @@ split by the reader). Times the field, the flow volume (best of 3 runs, the
 seed moved a little each time so it re-executes) and VTK's parallel stream
 tracer (vtkPStreamTracer) from as many seed points as the flow volume's seed
 has vertices, integrated for the same time. Each rank writes
-<prefix>-<rank>.json: its tets, traffic and peak memory; rank 0 prints the
+<prefix>-<rank>.json: its tets, traffic, the memory of its piece of the field
+and of its share of the flow volume, and its peak memory; rank 0 prints the
 times as "TIME name seconds".
 """
 import json
@@ -42,6 +43,8 @@ def timed(f):
 print("TIME field %.4f" % timed(field.UpdatePipeline), flush=True)
 fv = FlowVolume(Input=field, Vectors=vectors, SeedCenter=centre, SeedRadius=radius,
                 TimeStep=dt, NumberOfSteps=steps)
+if os.environ.get("FLOWVOLUMES_BENCH_THREADS"):
+    fv.NumberOfThreads = int(os.environ["FLOWVOLUMES_BENCH_THREADS"])
 best = float("inf")
 for k in range(3):
     fv.SeedCenter = [centre[0] + 1e-4 * k * radius, centre[1], centre[2]]
@@ -67,6 +70,19 @@ for k in range(3):
     best_t = min(best_t, timed(tracer.UpdatePipeline))
 print("TIME streamtracer %.4f" % best_t, flush=True)
 
+# The memory of each rank's piece of the field and share of the flow volume.
+fieldsize = ProgrammableFilter(Input=field)
+fieldsize.Script = """
+from paraview.vtk import vtkMultiProcessController as C
+c = C.GetGlobalController()
+rank = c.GetLocalProcessId() if c else 0
+inp = self.GetInput()
+with open("%s-field-%%d.txt" %% rank, "w") as f:
+    f.write(str(inp.GetActualMemorySize()))
+self.GetOutput().ShallowCopy(inp)
+""" % prefix
+fieldsize.UpdatePipeline()
+
 report = ProgrammableFilter(Input=fv)
 report.Script = """
 import json, resource
@@ -83,9 +99,11 @@ for i in range(fd.GetNumberOfArrays()):
 counts["Tets"] = inp.GetNumberOfCells()
 counts["Points"] = inp.GetNumberOfPoints()
 counts["PeakRSSKiB"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+counts["OutputKiB"] = inp.GetActualMemorySize()
+counts["FieldKiB"] = int(open("%s-field-%%d.txt" %% rank).read())
 with open("%s-%%d.json" %% rank, "w") as f:
     json.dump(counts, f)
 self.GetOutput().ShallowCopy(inp)
-""" % prefix
+""" % (prefix, prefix)
 report.UpdatePipeline()
 print("DONE", flush=True)

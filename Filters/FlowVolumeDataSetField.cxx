@@ -388,7 +388,15 @@ public:
     base.Claim = -HUGE_VAL;
     if (!found)
     {
-      // 2. Near a face (or not in that cell): every cell whose box holds x,
+      // 2. The locator's cell: when x lies clearly inside it, done.
+      const vtkIdType id =
+        this->Locator->FindCell(xx, this->Tol2, c.Cell, subId, pc, c.Weights.data());
+      c.CellId = id;
+      found = id >= 0 && MinWeight(c.Weights.data(), c.Cell->GetNumberOfPoints()) >= Band;
+    }
+    if (!found)
+    {
+      // 3. Near a face (or outside): every cell whose box holds x,
       // and the canonical one of those that contain it, so the answer does
       // not depend on the search order, the hint or the piece of a parallel
       // run. Clearly inside beats near a face; near a face, the smallest key
@@ -403,6 +411,13 @@ public:
       for (vtkIdType k = 0; k < c.Candidates->GetNumberOfIds(); ++k)
       {
         const vtkIdType id = c.Candidates->GetId(k);
+        double cb[6];
+        this->DS->GetCellBounds(id, cb);
+        if (!(x[0] >= cb[0] - e && x[0] <= cb[1] + e && x[1] >= cb[2] - e && x[1] <= cb[3] + e &&
+              x[2] >= cb[4] - e && x[2] <= cb[5] + e))
+        {
+          continue;
+        }
         this->DS->GetCell(id, c.Candidate);
         if (c.Candidate->EvaluatePosition(
               xx, closest, subId, pc, dist2, c.CandidateWeights.data()) != 1 ||

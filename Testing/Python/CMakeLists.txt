@@ -58,12 +58,16 @@ if (FLOWVOLUMES_PVPYTHON)
   find_program(FLOWVOLUMES_MPIRUN NAMES mpirun mpiexec)
   find_program(FLOWVOLUMES_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
   if (FLOWVOLUMES_MPIRUN AND FLOWVOLUMES_PVBATCH AND TARGET VTK::Python)
-    foreach (case IN ITEMS tornado combustor gap)
+    foreach (case IN ITEMS tornado combustor gap pvserver)
       flowvolumes_add_python_test(FlowVolumes.Python.MPI.${case} "FlowVolumes;Python;ParaView;MPI"
         "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
         "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}
         "${FLOWVOLUMES_DATA_DIR}")
     endforeach ()
+    # The parallel benchmark, tornado on 1 and 2 ranks: keeps the script working.
+    flowvolumes_add_python_test(FlowVolumes.Benchmark.MPIQuick "FlowVolumes;Benchmark;MPI"
+      "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mpi.py" --plugin "$<TARGET_FILE:FlowVolumes>"
+      --cases tornado --ranks 1 2)
   endif ()
   # The interactive-loop benchmark, quick mode: keeps the script working.
   flowvolumes_add_pvpython_test(FlowVolumes.Benchmark.InteractiveQuick

@@ -14,7 +14,8 @@ Cases (every field is distributed over the ranks by ParaView itself):
   first two pieces. Serially, the extents (6 ints per piece, as the parallel
   run printed them) give the same pieces as blocks of one dataset.
 
-Each rank writes its share of the flow volume to <prefix>-<rank>.vtu; the
+With FLOWVOLUMES_CONNECT=host:port set (under pvpython), the script is the
+client of that pvserver instead. Each rank writes its share of the flow volume to <prefix>-<rank>.vtu; the
 script prints "RESULT cells points" (summed over the ranks) and, for gap, each
 rank's piece of the field.
 """
@@ -23,7 +24,14 @@ import sys
 
 from paraview.simple import *
 
-LoadPlugin(sys.argv[1], ns=globals())
+if os.environ.get("FLOWVOLUMES_CONNECT"):
+    # A client of a (parallel) pvserver: the plugin on both sides.
+    host, port = os.environ["FLOWVOLUMES_CONNECT"].split(":")
+    Connect(host, int(port))
+    LoadPlugin(sys.argv[1], remote=True, ns=globals())
+    LoadPlugin(sys.argv[1], remote=False, ns=globals())
+else:
+    LoadPlugin(sys.argv[1], ns=globals())
 case, prefix = sys.argv[2], sys.argv[3]
 # combustor: the data folder; gap, serially: the pieces kept by the parallel
 # run (6 ints each).

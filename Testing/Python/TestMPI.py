@@ -15,7 +15,10 @@ Checks, against the serial run:
   0.5/255, and the smoke is there);
 - gap (3 ranks): the last rank holds no piece of the field, yet takes part
   and holds its share of the tets; the seed is centred on the boundary plane
-  between the first two pieces.
+  between the first two pieces;
+- pvserver: the tornado again, built and rendered by a pvpython client
+  connected to `mpirun -np 2 pvserver` (the GUI's set-up): same tets, same
+  image.
 
     python3 TestMPI.py <pvbatch> <mpirun> <FlowVolumes.so> <temporary dir> <case> [data folder]
 """
@@ -44,17 +47,34 @@ if case == "combustor" and not os.path.isfile(os.path.join(data, "combustor", "c
     sys.exit(0)
 
 
-def run(ranks, extra=()):
-    prefix = os.path.join(tmp, "%s-%d" % (case, ranks))
+def run(ranks, extra=(), server=False):
+    prefix = os.path.join(tmp, "%s-%d%s" % (case, ranks, "-server" if server else ""))
     for f in os.listdir(tmp):
         if f.startswith(os.path.basename(prefix) + "-"):
             os.remove(os.path.join(tmp, f))
-    cmd = [pvbatch, script, plugin, case, prefix] + ([data] if case == "combustor" else [])
+    kind = "tornado" if case == "pvserver" else case
+    cmd = [pvbatch, script, plugin, kind, prefix] + ([data] if case == "combustor" else [])
     cmd += list(extra)
-    if ranks > 1:
+    env = dict(os.environ)
+    proc = None
+    if server:
+        proc, port, sout = start_server(ranks)
+        env["FLOWVOLUMES_CONNECT"] = "localhost:%d" % port
+        cmd[0] = pvpython
+    elif ranks > 1:
         cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=env)
+    finally:
+        if proc:
+            proc.terminate()
+            try:
+                proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                proc.kill()
     out = r.stdout + r.stderr
+    if proc:
+        out += sout.read()
     if r.returncode != 0 or "RESULT" not in out:
         print(out)
         fail("%s (rc %d)" % (" ".join(cmd), r.returncode))
@@ -62,6 +82,38 @@ def run(ranks, extra=()):
     if errors:
         fail("%d ranks: errors:\n%s" % (ranks, "\n".join(errors)))
     return prefix, out
+
+
+pvpython = os.path.join(os.path.dirname(pvbatch), "pvpython")
+
+
+def start_server(ranks):
+    """mpirun -np ranks pvserver on a free port; returns it once it listens."""
+    import socket
+    import tempfile
+    import time
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        port = s.getsockname()[1]
+    log = tempfile.TemporaryFile(mode="w+")
+    proc = subprocess.Popen([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
+                             os.path.join(os.path.dirname(pvbatch), "pvserver"),
+                             "--server-port=%d" % port], stdout=log, stderr=subprocess.STDOUT,
+                            text=True)
+    for _ in range(600):
+        log.seek(0)
+        if "Accepting connection" in log.read():
+            break
+        if proc.poll() is not None:
+            log.seek(0)
+            print(log.read())
+            fail("pvserver did not start")
+        time.sleep(0.1)
+    else:
+        proc.kill()
+        fail("pvserver did not start listening")
+    log.seek(0, 2)
+    return proc, port, log
 
 
 def load(path):
@@ -111,6 +163,9 @@ if case == "gap":
         fail("gap: the split is not at z index 7 as the seed assumes: %s" % ext)
     prefix1, _ = run(1, [str(v) for e in (ext[0], ext[1]) for v in e])
     runs = [(3, prefix3)]
+elif case == "pvserver":
+    prefix1, _ = run(1)
+    runs = [(2, run(2, server=True)[0])]
 else:
     prefix1, _ = run(1)
     runs = [(n, run(n)[0]) for n in (2, 3)]
@@ -142,7 +197,7 @@ for n, prefix in runs:
         fail("%s, %d ranks: the flow volume did not cross pieces (samples %s)" % (case, n, local))
     if case == "gap" and local[2] != 0:
         fail("gap: the rank without a piece sampled the field")
-    if case == "tornado":
+    if case in ("tornado", "pvserver"):
         a, b = image(prefix1 + ".png"), image(prefix + ".png")
         d = abs(a - b).max(axis=1)
         lit = int((a[:, :3].sum(axis=1) > 30).sum())
