@@ -208,32 +208,74 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
       rim.push_back({ a[0], a[1], a[2], b[0], b[1], b[2] });
     }
   }
+  // The rim segments in a uniform grid of cells of the longest seed edge, so
+  // a point is tested against the few segments near it.
+  const double cell = scale > 0.0 ? scale : 1.0;
+  auto cellOf = [cell](const double* p, int k) {
+    return static_cast<long long>(std::floor(p[k] / cell));
+  };
+  std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
+  for (std::size_t r = 0; r < rim.size(); ++r)
+  {
+    const double* a = rim[r].data();
+    const double* b = rim[r].data() + 3;
+    long long lo[3], hi[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(cellOf(a, k), cellOf(b, k));
+      hi[k] = std::max(cellOf(a, k), cellOf(b, k));
+    }
+    for (long long i = lo[0]; i <= hi[0]; ++i)
+      for (long long j = lo[1]; j <= hi[1]; ++j)
+        for (long long k = lo[2]; k <= hi[2]; ++k)
+          grid[{ i, j, k }].push_back(r);
+  }
+  std::map<vtkIdType, bool> onRimMemo;
   auto onRim = [&](vtkIdType id) {
+    auto memo = onRimMemo.find(id);
+    if (memo != onRimMemo.end())
+    {
+      return memo->second;
+    }
     double p[3];
     seed->GetTuple(id, p);
-    for (const auto& s : rim)
-    {
-      double d[3], w[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        d[k] = s[3 + k] - s[k];
-        w[k] = p[k] - s[k];
-      }
-      const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      double t = dd > 0 ? (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / dd : 0.0;
-      t = std::min(1.0, std::max(0.0, t));
-      double e2 = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double e = w[k] - t * d[k];
-        e2 += e * e;
-      }
-      if (e2 <= 1e-18 * scale * scale)
-      {
-        return true;
-      }
-    }
-    return false;
+    bool found = false;
+    for (long long di = -1; di <= 1 && !found; ++di)
+      for (long long dj = -1; dj <= 1 && !found; ++dj)
+        for (long long dk = -1; dk <= 1 && !found; ++dk)
+        {
+          auto g = grid.find({ cellOf(p, 0) + di, cellOf(p, 1) + dj, cellOf(p, 2) + dk });
+          if (g == grid.end())
+          {
+            continue;
+          }
+          for (std::size_t r : g->second)
+          {
+            const auto& s = rim[r];
+            double d[3], w[3];
+            for (int k = 0; k < 3; ++k)
+            {
+              d[k] = s[3 + k] - s[k];
+              w[k] = p[k] - s[k];
+            }
+            const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            double t = dd > 0 ? (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / dd : 0.0;
+            t = std::min(1.0, std::max(0.0, t));
+            double e2 = 0.0;
+            for (int k = 0; k < 3; ++k)
+            {
+              const double e = w[k] - t * d[k];
+              e2 += e * e;
+            }
+            if (e2 <= 1e-18 * scale * scale)
+            {
+              found = true;
+              break;
+            }
+          }
+        }
+    onRimMemo[id] = found;
+    return found;
   };
   // Last step of each trajectory, keyed by its pre-image.
   std::map<std::array<double, 3>, double> lastOf;
