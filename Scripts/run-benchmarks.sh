@@ -3,7 +3,7 @@
 # (docs/work-precision.md and its plots), the filter and mapper benchmarks
 # (printed; their tables are in docs/benchmarks.md and docs/rendering.md),
 # the parallel benchmark (printed, and the plot of docs/parallel.md).
-# About 13 minutes on 2 cores; needs no GPU (Mesa llvmpipe under Xvfb).
+# About 30 minutes on 2 cores; needs no GPU (Mesa llvmpipe under Xvfb).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${FLOWVOLUMES_BUILD_DIR:-$root/build}
