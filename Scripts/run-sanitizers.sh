@@ -14,6 +14,8 @@ if [ ! -f "$asan/build.ninja" ]; then
   cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 fi
+# Debug + sanitizers run the C++ tests about 10x slower: a longer timeout.
+cmake -DFLOWVOLUMES_TEST_TIMEOUT=1500 "$asan" >/dev/null
 cmake --build "$asan" --target FlowVolumesCxxTests
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

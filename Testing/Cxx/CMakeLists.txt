@@ -39,11 +39,12 @@ target_include_directories(FlowVolumesCxxTests PRIVATE
 set(FLOWVOLUMES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real CFD datasets (tests that need them skip when absent)")
 
+set(FLOWVOLUMES_TEST_TIMEOUT 300 CACHE STRING "Timeout of each C++ test, in seconds")
 foreach (t IN LISTS tests)
   add_test(NAME FlowVolumes.Cxx.${t}
     COMMAND FlowVolumesCxxTests ${t} "${FLOWVOLUMES_DATA_DIR}")
   set_tests_properties(FlowVolumes.Cxx.${t} PROPERTIES
     SKIP_RETURN_CODE 125
-    TIMEOUT 300
+    TIMEOUT ${FLOWVOLUMES_TEST_TIMEOUT}
     LABELS "FlowVolumes;Cxx")
 endforeach ()
