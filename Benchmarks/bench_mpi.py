@@ -64,12 +64,11 @@ for case in args.cases:
                    rss=[x["PeakRSSKiB"] / 1024.0 for x in ranks],
                    fieldmem=[x["FieldKiB"] / 1024.0 for x in ranks],
                    outmem=[x["OutputKiB"] / 1024.0 for x in ranks],
-                   share=[x["Tets"] for x in ranks])
+                   share=[x["Tets"] for x in ranks], layers=r0["Layers"])
         rows.append(row)
         print("%s, %d ranks: flow volume %.2f s, stream tracer %.2f s, %d tets" % (
             case, n, row["fv"], row["tracer"], row["tets"]), flush=True)
 
-layers = {"tornado": 20, "combustor": 40}
 lines = ["| field | ranks | flow volume (s) | speed-up | stream tracer (s) | speed-up | "
          "exchanges / layer | answered first try | bytes / layer / rank | samples per rank | "
          "tets per rank | field piece (MiB) | flow volume share (MiB) | "
@@ -77,7 +76,7 @@ lines = ["| field | ranks | flow volume (s) | speed-up | stream tracer (s) | spe
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for row in rows:
     base = [r for r in rows if r["case"] == row["case"] and r["ranks"] == 1][0]
-    L = layers[row["case"]]
+    L = row["layers"]
     lines.append("| %s | %d | %.2f | %.2f | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
         row["case"], row["ranks"], row["fv"], base["fv"] / row["fv"], row["tracer"],
         base["tracer"] / row["tracer"],

@@ -11,7 +11,6 @@ has vertices, integrated for the same time. Each rank writes
 and of its share of the flow volume, and its peak memory; rank 0 prints the
 times as "TIME name seconds".
 """
-import json
 import os
 import sys
 import time
@@ -22,15 +21,14 @@ plugin, case, prefix = sys.argv[1:4]
 data = sys.argv[4] if len(sys.argv) > 4 else ""
 LoadPlugin(plugin, ns=globals())
 
+vectors = ["POINTS", "Velocity"]
 if case == "tornado":
     field = AnalyticFlow(FlowType="Tornado", Dimensions=[96, 96, 96])
-    vectors = ["POINTS", "Velocity"]
     centre, radius, dt, steps = [0.4, 0.6, 0.45], 0.04, 0.06, 20
 else:
     d = os.path.join(data, "combustor")
     field = PLOT3DReader(FileName=os.path.join(d, "combxyz.bin"),
                          QFileName=[os.path.join(d, "combq.bin")], Functions=[200, 110])
-    vectors = ["POINTS", "Velocity"]
     centre, radius, dt, steps = [3.0, 0.0, 28.0], 0.6, 0.0005, 40
 
 
@@ -58,7 +56,6 @@ tracer.SeedType.Radius = radius
 tracer.SeedType.NumberOfPoints = 2 + 24 * 4  # about the flow volume seed's vertices
 tracer.IntegrationDirection = "FORWARD"
 tracer.IntegratorType = "Runge-Kutta 4-5"
-tracer.MaximumStreamlineLength = 1e9
 tracer.MaximumSteps = 100000
 # ParaView's tracer stops by length, not time: a length the fastest
 # particle covers in the flow volume's time span.
@@ -97,6 +94,7 @@ for i in range(fd.GetNumberOfArrays()):
     if a is not None and a.GetNumberOfTuples() == 1 and a.GetNumberOfComponents() == 1:
         counts[fd.GetArrayName(i)] = int(a.GetTuple1(0))
 counts["Tets"] = inp.GetNumberOfCells()
+counts["Layers"] = %d
 counts["Points"] = inp.GetNumberOfPoints()
 counts["PeakRSSKiB"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 counts["OutputKiB"] = inp.GetActualMemorySize()
@@ -104,6 +102,6 @@ counts["FieldKiB"] = int(open("%s-field-%%d.txt" %% rank).read())
 with open("%s-%%d.json" %% rank, "w") as f:
     json.dump(counts, f)
 self.GetOutput().ShallowCopy(inp)
-""" % (prefix, prefix)
+""" % (steps, prefix, prefix)
 report.UpdatePipeline()
 print("DONE", flush=True)

@@ -170,8 +170,8 @@ private:
 /// the integrators resume (replaying the current step). Every rank runs the
 /// same rounds (the particles are replicated), and the answers are the serial
 /// samples, so the particles end where the serial run puts them, with the
-/// same counts. Returns the number of rounds (exchanges).
-std::int64_t AdvanceCollective(const Field& f, FieldCache& fcache, const IntegratorOptions& opt,
+/// same counts.
+void AdvanceCollective(const Field& f, FieldCache& fcache, const IntegratorOptions& opt,
   std::vector<Particle>& P, const std::vector<int>& ids, double tEnd,
   IntegratorCounters& counters)
 {
@@ -188,7 +188,6 @@ std::int64_t AdvanceCollective(const Field& f, FieldCache& fcache, const Integra
   std::vector<SampleStatus> status;
   std::vector<long long> hints;
   std::vector<int> pieces;
-  std::int64_t rounds = 0;
   vtkSMPThreadLocal<IntegratorCounters> localCounts;
   while (!active.empty())
   {
@@ -238,7 +237,6 @@ std::int64_t AdvanceCollective(const Field& f, FieldCache& fcache, const Integra
     // for speed that never changes an answer) and the rank that answered it
     // (the same on every rank: it is tried first next time).
     f.SampleMany(w, x.data(), v.data(), status.data(), fcache, hints.data(), pieces.data());
-    ++rounds;
     for (std::size_t k = 0; k < w; ++k)
     {
       ReplaySlot& s = slots[active[k]];
@@ -252,7 +250,6 @@ std::int64_t AdvanceCollective(const Field& f, FieldCache& fcache, const Integra
   {
     counters += c;
   }
-  return rounds;
 }
 
 struct EdgeRec
@@ -371,6 +368,28 @@ private:
     AdvectFunctor fn(this->F, this->IOpt, particles, ids, tEnd);
     vtkSMPTools::For(0, static_cast<vtkIdType>(ids.size()), fn);
     this->Out.Counters.Integration += fn.Total;
+  }
+
+  /// Velocity at the particles of vertices [first, last), sampled at once
+  /// (one exchange in a parallel run), counted; their statuses.
+  std::vector<SampleStatus> SampleVertices(int first, int last)
+  {
+    const std::size_t n = static_cast<std::size_t>(std::max(0, last - first));
+    std::vector<double> xs(3 * n), vs(3 * n);
+    std::vector<SampleStatus> ss(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      std::copy(this->X(first + static_cast<int>(i)), this->X(first + static_cast<int>(i)) + 3,
+        &xs[3 * i]);
+    }
+    this->F.SampleMany(n, xs.data(), vs.data(), ss.data(), *this->Cache);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      Particle& p = this->P[this->VParticle[first + static_cast<int>(i)]];
+      std::copy(&vs[3 * i], &vs[3 * i] + 3, p.V);
+    }
+    this->Out.Counters.Integration.Evaluations += static_cast<std::int64_t>(n);
+    return ss;
   }
 
   /// Positions at t = dt of the pre-images of particles lacking one.
@@ -563,19 +582,11 @@ bool Impl::SetupSeed(const SeedSurface& seed)
   }
   // Velocity at every seed vertex; those outside the field stop right away.
   std::int64_t inside = 0;
-  std::vector<double> xs(3 * static_cast<std::size_t>(nv)), vs(xs.size());
-  std::vector<SampleStatus> ss(nv);
-  for (int v = 0; v < nv; ++v)
-  {
-    std::copy(this->X(v), this->X(v) + 3, &xs[3 * v]);
-  }
-  this->F.SampleMany(nv, xs.data(), vs.data(), ss.data(), *this->Cache);
+  const std::vector<SampleStatus> vertexStatus = this->SampleVertices(0, nv);
   for (int v = 0; v < nv; ++v)
   {
     Particle& p = this->P[this->VParticle[v]];
-    ++this->Out.Counters.Integration.Evaluations;
-    std::copy(&vs[3 * v], &vs[3 * v] + 3, p.V);
-    const SampleStatus s = ss[v];
+    const SampleStatus s = vertexStatus[v];
     if (s == SampleStatus::Ok)
     {
       p.HasV = true;
@@ -596,9 +607,8 @@ bool Impl::SetupSeed(const SeedSurface& seed)
   // Orient each triangle so that its normal points along the flow (the
   // velocity at its centroid, all sampled at once).
   const std::size_t ntri = tris.size();
-  xs.assign(3 * ntri, 0.0);
-  vs.assign(3 * ntri, 0.0);
-  ss.assign(ntri, SampleStatus::Ok);
+  std::vector<double> xs(3 * ntri), vs(3 * ntri);
+  std::vector<SampleStatus> ss(ntri);
   for (std::size_t i = 0; i < ntri; ++i)
   {
     const auto& t = tris[i];
@@ -1128,20 +1138,11 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
       this->Split(splits, 0, false);
       this->Front.assign(this->CT.begin(), this->CT.end());
       const int first = this->FirstNewVertex;
-      const int nNew = static_cast<int>(this->VParticle.size()) - first;
-      std::vector<double> xs(3 * static_cast<std::size_t>(std::max(0, nNew)));
-      std::vector<double> vs(xs.size());
-      std::vector<SampleStatus> ss(std::max(0, nNew));
-      for (int v = 0; v < nNew; ++v)
-      {
-        std::copy(this->X(first + v), this->X(first + v) + 3, &xs[3 * v]);
-      }
-      this->F.SampleMany(ss.size(), xs.data(), vs.data(), ss.data(), *this->Cache);
+      const std::vector<SampleStatus> ss =
+        this->SampleVertices(first, static_cast<int>(this->VParticle.size()));
       for (int v = first; v < static_cast<int>(this->VParticle.size()); ++v)
       {
         Particle& p = this->P[this->VParticle[v]];
-        ++this->Out.Counters.Integration.Evaluations;
-        std::copy(&vs[3 * (v - first)], &vs[3 * (v - first)] + 3, p.V);
         const SampleStatus s = ss[v - first];
         p.HasV = s == SampleStatus::Ok;
         if (!p.HasV)

@@ -332,5 +332,4 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   return true;
 }
 
-
 } // namespace flowvolumes

@@ -378,6 +378,24 @@ private:
   vtkMultiProcessController* C;
 };
 
+/// Element-wise minimum and maximum of values[n] over the ranks (one
+/// all-reduce).
+void AllMinMax(vtkMultiProcessController* ctrl, const double* values, int n, double* lo, double* hi)
+{
+  std::vector<double> mine(2 * n), all(2 * n);
+  for (int i = 0; i < n; ++i)
+  {
+    mine[i] = values[i];
+    mine[n + i] = -values[i];
+  }
+  ctrl->AllReduce(mine.data(), all.data(), 2 * n, vtkCommunicator::MIN_OP);
+  for (int i = 0; i < n; ++i)
+  {
+    lo[i] = all[i];
+    hi[i] = -all[n + i];
+  }
+}
+
 /// Keep the tets [first, last) of out, and the points they use (in their
 /// order): this rank's share of a flow volume built on every rank.
 void KeepTets(fv::BuilderOutput& out, std::int64_t first, std::int64_t last, bool use32)
@@ -447,8 +465,8 @@ void KeepTets(fv::BuilderOutput& out, std::int64_t first, std::int64_t last, boo
     }
   }
   const std::size_t n = static_cast<std::size_t>(last - first);
-  (use32 ? static_cast<void>(out.Connectivity32.truncate(4 * n))
-         : static_cast<void>(out.Connectivity.truncate(4 * n)));
+  out.Connectivity32.truncate(use32 ? 4 * n : 0);
+  out.Connectivity.truncate(use32 ? 0 : 4 * n);
   out.CellStep.truncate(n);
   out.Volume.truncate(out.Volume.size() > 0 ? n : 0);
   out.Density.truncate(out.Density.size() > 0 ? n : 0);
@@ -560,7 +578,7 @@ int vtkFlowVolumeFilter::RequestData(
   {
     int local = hasPiece ? 1 : 0, ranks = 0;
     ctrl->AllReduce(&local, &ranks, 1, vtkCommunicator::SUM_OP);
-    if (ranks <= 1 && !local && ranks > 0)
+    if (ranks == 1 && !local)
     {
       return 1; // another rank holds the field
     }
@@ -633,21 +651,15 @@ int vtkFlowVolumeFilter::RequestData(
     ctrl->AllReduce(counts, all, 2, vtkCommunicator::SUM_OP);
     info.Vectors = static_cast<vtkIdType>(all[0]);
     info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
-    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    // A rank without a piece adds an empty box.
+    double b[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
     if (field)
     {
-      double b[6];
       field->GetBounds(b);
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = b[2 * k];
-        hi[k] = b[2 * k + 1];
-      }
     }
-    double glo[3], ghi[3];
-    ctrl->AllReduce(lo, glo, 3, vtkCommunicator::MIN_OP);
-    ctrl->AllReduce(hi, ghi, 3, vtkCommunicator::MAX_OP);
-    const double gb[6] = { glo[0], ghi[0], glo[1], ghi[1], glo[2], ghi[2] };
+    double lo[6], hi[6];
+    AllMinMax(ctrl, b, 6, lo, hi); // the whole field: the least minimum, the largest maximum
+    const double gb[6] = { lo[0], hi[1], lo[2], hi[3], lo[4], hi[5] };
     collectiveField = std::make_unique<fv::CollectiveField>(field, comm, gb);
     field = collectiveField.get();
   }
@@ -716,11 +728,10 @@ int vtkFlowVolumeFilter::RequestData(
     if (collective)
     {
       // Every rank builds the whole front: the seeds must agree.
-      double mine[2] = { static_cast<double>(seed.Points.size()),
+      const double mine[2] = { static_cast<double>(seed.Points.size()),
         static_cast<double>(seed.Triangles.size()) };
       double lo[2], hi[2];
-      ctrl->AllReduce(mine, lo, 2, vtkCommunicator::MIN_OP);
-      ctrl->AllReduce(mine, hi, 2, vtkCommunicator::MAX_OP);
+      AllMinMax(ctrl, mine, 2, lo, hi);
       if (lo[0] != hi[0] || lo[1] != hi[1])
       {
         vtkErrorMacro("The seed source differs between the ranks (a distributed seed?): every "

@@ -58,9 +58,10 @@
  * all-reduce, so no rank needs the whole field, the seed may span pieces,
  * and the flow volume is the serial one. Each rank then outputs a contiguous
  * share of the tetrahedra (in layer order; their union, in rank order, is the
- * serial output) with the counts, and "CollectiveExchanges",
- * "CollectivePoints", "LocalSamples" and "CollectiveBytes" (this rank's
- * share of the traffic). Rank 0 outputs the seed and says the warnings.
+ * serial output) with the counts of the whole run, and this rank's traffic:
+ * "CollectiveExchanges", "CollectiveReductions", "CollectivePoints",
+ * "CollectiveFirstTry", "LocalSamples" and "CollectiveBytes". Rank 0 outputs
+ * the seed and says the warnings.
  *
  * @sa vtkAnalyticFlowSource vtkStreamTracer vtkStreamSurface
  */

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeRepresentation.h"
 
-#include <vtkDataSet.h>
-
 #include "vtkFlowVolumeMapper.h"
 
+#include <vtkDataSet.h>
 #include <vtkInformation.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVLODVolume.h>

@@ -90,8 +90,6 @@ else:
     fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"],
                     SeedCenter=[0.5, 0.3, 7.0 / 23.0], SeedRadius=0.12, TimeStep=0.02,
                     NumberOfSteps=30, ClampSeedToBounds=0)
-if os.environ.get("FV_THREADS"):
-    fv.NumberOfThreads = int(os.environ["FV_THREADS"])
 fv.UpdatePipeline()
 
 if case == "tornado":

@@ -35,6 +35,12 @@ pvbatch, mpirun, plugin, tmp, case = sys.argv[1:6]
 data = sys.argv[6] if len(sys.argv) > 6 else ""
 os.makedirs(tmp, exist_ok=True)
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MPIFlowVolume.py")
+pvpython = os.path.join(os.path.dirname(pvbatch), "pvpython")
+
+
+def mpi(ranks):
+    """mpirun on `ranks` ranks (Open MPI as root, more ranks than cores)."""
+    return [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
 
 
 def fail(msg):
@@ -62,7 +68,7 @@ def run(ranks, extra=(), server=False):
         env["FLOWVOLUMES_CONNECT"] = "localhost:%d" % port
         cmd[0] = pvpython
     elif ranks > 1:
-        cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+        cmd = mpi(ranks) + cmd
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=env)
     finally:
@@ -84,9 +90,6 @@ def run(ranks, extra=(), server=False):
     return prefix, out
 
 
-pvpython = os.path.join(os.path.dirname(pvbatch), "pvpython")
-
-
 def start_server(ranks):
     """mpirun -np ranks pvserver on a free port; returns it once it listens."""
     import socket
@@ -96,10 +99,9 @@ def start_server(ranks):
         s.bind(("localhost", 0))
         port = s.getsockname()[1]
     log = tempfile.TemporaryFile(mode="w+")
-    proc = subprocess.Popen([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
-                             os.path.join(os.path.dirname(pvbatch), "pvserver"),
-                             "--server-port=%d" % port], stdout=log, stderr=subprocess.STDOUT,
-                            text=True)
+    proc = subprocess.Popen(mpi(ranks) + [os.path.join(os.path.dirname(pvbatch), "pvserver"),
+                                          "--server-port=%d" % port],
+                            stdout=log, stderr=subprocess.STDOUT, text=True)
     for _ in range(600):
         log.seek(0)
         if "Accepting connection" in log.read():
@@ -146,11 +148,8 @@ def image(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(int)
 
 
-PARALLEL_ONLY = ("CollectiveExchanges", "CollectivePoints", "LocalSamples", "CollectiveBytes")
-
 if case == "gap":
     # The parallel run first: it says how ParaView split the field.
-    results = {}
     prefix3, out3 = run(3)
     ext = {}
     for l in out3.splitlines():
