@@ -7,7 +7,8 @@ set(sources
   FlowVolumeBuilder.cxx
   FlowVolumeCollectiveField.cxx
   FlowVolumeDataSetField.cxx
-  FlowVolumeIntegrator.cxx)
+  FlowVolumeIntegrator.cxx
+  FlowVolumeParallel.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
   FlowVolumeBuffer.h
@@ -15,7 +16,8 @@ set(private_headers
   FlowVolumeCollectiveField.h
   FlowVolumeDataSetField.h
   FlowVolumeField.h
-  FlowVolumeIntegrator.h)
+  FlowVolumeIntegrator.h
+  FlowVolumeParallel.h)
 
 vtk_module_add_module(FlowVolumes::Filters
   CLASSES ${classes}

@@ -54,16 +54,39 @@ inline std::uint64_t EdgeKey(int a, int b)
     static_cast<std::uint32_t>(b);
 }
 
-/// Advance a list of particles to tEnd, in parallel, one field cache per thread.
+/// Sub-steps a particle takes in one round of threaded advection before it
+/// yields (its state kept, the round ends): progress and abort are checked
+/// between rounds, so one slow particle cannot hold a layer for minutes.
+constexpr int RoundSubSteps = 256;
+/// Particles advanced in one round at most.
+constexpr std::size_t RoundParticles = 8192;
+
+/// Thrown by the progress check when the caller aborts; Run returns Aborted.
+struct AbortSignal
+{
+};
+
+/// A particle still on its way to tEnd: its index in the id list and the
+/// state of its advance (kept when it yields).
+struct InFlight
+{
+  std::size_t Index;
+  AdvanceState State;
+};
+
+/// Advance a round of particles toward tEnd, in parallel, one field cache
+/// per thread: each takes at most RoundSubSteps sub-steps; those that yield
+/// are collected (with their state) for the next round.
 class AdvectFunctor
 {
 public:
   AdvectFunctor(const Field& f, const IntegratorOptions& o, std::vector<Particle>& p,
-    const std::vector<int>& ids, double tEnd)
+    const std::vector<int>& ids, std::vector<InFlight>& round, double tEnd)
     : F(f)
     , Opt(o)
     , P(p)
     , Ids(ids)
+    , Round(round)
     , TEnd(tEnd)
   {
   }
@@ -72,15 +95,24 @@ public:
   {
     this->Caches.Local() = std::shared_ptr<FieldCache>(this->F.NewCache());
     this->Counts.Local() = IntegratorCounters();
+    this->Yielded.Local().clear();
   }
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
     FieldCache& cache = *this->Caches.Local();
     IntegratorCounters& counts = this->Counts.Local();
+    std::vector<InFlight>& yielded = this->Yielded.Local();
     for (vtkIdType i = begin; i < end; ++i)
     {
-      Advance(this->F, cache, this->Opt, this->P[this->Ids[i]], this->TEnd, counts);
+      InFlight& f = this->Round[i];
+      f.State.Budget = RoundSubSteps;
+      AdvanceResumable(this->F, cache, this->Opt, this->P[this->Ids[f.Index]], this->TEnd, counts,
+        f.State);
+      if (f.State.Yielded)
+      {
+        yielded.push_back(f);
+      }
     }
   }
 
@@ -90,18 +122,27 @@ public:
     {
       this->Total += c;
     }
+    for (auto& y : this->Yielded)
+    {
+      this->Next.insert(this->Next.end(), y.begin(), y.end());
+    }
+    std::sort(this->Next.begin(), this->Next.end(),
+      [](const InFlight& a, const InFlight& b) { return a.Index < b.Index; });
   }
 
   IntegratorCounters Total;
+  std::vector<InFlight> Next; ///< the particles that yielded, in id-list order
 
 private:
   const Field& F;
   const IntegratorOptions& Opt;
   std::vector<Particle>& P;
   const std::vector<int>& Ids;
+  std::vector<InFlight>& Round;
   double TEnd;
   vtkSMPThreadLocal<std::shared_ptr<FieldCache>> Caches;
   vtkSMPThreadLocal<IntegratorCounters> Counts;
+  vtkSMPThreadLocal<std::vector<InFlight>> Yielded;
 };
 
 /// The replayed samples of one particle in collective advection: the
@@ -173,8 +214,12 @@ private:
 /// same counts.
 void AdvanceCollective(const Field& f, FieldCache& fcache, const IntegratorOptions& opt,
   std::vector<Particle>& P, const std::vector<int>& ids, double tEnd,
-  IntegratorCounters& counters)
+  IntegratorCounters& counters, const std::function<void(double)>& progress)
 {
+  // Progress every this many rounds (the same rounds on every rank, so the
+  // collective abort check inside progress stays in step).
+  constexpr int roundsPerProgress = 64;
+  int rounds = 0;
   const std::size_t n = ids.size();
   std::vector<ReplaySlot> slots(n);
   std::vector<int> active(n);
@@ -230,6 +275,10 @@ void AdvanceCollective(const Field& f, FieldCache& fcache, const IntegratorOptio
     if (w == 0)
     {
       break;
+    }
+    if (++rounds % roundsPerProgress == 0)
+    {
+      progress(static_cast<double>(n - w) / static_cast<double>(n));
     }
     v.resize(3 * w);
     status.resize(w);
@@ -300,6 +349,12 @@ public:
 
   Builder::Result Run(const SeedSurface& seed, const Builder::ProgressFunction& progress);
 
+  /// The caller's progress function (may be empty) and the part of the run
+  /// the advection in progress stands for.
+  Builder::ProgressFunction Progress;
+  double ProgressFrom = 0.0;
+  double ProgressTo = 0.0;
+
 private:
   // ---- particles
   int NewParticle(const double x[3], double t, const double seed[3])
@@ -356,18 +411,63 @@ private:
   }
 
   /// Advance particles[ids] to tEnd: threaded, or in lockstep rounds when the
-  /// field is collective (a parallel run).
+  /// field is collective (a parallel run). Threaded, the work goes in rounds
+  /// of at most RoundParticles particles and RoundSubSteps sub-steps each,
+  /// with progress (and abort) between rounds: the arithmetic of every
+  /// particle is the same as in one go.
   void AdvectList(std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd)
   {
+    const std::size_t n = ids.size();
     if (this->F.IsCollective())
     {
-      AdvanceCollective(
-        this->F, *this->Cache, this->IOpt, particles, ids, tEnd, this->Out.Counters.Integration);
+      AdvanceCollective(this->F, *this->Cache, this->IOpt, particles, ids, tEnd,
+        this->Out.Counters.Integration,
+        [this](double done) { this->CheckProgress(done); });
       return;
     }
-    AdvectFunctor fn(this->F, this->IOpt, particles, ids, tEnd);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(ids.size()), fn);
-    this->Out.Counters.Integration += fn.Total;
+    std::vector<InFlight> waiting; // yielded particles, in id-list order
+    std::size_t next = 0;          // the first particle not started yet
+    std::vector<InFlight> round;
+    while (next < n || !waiting.empty())
+    {
+      round.clear();
+      const std::size_t resumed = std::min(waiting.size(), RoundParticles);
+      round.insert(round.end(), waiting.begin(), waiting.begin() + resumed);
+      waiting.erase(waiting.begin(), waiting.begin() + resumed);
+      while (round.size() < RoundParticles && next < n)
+      {
+        round.push_back({ next++, AdvanceState() });
+      }
+      AdvectFunctor fn(this->F, this->IOpt, particles, ids, round, tEnd);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(round.size()), fn);
+      this->Out.Counters.Integration += fn.Total;
+      waiting.insert(waiting.end(), fn.Next.begin(), fn.Next.end());
+      this->CheckProgress(
+        n > 0 ? static_cast<double>(next - waiting.size()) / static_cast<double>(n) : 1.0);
+    }
+  }
+
+  /// Report progress inside the current part of a layer (done: the fraction
+  /// of its particles at their end time); throws AbortSignal when the caller
+  /// asks to abort.
+  void CheckProgress(double done)
+  {
+    if (!this->Progress)
+    {
+      return;
+    }
+    const double f = this->ProgressFrom + (this->ProgressTo - this->ProgressFrom) * done;
+    if (!this->Progress(std::min(1.0, std::max(0.0, f))))
+    {
+      throw AbortSignal();
+    }
+  }
+
+  /// The part of the whole run that the advection calls to come stand for.
+  void SetProgressRange(double from, double to)
+  {
+    this->ProgressFrom = from;
+    this->ProgressTo = to;
   }
 
   /// Velocity at the particles of vertices [first, last), sampled at once
@@ -648,7 +748,14 @@ bool Impl::SetupSeed(const SeedSurface& seed)
         }
       }
     }
-    if (n[0] * vel[0] + n[1] * vel[1] + n[2] * vel[2] < 0.0)
+    // The sign of n . v, scaled so that neither product overflows nor
+    // underflows (|v| from 1e-300 to 1e300).
+    const double vm = std::max({ std::abs(vel[0]), std::abs(vel[1]), std::abs(vel[2]) });
+    const double nm = std::max({ std::abs(n[0]), std::abs(n[1]), std::abs(n[2]) });
+    const double dot = vm > 0.0 && nm > 0.0 && std::isfinite(vm) && std::isfinite(nm)
+      ? (n[0] / nm) * (vel[0] / vm) + (n[1] / nm) * (vel[1] / vm) + (n[2] / nm) * (vel[2] / vm)
+      : n[0] * vel[0] + n[1] * vel[1] + n[2] * vel[2];
+    if (dot < 0.0)
     {
       std::swap(tri[1], tri[2]);
     }
@@ -1228,7 +1335,9 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
         active.push_back(i);
       }
     }
+    this->SetProgressRange(static_cast<double>(n) / nSteps, (n + 0.9) / nSteps);
     this->AdvectParticles(active, tNext);
+    this->SetProgressRange((n + 0.9) / nSteps, (n + 1.0) / nSteps);
     if (n == 0 && this->Opt.ComputeDensity)
     {
       for (int i = 0; i < static_cast<int>(this->P.size()); ++i)
@@ -1423,7 +1532,12 @@ Builder::Result Builder::Run(const Field& field, const SeedSurface& seed,
   try
   {
     Impl impl(field, options, out, message);
+    impl.Progress = progress;
     r = impl.Run(seed, progress);
+  }
+  catch (const AbortSignal&)
+  {
+    r = Aborted;
   }
   catch (const std::bad_alloc&)
   {

@@ -130,6 +130,41 @@ public:
   IntegratorCounters& Count;
 };
 
+/// |v| without overflow or underflow of the squares.
+inline double Norm(const double v[3])
+{
+  const double m = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
+  if (!(m > 0.0) || !std::isfinite(m))
+  {
+    return m;
+  }
+  const double a = v[0] / m, b = v[1] / m, c = v[2] / m;
+  return m * std::sqrt(a * a + b * b + c * c);
+}
+
+/// Whether a boundary crossing is located: the shortest failing step failAt
+/// is below round-off in time (tiny) and, with a length scale, moves the
+/// particle less than 1e-9 of it (or less than round-off in position); or
+/// time itself cannot resolve a shorter step.
+inline bool CrossingFound(const IntegratorOptions& opt, const Particle& p, double failAt, double tiny)
+{
+  if (!(failAt > 2.2e-16 * std::abs(p.T)) || !(failAt > 1e-300))
+  {
+    return true;
+  }
+  if (failAt > tiny)
+  {
+    return false;
+  }
+  if (!(opt.LengthScale > 0.0))
+  {
+    return true;
+  }
+  const double move = failAt * Norm(p.V);
+  const double xmax = std::max({ std::abs(p.X[0]), std::abs(p.X[1]), std::abs(p.X[2]) });
+  return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
+}
+
 inline ParticleState StateOf(SampleStatus s)
 {
   return s == SampleStatus::Outside ? ParticleState::LeftDomain : ParticleState::InvalidVelocity;
@@ -190,6 +225,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     if (opt.Method == IntegratorOptions::RK4)
     {
       st.HNominal = dt / std::max(1, opt.SubSteps);
+      st.HBase = st.HNominal;
     }
     else
     {
@@ -208,8 +244,15 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   SampleStatus& failStatus = st.FailStatus;
   double& subSteps = st.SubSteps;
   StepResult r;
+  int taken = 0;
+  st.Yielded = false;
   while (p.T < tEnd)
   {
+    if (st.Budget > 0 && ++taken > st.Budget)
+    {
+      st.Yielded = true; // at a step boundary: the next call goes on from here
+      return false;
+    }
     if (++subSteps > maxSubSteps)
     {
       p.State = ParticleState::Stalled;
@@ -225,7 +268,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
     if (failAt < HUGE_VAL)
     {
-      if (failAt <= tiny)
+      if (CrossingFound(opt, p, failAt, tiny))
       {
         // The crossing is found to within round-off: stop here.
         p.State = StateOf(failStatus);
@@ -287,11 +330,25 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
         }
         if (h > hStable && opt.Method == IntegratorOptions::RK4)
         {
-          ++counters.StabilityLimited;
-          hNominal = 0.9 * hStable;
-          continue;
+          // A shorter step that is no more stable than the last limited one
+          // (h rho not halved): the field jumps here, it is not stiff.
+          const bool jump = st.LimitedProduct > 0.0 && h * rho >= 0.5 * st.LimitedProduct;
+          if (!jump)
+          {
+            ++counters.StabilityLimited;
+            st.LimitedProduct = h * rho;
+            hNominal = 0.9 * hStable;
+            continue;
+          }
         }
       }
+      if (opt.Method == IntegratorOptions::RK4 && hNominal < st.HBase)
+      {
+        // Back to the nominal step as far as the field allows.
+        hNominal = rho > 0.0 && std::isfinite(rho) ? std::min(st.HBase, std::max(hNominal, 0.9 * limit / rho))
+                                                   : st.HBase;
+      }
+      st.LimitedProduct = 0.0;
     }
     if (opt.Method == IntegratorOptions::DOPRI5)
     {

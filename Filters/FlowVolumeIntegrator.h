@@ -18,7 +18,14 @@
  *  - a step beyond the method's stability limit (h |dv|/|dx| above 2.5 for
  *    RK4) is rejected and the step size limited (counted), so fixed-step RK4
  *    on a stiff field sub-steps instead of blowing up; a failure met by an
- *    unstable step is not taken for a boundary crossing.
+ *    unstable step is not taken for a boundary crossing. When shortening the
+ *    step does not lower h |dv|/|dx| the field jumps there (cell vectors, a
+ *    discontinuity): that is not stiffness, the step is taken. After a
+ *    limited step RK4 returns to its nominal step as soon as the field
+ *    allows, so one jump does not slow a particle for the rest of the layer;
+ *  - a crossing is found when the failing step is below round-off in time
+ *    and, given a LengthScale, also below 1e-9 of it in space (a huge time
+ *    step is bisected until it is short in space, not taken for an exit).
  */
 #ifndef FlowVolumeIntegrator_h
 #define FlowVolumeIntegrator_h
@@ -71,6 +78,10 @@ struct IntegratorOptions
   double MaximumStep = 0.0;               ///< DOPRI5, time units; <= 0: dt
   int MaximumSubStepsPerLayer = 100000;   ///< cap on sub-steps per layer of length dt
   double LayerTime = 1.0;                 ///< dt of one layer
+  /// Size of the field (its diagonal), length units; > 0: a boundary crossing
+  /// counts as found only once the failing step is also short in space
+  /// (below 1e-9 of it), not only in time. 0: in time only.
+  double LengthScale = 0.0;
 };
 
 /// Event counts, summed over particles (thread-local, then reduced).
@@ -108,7 +119,13 @@ struct AdvanceState
   double FailAt = 0.0;
   double SubSteps = 0.0, MaxSubSteps = 0.0;
   double Tiny = 0.0;
+  double HBase = 0.0;          ///< RK4: the nominal step dt / SubSteps
+  double LimitedProduct = 0.0; ///< RK4: h rho of the last step limited as unstable
   SampleStatus FailStatus = SampleStatus::Ok;
+  /// Sub-steps one call may take before it returns false with Yielded set
+  /// (at a step boundary: calling again goes on exactly); 0: no limit.
+  int Budget = 0;
+  bool Yielded = false;
 };
 
 /// Advance, resumable: when f answers a sample SampleStatus::Pending, the

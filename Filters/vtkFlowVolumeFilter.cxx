@@ -5,6 +5,7 @@
 #include "FlowVolumeCollectiveField.h"
 #include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeDataSetField.h"
+#include "FlowVolumeParallel.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -78,11 +79,44 @@ void AddCount(vtkFieldData* fd, const char* name, std::int64_t value)
   fd->AddArray(a);
 }
 
-/// Triangles of the polygons and strips of a vtkPolyData.
-void Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
+/// Whether a polygon or strip of pd refers to a point outside [0, points):
+/// the first such cell and id.
+bool BadPointId(vtkPolyData* pd, vtkIdType points, vtkIdType& cell, vtkIdType& id)
+{
+  cell = 0;
+  for (vtkCellArray* ca : { pd->GetPolys(), pd->GetStrips() })
+  {
+    auto it = vtk::TakeSmartPointer(ca->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= points)
+        {
+          id = ids[k];
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+/// Triangles of the polygons and strips of a vtkPolyData; an error (and no
+/// triangles) when a cell refers to a point the polydata does not have.
+std::string Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
 {
   vtkPoints* pts = pd->GetPoints();
   const vtkIdType np = pts ? pts->GetNumberOfPoints() : 0;
+  vtkIdType cell, bad;
+  if (BadPointId(pd, np, cell, bad))
+  {
+    return "The seed source's cell " + std::to_string(cell) + " refers to point " +
+      std::to_string(bad) + ", but it has " + std::to_string(np) + " points.";
+  }
   seed.Points.resize(static_cast<std::size_t>(3 * np));
   for (vtkIdType i = 0; i < np; ++i)
   {
@@ -142,6 +176,7 @@ void Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
       }
     }
   }
+  return std::string();
 }
 
 /**
@@ -256,53 +291,6 @@ struct vtkFlowVolumeFilter::FieldCache
 
 namespace
 {
-/// Whether input (a dataset or composite) has any point.
-bool HasPoints(vtkDataObject* input)
-{
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-      if (ds && ds->GetNumberOfPoints() > 0)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-  auto* ds = vtkDataSet::SafeDownCast(input);
-  return ds && ds->GetNumberOfPoints() > 0;
-}
-
-/// Cells flagged HIDDENCELL in the ghost arrays of input's datasets.
-vtkIdType CountHiddenCells(vtkDataObject* input)
-{
-  auto count = [](vtkDataSet* ds) {
-    vtkIdType n = 0;
-    vtkUnsignedCharArray* ghost = ds ? ds->GetCellGhostArray() : nullptr;
-    for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfTuples(); ++i)
-    {
-      n += (ghost->GetValue(i) & vtkDataSetAttributes::HIDDENCELL) != 0;
-    }
-    return n;
-  };
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkIdType n = 0;
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      n += count(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
-    }
-    return n;
-  }
-  return count(vtkDataSet::SafeDownCast(input));
-}
-
 /// The closed form carried by vtkAnalyticFlowSource's output (field-data
 /// array "AnalyticFlow"), defined inside the image's bounds; nullptr (and why)
 /// when the input does not carry one.
@@ -339,60 +327,144 @@ std::unique_ptr<fv::Field> MakeAnalyticField(
     image->GetBounds());
 }
 
-/// fv::Communicator on a vtkMultiProcessController.
-class ControllerCommunicator : public fv::Communicator
+/// |v| without overflow or underflow of the squares (|v| from 1e-300 to 1e300).
+double Norm3(const double v[3])
 {
-public:
-  explicit ControllerCommunicator(vtkMultiProcessController* c)
-    : C(c)
+  const double m = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
+  if (!(m > 0.0) || !std::isfinite(m))
   {
+    return m;
   }
-  int GetRank() const override { return this->C->GetLocalProcessId(); }
-  int GetSize() const override { return this->C->GetNumberOfProcesses(); }
-  void AllReduceMin(int* values, std::size_t n) override
-  {
-    if (n > 0)
-    {
-      std::vector<int> in(values, values + n);
-      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
-    }
-  }
-  void AllReduceMin(double* values, std::size_t n) override
-  {
-    if (n > 0)
-    {
-      std::vector<double> in(values, values + n);
-      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
-    }
-  }
-  void AllReduceSum(double* values, std::size_t n) override
-  {
-    if (n > 0)
-    {
-      std::vector<double> in(values, values + n);
-      this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
-    }
-  }
+  const double a = v[0] / m, b = v[1] / m, c = v[2] / m;
+  return m * std::sqrt(a * a + b * b + c * c);
+}
 
-private:
-  vtkMultiProcessController* C;
-};
-
-/// Element-wise minimum and maximum of values[n] over the ranks (one
-/// all-reduce).
-void AllMinMax(vtkMultiProcessController* ctrl, const double* values, int n, double* lo, double* hi)
+/// Calls f on every dataset of input (a dataset or the leaves of a composite).
+template <typename F>
+void ForEachDataSet(vtkDataObject* input, F&& f)
 {
-  std::vector<double> mine(2 * n), all(2 * n);
-  for (int i = 0; i < n; ++i)
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
   {
-    mine[i] = values[i];
-    mine[n + i] = -values[i];
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        f(ds);
+      }
+    }
+    return;
   }
-  ctrl->AllReduce(mine.data(), all.data(), 2 * n, vtkCommunicator::MIN_OP);
-  for (int i = 0; i < n; ++i)
+  if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
-    lo[i] = all[i];
-    hi[i] = -all[n + i];
+    f(ds);
+  }
+}
+
+/// Whether input has a dataset with points and cells: something to sample.
+/// (A piece with points but no cells is no piece of the field.)
+bool HasCells(vtkDataObject* input)
+{
+  bool any = false;
+  ForEachDataSet(input, [&any](vtkDataSet* ds) {
+    any = any || (ds->GetNumberOfPoints() > 0 && ds->GetNumberOfCells() > 0);
+  });
+  return any;
+}
+
+/// Cells (or points) of input's datasets whose ghost array has flag set.
+vtkIdType CountGhosts(vtkDataObject* input, bool cells, unsigned char flag)
+{
+  vtkIdType n = 0;
+  ForEachDataSet(input, [&](vtkDataSet* ds) {
+    vtkUnsignedCharArray* ghost = cells ? ds->GetCellGhostArray() : ds->GetPointGhostArray();
+    for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfValues(); ++i)
+    {
+      n += (ghost->GetValue(i) & flag) != 0;
+    }
+  });
+  return n;
+}
+
+/// The seed used, as polydata.
+void WriteSeed(const fv::SeedSurface& seed, vtkPolyData* seedOutput)
+{
+  vtkNew<vtkPoints> sp;
+  sp->SetDataTypeToDouble();
+  const vtkIdType nsp = static_cast<vtkIdType>(seed.Points.size() / 3);
+  sp->SetNumberOfPoints(nsp);
+  for (vtkIdType i = 0; i < nsp; ++i)
+  {
+    sp->SetPoint(i, &seed.Points[3 * i]);
+  }
+  vtkNew<vtkCellArray> tris;
+  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
+  {
+    const vtkIdType tri[3] = { seed.Triangles[t], seed.Triangles[t + 1], seed.Triangles[t + 2] };
+    tris->InsertNextCell(3, tri);
+  }
+  seedOutput->SetPoints(sp);
+  seedOutput->SetPolys(tris);
+}
+
+/// Offsets 0, 4, 8, ... of n tets.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> TetOffsets(vtkIdType nTets)
+{
+  auto offsets = vtkSmartPointer<ArrayT>::New();
+  offsets->SetNumberOfValues(nTets + 1);
+  auto* o = offsets->GetPointer(0);
+  using T = typename ArrayT::ValueType;
+  vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      o[i] = static_cast<T>(4 * i);
+    }
+  });
+  return offsets;
+}
+
+/// Hand the builder's buffers to VTK arrays of output (no copies).
+void WriteFlowVolume(fv::BuilderOutput& out, const fv::BuilderOptions& opt, vtkUnstructuredGrid* output)
+{
+  const vtkIdType nTets = out.GetNumberOfTets();
+  vtkNew<vtkPoints> points;
+  points->SetData(Adopt<vtkDoubleArray>(out.Points, "Points", 3));
+  output->SetPoints(points);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(Adopt<vtkDoubleArray>(out.PointTime, "Time", 1));
+  pd->AddArray(Adopt<vtkIntArray>(out.PointStep, "StepIndex", 1));
+  pd->AddArray(Adopt<vtkUnsignedCharArray>(out.PointState, "VertexState", 1));
+  if (opt.ComputeSeedPoints)
+  {
+    pd->AddArray(Adopt<vtkDoubleArray>(out.SeedPoints, "SeedPoint", 3));
+  }
+  pd->SetActiveScalars("Time");
+  // 32-bit connectivity when the points fit (the usual case): 20 bytes less
+  // per tet, and what OpenGL index buffers take.
+  vtkNew<vtkCellArray> cells;
+  if (opt.Use32BitIds)
+  {
+    cells->SetData(TetOffsets<vtkTypeInt32Array>(nTets),
+      Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1));
+  }
+  else
+  {
+    cells->SetData(
+      TetOffsets<vtkIdTypeArray>(nTets), Adopt<vtkIdTypeArray>(out.Connectivity, "", 1));
+  }
+  output->SetCells(VTK_TETRA, cells);
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(Adopt<vtkIntArray>(out.CellStep, "StepIndex", 1));
+  if (opt.ComputeVolume)
+  {
+    cd->AddArray(Adopt<vtkDoubleArray>(out.Volume, "Volume", 1));
+  }
+  if (opt.ComputeDensity)
+  {
+    cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
+    cd->SetActiveScalars("DensityScale");
   }
 }
 
@@ -539,325 +611,478 @@ int vtkFlowVolumeFilter::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+/// What one execution carries from step to step.
+struct vtkFlowVolumeFilter::RunContext
+{
+  vtkMultiProcessController* Controller = nullptr;
+  bool Parallel = false;   ///< more than one rank
+  bool Collective = false; ///< several ranks hold pieces: sampled collectively
+  bool Idle = false;       ///< another rank holds the whole field and works alone
+  int Rank = 0;            ///< in a collective run; 0 else
+  int Ranks = 1;
+  bool Speak = true;       ///< warnings about the whole run: once (rank 0)
+  std::string Phase;       ///< what is being done (for an out-of-memory error)
+  fv::SeedSurface Seed;
+  std::int64_t SkippedCells = 0;
+  double NormalUsed[3] = { 0, 0, 0 };
+  fv::Field* Field = nullptr;
+  std::unique_ptr<fv::ControllerCommunicator> Communicator; // outlives CollectiveField
+  std::unique_ptr<fv::CollectiveField> CollectiveField;
+  fv::DataSetFieldInfo Info;
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double Diagonal = 0.0;
+
+  /// In a collective run, the first rank's error on every rank (the ranks
+  /// must not part before a collective step); else error as it is.
+  std::string Agree(const std::string& error) const
+  {
+    return this->Collective ? fv::AgreeOnError(this->Controller, error) : error;
+  }
+};
+
+//------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  output->Initialize();
   vtkPolyData* seedOutput = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
   if (seedOutput)
   {
     seedOutput->Initialize();
   }
-  if (!input)
+  RunContext ctx;
+  ctx.Controller = vtkMultiProcessController::GetGlobalController();
+  ctx.Parallel = fv::IsParallel(ctx.Controller);
+
+  // 1. Local checks: the parameters, this rank's piece of the field, the
+  // seed source. 2. Agreed on by every rank before any goes on.
+  std::string error = this->CheckParameters();
+  bool hasPiece = false;
+  if (error.empty())
   {
-    vtkErrorMacro("No input field.");
+    error = input ? this->PrepareField(input, hasPiece) : "no input field";
+  }
+  if (error.empty() && this->SeedType == SOURCE)
+  {
+    error = this->ReadSeedSource(inputVector[1], ctx);
+  }
+  error = fv::AgreeOnError(ctx.Controller, error);
+  // 3. Which ranks work; the whole seed everywhere.
+  if (error.empty())
+  {
+    error = this->DecideRanks(hasPiece, ctx);
+  }
+  // 4. The flow volume (on the rank that holds the field alone, or on all).
+  if (error.empty() && !ctx.Idle)
+  {
+    error = this->Execute(inputVector, ctx, output, seedOutput);
+  }
+  // 5. Every rank returns the same answer.
+  if (ctx.Parallel)
+  {
+    error = fv::AgreeOnError(ctx.Controller, error);
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    if (seedOutput)
+    {
+      seedOutput->Initialize();
+    }
     return 0;
   }
-  if (!(this->TimeStep > 0.0) || !std::isfinite(this->TimeStep))
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::CheckParameters() const
+{
+  std::ostringstream e;
+  auto finite = [&e](const char* name, double v, double low, bool lowOpen) {
+    if (!std::isfinite(v) || v < low || (lowOpen && v == low))
+    {
+      e << name << " must be finite and " << (lowOpen ? "above " : "at least ") << low
+        << " (it is " << v << ")";
+      return false;
+    }
+    return true;
+  };
+  if (!finite("TimeStep", this->TimeStep, 0.0, true))
   {
-    vtkErrorMacro("TimeStep must be positive and finite (it is " << this->TimeStep << ").");
-    return 0;
+    return e.str();
   }
   if (this->NumberOfSteps < 1)
   {
-    vtkErrorMacro("NumberOfSteps must be at least 1 (it is " << this->NumberOfSteps << ").");
-    return 0;
+    return "NumberOfSteps must be at least 1 (it is " + std::to_string(this->NumberOfSteps) + ")";
   }
-
-  // In a parallel run (pvbatch / pvserver on several ranks): how many ranks
-  // hold a piece of the field. One: it works alone, the others output
-  // nothing. Several: the field is sampled collectively (every rank builds
-  // the same front, each samples inside its own piece) and every rank takes
-  // part, with or without a piece.
-  vtkMultiProcessController* ctrl = vtkMultiProcessController::GetGlobalController();
-  const bool hasPiece = HasPoints(input) != 0;
-  bool collective = false;
-  if (ctrl && ctrl->GetNumberOfProcesses() > 1)
+  if (!finite("AbsoluteTolerance", this->AbsoluteTolerance, 0.0, false) ||
+    !finite("RelativeTolerance", this->RelativeTolerance, 0.0, false) ||
+    !finite("MinimumStepSize", this->MinimumStepSize, 0.0, false) ||
+    !finite("MaximumStepSize", this->MaximumStepSize, 0.0, false) ||
+    !finite("MaximumAngle", this->MaximumAngle, 0.0, false))
   {
-    int local = hasPiece ? 1 : 0, ranks = 0;
-    ctrl->AllReduce(&local, &ranks, 1, vtkCommunicator::SUM_OP);
-    if (ranks == 1 && !local)
-    {
-      return 1; // another rank holds the field
-    }
-    collective = ranks > 1;
+    return e.str();
   }
-  const int rank = collective ? ctrl->GetLocalProcessId() : 0;
-  const int nRanks = collective ? ctrl->GetNumberOfProcesses() : 1;
-  const bool speak = rank == 0; // warnings about the whole run: once
-  // Every rank agrees on success before going on (a collective run must not
-  // leave a rank behind); a rank that failed says why, rank 0 says so else.
-  auto allOk = [&](bool ok) {
-    if (!collective)
+  if (std::isnan(this->MaximumEdgeLength))
+  {
+    return "MaximumEdgeLength is NaN (0: the seed's longest edge; < 0: no length criterion)";
+  }
+  if (this->SeedType == POLYGON)
+  {
+    if (!finite("SeedRadius", this->SeedRadius, 0.0, true))
     {
-      return ok;
+      return e.str();
     }
-    int mine = ok ? 1 : 0, all = 0;
-    ctrl->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
-    return all == 1;
-  };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!std::isfinite(this->SeedCenter[k]) || !std::isfinite(this->SeedNormal[k]))
+      {
+        return std::string(std::isfinite(this->SeedCenter[k]) ? "SeedNormal" : "SeedCenter") +
+          " is not finite";
+      }
+    }
+    if (this->NumberOfSides < 3)
+    {
+      return "NumberOfSides must be at least 3 (it is " + std::to_string(this->NumberOfSides) +
+        ")";
+    }
+    if (this->NumberOfSides > this->MaximumNumberOfVertices - 1)
+    {
+      return "NumberOfSides (" + std::to_string(this->NumberOfSides) +
+        ") exceeds MaximumNumberOfVertices - 1 (" +
+        std::to_string(this->MaximumNumberOfVertices - 1) + ")";
+    }
+  }
+  return std::string();
+}
 
-  // The field: reused while neither the input nor the array selection changed.
-  std::string error;
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPiece)
+{
   FieldCache& cache = *this->Cache;
-  vtkMTimeType inputTime = input->GetMTime();
-  if (!hasPiece && collective)
+  hasPiece = HasCells(input);
+  if (!hasPiece)
   {
-    cache.Field.reset(); // no piece here: this rank samples nothing
+    cache.Field.reset(); // nothing to sample here (another rank may hold the field)
     cache.Info = fv::DataSetFieldInfo();
     cache.Input = nullptr;
+    return std::string();
   }
-  else if (!cache.Field || cache.Input != input || cache.InputTime != inputTime ||
-    cache.FilterTime != this->GetInputArrayInformation(0)->GetMTime() ||
-    cache.Analytic != (this->UseAnalyticField != 0))
+  const vtkMTimeType inputTime = input->GetMTime();
+  if (cache.Field && cache.Input == input && cache.InputTime == inputTime &&
+    cache.FilterTime == this->GetInputArrayInformation(0)->GetMTime() &&
+    cache.Analytic == (this->UseAnalyticField != 0))
   {
-    cache.Field.reset();
+    return std::string(); // the field is reused while nothing changed
+  }
+  std::string error;
+  cache.Field.reset();
+  cache.Input = nullptr;
+  try
+  {
     auto select = [this](vtkDataSet* ds, int& association) {
       return this->GetInputArrayToProcess(0, ds, association);
     };
     cache.Analytic = this->UseAnalyticField != 0;
     cache.Field = cache.Analytic ? MakeAnalyticField(input, cache.Info, error)
                                  : fv::MakeDataSetField(input, select, cache.Info, error);
-    cache.Input = input;
-    cache.InputTime = inputTime;
-    cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
   }
-  const bool fieldOk = cache.Field || (collective && !hasPiece);
-  if (!fieldOk)
+  catch (const std::exception& x)
   {
-    vtkErrorMacro("Cannot use the input as a vector field: " << error << ".");
+    cache.Field.reset();
+    error = std::string("out of memory (") + x.what() + ")";
   }
-  if (!allOk(fieldOk))
+  if (!cache.Field)
   {
-    if (fieldOk && rank == 0)
+    return "Cannot use the input as a vector field: " + (error.empty() ? "it is empty" : error) +
+      ".";
+  }
+  cache.Input = input;
+  cache.InputTime = inputTime;
+  cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::ReadSeedSource(vtkInformationVector* seedInput, RunContext& ctx)
+{
+  vtkPolyData* source = vtkPolyData::GetData(seedInput, 0);
+  if (!source)
+  {
+    return "SeedType is SOURCE but no seed polydata is connected to input 1.";
+  }
+  try
+  {
+    return Triangulate(source, ctx.Seed, ctx.SkippedCells);
+  }
+  catch (const std::exception& x)
+  {
+    ctx.Seed = fv::SeedSurface();
+    return std::string("Out of memory reading the seed source (") + x.what() + ").";
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
+{
+  // How many ranks hold a piece of the field. One: it works alone, the
+  // others output nothing. Several: the field is sampled collectively (every
+  // rank builds the same front, each samples inside its own piece) and every
+  // rank takes part, with or without a piece.
+  const int holders = fv::CountRanks(ctx.Controller, hasPiece);
+  if (holders == 0)
+  {
+    return ctx.Parallel ? "Cannot use the input as a vector field: no rank holds a point and a "
+                          "cell of it."
+                        : "Cannot use the input as a vector field: the field is empty (no "
+                          "dataset with points and cells).";
+  }
+  if (this->SeedType == SOURCE)
+  {
+    // Every rank builds the whole front: a seed whose pieces differ between
+    // the ranks (distributed upstream, or on some ranks only) is gathered.
+    try
     {
-      vtkErrorMacro("Cannot use the field: the piece of another rank is not a vector field.");
+      fv::MakeSeedWhole(ctx.Controller, ctx.Seed);
     }
-    return 0;
+    catch (const std::exception& x)
+    {
+      return std::string("Out of memory gathering the seed (") + x.what() + ").";
+    }
+    if (ctx.Seed.Triangles.empty())
+    {
+      return "The seed source has no polygons.";
+    }
   }
-  fv::DataSetFieldInfo info = cache.Info;
-  fv::Field* field = cache.Field.get();
-  // Collective: counts and bounds of the whole field, and the field that
-  // samples it across the ranks.
-  ControllerCommunicator comm(ctrl);
-  std::unique_ptr<fv::CollectiveField> collectiveField;
-  if (collective)
+  ctx.Collective = holders > 1;
+  ctx.Idle = ctx.Parallel && holders == 1 && !hasPiece;
+  ctx.Rank = ctx.Collective ? ctx.Controller->GetLocalProcessId() : 0;
+  ctx.Ranks = ctx.Collective ? ctx.Controller->GetNumberOfProcesses() : 1;
+  ctx.Speak = ctx.Rank == 0;
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, RunContext& ctx,
+  vtkUnstructuredGrid* output, vtkPolyData* seedOutput)
+{
+  try
   {
-    double counts[2] = { static_cast<double>(info.Vectors),
-      static_cast<double>(info.NonFiniteVectors) };
+    ctx.Phase = "preparing the field";
+    std::string error = this->SetUpField(inputVector, ctx);
+    if (error.empty() && this->SeedType == POLYGON)
+    {
+      ctx.Phase = "building the seed";
+      error = this->MakeDiskSeed(ctx);
+    }
+    error = ctx.Agree(error);
+    if (!error.empty())
+    {
+      return error;
+    }
+    ctx.Phase = "building the flow volume";
+    return this->BuildAndWrite(ctx, output, seedOutput);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "Out of memory while " + ctx.Phase + ".";
+  }
+  catch (const std::exception& x)
+  {
+    return "Cannot build the flow volume while " + ctx.Phase + ": " + x.what() + ".";
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, RunContext& ctx)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  FieldCache& cache = *this->Cache;
+  ctx.Info = cache.Info;
+  ctx.Field = cache.Field.get();
+  vtkMultiProcessController* ctrl = ctx.Controller;
+  if (ctx.Collective)
+  {
+    // Counts and bounds of the whole field, and the field that samples it
+    // across the ranks.
+    double counts[2] = { static_cast<double>(ctx.Info.Vectors),
+      static_cast<double>(ctx.Info.NonFiniteVectors) };
     double all[2] = { 0, 0 };
     ctrl->AllReduce(counts, all, 2, vtkCommunicator::SUM_OP);
-    info.Vectors = static_cast<vtkIdType>(all[0]);
-    info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
+    ctx.Info.Vectors = static_cast<vtkIdType>(all[0]);
+    ctx.Info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
     // A rank without a piece adds an empty box.
     double b[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    if (field)
+    if (ctx.Field)
     {
-      field->GetBounds(b);
+      ctx.Field->GetBounds(b);
     }
     double lo[6], hi[6];
-    AllMinMax(ctrl, b, 6, lo, hi); // the whole field: the least minimum, the largest maximum
+    fv::AllMinMax(ctrl, b, 6, lo, hi); // the least minimum, the largest maximum
     const double gb[6] = { lo[0], hi[1], lo[2], hi[3], lo[4], hi[5] };
-    collectiveField = std::make_unique<fv::CollectiveField>(field, comm, gb);
-    field = collectiveField.get();
+    ctx.Communicator = std::make_unique<fv::ControllerCommunicator>(ctrl);
+    ctx.CollectiveField = std::make_unique<fv::CollectiveField>(ctx.Field, *ctx.Communicator, gb);
+    ctx.Field = ctx.CollectiveField.get();
   }
-  if (info.NonFiniteVectors == info.Vectors)
+  if (ctx.Info.NonFiniteVectors == ctx.Info.Vectors)
   {
-    vtkErrorMacro("Every vector of '" << info.ArrayName << "' is NaN or infinite.");
-    return 0;
+    return "Every vector of '" + ctx.Info.ArrayName + "' is NaN or infinite.";
   }
-  if (info.NonFiniteVectors > 0 && speak)
+  if (ctx.Info.NonFiniteVectors > 0 && ctx.Speak)
   {
-    vtkWarningMacro(<< info.NonFiniteVectors << " of " << info.Vectors << " vectors of '"
-                    << info.ArrayName
+    vtkWarningMacro(<< ctx.Info.NonFiniteVectors << " of " << ctx.Info.Vectors << " vectors of '"
+                    << ctx.Info.ArrayName
                     << "' are NaN or infinite; vertices that reach them stop there.");
   }
+  this->WarnAboutInput(inputVector[0], input, ctx);
+  ctx.Field->GetBounds(ctx.Bounds);
+  const double* b = ctx.Bounds;
+  ctx.Diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::WarnAboutInput(
+  vtkInformationVector* inputInfo, vtkDataObject* input, RunContext& ctx)
+{
+  FieldCache& cache = *this->Cache;
   // A time-varying input: the field at the requested time is taken as
   // steady (said once per input and number of time steps).
+  vtkInformation* inInfo = inputInfo->GetInformationObject(0);
+  const int nTimes = inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
+    ? inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
+    : 0;
+  if (nTimes > 1 && ctx.Speak && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
   {
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    const int nTimes = inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
-      ? inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
-      : 0;
-    if (nTimes > 1 && speak && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
-    {
-      const double t = input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
-        ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
-        : 0.0;
-      vtkWarningMacro("The input has " << nTimes << " time steps: the field at time " << t
-                                       << " is taken as steady (flow volumes follow a steady "
-                                          "field; unsteady advection is not supported).");
-      cache.WarnedTimes = nTimes;
-      cache.WarnedInput = input;
-    }
+    const double t = input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
+      ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+      : 0.0;
+    vtkWarningMacro("The input has " << nTimes << " time steps: the field at time " << t
+                                     << " is taken as steady (flow volumes follow a steady "
+                                        "field; unsteady advection is not supported).");
+    cache.WarnedTimes = nTimes;
+    cache.WarnedInput = input;
   }
-  // Blanked (hidden) cells: their vectors are used as they are.
-  if (const vtkIdType hidden = CountHiddenCells(input))
+  // Blanked (hidden) cells and points: their vectors are used as they are.
+  if (const vtkIdType hidden = CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL))
   {
     vtkWarningMacro(<< hidden << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
                              "the flow volume does not skip them: their vectors are interpolated "
                              "like any other. Remove them first (for example with Extract Ghost "
                              "Cells / Threshold) if their vectors are not valid.");
   }
-  double bounds[6];
-  field->GetBounds(bounds);
-  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-
-  // The seed.
-  fv::SeedSurface seed;
-  std::int64_t skippedCells = 0;
-  double normalUsed[3] = { 0, 0, 0 };
-  if (this->SeedType == SOURCE)
+  if (const vtkIdType hidden = CountGhosts(input, false, vtkDataSetAttributes::HIDDENPOINT))
   {
-    vtkPolyData* source = vtkPolyData::GetData(inputVector[1], 0);
-    if (!source)
+    vtkWarningMacro(<< hidden << " points of the input are blanked (vtkGhostType HIDDENPOINT); "
+                             "the flow volume does not skip them: their vectors are interpolated "
+                             "like any other. Remove the cells that use them first if their "
+                             "vectors are not valid.");
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
+{
+  const double* bounds = ctx.Bounds;
+  double c[3] = { this->SeedCenter[0], this->SeedCenter[1], this->SeedCenter[2] };
+  if (this->ClampSeedToBounds)
+  {
+    for (int k = 0; k < 3; ++k)
     {
-      vtkErrorMacro("SeedType is SOURCE but no seed polydata is connected to input 1.");
-      return 0;
-    }
-    Triangulate(source, seed, skippedCells);
-    if (seed.Triangles.empty())
-    {
-      vtkErrorMacro("The seed source has no polygons.");
-      return 0;
-    }
-    if (collective)
-    {
-      // Every rank builds the whole front: the seeds must agree.
-      const double mine[2] = { static_cast<double>(seed.Points.size()),
-        static_cast<double>(seed.Triangles.size()) };
-      double lo[2], hi[2];
-      AllMinMax(ctrl, mine, 2, lo, hi);
-      if (lo[0] != hi[0] || lo[1] != hi[1])
-      {
-        vtkErrorMacro("The seed source differs between the ranks (a distributed seed?): every "
-                      "rank needs the whole seed.");
-        return 0;
-      }
+      c[k] = std::min(std::max(c[k], bounds[2 * k]), bounds[2 * k + 1]);
     }
   }
-  else
+  double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
+  double len = Norm3(n);
+  if (this->AlignSeedWithFlow)
   {
-    const double r = this->SeedRadius;
-    if (!(r > 0.0) || !std::isfinite(r))
+    auto sampleCache = ctx.Field->NewCache();
+    double v[3];
+    const fv::SampleStatus s = ctx.Field->Sample(c, v, *sampleCache);
+    const double speed = Norm3(v);
+    if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
     {
-      vtkErrorMacro("SeedRadius must be positive and finite (it is " << r << ").");
-      return 0;
+      std::copy(v, v + 3, n);
+      len = speed;
     }
-    if (this->NumberOfSides < 3)
+    else if (ctx.Speak)
     {
-      vtkErrorMacro("NumberOfSides must be at least 3 (it is " << this->NumberOfSides << ").");
-      return 0;
+      vtkWarningMacro("Cannot align the seed with the flow: the velocity at the seed centre ("
+        << c[0] << ", " << c[1] << ", " << c[2] << ") is "
+        << (s == fv::SampleStatus::Outside ? "outside the field"
+                                            : (s == fv::SampleStatus::Invalid ? "not finite"
+                                                                               : "zero"))
+        << "; SeedNormal is used.");
     }
-    if (this->NumberOfSides > this->MaximumNumberOfVertices - 1)
+  }
+  if (!(len > 0.0) || !std::isfinite(len))
+  {
+    return "SeedNormal must be a finite non-zero vector.";
+  }
+  for (double& x : n)
+  {
+    x /= len;
+  }
+  std::copy(n, n + 3, ctx.NormalUsed);
+  // An orthonormal basis (u, w) of the polygon's plane.
+  const int least = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2])
+    ? 0
+    : (std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2);
+  double e[3] = { 0, 0, 0 };
+  e[least] = 1.0;
+  double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
+    n[0] * e[1] - n[1] * e[0] };
+  const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& x : u)
+  {
+    x /= ul;
+  }
+  const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+    n[0] * u[1] - n[1] * u[0] };
+  // Rings for near-equilateral triangles (ns / 2 pi), fewer when the seed
+  // would exceed the vertex cap (its triangles are then elongated radially).
+  const int ns = this->NumberOfSides;
+  int rings = std::max(1, static_cast<int>(std::lround(ns / (2.0 * 3.14159265358979323846))));
+  const double capRings = 2.0 * static_cast<double>(this->MaximumNumberOfVertices - 1) / ns - 1.0;
+  if (rings > capRings)
+  {
+    const int fewer = std::max(1, static_cast<int>(capRings));
+    if (ctx.Speak)
     {
-      vtkErrorMacro("NumberOfSides (" << this->NumberOfSides
-                                      << ") exceeds MaximumNumberOfVertices - 1 ("
-                                      << this->MaximumNumberOfVertices - 1 << ").");
-      return 0;
-    }
-    double c[3] = { this->SeedCenter[0], this->SeedCenter[1], this->SeedCenter[2] };
-    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
-    {
-      vtkErrorMacro("SeedCenter is not finite.");
-      return 0;
-    }
-    if (this->ClampSeedToBounds)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        c[k] = std::min(std::max(c[k], bounds[2 * k]), bounds[2 * k + 1]);
-      }
-    }
-    double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
-    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (this->AlignSeedWithFlow)
-    {
-      auto sampleCache = field->NewCache();
-      double v[3];
-      const fv::SampleStatus s = field->Sample(c, v, *sampleCache);
-      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
-      {
-        std::copy(v, v + 3, n);
-        len = speed;
-      }
-      else if (speak)
-      {
-        vtkWarningMacro("Cannot align the seed with the flow: the velocity at the seed centre ("
-          << c[0] << ", " << c[1] << ", " << c[2] << ") is "
-          << (s == fv::SampleStatus::Outside ? "outside the field"
-                                              : (s == fv::SampleStatus::Invalid ? "not finite"
-                                                                                 : "zero"))
-          << "; SeedNormal is used.");
-      }
-    }
-    if (!(len > 0.0) || !std::isfinite(len))
-    {
-      vtkErrorMacro("SeedNormal must be a finite non-zero vector.");
-      return 0;
-    }
-    for (double& x : n)
-    {
-      x /= len;
-    }
-    std::copy(n, n + 3, normalUsed);
-    // An orthonormal basis (u, w) of the polygon's plane.
-    const int least = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2])
-      ? 0
-      : (std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2);
-    double e[3] = { 0, 0, 0 };
-    e[least] = 1.0;
-    double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
-      n[0] * e[1] - n[1] * e[0] };
-    const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    for (double& x : u)
-    {
-      x /= ul;
-    }
-    const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
-      n[0] * u[1] - n[1] * u[0] };
-    // Rings for near-equilateral triangles (ns / 2 pi), fewer when the seed
-    // would exceed the vertex cap (its triangles are then elongated radially).
-    const int ns = this->NumberOfSides;
-    int rings = std::max(1, static_cast<int>(std::lround(ns / (2.0 * 3.14159265358979323846))));
-    const double capRings = 2.0 * static_cast<double>(this->MaximumNumberOfVertices - 1) / ns - 1.0;
-    if (rings > capRings)
-    {
-      const int fewer = std::max(1, static_cast<int>(capRings));
-      if (speak)
-      {
-        vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
+      vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
                                    << "MaximumNumberOfVertices (" << this->MaximumNumberOfVertices
                                    << "): triangulated in " << fewer << " rings instead.");
-      }
-      rings = fewer;
     }
-    Disk(c, n, u, w, r, ns, rings, seed);
+    rings = fewer;
   }
+  Disk(c, n, u, w, this->SeedRadius, ns, rings, ctx.Seed);
+  return std::string();
+}
 
-  // Options.
-  fv::BuilderOptions opt;
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions& opt) const
+{
   opt.TimeStep = this->TimeStep;
   opt.NumberOfSteps = this->NumberOfSteps;
   fv::IntegratorOptions& io = opt.Integrator;
   io.Method = this->Integrator == RUNGE_KUTTA_4 ? fv::IntegratorOptions::RK4
                                                 : fv::IntegratorOptions::DOPRI5;
   io.SubSteps = this->NumberOfSubSteps;
-  const double scale = diag > 0.0 && std::isfinite(diag) ? diag : 1.0;
+  const double scale = ctx.Diagonal > 0.0 && std::isfinite(ctx.Diagonal) ? ctx.Diagonal : 1.0;
   io.AbsoluteTolerance = this->AbsoluteTolerance * scale;
   io.RelativeTolerance = this->RelativeTolerance;
   if (!(io.AbsoluteTolerance > 0.0) && !(io.RelativeTolerance > 0.0))
   {
     io.AbsoluteTolerance = 1e-15 * scale; // both zero: as tight as doubles allow
   }
+  io.LengthScale = scale;
   for (int k = 0; k < 3; ++k)
   {
-    io.Center[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+    io.Center[k] = 0.5 * (ctx.Bounds[2 * k] + ctx.Bounds[2 * k + 1]);
   }
   io.MinimumStep = this->MinimumStepSize;
   io.MaximumStep = this->MaximumStepSize;
@@ -866,7 +1091,7 @@ int vtkFlowVolumeFilter::RequestData(
   ro.Enabled = this->Refinement != 0;
   ro.MaximumEdgeLength = this->MaximumEdgeLength > 0.0
     ? this->MaximumEdgeLength
-    : (this->MaximumEdgeLength == 0.0 ? LongestEdge(seed) : 0.0);
+    : (this->MaximumEdgeLength == 0.0 ? LongestEdge(ctx.Seed) : 0.0);
   ro.MaximumAngle = this->MaximumAngle;
   ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
                                                   : fv::RefinementOptions::Estimate;
@@ -876,17 +1101,27 @@ int vtkFlowVolumeFilter::RequestData(
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
   // Points: the seed's, then at most the vertex cap per surface; 32-bit
   // offsets also need 4 x tets below 2^31 (6 tets per point at most, roughly).
-  {
-    const double nv0 = static_cast<double>(seed.Points.size() / 3);
-    const double cap = ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
-    const double points = nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0);
-    opt.Use32BitIds = 4.0 * 8.0 * points < 2147483647.0;
-  }
+  const double nv0 = static_cast<double>(ctx.Seed.Points.size() / 3);
+  const double cap =
+    ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
+  const double points = nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0);
+  opt.Use32BitIds = 4.0 * 8.0 * points < 2147483647.0;
+}
 
-  // Run, threaded as configured.
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::BuildAndWrite(
+  RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput)
+{
+  fv::BuilderOptions opt;
+  this->SetUpOptions(ctx, opt);
+
+  // Run, threaded as configured; progress and abort (together on every
+  // rank of a collective run) several times per layer.
   fv::BuilderOutput out;
   std::string message;
   fv::Builder::Result result = fv::Builder::Failure;
+  vtkMultiProcessController* ctrl = ctx.Controller;
+  const bool collective = ctx.Collective;
   auto progress = [&](double f) {
     this->UpdateProgress(f);
     int abort = this->CheckAbort() ? 1 : 0;
@@ -898,7 +1133,7 @@ int vtkFlowVolumeFilter::RequestData(
     }
     return abort == 0;
   };
-  auto run = [&]() { result = fv::Builder::Run(*field, seed, opt, out, message, progress); };
+  auto run = [&]() { result = fv::Builder::Run(*ctx.Field, ctx.Seed, opt, out, message, progress); };
   std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
   if (this->NumberOfThreads == 1)
   {
@@ -912,118 +1147,47 @@ int vtkFlowVolumeFilter::RequestData(
     }
     vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->NumberOfThreads, backend, false }, run);
   }
-
   if (result == fv::Builder::Failure)
   {
-    vtkErrorMacro("Cannot build the flow volume: " << message << ".");
-    output->Initialize();
-    return 0;
+    return "Cannot build the flow volume: " + message + ".";
   }
   if (result == fv::Builder::Aborted)
   {
     output->Initialize();
-    return 1;
+    return std::string();
   }
-  if (skippedCells > 0 && speak)
+  if (ctx.SkippedCells > 0 && ctx.Speak)
   {
-    vtkWarningMacro(<< skippedCells << " seed cells with fewer than 3 points were skipped.");
+    vtkWarningMacro(<< ctx.SkippedCells << " seed cells with fewer than 3 points were skipped.");
   }
   std::istringstream lines(message);
-  for (std::string line; speak && std::getline(lines, line);)
+  for (std::string line; ctx.Speak && std::getline(lines, line);)
   {
     if (!line.empty())
     {
       vtkWarningMacro(<< "Flow volume: " << line << ".");
     }
   }
-
+  ctx.Phase = "writing the output";
   // Collective: this rank's contiguous share of the tets (layer order).
-  if (collective)
+  if (ctx.Collective)
   {
     const std::int64_t nt = out.GetNumberOfTets();
-    KeepTets(out, nt * rank / nRanks, nt * (rank + 1) / nRanks, opt.Use32BitIds);
+    KeepTets(out, nt * ctx.Rank / ctx.Ranks, nt * (ctx.Rank + 1) / ctx.Ranks, opt.Use32BitIds);
   }
+  if (seedOutput && ctx.Speak)
+  {
+    WriteSeed(ctx.Seed, seedOutput); // the seed used: once (on rank 0)
+  }
+  WriteFlowVolume(out, opt, output);
+  this->WriteCounts(ctx, out, output);
+  return std::string();
+}
 
-  // The seed used, as polydata (once: on rank 0).
-  if (seedOutput && speak)
-  {
-    vtkNew<vtkPoints> sp;
-    sp->SetDataTypeToDouble();
-    const vtkIdType nsp = static_cast<vtkIdType>(seed.Points.size() / 3);
-    sp->SetNumberOfPoints(nsp);
-    for (vtkIdType i = 0; i < nsp; ++i)
-    {
-      sp->SetPoint(i, &seed.Points[3 * i]);
-    }
-    vtkNew<vtkCellArray> tris;
-    for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
-    {
-      const vtkIdType tri[3] = { seed.Triangles[t], seed.Triangles[t + 1], seed.Triangles[t + 2] };
-      tris->InsertNextCell(3, tri);
-    }
-    seedOutput->SetPoints(sp);
-    seedOutput->SetPolys(tris);
-  }
-
-  // Hand the buffers to VTK arrays (no copies).
-  const vtkIdType nTets = out.GetNumberOfTets();
-  vtkNew<vtkPoints> points;
-  points->SetData(Adopt<vtkDoubleArray>(out.Points, "Points", 3));
-  output->SetPoints(points);
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(Adopt<vtkDoubleArray>(out.PointTime, "Time", 1));
-  pd->AddArray(Adopt<vtkIntArray>(out.PointStep, "StepIndex", 1));
-  pd->AddArray(Adopt<vtkUnsignedCharArray>(out.PointState, "VertexState", 1));
-  if (opt.ComputeSeedPoints)
-  {
-    pd->AddArray(Adopt<vtkDoubleArray>(out.SeedPoints, "SeedPoint", 3));
-  }
-  pd->SetActiveScalars("Time");
-
-  // 32-bit connectivity when the points fit (the usual case): 20 bytes less
-  // per tet, and what OpenGL index buffers take.
-  vtkNew<vtkCellArray> cells;
-  if (opt.Use32BitIds)
-  {
-    vtkSmartPointer<vtkTypeInt32Array> conn = Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1);
-    vtkNew<vtkTypeInt32Array> offsets;
-    offsets->SetNumberOfValues(nTets + 1);
-    std::int32_t* o = offsets->GetPointer(0);
-    vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        o[i] = static_cast<std::int32_t>(4 * i);
-      }
-    });
-    cells->SetData(offsets, conn);
-  }
-  else
-  {
-    vtkSmartPointer<vtkIdTypeArray> conn = Adopt<vtkIdTypeArray>(out.Connectivity, "", 1);
-    vtkNew<vtkIdTypeArray> offsets;
-    offsets->SetNumberOfValues(nTets + 1);
-    vtkIdType* o = offsets->GetPointer(0);
-    vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        o[i] = 4 * i;
-      }
-    });
-    cells->SetData(offsets, conn);
-  }
-  output->SetCells(VTK_TETRA, cells);
-  vtkCellData* cd = output->GetCellData();
-  cd->AddArray(Adopt<vtkIntArray>(out.CellStep, "StepIndex", 1));
-  if (opt.ComputeVolume)
-  {
-    cd->AddArray(Adopt<vtkDoubleArray>(out.Volume, "Volume", 1));
-  }
-  if (opt.ComputeDensity)
-  {
-    cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
-    cd->SetActiveScalars("DensityScale");
-  }
-
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::WriteCounts(
+  const RunContext& ctx, const fv::BuilderOutput& out, vtkUnstructuredGrid* output) const
+{
   const fv::BuilderCounters& n = out.Counters;
   vtkFieldData* fd = output->GetFieldData();
   AddCount(fd, "VelocityEvaluations", n.Integration.Evaluations);
@@ -1040,11 +1204,11 @@ int vtkFlowVolumeFilter::RequestData(
   AddCount(fd, "VerticesStalled", n.VerticesStalled);
   AddCount(fd, "DroppedTets", n.DroppedTets);
   AddCount(fd, "InvertedTets", n.InvertedTets);
-  AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedCells);
+  AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + ctx.SkippedCells);
   AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
-  if (collectiveField)
+  if (ctx.CollectiveField)
   {
-    const fv::CollectiveCounters& c = collectiveField->GetCounters();
+    const fv::CollectiveCounters& c = ctx.CollectiveField->GetCounters();
     AddCount(fd, "CollectiveExchanges", c.Exchanges);
     AddCount(fd, "CollectiveReductions", c.Reductions);
     AddCount(fd, "CollectivePoints", c.Points);
@@ -1057,7 +1221,7 @@ int vtkFlowVolumeFilter::RequestData(
     vtkNew<vtkDoubleArray> sn;
     sn->SetName("SeedNormal");
     sn->SetNumberOfComponents(3);
-    sn->InsertNextTuple(normalUsed);
+    sn->InsertNextTuple(ctx.NormalUsed);
     fd->AddArray(sn);
   }
   if (output->GetNumberOfCells() == 0)
@@ -1069,7 +1233,6 @@ int vtkFlowVolumeFilter::RequestData(
     output->Initialize();
     output->GetFieldData()->ShallowCopy(counts);
   }
-  return 1;
 }
 
 //------------------------------------------------------------------------------

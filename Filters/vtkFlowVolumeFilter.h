@@ -72,8 +72,14 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkPolyData;
+namespace flowvolumes
+{
+struct BuilderOptions;
+struct BuilderOutput;
+}
 
 class FLOWVOLUMESFILTERS_EXPORT vtkFlowVolumeFilter : public vtkUnstructuredGridAlgorithm
 {
@@ -394,6 +400,22 @@ protected:
   vtkTypeBool UseAnalyticField = 0;
 
 private:
+  // RequestData's steps (see there); each returns an error, "" when none.
+  struct RunContext;
+  std::string CheckParameters() const;
+  std::string PrepareField(vtkDataObject* input, bool& hasPiece);
+  std::string ReadSeedSource(vtkInformationVector* seedInput, RunContext& ctx);
+  std::string DecideRanks(bool hasPiece, RunContext& ctx);
+  std::string Execute(vtkInformationVector** inputVector, RunContext& ctx,
+    vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  std::string SetUpField(vtkInformationVector** inputVector, RunContext& ctx);
+  void WarnAboutInput(vtkInformationVector* inputInfo, vtkDataObject* input, RunContext& ctx);
+  std::string MakeDiskSeed(RunContext& ctx);
+  void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt) const;
+  std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  void WriteCounts(const RunContext& ctx, const flowvolumes::BuilderOutput& out,
+    vtkUnstructuredGrid* output) const;
+
   // The sampler of the field (locator, array views) is kept between runs and
   // rebuilt only when the input or the selected array changes, so moving
   // the seed costs only the advection.
