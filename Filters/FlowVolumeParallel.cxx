@@ -65,8 +65,12 @@ std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& min
   }
   const int size = ctrl->GetNumberOfProcesses();
   const int rank = ctrl->GetLocalProcessId();
-  int code = mine.empty() ? size : rank, first = size;
-  ctrl->AllReduce(&code, &first, 1, vtkCommunicator::MIN_OP);
+  // The lowest failing rank (the largest -rank) and how many failed.
+  const int local[2] = { mine.empty() ? -size : -rank, mine.empty() ? 0 : 1 };
+  int lowest[2] = { 0, 0 }, failed[2] = { 0, 0 };
+  ctrl->AllReduce(local, lowest, 2, vtkCommunicator::MAX_OP);
+  ctrl->AllReduce(local, failed, 2, vtkCommunicator::SUM_OP);
+  const int first = -lowest[0];
   if (first == size)
   {
     return std::string();
@@ -82,7 +86,9 @@ std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& min
   {
     ctrl->Broadcast(text.data(), static_cast<vtkIdType>(length), first);
   }
-  return "rank " + std::to_string(first) + ": " + std::string(text.data());
+  // Said by every rank: no need to name one.
+  const std::string message(text.data());
+  return failed[1] == size ? message : "rank " + std::to_string(first) + ": " + message;
 }
 
 int CountRanks(vtkMultiProcessController* ctrl, bool mine)

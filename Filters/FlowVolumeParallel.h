@@ -54,8 +54,9 @@ private:
 /// Whether ctrl runs more than one process.
 bool IsParallel(vtkMultiProcessController* ctrl);
 
-/// The error of the lowest rank whose `mine` is not empty, prefixed with
-/// "rank k: " in a parallel run; "" when no rank failed. Collective.
+/// The error of the lowest rank whose `mine` is not empty, on every rank;
+/// prefixed with "rank k: " when not every rank failed; "" when none did.
+/// Collective.
 std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& mine);
 
 /// The number of ranks for which `mine` is true. Collective.
