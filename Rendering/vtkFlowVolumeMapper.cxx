@@ -16,6 +16,7 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -41,7 +42,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
+#include <chrono>
 #include <cmath>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -79,7 +84,9 @@ struct vtkFlowVolumeMapper::Internals
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
   bool CellDataUploaded = false;
-  std::string CellDataKey; // what the cell buffer holds
+  std::string GeometryKey; // what the buffers hold (mode, cell arrays, limits)
+  double TauScale = 1.0;   // the largest density scale (the buffer holds the scales over it)
+  double WarnedTau = 0.0;  // the effective tau last warned about as clamped
   bool Valid = false;
   std::string LastError;
   double Shift[3] = { 0, 0, 0 };
@@ -149,22 +156,7 @@ bool vtkFlowVolumeMapper::IsSupported(vtkRenderWindow* rw)
 void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
   Internals& in = *this->Internal;
-  in.VAO->ReleaseGraphicsResources();
-  in.Points->ReleaseGraphicsResources();
-  in.Indices->ReleaseGraphicsResources();
-  in.FaceIndices->ReleaseGraphicsResources();
-  in.PlaneBuffer->ReleaseGraphicsResources();
-  in.PlaneTexture->ReleaseGraphicsResources(win);
-  in.FaceVAO->ReleaseGraphicsResources();
-  in.FaceProgram = nullptr;
-  in.JumpVertices->ReleaseGraphicsResources();
-  in.JumpTetBuffer->ReleaseGraphicsResources();
-  in.JumpTetTexture->ReleaseGraphicsResources(win);
-  in.JumpVAO->ReleaseGraphicsResources();
-  in.JumpProgram = nullptr;
-  in.JumpFaces = 0;
-  in.CellBuffer->ReleaseGraphicsResources();
-  in.CellTexture->ReleaseGraphicsResources(win);
+  this->ReleaseGeometry(win);
   in.Depth->ReleaseGraphicsResources(win);
   in.Accumulation->ReleaseGraphicsResources(win);
   in.ExpTable->ReleaseGraphicsResources(win);
@@ -176,12 +168,9 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
     in.Resolve->ReleaseGraphicsResources(win);
     in.Resolve.reset();
   }
-  in.BoundProgram = nullptr;
   in.UploadTime = vtkTimeStamp();
   in.UploadedInput = nullptr;
-  in.CellDataUploaded = false;
-  in.Valid = false;
-  in.Tets = 0;
+  in.GeometryKey.clear();
   in.DepthSize[0] = in.DepthSize[1] = 0;
   in.AccumulationSize[0] = in.AccumulationSize[1] = 0;
   in.Context = nullptr;
@@ -243,26 +232,841 @@ bool vtkFlowVolumeMapper::CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y
   return true;
 }
 
+namespace
+{
+// Outward faces of a positive tet (0,1,2,3), in the order the shaders read them.
+constexpr int FaceOf[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+
+// The host allocations of one upload, counted against an optional limit:
+// exceeding it throws std::bad_alloc, as a failed allocation does.
+struct HostBudget
+{
+  vtkIdType Limit = 0; // 0: none
+  vtkIdType Used = 0;
+  vtkIdType Peak = 0;
+  vtkIdType Request = 0; // the allocation under way (named when it fails)
+
+  void Take(vtkIdType bytes)
+  {
+    this->Request = bytes;
+    if (this->Limit > 0 && this->Used + bytes > this->Limit)
+    {
+      throw std::bad_alloc();
+    }
+  }
+  void Taken(vtkIdType bytes)
+  {
+    this->Used += bytes;
+    this->Peak = std::max(this->Peak, this->Used);
+    this->Request = 0;
+  }
+  template <class T>
+  void Reserve(std::vector<T>& v, vtkIdType n)
+  {
+    const vtkIdType bytes = n * static_cast<vtkIdType>(sizeof(T));
+    this->Take(bytes);
+    v.reserve(static_cast<std::size_t>(n));
+    this->Taken(bytes);
+  }
+  void Bits(std::vector<bool>& v, vtkIdType n)
+  {
+    this->Take(n / 8 + 1);
+    v.assign(static_cast<std::size_t>(n), false);
+    this->Taken(n / 8 + 1);
+  }
+  template <class T>
+  void Free(std::vector<T>& v)
+  {
+    this->Used -= static_cast<vtkIdType>(v.capacity() * sizeof(T));
+    std::vector<T>().swap(v);
+  }
+};
+
+// Point ids and types of the input's cells: straight from the connectivity
+// of a vtkUnstructuredGrid, through a vtkIdList otherwise.
+struct CellReader
+{
+  vtkUnstructuredGridBase* Input;
+  vtkUnstructuredGrid* Grid;
+  vtkNew<vtkIdList> List;
+  explicit CellReader(vtkUnstructuredGridBase* input)
+    : Input(input)
+    , Grid(vtkUnstructuredGrid::SafeDownCast(input))
+  {
+  }
+  int Type(vtkIdType c) { return this->Grid ? this->Grid->GetCellType(c) : this->Input->GetCellType(c); }
+  void Points(vtkIdType c, vtkIdType& n, const vtkIdType*& ids)
+  {
+    if (this->Grid)
+    {
+      this->Grid->GetCellPoints(c, n, ids);
+      return;
+    }
+    this->Input->GetCellPoints(c, this->List);
+    n = this->List->GetNumberOfIds();
+    ids = this->List->GetPointer(0);
+  }
+};
+
+// What the validation pass found; Skip and BadPoints exist only when needed.
+struct Validation
+{
+  vtkIdType Cells = 0, Points = 0;
+  vtkIdType NotTet = 0, BadSize = 0, BadId = 0, BadPoint = 0, BadDensity = 0, BadStep = 0;
+  vtkIdType NonFinitePoints = 0;
+  std::vector<bool> BadPoints; // per point, when NonFinitePoints > 0
+  std::vector<bool> Skip;      // per cell, when Invalid() > 0
+  double Bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double DensityMax = 0.0;
+  vtkIdType Invalid() const
+  {
+    return this->NotTet + this->BadSize + this->BadId + this->BadPoint + this->BadDensity +
+      this->BadStep;
+  }
+};
+
+// Why cell c cannot be drawn (a Validation counter), or nullptr.
+vtkIdType* CellProblem(CellReader& r, vtkIdType c, vtkDataArray* density, vtkDataArray* step,
+  Validation& v)
+{
+  if (r.Type(c) != VTK_TETRA)
+  {
+    return &v.NotTet;
+  }
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  r.Points(c, n, ids);
+  if (n != 4)
+  {
+    return &v.BadSize;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    if (ids[k] < 0 || ids[k] >= v.Points)
+    {
+      return &v.BadId;
+    }
+  }
+  if (v.NonFinitePoints)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (v.BadPoints[static_cast<std::size_t>(ids[k])])
+      {
+        return &v.BadPoint;
+      }
+    }
+  }
+  if (density)
+  {
+    const double s = density->GetComponent(c, 0);
+    if (!(s >= 0.0) || !std::isfinite(s))
+    {
+      return &v.BadDensity;
+    }
+    v.DensityMax = std::max(v.DensityMax, s);
+  }
+  if (step && !std::isfinite(step->GetComponent(c, 0)))
+  {
+    return &v.BadStep;
+  }
+  return nullptr;
+}
+
+// The one validation pass: every point (finite; bounds) and every cell
+// (type, size, point ids in range, finite points, density and step values).
+void Validate(vtkUnstructuredGridBase* input, vtkDataArray* density, vtkDataArray* step,
+  Validation& v, HostBudget& budget)
+{
+  v.Points = input->GetNumberOfPoints();
+  v.Cells = input->GetNumberOfCells();
+  for (vtkIdType i = 0; i < v.Points; ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      if (v.NonFinitePoints++ == 0)
+      {
+        budget.Bits(v.BadPoints, v.Points);
+      }
+      v.BadPoints[static_cast<std::size_t>(i)] = true;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      v.Bounds[2 * k] = std::min(v.Bounds[2 * k], x[k]);
+      v.Bounds[2 * k + 1] = std::max(v.Bounds[2 * k + 1], x[k]);
+    }
+  }
+  CellReader reader(input);
+  for (vtkIdType c = 0; c < v.Cells; ++c)
+  {
+    if (vtkIdType* why = CellProblem(reader, c, density, step, v))
+    {
+      if (v.Invalid() == 0)
+      {
+        budget.Bits(v.Skip, v.Cells);
+      }
+      ++*why;
+      v.Skip[static_cast<std::size_t>(c)] = true;
+    }
+  }
+}
+
+// "a of b cells are not drawn: ..." naming each cause found, or "".
+std::string InvalidCellsMessage(const Validation& v, const char* densityName, const char* stepName)
+{
+  if (v.Invalid() == 0)
+  {
+    return std::string();
+  }
+  std::string causes;
+  auto add = [&](vtkIdType n, const std::string& what) {
+    if (n)
+    {
+      causes += (causes.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    }
+  };
+  add(v.NotTet, "not VTK_TETRA (only tetrahedra are drawn)");
+  add(v.BadSize, "VTK_TETRA without exactly 4 point ids");
+  add(v.BadId, "with a point id outside [0, " + std::to_string(v.Points) + ")");
+  add(v.BadPoint, "using a point that is not finite (NaN or Inf; " +
+      std::to_string(v.NonFinitePoints) + " such points)");
+  add(v.BadDensity, std::string("with a negative or non-finite '") + densityName + "'");
+  add(v.BadStep, std::string("with a non-finite '") + stepName + "'");
+  return std::to_string(v.Invalid()) + " of " + std::to_string(v.Cells) +
+    " cells are not drawn: " + causes + ".";
+}
+
+// The four vertices of each drawable tet, positively oriented (degenerate
+// tets dropped), and for each its input cell when `cellOf` is wanted.
+// `emit(v)` receives the oriented ids; returns the number of degenerate tets.
+template <class Emit>
+vtkIdType OrientedTets(vtkUnstructuredGridBase* input, const Validation& val, const double shift[3],
+  std::vector<unsigned int>* cellOf, Emit&& emit)
+{
+  CellReader reader(input);
+  vtkIdType degenerate = 0;
+  for (vtkIdType c = 0; c < val.Cells; ++c)
+  {
+    if (!val.Skip.empty() && val.Skip[static_cast<std::size_t>(c)])
+    {
+      continue;
+    }
+    vtkIdType n = 0;
+    const vtkIdType* cp = nullptr;
+    reader.Points(c, n, cp);
+    vtkIdType v[4] = { cp[0], cp[1], cp[2], cp[3] };
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      input->GetPoint(v[k], p[k]);
+      for (int d = 0; d < 3; ++d)
+      {
+        p[k][d] -= shift[d];
+      }
+    }
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        e[k][d] = p[k + 1][d] - p[0][d];
+      }
+    }
+    const double vol6 = e[2][0] * (e[0][1] * e[1][2] - e[0][2] * e[1][1]) +
+      e[2][1] * (e[0][2] * e[1][0] - e[0][0] * e[1][2]) +
+      e[2][2] * (e[0][0] * e[1][1] - e[0][1] * e[1][0]);
+    double l2 = 0.0;
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double dx = p[b][0] - p[a][0], dy = p[b][1] - p[a][1], dz = p[b][2] - p[a][2];
+        l2 = std::max(l2, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    if (!(std::abs(vol6) > 1e-12 * l2 * std::sqrt(l2)))
+    {
+      ++degenerate; // covers no pixel
+      continue;
+    }
+    if (vol6 < 0.0)
+    {
+      std::swap(v[0], v[1]);
+    }
+    if (cellOf)
+    {
+      cellOf->push_back(static_cast<unsigned int>(c));
+    }
+    const unsigned int u[4] = { static_cast<unsigned int>(v[0]), static_cast<unsigned int>(v[1]),
+      static_cast<unsigned int>(v[2]), static_cast<unsigned int>(v[3]) };
+    emit(u);
+  }
+  return degenerate;
+}
+
+// One face of one tet, for pairing faces by sorting: its sorted point ids,
+// and tet * 4 + face with, in the top bit, whether sorting the face's
+// outward winding took an odd permutation (two tets whose windings have the
+// same parity have the same outward normal: a fold). 16 bytes.
+struct FaceRef
+{
+  std::array<unsigned int, 3> Key;
+  unsigned int TetFace;
+  unsigned int Tet() const { return (this->TetFace & 0x7fffffffU) >> 2; }
+  int Face() const { return static_cast<int>(this->TetFace & 3U); }
+  bool Odd() const { return (this->TetFace >> 31) != 0; }
+};
+
+void AddFaces(std::vector<FaceRef>& refs, const unsigned int v[4])
+{
+  const unsigned int tet = static_cast<unsigned int>(refs.size() / 4);
+  for (int f = 0; f < 4; ++f)
+  {
+    FaceRef r;
+    r.Key = { v[FaceOf[f][0]], v[FaceOf[f][1]], v[FaceOf[f][2]] };
+    // Sorting three values: an odd number of swaps is an odd permutation.
+    bool odd = false;
+    auto order = [&](unsigned int& a, unsigned int& b) {
+      if (b < a)
+      {
+        std::swap(a, b);
+        odd = !odd;
+      }
+    };
+    order(r.Key[0], r.Key[1]);
+    order(r.Key[1], r.Key[2]);
+    order(r.Key[0], r.Key[1]);
+    r.TetFace = (tet << 2 | static_cast<unsigned int>(f)) | (odd ? 0x80000000U : 0U);
+    refs.push_back(r);
+  }
+}
+}
+
+// What one upload holds on the host (see UploadGeometry).
+struct vtkFlowVolumeMapper::UploadState
+{
+  HostBudget Budget;
+  vtkDataArray* Density = nullptr; // used when Compressible
+  vtkDataArray* Step = nullptr;    // used when Puffs
+  std::vector<FaceRef> Refs;       // Exact: 4 faces per tet
+  std::vector<unsigned int> Ids;   // other modes: 4 vertices per tet
+  std::vector<unsigned int> CellOf; // with cell data: the input cell of each tet
+};
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::Report(const std::string& msg, bool error)
+{
+  Internals& in = *this->Internal;
+  if (msg != in.LastError)
+  {
+    in.LastError = msg;
+    if (error)
+    {
+      vtkErrorMacro(<< msg);
+    }
+    else
+    {
+      vtkWarningMacro(<< msg);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::ReleaseGeometry(vtkWindow* win)
+{
+  Internals& in = *this->Internal;
+  in.VAO->ReleaseGraphicsResources();
+  in.Points->ReleaseGraphicsResources();
+  in.Indices->ReleaseGraphicsResources();
+  in.FaceIndices->ReleaseGraphicsResources();
+  in.PlaneBuffer->ReleaseGraphicsResources();
+  in.PlaneTexture->ReleaseGraphicsResources(win);
+  in.FaceVAO->ReleaseGraphicsResources();
+  in.FaceProgram = nullptr;
+  in.JumpVertices->ReleaseGraphicsResources();
+  in.JumpTetBuffer->ReleaseGraphicsResources();
+  in.JumpTetTexture->ReleaseGraphicsResources(win);
+  in.JumpVAO->ReleaseGraphicsResources();
+  in.JumpProgram = nullptr;
+  in.JumpFaces = 0;
+  in.CellBuffer->ReleaseGraphicsResources();
+  in.CellTexture->ReleaseGraphicsResources(win);
+  in.BoundProgram = nullptr;
+  in.CellDataUploaded = false;
+  in.Valid = false;
+  in.Tets = 0;
+  this->NumberOfUploadedTets = 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkFlowVolumeMapper::EstimateHostBytes(
+  vtkIdType points, vtkIdType tets, int mode, bool cellData)
+{
+  // The peak of the buffers Upload holds at once (see UploadGeometry), with
+  // the worst case of 4 jump faces per tet in Exact mode.
+  const vtkIdType cd = cellData ? 4 * tets : 0; // cell of each tet
+  const vtkIdType data = cellData ? 8 * tets : 0;
+  if (mode == EXACT)
+  {
+    return cd + std::max<vtkIdType>(64 * tets + 4 * 44 * tets, data);
+  }
+  const vtkIdType ids = 16 * tets;
+  if (mode == EXP_TEXTURE)
+  {
+    return cd + ids + std::max({ 12 * points, 48 * tets, 64 * tets, data });
+  }
+  return cd + ids + std::max(12 * points, data);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::UploadBuffer(
+  vtkOpenGLBufferObject* buffer, const void* data, std::size_t bytes, int type)
+{
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  const bool ok = buffer->Upload(static_cast<const char*>(data), bytes,
+    static_cast<vtkOpenGLBufferObject::ObjectType>(type));
+  if (!ok || glGetError() == GL_OUT_OF_MEMORY)
+  {
+    this->Report("the GPU could not take a buffer of " + std::to_string(bytes) + " bytes for " +
+        std::to_string(this->Internal->Tets) + " tetrahedra (out of GPU memory?); nothing is drawn.",
+      true);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::UploadGeometry(
+  vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s)
+{
+  Internals& in = *this->Internal;
+  HostBudget& budget = s.Budget;
+  vtkDataArray* density = s.Density;
+  vtkDataArray* step = s.Step;
+  const bool needCellData = this->Compressible || this->Puffs;
+  const auto t0 = std::chrono::steady_clock::now();
+  Validation val;
+  Validate(input, density, step, val, budget);
+  const auto t1 = std::chrono::steady_clock::now();
+  this->LastValidationSeconds = std::chrono::duration<double>(t1 - t0).count();
+  const std::string invalid = InvalidCellsMessage(val, this->DensityArrayName ? this->DensityArrayName : "",
+    this->StepArrayName ? this->StepArrayName : "");
+  for (int k = 0; k < 3; ++k)
+  {
+    in.Shift[k] = val.Bounds[2 * k] <= val.Bounds[2 * k + 1]
+      ? 0.5 * (val.Bounds[2 * k] + val.Bounds[2 * k + 1])
+      : 0.0;
+    if (0.5 * (val.Bounds[2 * k + 1] - val.Bounds[2 * k]) > static_cast<double>(FLT_MAX))
+    {
+      this->Report("the points span more than the float range along axis " + std::to_string(k) +
+          " (from " + std::to_string(val.Bounds[2 * k]) + " to " +
+          std::to_string(val.Bounds[2 * k + 1]) + "); nothing is drawn.",
+        true);
+      return false;
+    }
+  }
+  in.TauScale = density && val.DensityMax > 0.0 ? val.DensityMax : 1.0;
+
+  // Drawable tets, oriented. Exact mode keeps only their faces (paired by
+  // sorting); the other modes keep their vertex ids.
+  const vtkIdType candidates = val.Cells - val.Invalid();
+  std::vector<unsigned int>& cellOf = s.CellOf;
+  std::vector<unsigned int>& ids = s.Ids;
+  std::vector<FaceRef>& refs = s.Refs;
+  if (needCellData)
+  {
+    budget.Reserve(cellOf, candidates);
+  }
+  const bool exact = this->CompositeMode == EXACT;
+  vtkIdType degenerate = 0;
+  if (exact)
+  {
+    budget.Reserve(refs, 4 * candidates);
+    degenerate = OrientedTets(input, val, in.Shift, needCellData ? &cellOf : nullptr,
+      [&](const unsigned int v[4]) { AddFaces(refs, v); });
+    in.Tets = static_cast<vtkIdType>(refs.size() / 4);
+  }
+  else
+  {
+    budget.Reserve(ids, 4 * candidates);
+    degenerate = OrientedTets(input, val, in.Shift, needCellData ? &cellOf : nullptr,
+      [&](const unsigned int v[4]) { ids.insert(ids.end(), v, v + 4); });
+    in.Tets = static_cast<vtkIdType>(ids.size() / 4);
+  }
+  if (in.Tets == 0)
+  {
+    std::string msg = "nothing to draw: ";
+    if (!invalid.empty())
+    {
+      msg += invalid + (degenerate ? " The other " + std::to_string(degenerate) +
+                             " tetrahedra are degenerate (zero volume)."
+                                   : std::string());
+    }
+    else
+    {
+      msg += "all " + std::to_string(degenerate) + " tetrahedra are degenerate (zero volume).";
+    }
+    this->Report(msg, !invalid.empty());
+    return false;
+  }
+  if (!invalid.empty())
+  {
+    this->Report(invalid + " The other " + std::to_string(in.Tets) + " are drawn.", false);
+  }
+  ++this->NumberOfUploads;
+  const bool ok =
+    exact ? this->UploadFaces(renWin, input, s, needCellData) : this->UploadTets(renWin, input, s);
+  if (!ok || (needCellData && !this->UploadCellData(renWin, s)))
+  {
+    return false;
+  }
+  this->LastHostPeakBytes = budget.Peak;
+  this->LastPreparationSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::UploadTets(
+  vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s)
+{
+  Internals& in = *this->Internal;
+  HostBudget& budget = s.Budget;
+  const std::vector<unsigned int>& ids = s.Ids;
+  const vtkIdType nPts = input->GetNumberOfPoints();
+  {
+    std::vector<float> pts;
+    budget.Reserve(pts, 3 * nPts);
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      double x[3];
+      input->GetPoint(i, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        pts.push_back(static_cast<float>(x[k] - in.Shift[k]));
+      }
+    }
+    if (!this->UploadBuffer(in.Points, pts.data(), pts.size() * sizeof(float),
+          vtkOpenGLBufferObject::ArrayBuffer))
+    {
+      return false;
+    }
+    budget.Free(pts);
+  }
+  if (this->CompositeMode == LINEAR_ALPHA)
+  {
+    return this->UploadBuffer(in.Indices, ids.data(), ids.size() * sizeof(unsigned int),
+      vtkOpenGLBufferObject::ElementArrayBuffer);
+  }
+  // ExpTexture: per tet its four outward faces and their planes, in the
+  // order the fragment shader reads them (gl_PrimitiveID / 4 = tet).
+  {
+    std::vector<unsigned int> faces;
+    budget.Reserve(faces, 3 * static_cast<vtkIdType>(ids.size()));
+    for (std::size_t t = 0; t < ids.size(); t += 4)
+    {
+      for (const auto& f : FaceOf)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          faces.push_back(ids[t + f[k]]);
+        }
+      }
+    }
+    if (!this->UploadBuffer(in.FaceIndices, faces.data(), faces.size() * sizeof(unsigned int),
+          vtkOpenGLBufferObject::ElementArrayBuffer))
+    {
+      return false;
+    }
+    budget.Free(faces);
+  }
+  std::vector<float> planes;
+  budget.Reserve(planes, 4 * static_cast<vtkIdType>(ids.size()));
+  for (std::size_t t = 0; t < ids.size(); t += 4)
+  {
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      input->GetPoint(ids[t + k], p[k]);
+      for (int d = 0; d < 3; ++d)
+      {
+        p[k][d] -= in.Shift[d];
+      }
+    }
+    for (const auto& f : FaceOf)
+    {
+      double u[3], w[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        u[d] = p[f[1]][d] - p[f[0]][d];
+        w[d] = p[f[2]][d] - p[f[0]][d];
+      }
+      double m[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0] };
+      const double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      for (int d = 0; d < 3; ++d)
+      {
+        m[d] /= len;
+        planes.push_back(static_cast<float>(m[d]));
+      }
+      planes.push_back(static_cast<float>(m[0] * p[f[0]][0] + m[1] * p[f[0]][1] + m[2] * p[f[0]][2]));
+    }
+  }
+  if (!this->UploadBuffer(in.PlaneBuffer, planes.data(), planes.size() * sizeof(float),
+        vtkOpenGLBufferObject::TextureBuffer))
+  {
+    return false;
+  }
+  in.PlaneTexture->SetContext(renWin);
+  in.PlaneTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(4 * in.Tets), 4, VTK_FLOAT, in.PlaneBuffer);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::UploadFaces(
+  vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s, bool everyFace)
+{
+  Internals& in = *this->Internal;
+  HostBudget& budget = s.Budget;
+  std::vector<FaceRef>& refs = s.Refs;
+  // Faces of the tet mesh, paired by sorting: a face of one tet is on the
+  // boundary, a face of two is interior. With uniform tau only the boundary
+  // (and folds) can change the optical depth (see vtkFlowVolumeJumpVS.glsl).
+  std::sort(refs.begin(), refs.end(), [](const FaceRef& a, const FaceRef& b) {
+    return a.Key != b.Key ? a.Key < b.Key
+                          : (a.TetFace & 0x7fffffffU) < (b.TetFace & 0x7fffffffU);
+  });
+  // Is the second tet across the face (the usual case) or on the same side
+  // (a fold: an inverted tet)? Decided combinatorially: the two tets'
+  // outward windings have the same parity. (A geometric side test is
+  // ill-conditioned on slivers, and a wrong answer costs 2 tau t.)
+  auto forEachJump = [&](auto&& use) {
+    for (std::size_t i = 0; i < refs.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < refs.size() && refs[j].Key == refs[i].Key)
+      {
+        ++j;
+      }
+      const bool boundary = j - i == 1;
+      const bool fold = !boundary && refs[i].Odd() == refs[i + 1].Odd();
+      if (boundary || fold || everyFace)
+      {
+        use(refs[i], boundary ? nullptr : &refs[i + 1], fold);
+      }
+      i = j;
+    }
+  };
+  vtkIdType jumps = 0;
+  forEachJump([&](const FaceRef&, const FaceRef*, bool) { ++jumps; });
+  std::vector<float> jv, jt;
+  budget.Reserve(jv, 9 * std::max<vtkIdType>(jumps, 1));
+  budget.Reserve(jt, 2 * std::max<vtkIdType>(jumps, 1));
+  forEachJump([&](const FaceRef& r, const FaceRef* r1, bool fold) {
+    // The face wound outward from its first tet: the sorted key, swapped
+    // back when the winding was an odd permutation of it.
+    unsigned int w[3] = { r.Key[0], r.Key[1], r.Key[2] };
+    if (r.Odd())
+    {
+      std::swap(w[1], w[2]);
+    }
+    for (unsigned int id : w)
+    {
+      double q[3];
+      input->GetPoint(id, q);
+      for (int d = 0; d < 3; ++d)
+      {
+        jv.push_back(static_cast<float>(q[d] - in.Shift[d]));
+      }
+    }
+    jt.push_back(static_cast<float>(r.Tet()));
+    jt.push_back(r1 ? static_cast<float>(r1->Tet() + 1) * (fold ? -1.0f : 1.0f) : 0.0f);
+  });
+  budget.Free(refs);
+  in.JumpFaces = jumps;
+  if (jumps == 0)
+  {
+    jv.assign(9, 0.0f);
+    jt.assign(2, 0.0f);
+  }
+  if (!this->UploadBuffer(in.JumpVertices, jv.data(), jv.size() * sizeof(float),
+        vtkOpenGLBufferObject::ArrayBuffer))
+  {
+    return false;
+  }
+  budget.Free(jv);
+  if (!this->UploadBuffer(in.JumpTetBuffer, jt.data(), jt.size() * sizeof(float),
+        vtkOpenGLBufferObject::TextureBuffer))
+  {
+    return false;
+  }
+  in.JumpTetTexture->SetContext(renWin);
+  in.JumpTetTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(jt.size() / 2), 2, VTK_FLOAT, in.JumpTetBuffer);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::UploadCellData(vtkOpenGLRenderWindow* renWin, UploadState& s)
+{
+  Internals& in = *this->Internal;
+  HostBudget& budget = s.Budget;
+  vtkDataArray* density = s.Density;
+  vtkDataArray* step = s.Step;
+  const std::vector<unsigned int>& cellOf = s.CellOf;
+  // Per tet: the density scale over the largest (tau is scaled by that
+  // instead, so nothing in the shaders exceeds 1) and the layer index.
+  std::vector<float> cd;
+  budget.Reserve(cd, 2 * static_cast<vtkIdType>(cellOf.size()));
+  for (unsigned int c : cellOf)
+  {
+    cd.push_back(density ? static_cast<float>(density->GetComponent(c, 0) / in.TauScale) : 1.0f);
+    cd.push_back(step ? static_cast<float>(step->GetComponent(c, 0)) : 0.0f);
+  }
+  if (!this->UploadBuffer(in.CellBuffer, cd.data(), cd.size() * sizeof(float),
+        vtkOpenGLBufferObject::TextureBuffer))
+  {
+    return false;
+  }
+  in.CellTexture->SetContext(renWin);
+  in.CellTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(cellOf.size()), 2, VTK_FLOAT, in.CellBuffer);
+  in.CellDataUploaded = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkFlowVolumeMapper::CellArray(
+  vtkUnstructuredGridBase* input, bool used, const char* name, const char* property, const char* fallback)
+{
+  if (!used)
+  {
+    return nullptr;
+  }
+  vtkDataArray* a = name ? input->GetCellData()->GetArray(name) : nullptr;
+  const std::string what = std::string(property) + ": the cell array '" + (name ? name : "") + "'";
+  if (!a)
+  {
+    this->Report(what + " is missing; " + fallback + ".", false);
+    return nullptr;
+  }
+  if (a->GetNumberOfTuples() < input->GetNumberOfCells())
+  {
+    this->Report(what + " has " + std::to_string(a->GetNumberOfTuples()) + " values for " +
+        std::to_string(input->GetNumberOfCells()) + " cells: ignored; " + fallback + ".",
+      false);
+    return nullptr;
+  }
+  return a;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input)
+{
+  const vtkIdType nCells = input->GetNumberOfCells();
+  const vtkIdType nPts = input->GetNumberOfPoints();
+  if (nCells == 0 || nPts == 0)
+  {
+    return false; // nothing to draw, nothing to say
+  }
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  if (grid && (!grid->GetCellTypesArray() || grid->GetCellTypesArray()->GetNumberOfValues() < nCells))
+  {
+    this->Report("the grid's cell types array is shorter than its " + std::to_string(nCells) +
+        " cells; nothing is drawn.",
+      true);
+    return false;
+  }
+  if (nPts > 0xffffffffLL)
+  {
+    this->Report(std::to_string(nPts) + " points are too many for 32-bit indices; nothing is drawn.", true);
+    return false;
+  }
+  // Buffer limits: 4 plane texels per tet, up to 4 jump faces per tet, 4
+  // faces per tet numbered in 31 bits.
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  vtkIdType limit = static_cast<vtkIdType>(maxTexels);
+  if (this->MaximumTextureBufferTexels > 0)
+  {
+    limit = limit > 0 ? std::min(limit, this->MaximumTextureBufferTexels)
+                      : this->MaximumTextureBufferTexels;
+  }
+  const vtkIdType need = 4 * nCells;
+  if ((limit > 0 && need > limit) || need > 0x7fffffffLL)
+  {
+    this->Report(std::to_string(nCells) + " tetrahedra need " + std::to_string(need) +
+        " texels of texture buffer, more than the limit of " + std::to_string(limit) +
+        " (GL_MAX_TEXTURE_BUFFER_SIZE, or MaximumTextureBufferTexels); nothing is drawn. "
+        "Split the flow volume (fewer steps per piece) or run it in parallel.",
+      true);
+    return false;
+  }
+  UploadState s;
+  s.Budget.Limit = this->MaximumHostBytes;
+  s.Density = this->CellArray(input, this->Compressible, this->DensityArrayName, "Compressible",
+    "a scale of 1 is used");
+  s.Step = this->CellArray(
+    input, this->Puffs, this->StepArrayName, "Puffs", "every tet is in layer 0");
+  try
+  {
+    return this->UploadGeometry(renWin, input, s);
+  }
+  catch (const std::exception& e) // std::bad_alloc, std::length_error
+  {
+    const vtkIdType estimate = EstimateHostBytes(
+      nPts, nCells, this->CompositeMode, this->Compressible || this->Puffs);
+    this->Report(std::string("out of host memory preparing ") + std::to_string(nCells) +
+        " cells for the GPU (" + e.what() + "): an allocation of " +
+        std::to_string(s.Budget.Request) + " bytes failed with " + std::to_string(s.Budget.Used) +
+        " held; the upload needs up to " + std::to_string(estimate) + " bytes (" +
+        std::to_string(estimate / nCells) + " per cell) besides the input" +
+        (this->MaximumHostBytes > 0
+            ? ", more than MaximumHostBytes (" + std::to_string(this->MaximumHostBytes) + ")"
+            : std::string()) +
+        "; nothing is drawn.",
+      true);
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkFlowVolumeMapper::EffectiveTau()
+{
+  // tau times the largest density scale (the shaders see the scales over
+  // it), clamped to the largest float: fully opaque wherever there is smoke.
+  Internals& in = *this->Internal;
+  const double tau = this->Tau * in.TauScale;
+  if (tau <= static_cast<double>(FLT_MAX))
+  {
+    return tau;
+  }
+  if (in.WarnedTau != tau)
+  {
+    in.WarnedTau = tau;
+    vtkWarningMacro(<< "Tau (" << this->Tau << ")"
+                    << (in.TauScale != 1.0 ? " times the largest density scale" : "")
+                    << " exceeds the largest float, " << FLT_MAX
+                    << ": clamped to it (the smoke is opaque wherever it is thicker than about "
+                    << 100.0 / FLT_MAX << " units).");
+  }
+  return static_cast<double>(FLT_MAX);
+}
+
 //------------------------------------------------------------------------------
 void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   auto* cam = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
-  auto report = [&](const std::string& msg, bool error) {
-    if (msg != in.LastError)
-    {
-      in.LastError = msg;
-      if (error)
-      {
-        vtkErrorMacro(<< msg);
-      }
-      else
-      {
-        vtkWarningMacro(<< msg);
-      }
-    }
-  };
+  auto report = [this](const std::string& msg, bool error) { this->Report(msg, error); };
   if (!renWin || !cam)
   {
     report("vtkFlowVolumeMapper needs an OpenGL render window.", true);
@@ -273,11 +1077,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReleaseGraphicsResources(in.Context);
   }
   in.Context = renWin;
-  if (!(this->Tau >= 0.0) || !std::isfinite(this->Tau))
+  if (!(this->Tau >= 0.0)) // SetTau refuses NaN and negative values; a subclass may not
   {
-    report("Tau must be a finite value >= 0 (it is " + std::to_string(this->Tau) +
-        "); nothing is drawn.",
-      false);
+    report("Tau must be >= 0 (it is " + std::to_string(this->Tau) + "); nothing is drawn.", false);
     return;
   }
   if (this->Puffs && !(this->PuffPeriod > 0.0))
@@ -286,346 +1088,47 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // Upload when the data (or what the cell buffer must hold) changed.
+  // Upload when the data, or what the buffers must hold, changed. The old
+  // buffers go first: nothing stale is drawn, and their memory is free for
+  // the new ones.
   vtkUnstructuredGridBase* input = this->GetInput();
   const bool needCellData = this->Compressible || this->Puffs;
-  const std::string cellKey = std::string(this->Compressible ? "C" : "") +
+  const std::string key = std::string(this->Compressible ? "C" : "") +
     (this->DensityArrayName ? this->DensityArrayName : "") + "|" + (this->Puffs ? "P" : "") +
-    (this->StepArrayName ? this->StepArrayName : "");
+    (this->StepArrayName ? this->StepArrayName : "") + "|" + std::to_string(this->CompositeMode) +
+    "|" + std::to_string(this->MaximumHostBytes) + "|" +
+    std::to_string(this->MaximumTextureBufferTexels);
   if (!input)
   {
-    in.Valid = false;
-    this->NumberOfUploadedTets = 0;
+    this->ReleaseGeometry(renWin);
+    in.UploadedInput = nullptr;
     return;
   }
-  if (in.UploadedInput != input || input->GetMTime() > in.UploadTime ||
-    (needCellData && (!in.CellDataUploaded || in.CellDataKey != cellKey)))
+  if (in.UploadedInput != input || input->GetMTime() > in.UploadTime || in.GeometryKey != key)
   {
-    in.Valid = false;
-    in.Tets = 0;
-    this->NumberOfUploadedTets = 0;
+    this->ReleaseGeometry(renWin);
     in.UploadedInput = input;
     in.UploadTime.Modified();
-    const vtkIdType nCells = input->GetNumberOfCells();
-    const vtkIdType nPts = input->GetNumberOfPoints();
-    if (nCells == 0 || nPts == 0)
+    in.GeometryKey = key;
+    if (this->PrepareAndUpload(renWin, input))
     {
-      return; // nothing to draw, nothing to say
-    }
-    vtkIdType other = 0;
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      other += input->GetCellType(c) != VTK_TETRA;
-    }
-    if (other)
-    {
-      report("vtkFlowVolumeMapper draws tetrahedra only: " + std::to_string(other) + " of " +
-          std::to_string(nCells) + " cells are not VTK_TETRA; nothing is drawn.",
-        true);
-      return;
-    }
-    if (nPts > 0xffffffffLL)
-    {
-      report("too many points for 32-bit indices; nothing is drawn.", true);
-      return;
-    }
-    // Buffer limits: 4 plane texels per tet, up to 4 jump faces per tet, 4
-    // indices per tet in 32 bits.
-    {
-      GLint maxTexels = 0;
-      glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-      vtkIdType limit = static_cast<vtkIdType>(maxTexels);
-      if (this->MaximumTextureBufferTexels > 0)
-      {
-        limit = limit > 0 ? std::min(limit, this->MaximumTextureBufferTexels)
-                          : this->MaximumTextureBufferTexels;
-      }
-      const vtkIdType need = 4 * nCells;
-      if ((limit > 0 && need > limit) || need > 0xffffffffLL)
-      {
-        report(std::to_string(nCells) + " tetrahedra need " + std::to_string(need) +
-            " texels of texture buffer, more than the limit of " + std::to_string(limit) +
-            " (GL_MAX_TEXTURE_BUFFER_SIZE, or MaximumTextureBufferTexels); nothing is drawn. "
-            "Split the flow volume (fewer steps per piece) or run it in parallel.",
-          true);
-        return;
-      }
-    }
-    // Bounds (for the float shift) and a finiteness check of every point:
-    // vtkPoints' own bounds skip NaN.
-    double b[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (vtkIdType i = 0; i < nPts; ++i)
-    {
-      double x[3];
-      input->GetPoint(i, x);
-      for (int k = 0; k < 3; ++k)
-      {
-        if (!std::isfinite(x[k]))
-        {
-          report("point " + std::to_string(i) +
-              " is not finite (NaN or Inf); nothing is drawn.",
-            true);
-          return;
-        }
-        b[2 * k] = std::min(b[2 * k], x[k]);
-        b[2 * k + 1] = std::max(b[2 * k + 1], x[k]);
-      }
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      in.Shift[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
-    }
-    std::vector<float> pts(static_cast<std::size_t>(3 * nPts));
-    for (vtkIdType i = 0; i < nPts; ++i)
-    {
-      double x[3];
-      input->GetPoint(i, x);
-      for (int k = 0; k < 3; ++k)
-      {
-        pts[3 * i + k] = static_cast<float>(x[k] - in.Shift[k]);
-      }
-    }
-    // Non-degenerate tets, positively oriented; per tet its four outward
-    // faces (fast path), its four vertices (LinearAlpha) and its face planes.
-    std::vector<unsigned int> ids, faces;
-    std::vector<float> planes;
-    std::vector<vtkIdType> cellOf;
-    ids.reserve(static_cast<std::size_t>(4 * nCells));
-    faces.reserve(static_cast<std::size_t>(12 * nCells));
-    planes.reserve(static_cast<std::size_t>(16 * nCells));
-    cellOf.reserve(static_cast<std::size_t>(nCells));
-    vtkNew<vtkIdList> cell;
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      input->GetCellPoints(c, cell);
-      vtkIdType v[4] = { cell->GetId(0), cell->GetId(1), cell->GetId(2), cell->GetId(3) };
-      double p[4][3];
-      for (int k = 0; k < 4; ++k)
-      {
-        input->GetPoint(v[k], p[k]);
-        for (int d = 0; d < 3; ++d)
-        {
-          p[k][d] -= in.Shift[d];
-        }
-      }
-      auto sub = [](const double* a, const double* b, double* r) {
-        r[0] = a[0] - b[0];
-        r[1] = a[1] - b[1];
-        r[2] = a[2] - b[2];
-      };
-      double e1[3], e2[3], e3[3];
-      sub(p[1], p[0], e1);
-      sub(p[2], p[0], e2);
-      sub(p[3], p[0], e3);
-      double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0] };
-      const double vol6 = n[0] * e3[0] + n[1] * e3[1] + n[2] * e3[2];
-      double l2 = 0.0;
-      for (int a = 0; a < 4; ++a)
-      {
-        for (int b = a + 1; b < 4; ++b)
-        {
-          double e[3];
-          sub(p[b], p[a], e);
-          l2 = std::max(l2, e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-        }
-      }
-      if (!(std::abs(vol6) > 1e-12 * l2 * std::sqrt(l2)))
-      {
-        continue; // degenerate: covers no pixel
-      }
-      if (vol6 < 0.0)
-      {
-        std::swap(v[0], v[1]);
-        for (int d = 0; d < 3; ++d)
-        {
-          std::swap(p[0][d], p[1][d]);
-        }
-      }
-      cellOf.push_back(c);
-      for (int k = 0; k < 4; ++k)
-      {
-        ids.push_back(static_cast<unsigned int>(v[k]));
-      }
-      // Outward faces of a positive tet (0,1,2,3), and their planes, in the
-      // order the fragment shader reads them (gl_PrimitiveID / 4 = tet).
-      static const int F[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
-      for (const auto& f : F)
-      {
-        double u[3], w[3];
-        sub(p[f[1]], p[f[0]], u);
-        sub(p[f[2]], p[f[0]], w);
-        double m[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-          u[0] * w[1] - u[1] * w[0] };
-        const double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-        for (int d = 0; d < 3; ++d)
-        {
-          m[d] /= len;
-        }
-        planes.push_back(static_cast<float>(m[0]));
-        planes.push_back(static_cast<float>(m[1]));
-        planes.push_back(static_cast<float>(m[2]));
-        planes.push_back(static_cast<float>(m[0] * p[f[0]][0] + m[1] * p[f[0]][1] + m[2] * p[f[0]][2]));
-        for (int k = 0; k < 3; ++k)
-        {
-          faces.push_back(static_cast<unsigned int>(v[f[k]]));
-        }
-      }
-    }
-    const vtkIdType kept = static_cast<vtkIdType>(cellOf.size());
-    ++this->NumberOfUploads;
-    if (!in.Points->Upload(pts, vtkOpenGLBufferObject::ArrayBuffer) ||
-      !in.Indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer) ||
-      !in.FaceIndices->Upload(faces, vtkOpenGLBufferObject::ElementArrayBuffer) ||
-      !in.PlaneBuffer->Upload(planes, vtkOpenGLBufferObject::TextureBuffer))
-    {
-      report("the GPU could not take the " + std::to_string(kept) +
-          " tetrahedra (buffer upload failed: out of GPU memory?); nothing is drawn.",
-        true);
-      return;
-    }
-    in.PlaneTexture->SetContext(renWin);
-    in.PlaneTexture->CreateTextureBuffer(
-      static_cast<unsigned int>(4 * std::max<vtkIdType>(kept, 1)), 4, VTK_FLOAT, in.PlaneBuffer);
-    in.FaceProgram = nullptr;
-    in.BoundProgram = nullptr;
-
-    // Faces of the tet mesh, paired by sorting: a face of one tet is on the
-    // boundary, a face of two is interior. With uniform tau only the
-    // boundary can change the optical depth (see vtkFlowVolumeJumpVS.glsl).
-    {
-      static const int F[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
-      struct Ref
-      {
-        std::array<unsigned int, 3> Key;
-        unsigned int Tet;
-        unsigned char Face;
-      };
-      std::vector<Ref> refs(static_cast<std::size_t>(4 * kept));
-      for (vtkIdType k = 0; k < kept; ++k)
-      {
-        for (int f = 0; f < 4; ++f)
-        {
-          Ref& r = refs[4 * k + f];
-          for (int j = 0; j < 3; ++j)
-          {
-            r.Key[j] = ids[4 * k + F[f][j]];
-          }
-          std::sort(r.Key.begin(), r.Key.end());
-          r.Tet = static_cast<unsigned int>(k);
-          r.Face = static_cast<unsigned char>(f);
-        }
-      }
-      std::sort(refs.begin(), refs.end(), [](const Ref& a, const Ref& b) {
-        return a.Key != b.Key ? a.Key < b.Key : a.Tet < b.Tet;
-      });
-      std::vector<float> jv, jt;
-      for (std::size_t i = 0; i < refs.size();)
-      {
-        std::size_t j = i + 1;
-        while (j < refs.size() && refs[j].Key == refs[i].Key)
-        {
-          ++j;
-        }
-        const bool boundary = j - i == 1;
-        const Ref& r = refs[i];
-        // Is the second tet across the face (the usual case) or on the same
-        // side (a fold: an inverted tet)? Decided combinatorially, from the
-        // two tets' own outward orderings of the face: the same cyclic order
-        // means the same outward normal. (A geometric side test is
-        // ill-conditioned on slivers, and a wrong answer costs 2 tau t.)
-        bool fold = false;
-        if (!boundary)
-        {
-          const Ref& r1 = refs[i + 1];
-          const unsigned int* f0 = &ids[4 * r.Tet];
-          const unsigned int* f1 = &ids[4 * r1.Tet];
-          const unsigned int a0 = f0[F[r.Face][0]], b0 = f0[F[r.Face][1]], c0 = f0[F[r.Face][2]];
-          const unsigned int a1 = f1[F[r1.Face][0]], b1 = f1[F[r1.Face][1]];
-          fold = (a1 == a0 && b1 == b0) || (a1 == b0 && b1 == c0) || (a1 == c0 && b1 == a0);
-        }
-        // Faces that can carry a jump: the boundary, folds (tau0 + tau1
-        // there), and, when tau varies per tet, every face.
-        if (boundary || fold || needCellData)
-        {
-          double q[3][3];
-          for (int m = 0; m < 3; ++m)
-          {
-            input->GetPoint(ids[4 * r.Tet + F[r.Face][m]], q[m]);
-            for (int d = 0; d < 3; ++d)
-            {
-              q[m][d] -= in.Shift[d];
-              jv.push_back(static_cast<float>(q[m][d]));
-            }
-          }
-          const float second =
-            boundary ? 0.0f : static_cast<float>(refs[i + 1].Tet + 1) * (fold ? -1.0f : 1.0f);
-          jt.push_back(static_cast<float>(r.Tet));
-          jt.push_back(second);
-        }
-        i = j;
-      }
-      in.JumpFaces = static_cast<vtkIdType>(jt.size() / 2);
-      if (in.JumpFaces == 0)
-      {
-        jv.assign(9, 0.0f);
-        jt.assign(2, 0.0f);
-      }
-      in.JumpVertices->Upload(jv, vtkOpenGLBufferObject::ArrayBuffer);
-      in.JumpTetBuffer->Upload(jt, vtkOpenGLBufferObject::TextureBuffer);
-      in.JumpTetTexture->SetContext(renWin);
-      in.JumpTetTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(jt.size() / 2), 2, VTK_FLOAT, in.JumpTetBuffer);
+      in.Valid = true;
+      in.LastError.clear();
+      this->NumberOfUploadedTets = in.Tets;
+      in.FaceProgram = nullptr;
+      in.BoundProgram = nullptr;
       in.JumpProgram = nullptr;
     }
-    in.CellDataUploaded = false;
-    if (needCellData)
+    else
     {
-      vtkDataArray* density = this->Compressible && this->DensityArrayName
-        ? input->GetCellData()->GetArray(this->DensityArrayName)
-        : nullptr;
-      vtkDataArray* step = this->Puffs && this->StepArrayName
-        ? input->GetCellData()->GetArray(this->StepArrayName)
-        : nullptr;
-      if (this->Compressible && !density)
-      {
-        report(std::string("Compressible: no cell array '") +
-            (this->DensityArrayName ? this->DensityArrayName : "") + "'; a scale of 1 is used.",
-          false);
-      }
-      if (this->Puffs && !step)
-      {
-        report(std::string("Puffs: no cell array '") +
-            (this->StepArrayName ? this->StepArrayName : "") + "'; every tet is in layer 0.",
-          false);
-      }
-      std::vector<float> cd(static_cast<std::size_t>(2 * std::max<vtkIdType>(kept, 1)));
-      for (vtkIdType k = 0; k < kept; ++k)
-      {
-        const vtkIdType c = cellOf[k];
-        double s = density ? density->GetComponent(c, 0) : 1.0;
-        s = std::isfinite(s) && s > 0.0 ? s : 0.0;
-        const double n = step ? step->GetComponent(c, 0) : 0.0;
-        cd[2 * k] = static_cast<float>(s);
-        cd[2 * k + 1] = static_cast<float>(std::isfinite(n) ? n : 0.0);
-      }
-      in.CellBuffer->Upload(cd, vtkOpenGLBufferObject::TextureBuffer);
-      in.CellTexture->SetContext(renWin);
-      in.CellTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(std::max<vtkIdType>(kept, 1)), 2, VTK_FLOAT, in.CellBuffer);
-      in.CellDataUploaded = true;
-      in.CellDataKey = cellKey;
+      this->ReleaseGeometry(renWin);
     }
-    in.Tets = kept;
-    in.Valid = true;
-    in.LastError.clear();
-    this->NumberOfUploadedTets = kept;
   }
   if (!in.Valid || in.Tets == 0 || this->Tau == 0.0)
   {
     return;
   }
+  const float tau = static_cast<float>(this->EffectiveTau());
   if (this->SuspendWhileInteracting && renWin->GetDesiredUpdateRate() > 1.0)
   {
     return; // interactive render: no smoke until the next still render
@@ -769,7 +1272,9 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglCullFace(mcwcRaw->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
   }
 
-  prog->SetUniformf("tau", static_cast<float>(this->Tau));
+  // Exact mode accumulates the geometric sum of the density scales times
+  // the distances; tau multiplies it once, in the resolve pass.
+  prog->SetUniformf("tau", exact ? 1.0f : tau);
   prog->SetUniformi("compressible", this->Compressible ? 1 : 0);
   prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
   prog->SetUniformf("puffPeriod", static_cast<float>(this->PuffPeriod));
@@ -939,6 +1444,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.Accumulation->Activate();
     in.Resolve->Program->SetUniformi("opticalDepth", in.Accumulation->GetTextureUnit());
     in.Resolve->Program->SetUniform3f("smokeColor", this->SmokeColor);
+    in.Resolve->Program->SetUniformf("tau", tau);
     in.Resolve->Render();
     in.Accumulation->Deactivate();
   }
@@ -953,6 +1459,133 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   ostate->vtkglCullFace(cullMode);
   vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
+}
+
+//------------------------------------------------------------------------------
+double* vtkFlowVolumeMapper::GetBounds()
+{
+  double* b = this->Superclass::GetBounds();
+  vtkUnstructuredGridBase* input = this->GetInput();
+  if (!b || !input || (std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]) &&
+                        std::isfinite(b[3]) && std::isfinite(b[4]) && std::isfinite(b[5])))
+  {
+    return b;
+  }
+  double r[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        r[2 * k] = std::min(r[2 * k], x[k]);
+        r[2 * k + 1] = std::max(r[2 * k + 1], x[k]);
+      }
+    }
+  }
+  std::copy(r, r + 6, this->Bounds);
+  if (r[0] > r[1])
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+  }
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::Refuse(const char* name, double value, const char* rule)
+{
+  vtkErrorMacro(<< name << " " << value << " refused: " << rule << "; it stays as it was.");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetTau(double tau)
+{
+  if (std::isnan(tau) && this->Refuse("Tau", tau, "it must be a number >= 0"))
+  {
+    return;
+  }
+  if (tau < 0.0)
+  {
+    vtkWarningMacro(<< "Tau " << tau << " is negative: clamped to 0 (no smoke).");
+    tau = 0.0;
+  }
+  if (this->Tau != tau)
+  {
+    this->Tau = tau; // +Inf and values above the float range: clamped when drawn
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetSmokeColor(double r, double g, double b)
+{
+  double c[3] = { r, g, b };
+  for (double& v : c)
+  {
+    if (std::isnan(v) && this->Refuse("SmokeColor component", v, "it must be in [0, 1]"))
+    {
+      return;
+    }
+    if (v < 0.0 || v > 1.0)
+    {
+      vtkWarningMacro(<< "SmokeColor component " << v << " is outside [0, 1]: clamped.");
+      v = std::min(1.0, std::max(0.0, v));
+    }
+  }
+  if (c[0] != this->SmokeColor[0] || c[1] != this->SmokeColor[1] || c[2] != this->SmokeColor[2])
+  {
+    std::copy(c, c + 3, this->SmokeColor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetPuffPeriod(double period)
+{
+  if (!(period > 0.0 && period <= FLT_MAX) &&
+    this->Refuse("PuffPeriod", period, "it must be positive and at most the largest float"))
+  {
+    return;
+  }
+  if (this->PuffPeriod != period)
+  {
+    this->PuffPeriod = period;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetPuffDutyCycle(double duty)
+{
+  if (std::isnan(duty) && this->Refuse("PuffDutyCycle", duty, "it must be in [0, 1]"))
+  {
+    return;
+  }
+  duty = std::min(1.0, std::max(0.0, duty));
+  if (this->PuffDutyCycle != duty)
+  {
+    this->PuffDutyCycle = duty;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetPuffPhase(double phase)
+{
+  if (!(std::abs(phase) <= FLT_MAX) &&
+    this->Refuse("PuffPhase", phase, "it must be finite and within the float range"))
+  {
+    return;
+  }
+  if (this->PuffPhase != phase)
+  {
+    this->PuffPhase = phase;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -975,6 +1608,10 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
   os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";
   os << indent << "MaximumTextureBufferTexels: " << this->MaximumTextureBufferTexels << "\n";
+  os << indent << "MaximumHostBytes: " << this->MaximumHostBytes << "\n";
+  os << indent << "LastValidationSeconds: " << this->LastValidationSeconds << "\n";
+  os << indent << "LastPreparationSeconds: " << this->LastPreparationSeconds << "\n";
+  os << indent << "LastHostPeakBytes: " << this->LastHostPeakBytes << "\n";
   os << indent << "SuspendWhileInteracting: " << (this->SuspendWhileInteracting ? "On" : "Off")
      << "\n";
 }

@@ -5,8 +5,17 @@
  * (Max, Becker, Crawfis 1993): Shirley-Tuchman projected tetrahedra, done per
  * fragment on the GPU.
  *
- * Input: a vtkUnstructuredGrid of VTK_TETRA (vtkFlowVolumeFilter's output);
- * other cell types are an error and nothing is drawn. No scalars are needed:
+ * Input: a vtkUnstructuredGrid of VTK_TETRA (vtkFlowVolumeFilter's output).
+ * The input is validated in one pass before anything is prepared: cells
+ * that are not VTK_TETRA, tetra without exactly 4 point ids, point ids out
+ * of range, cells using a NaN/Inf point, and (when used) negative or
+ * non-finite density scales or non-finite layer indices are not drawn,
+ * with one warning giving the count of each cause (an error when nothing is
+ * left). Degenerate (zero-volume) tets cover no pixel and are dropped; a
+ * grid of only degenerate tets is a warning saying so. Points spanning more
+ * than the float range are an error. Running out of host memory while
+ * preparing the buffers is an error naming the bytes needed (nothing is
+ * drawn, nothing leaks); see EstimateHostBytes. No scalars are needed:
  * the smoke colour (SmokeColor) and the differential opacity Tau, per unit
  * length, are the mapper's own properties (the vtkVolumeProperty is not
  * used). Optional cell arrays: a tau scale (DensityArrayName, used when
@@ -47,8 +56,12 @@
 #include "FlowVolumesRenderingModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
-#include <memory> // for std::unique_ptr
+#include <cstddef> // for std::size_t
+#include <memory>  // for std::unique_ptr
+#include <string>  // for std::string
 
+class vtkDataArray;
+class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 
@@ -79,9 +92,11 @@ public:
 
   ///@{
   /**
-   * The smoke colour C (RGB in [0, 1]). Default: (1, 1, 1).
+   * The smoke colour C (RGB in [0, 1]; components outside are clamped with
+   * a warning, NaN is refused with an error). Default: (1, 1, 1).
    */
-  vtkSetVector3Macro(SmokeColor, double);
+  void SetSmokeColor(double r, double g, double b);
+  void SetSmokeColor(const double c[3]) { this->SetSmokeColor(c[0], c[1], c[2]); }
   vtkGetVector3Macro(SmokeColor, double);
   ///@}
 
@@ -89,9 +104,12 @@ public:
   /**
    * Differential opacity tau per unit length (world units): a ray through a
    * thickness l of smoke keeps exp(-tau l) of the light behind it. 0 draws
-   * nothing; a negative value is a warning and draws nothing. Default: 1.
+   * nothing; a negative value is clamped to 0 with a warning; NaN is refused
+   * with an error (the value stays). Tau (times the largest density scale
+   * when Compressible) above the largest float, +Inf included, is clamped
+   * to it when drawn, with a warning once: fully opaque smoke. Default: 1.
    */
-  vtkSetMacro(Tau, double);
+  void SetTau(double tau);
   vtkGetMacro(Tau, double);
   ///@}
 
@@ -112,16 +130,18 @@ public:
    * Smoke puffs: a tet of layer n (cell array StepArrayName) is drawn when
    * fract((n - PuffPhase) / PuffPeriod) < PuffDutyCycle. Changing the phase
    * only changes a uniform: no upload. Defaults: off, period 10 layers,
-   * duty cycle 0.5, phase 0, array "StepIndex".
+   * duty cycle 0.5, phase 0, array "StepIndex". A period that is not
+   * positive and finite, a NaN duty cycle and a non-finite phase are refused
+   * with an error (the value stays); the duty cycle is clamped to [0, 1].
    */
   vtkSetMacro(Puffs, vtkTypeBool);
   vtkGetMacro(Puffs, vtkTypeBool);
   vtkBooleanMacro(Puffs, vtkTypeBool);
-  vtkSetMacro(PuffPeriod, double);
+  void SetPuffPeriod(double period);
   vtkGetMacro(PuffPeriod, double);
-  vtkSetClampMacro(PuffDutyCycle, double, 0.0, 1.0);
+  void SetPuffDutyCycle(double duty);
   vtkGetMacro(PuffDutyCycle, double);
-  vtkSetMacro(PuffPhase, double);
+  void SetPuffPhase(double phase);
   vtkGetMacro(PuffPhase, double);
   vtkSetStringMacro(StepArrayName);
   vtkGetStringMacro(StepArrayName);
@@ -170,6 +190,46 @@ public:
   vtkGetMacro(MaximumTextureBufferTexels, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Most host memory (bytes) the mapper's own buffers may take while an
+   * upload prepares them; 0 (the default): no limit but the system's.
+   * Exceeding it is handled as a failed allocation: an error naming the
+   * bytes, nothing drawn. Lower it to test that path without a huge mesh.
+   */
+  vtkSetClampMacro(MaximumHostBytes, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumHostBytes, vtkIdType);
+  ///@}
+
+  /**
+   * Upper bound of the host memory (bytes) the mapper's buffers take at
+   * once while uploading `tets` cells over `points` points in `mode`
+   * (`cellData`: Compressible or Puffs), besides the input itself. Exact
+   * mode: 64 bytes per tet plus 44 per face where tau jumps (at most 4 per
+   * tet); the other modes: 16 per tet plus the largest of 12 per point and
+   * (ExpTexture) 64 per tet; cell data: 4 more per tet.
+   */
+  static vtkIdType EstimateHostBytes(vtkIdType points, vtkIdType tets, int mode, bool cellData);
+
+  ///@{
+  /**
+   * The last successful upload: seconds taken by the validation pass, and by
+   * the preparation and upload of the buffers after it; the peak bytes the
+   * mapper's host buffers held.
+   */
+  vtkGetMacro(LastValidationSeconds, double);
+  vtkGetMacro(LastPreparationSeconds, double);
+  vtkGetMacro(LastHostPeakBytes, vtkIdType);
+  ///@}
+
+  /**
+   * The bounds of the input's finite points (a NaN or Inf point, whose
+   * cells are not drawn, would make the prop's bounds useless and get it
+   * culled).
+   */
+  double* GetBounds() override;
+  using Superclass::GetBounds;
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
 
@@ -191,9 +251,27 @@ protected:
   int NumberOfUploads = 0;
   vtkTypeBool SuspendWhileInteracting = 0;
   vtkIdType MaximumTextureBufferTexels = 0;
+  vtkIdType MaximumHostBytes = 0;
+  double LastValidationSeconds = 0.0;
+  double LastPreparationSeconds = 0.0;
+  vtkIdType LastHostPeakBytes = 0;
 
 private:
+  struct UploadState;
   bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
+  void Report(const std::string& msg, bool error);
+  bool Refuse(const char* name, double value, const char* rule);
+  void ReleaseGeometry(vtkWindow* win);
+  double EffectiveTau();
+  vtkDataArray* CellArray(vtkUnstructuredGridBase* input, bool used, const char* name,
+    const char* property, const char* fallback);
+  bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
+  bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
+  bool UploadTets(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
+  bool UploadFaces(
+    vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s, bool everyFace);
+  bool UploadCellData(vtkOpenGLRenderWindow* renWin, UploadState& s);
+  bool UploadBuffer(vtkOpenGLBufferObject* buffer, const void* data, std::size_t bytes, int type);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 

@@ -58,5 +58,8 @@ void main()
     discard;
   }
   l *= length((MCWC * vec4(dir, 0.0)).xyz); // model to world length
-  gl_FragData[0] = vec4(smokeColor, texture(expTable, t * l / expTableMax).r);
+  // t l / expTableMax, saturated without forming t l (t may be the largest float).
+  float u = l / expTableMax;
+  u = u >= 1.0 / t ? 1.0 : t * u;
+  gl_FragData[0] = vec4(smokeColor, texture(expTable, u).r);
 }

@@ -1,6 +1,7 @@
 // FlowVolumes: tau of one tet (shared by the smoke shaders, substituted at
-// //FV::Tau): the mapper's tau, times the density scale (Compressible), zero
-// outside a puff (Puffs). tet < 0 is outside the smoke: 0.
+// //FV::Tau): the uniform tau (1 in Exact mode, which applies tau when
+// resolving), times the density scale over the largest (Compressible: at
+// most 1), zero outside a puff (Puffs). tet < 0 is outside the smoke: 0.
 uniform float tau;
 uniform int compressible;
 uniform int puffs;

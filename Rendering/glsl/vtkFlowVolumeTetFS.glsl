@@ -51,6 +51,8 @@ void main()
   {
     discard;
   }
-  float alpha = (1.0 - exp(-tauCell * lmaxCell)) * min(1.0, l / max(lmaxCell, 1.0e-30));
+  // tau lmax saturated at 100 without forming it (tau may be the largest float).
+  float od = lmaxCell >= 100.0 / tauCell ? 100.0 : tauCell * lmaxCell;
+  float alpha = (1.0 - exp(-od)) * min(1.0, l / max(lmaxCell, 1.0e-30));
   gl_FragData[0] = vec4(smokeColor, alpha);
 }

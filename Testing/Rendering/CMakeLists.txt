@@ -2,6 +2,7 @@
 # they return 125 (skipped) when the OpenGL context lacks a feature.
 set(tests
   TestFlowVolumeMapperBadInput
+  TestFlowVolumeMapperMemory
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
   TestFlowVolumeMapperStability)
@@ -34,8 +35,11 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperBadInput)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperStability)
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperMemory
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperMemory)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
   FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
+  FlowVolumes.Rendering.TestFlowVolumeMapperMemory
   FlowVolumes.Rendering.TestFlowVolumeMapperStability)
 foreach (scene IN LISTS scenes)
   add_test(NAME FlowVolumes.Rendering.Scene.${scene}
