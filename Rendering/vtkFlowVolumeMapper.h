@@ -213,7 +213,8 @@ public:
 
   ///@{
   /**
-   * The last successful upload: seconds taken by the validation pass, and by
+   * The last upload: seconds taken by the validation pass, and (when it
+   * succeeded) by
    * the preparation and upload of the buffers after it; the peak bytes the
    * mapper's host buffers held.
    */
