@@ -72,6 +72,7 @@ struct InFlight
 {
   std::size_t Index;
   AdvanceState State;
+  double T0; ///< its time when this advance began
 };
 
 /// Advance a round of particles toward tEnd, in parallel, one field cache
@@ -436,14 +437,21 @@ private:
       waiting.erase(waiting.begin(), waiting.begin() + resumed);
       while (round.size() < RoundParticles && next < n)
       {
-        round.push_back({ next++, AdvanceState() });
+        round.push_back({ next, AdvanceState(), particles[ids[next]].T });
+        ++next;
       }
       AdvectFunctor fn(this->F, this->IOpt, particles, ids, round, tEnd);
       vtkSMPTools::For(0, static_cast<vtkIdType>(round.size()), fn);
       this->Out.Counters.Integration += fn.Total;
       waiting.insert(waiting.end(), fn.Next.begin(), fn.Next.end());
-      this->CheckProgress(
-        n > 0 ? static_cast<double>(next - waiting.size()) / static_cast<double>(n) : 1.0);
+      // Done: the particles at tEnd, and the time made by those on the way.
+      double done = static_cast<double>(next - waiting.size());
+      for (const InFlight& w : waiting)
+      {
+        const double span = tEnd - w.T0;
+        done += span > 0.0 ? (particles[ids[w.Index]].T - w.T0) / span : 0.0;
+      }
+      this->CheckProgress(n > 0 ? done / static_cast<double>(n) : 1.0);
     }
   }
 
