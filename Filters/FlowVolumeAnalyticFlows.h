@@ -136,6 +136,67 @@ inline void Evaluate(const double params[NumberOfParameters], const double p[3],
   }
 }
 
+/**
+ * The geometry an analytic flow was sampled on, the layout of the
+ * field-data array "AnalyticFlowGeometry" of vtkAnalyticFlowSource's output:
+ * origin (3), spacing (3), direction matrix (9, row-major), whole extent (6).
+ */
+constexpr int NumberOfGeometryValues = 21;
+
+inline void PackGeometry(const double origin[3], const double spacing[3], const double direction[9],
+  const int wholeExtent[6], double out[NumberOfGeometryValues])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = origin[i];
+    out[3 + i] = spacing[i];
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    out[6 + i] = direction[i];
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    out[15 + i] = wholeExtent[i];
+  }
+}
+
+/**
+ * Why an image of this geometry (its own extent `extent`) is not the one
+ * `packed` describes, or nullptr when it is: origin, spacing and direction
+ * equal, the extent inside the whole extent (a piece or a crop of it).
+ */
+inline const char* GeometryDiffers(const double packed[NumberOfGeometryValues],
+  const double origin[3], const double spacing[3], const double direction[9], const int extent[6])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(packed[i] == origin[i]))
+    {
+      return "its origin";
+    }
+    if (!(packed[3 + i] == spacing[i]))
+    {
+      return "its spacing";
+    }
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    if (!(packed[6 + i] == direction[i]))
+    {
+      return "its direction matrix";
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(extent[2 * i] >= packed[15 + 2 * i] && extent[2 * i + 1] <= packed[16 + 2 * i]))
+    {
+      return "its extent";
+    }
+  }
+  return nullptr;
+}
+
 } // namespace flows
 } // namespace flowvolumes
 

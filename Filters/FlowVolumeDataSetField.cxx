@@ -1,24 +1,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FlowVolumeDataSetField.h"
 
+#include "FlowVolumeAnalyticFlows.h"
+
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCell.h>
 #include <vtkCellData.h>
+#include <vtkCellTypes.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkDataSet.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkFieldData.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
+#include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRectilinearGrid.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkUniformGridAMRDataIterator.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
@@ -134,8 +145,30 @@ inline void Interpolate(const Vectors<T>& vec, bool cell, const int dims[3], con
   v[2] = r2;
 }
 
+/// A leaf dataset's field. CellOf names the cell that answered the last
+/// Sample of x with cache (so that a composite can skip the cells flagged
+/// as refined or hidden); Flags holds those flags per cell (empty: none).
+class Leaf : public Field
+{
+public:
+  virtual long long CellOf(const double x[3], const FieldCache& cache) const = 0;
+
+  /// True when the cell that answered x is flagged REFINEDCELL or HIDDENCELL.
+  bool Flagged(const double x[3], const FieldCache& cache) const
+  {
+    if (this->Flags.empty())
+    {
+      return false;
+    }
+    const long long id = this->CellOf(x, cache);
+    return id >= 0 && id < static_cast<long long>(this->Flags.size()) && this->Flags[id] != 0;
+  }
+
+  std::vector<unsigned char> Flags;
+};
+
 template <typename T>
-class ImageField : public Field
+class ImageField : public Leaf
 {
 public:
   ImageField(vtkImageData* img, Vectors<T>&& vec, bool cell)
@@ -235,6 +268,26 @@ public:
     return Check(v);
   }
 
+  long long CellOf(const double x[3], const FieldCache&) const override
+  {
+    const double d[3] = { x[0] - this->Origin[0], x[1] - this->Origin[1], x[2] - this->Origin[2] };
+    long long id = 0, stride = 1;
+    for (int r = 0; r < 3; ++r)
+    {
+      const double xi = this->Minv[3 * r] * d[0] + this->Minv[3 * r + 1] * d[1] +
+        this->Minv[3 * r + 2] * d[2] - this->ExtMin[r];
+      int i0;
+      double f;
+      if (!Axis(xi, this->Dims[r], i0, f))
+      {
+        return -1;
+      }
+      id += stride * i0;
+      stride *= std::max(1, this->Dims[r] - 1);
+    }
+    return id;
+  }
+
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
 private:
@@ -250,7 +303,7 @@ private:
 };
 
 template <typename T>
-class RectilinearField : public Field
+class RectilinearField : public Leaf
 {
 public:
   RectilinearField(vtkRectilinearGrid* grid, Vectors<T>&& vec, bool cell)
@@ -302,6 +355,20 @@ public:
     return Check(v);
   }
 
+  long long CellOf(const double x[3], const FieldCache&) const override
+  {
+    long long id = 0, stride = 1;
+    for (int r = 0; r < 3; ++r)
+    {
+      const std::vector<double>& c = this->C[r];
+      const int n = this->Dims[r];
+      const int k = static_cast<int>(std::upper_bound(c.begin(), c.end(), x[r]) - c.begin()) - 1;
+      id += stride * std::min(std::max(k, 0), std::max(0, n - 2));
+      stride *= std::max(1, n - 1);
+    }
+    return id;
+  }
+
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
 private:
@@ -316,15 +383,61 @@ struct LocatorCache : public FieldCache
 {
   vtkNew<vtkGenericCell> Cell;
   vtkIdType CellId = -1; // the cell loaded in Cell
-  std::vector<double> Weights = std::vector<double>(64);
+  // Per-cell buffers, sized by the field from the largest cell of its
+  // dataset (NewCache) and grown before a cell larger than them is used.
+  std::vector<double> Weights;
+  std::vector<double> Derivs;
   // The canonical search near faces.
   vtkNew<vtkIdList> Candidates;
   vtkNew<vtkGenericCell> Candidate;
-  std::vector<double> CandidateWeights = std::vector<double>(64);
+  std::vector<double> CandidateWeights;
 };
 
+/// Make w hold at least n values.
+inline double* Room(std::vector<double>& w, vtkIdType n)
+{
+  if (static_cast<vtkIdType>(w.size()) < n)
+  {
+    w.resize(static_cast<std::size_t>(n));
+  }
+  return w.data();
+}
+
+/// The reference-cell family of a non-linear cell type, for Inside().
+enum class Family
+{
+  Other,
+  Tetra,
+  Hexahedron,
+  Wedge
+};
+
+inline Family FamilyOf(int type)
+{
+  switch (type)
+  {
+    case VTK_QUADRATIC_TETRA:
+    case VTK_LAGRANGE_TETRAHEDRON:
+    case VTK_BEZIER_TETRAHEDRON:
+      return Family::Tetra;
+    case VTK_QUADRATIC_HEXAHEDRON:
+    case VTK_TRIQUADRATIC_HEXAHEDRON:
+    case VTK_LAGRANGE_HEXAHEDRON:
+    case VTK_BEZIER_HEXAHEDRON:
+      return Family::Hexahedron;
+    case VTK_QUADRATIC_WEDGE:
+    case VTK_QUADRATIC_LINEAR_WEDGE:
+    case VTK_BIQUADRATIC_QUADRATIC_WEDGE:
+    case VTK_LAGRANGE_WEDGE:
+    case VTK_BEZIER_WEDGE:
+      return Family::Wedge;
+    default:
+      return Family::Other;
+  }
+}
+
 template <typename T>
-class LocatorField : public Field
+class LocatorField : public Leaf
 {
 public:
   LocatorField(vtkDataSet* ds, Vectors<T>&& vec, bool cell)
@@ -335,6 +448,8 @@ public:
     this->Locator->SetDataSet(ds);
     this->Locator->BuildLocator();
     ds->GetBounds(this->Bounds);
+    // Every per-cell buffer is sized from the largest cell (Lagrange cells,
+    // polyhedra and polygons have far more than 8 points).
     this->MaxCellSize = std::max(8, ds->GetMaxCellSize());
     // Length scale for the locator tolerance.
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
@@ -358,6 +473,8 @@ public:
   {
     auto c = std::make_unique<LocatorCache>();
     c->Weights.resize(this->MaxCellSize);
+    c->CandidateWeights.resize(this->MaxCellSize);
+    c->Derivs.resize(3 * static_cast<std::size_t>(this->MaxCellSize));
     return c;
   }
 
@@ -382,8 +499,9 @@ public:
     }
     if (c.CellId >= 0)
     {
-      found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data()) == 1 &&
-        dist2 <= this->Tol2 && MinWeight(c.Weights.data(), c.Cell->GetNumberOfPoints()) >= Band;
+      double* w = Room(c.Weights, c.Cell->GetNumberOfPoints());
+      found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, w) == 1 &&
+        dist2 <= this->Tol2 && Inside(c.Cell, xx, pc, w, c.Derivs) >= Band;
     }
     base.Claim = -HUGE_VAL;
     if (!found)
@@ -392,7 +510,7 @@ public:
       const vtkIdType id =
         this->Locator->FindCell(xx, this->Tol2, c.Cell, subId, pc, c.Weights.data());
       c.CellId = id;
-      found = id >= 0 && MinWeight(c.Weights.data(), c.Cell->GetNumberOfPoints()) >= Band;
+      found = id >= 0 && Inside(c.Cell, xx, pc, c.Weights.data(), c.Derivs) >= Band;
     }
     if (!found)
     {
@@ -419,13 +537,13 @@ public:
           continue;
         }
         this->DS->GetCell(id, c.Candidate);
-        if (c.Candidate->EvaluatePosition(
-              xx, closest, subId, pc, dist2, c.CandidateWeights.data()) != 1 ||
+        double* cw = Room(c.CandidateWeights, c.Candidate->GetNumberOfPoints());
+        if (c.Candidate->EvaluatePosition(xx, closest, subId, pc, dist2, cw) != 1 ||
           dist2 > this->Tol2)
         {
           continue;
         }
-        const double mw = MinWeight(c.CandidateWeights.data(), c.Candidate->GetNumberOfPoints());
+        const double mw = Inside(c.Candidate, xx, pc, cw, c.Derivs);
         const int cls = mw >= Band ? 0 : (mw >= -Band ? 1 : 2);
         const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(c.Candidate) : -mw);
         if (cls < bestClass || (cls == bestClass && key < bestKey))
@@ -446,7 +564,9 @@ public:
       }
       this->DS->GetCell(best, c.Cell);
       c.CellId = best;
-      c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, c.Weights.data());
+      double* w = Room(c.Weights, c.Cell->GetNumberOfPoints());
+      c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, w);
+      Inside(c.Cell, xx, pc, w, c.Derivs); // the same (polished) weights as in the search
       base.Claim = bestClass == 0 ? -HUGE_VAL : (bestClass == 1 ? bestKey : HUGE_VAL);
     }
     c.Hint = c.CellId;
@@ -470,6 +590,11 @@ public:
     return Check(v);
   }
 
+  long long CellOf(const double*, const FieldCache& cache) const override
+  {
+    return static_cast<const LocatorCache&>(cache).CellId;
+  }
+
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
 private:
@@ -485,6 +610,85 @@ private:
       m = std::min(m, w[i]);
     }
     return m;
+  }
+
+  /// How far inside the cell x is (its parametric coordinates pc and
+  /// interpolation weights w from EvaluatePosition): > Band clearly inside,
+  /// within +-Band on a face. Linear cells: the least weight (barycentric
+  /// coordinates). Non-linear cells, whose weights are negative inside the
+  /// cell: pc is first polished by Newton's method (w recomputed), then the
+  /// distance of pc to the faces of the reference cell of its family.
+  static double Inside(vtkCell* cell, const double x[3], double pc[3], double* w,
+    std::vector<double>& derivs)
+  {
+    const vtkIdType n = cell->GetNumberOfPoints();
+    const Family family = cell->IsLinear() ? Family::Other : FamilyOf(cell->GetCellType());
+    if (family == Family::Other)
+    {
+      return MinWeight(w, n);
+    }
+    Polish(cell, x, pc, w, Room(derivs, 3 * n));
+    const double r = pc[0], s = pc[1], t = pc[2];
+    switch (family)
+    {
+      case Family::Tetra:
+        return std::min(std::min(r, s), std::min(t, 1.0 - r - s - t));
+      case Family::Hexahedron:
+        return std::min(std::min(std::min(r, 1.0 - r), std::min(s, 1.0 - s)), std::min(t, 1.0 - t));
+      default: // wedge
+        return std::min(std::min(std::min(r, s), 1.0 - r - s), std::min(t, 1.0 - t));
+    }
+  }
+
+  /// A few Newton steps on x(pc) = x (EvaluatePosition of non-linear cells
+  /// stops at about 1e-5), then the weights at the polished pc.
+  static void Polish(vtkCell* cell, const double x[3], double pc[3], double* w, double* derivs)
+  {
+    const vtkIdType n = cell->GetNumberOfPoints();
+    vtkPoints* pts = cell->GetPoints();
+    double q[3] = { pc[0], pc[1], pc[2] };
+    for (int it = 0; it < 4; ++it)
+    {
+      cell->InterpolateFunctions(q, w);
+      cell->InterpolateDerivs(q, derivs);
+      double xc[3] = { 0, 0, 0 }, c0[3] = { 0, 0, 0 }, c1[3] = { 0, 0, 0 }, c2[3] = { 0, 0, 0 };
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        double p[3];
+        pts->GetPoint(k, p);
+        for (int i = 0; i < 3; ++i)
+        {
+          xc[i] += w[k] * p[i];
+          c0[i] += derivs[k] * p[i];
+          c1[i] += derivs[n + k] * p[i];
+          c2[i] += derivs[2 * n + k] * p[i];
+        }
+      }
+      const double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
+      const double det = vtkMath::Determinant3x3(c0, c1, c2);
+      if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+      {
+        break;
+      }
+      // Cramer's rule: J d = res, J's columns c0, c1, c2.
+      const double d[3] = { vtkMath::Determinant3x3(res, c1, c2) / det,
+        vtkMath::Determinant3x3(c0, res, c2) / det, vtkMath::Determinant3x3(c0, c1, res) / det };
+      if (!(std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) < 1.0))
+      {
+        break; // diverging: keep what EvaluatePosition found
+      }
+      q[0] += d[0];
+      q[1] += d[1];
+      q[2] += d[2];
+      pc[0] = q[0];
+      pc[1] = q[1];
+      pc[2] = q[2];
+      if (std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) < 1e-15)
+      {
+        break;
+      }
+    }
+    cell->InterpolateFunctions(pc, w);
   }
 
   /// A fixed function of a cell's points (the same for a cell and its copy
@@ -521,23 +725,58 @@ struct CompositeCache : public FieldCache
   int Last = 0;
 };
 
+/// One leaf of a composite field.
+struct Block
+{
+  std::unique_ptr<Leaf> F;
+  std::array<double, 6> Bounds;
+  int Level = 0;            ///< AMR level (0 outside AMR): finer levels answer first
+  int Index = 0;            ///< position in the composite's traversal
+  std::vector<int> Rivals;  ///< overlapping blocks that answer before this one
+};
+
+inline bool InBox(const std::array<double, 6>& b, const double x[3])
+{
+  return x[0] >= b[0] && x[0] <= b[1] && x[1] >= b[2] && x[1] <= b[3] && x[2] >= b[4] &&
+    x[2] <= b[5];
+}
+
+/**
+ * A field of several leaves. Where leaves overlap, the answer is canonical
+ * (independent of the hint, the last block used and the thread schedule):
+ * among the blocks that hold x, a cell not flagged REFINEDCELL or HIDDENCELL
+ * first, then the finest AMR level, a valid vector, the lowest claim (see
+ * FieldCache::Claim) and the first block in traversal order.
+ */
 class CompositeField : public Field
 {
 public:
-  explicit CompositeField(std::vector<std::unique_ptr<Field>>&& blocks)
+  explicit CompositeField(std::vector<Block>&& blocks)
     : Blocks(std::move(blocks))
   {
-    this->BlockBounds.resize(this->Blocks.size());
-    for (std::size_t i = 0; i < this->Blocks.size(); ++i)
+    const std::size_t n = this->Blocks.size();
+    for (std::size_t i = 0; i < n; ++i)
     {
-      this->Blocks[i]->GetBounds(this->BlockBounds[i].data());
       for (int k = 0; k < 3; ++k)
       {
-        this->Bounds[2 * k] = i ? std::min(this->Bounds[2 * k], this->BlockBounds[i][2 * k])
-                                : this->BlockBounds[i][2 * k];
-        this->Bounds[2 * k + 1] = i
-          ? std::max(this->Bounds[2 * k + 1], this->BlockBounds[i][2 * k + 1])
-          : this->BlockBounds[i][2 * k + 1];
+        const auto& bb = this->Blocks[i].Bounds;
+        this->Bounds[2 * k] = i ? std::min(this->Bounds[2 * k], bb[2 * k]) : bb[2 * k];
+        this->Bounds[2 * k + 1] = i ? std::max(this->Bounds[2 * k + 1], bb[2 * k + 1]) : bb[2 * k + 1];
+      }
+      this->Order.push_back(static_cast<int>(i));
+    }
+    // Canonical order: finest level first, then traversal order.
+    std::stable_sort(this->Order.begin(), this->Order.end(),
+      [this](int a, int b) { return this->Blocks[a].Level > this->Blocks[b].Level; });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        if (i != j && Before(this->Blocks[j], this->Blocks[i]) &&
+          Overlap(this->Blocks[i].Bounds, this->Blocks[j].Bounds, false))
+        {
+          this->Blocks[i].Rivals.push_back(static_cast<int>(j));
+        }
       }
     }
   }
@@ -547,7 +786,7 @@ public:
     auto c = std::make_unique<CompositeCache>();
     for (const auto& b : this->Blocks)
     {
-      c->Caches.push_back(b->NewCache());
+      c->Caches.push_back(b.F->NewCache());
     }
     return c;
   }
@@ -556,7 +795,6 @@ public:
   {
     CompositeCache& c = static_cast<CompositeCache&>(base);
     const int n = static_cast<int>(this->Blocks.size());
-    SampleStatus result = SampleStatus::Outside;
     // The hint is (cell in block) * n + block: the particle's own last cell.
     int start = c.Last;
     if (base.Hint >= 0)
@@ -564,41 +802,444 @@ public:
       start = static_cast<int>(base.Hint % n);
       c.Caches[start]->Hint = base.Hint / n;
     }
-    for (int k = 0; k < n; ++k)
+    Answer first;
+    if (InBox(this->Blocks[start].Bounds, x))
     {
-      const int b = (start + k) % n;
-      const auto& bb = this->BlockBounds[b];
-      if (!(x[0] >= bb[0] && x[0] <= bb[1] && x[1] >= bb[2] && x[1] <= bb[3] && x[2] >= bb[4] &&
-            x[2] <= bb[5]))
+      first = this->Ask(start, x, c);
+      // Clearly inside an unflagged cell and no block that answers first
+      // holds x: the canonical answer.
+      if (first.Status == SampleStatus::Ok && !first.Flagged && first.Claim == -HUGE_VAL &&
+        !this->RivalHolds(start, x))
+      {
+        return this->Take(first, v, c);
+      }
+    }
+    // Every block that holds x, in canonical order.
+    Answer best;
+    for (int b : this->Order)
+    {
+      if (!InBox(this->Blocks[b].Bounds, x))
       {
         continue;
       }
-      const SampleStatus s = this->Blocks[b]->Sample(x, v, *c.Caches[b]);
-      base.Claim = c.Caches[b]->Claim;
-      if (s == SampleStatus::Ok)
+      const Answer a = b == first.Block ? first : this->Ask(b, x, c);
+      if (a.Block >= 0 && (best.Block < 0 || this->Better(a, best)))
       {
-        c.Last = b;
-        base.Hint = c.Caches[b]->Hint >= 0 ? c.Caches[b]->Hint * n + b : -1;
-        return s;
+        best = a;
       }
-      if (s == SampleStatus::Invalid)
+      if (best.Block >= 0 && best.Status == SampleStatus::Ok && !best.Flagged &&
+        best.Claim == -HUGE_VAL)
       {
-        result = s;
+        break; // no later block can answer before it
       }
     }
-    return result;
+    if (best.Block < 0)
+    {
+      base.Claim = -HUGE_VAL;
+      return SampleStatus::Outside;
+    }
+    return this->Take(best, v, c);
   }
 
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
+  /// Pairs of blocks of one level whose domains overlap (with a volume), and
+  /// of those the pairs whose vectors differ at a few points of the overlap.
+  void CheckOverlaps(long long& pairs, long long& disagreeing) const
+  {
+    pairs = disagreeing = 0;
+    const std::size_t n = this->Blocks.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        const Block& a = this->Blocks[i];
+        const Block& b = this->Blocks[j];
+        if (a.Level != b.Level || !Overlap(a.Bounds, b.Bounds, true))
+        {
+          continue;
+        }
+        bool shared = false;
+        if (this->Disagree(a, b, shared))
+        {
+          ++disagreeing;
+        }
+        pairs += shared ? 1 : 0;
+      }
+    }
+  }
+
 private:
-  std::vector<std::unique_ptr<Field>> Blocks;
-  std::vector<std::array<double, 6>> BlockBounds;
+  struct Answer
+  {
+    int Block = -1; // -1: x is outside every block asked
+    SampleStatus Status = SampleStatus::Outside;
+    bool Flagged = false;
+    double Claim = -HUGE_VAL;
+    double V[3] = { 0, 0, 0 };
+  };
+
+  /// a answers before b where both hold x with equal flags, status and claim.
+  static bool Before(const Block& a, const Block& b)
+  {
+    return a.Level > b.Level || (a.Level == b.Level && a.Index < b.Index);
+  }
+
+  /// Boxes a and b overlap (strict: with a volume).
+  static bool Overlap(const std::array<double, 6>& a, const std::array<double, 6>& b, bool strict)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double lo = std::max(a[2 * k], b[2 * k]), hi = std::min(a[2 * k + 1], b[2 * k + 1]);
+      if (strict ? !(lo < hi) : !(lo <= hi))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  Answer Ask(int b, const double x[3], CompositeCache& c) const
+  {
+    Answer a;
+    FieldCache& sub = *c.Caches[b];
+    a.Status = this->Blocks[b].F->Sample(x, a.V, sub);
+    if (a.Status == SampleStatus::Outside)
+    {
+      return a;
+    }
+    a.Block = b;
+    a.Claim = sub.Claim;
+    a.Flagged = this->Blocks[b].F->Flagged(x, sub);
+    return a;
+  }
+
+  bool Better(const Answer& a, const Answer& b) const
+  {
+    if (a.Flagged != b.Flagged)
+    {
+      return !a.Flagged;
+    }
+    const Block& ba = this->Blocks[a.Block];
+    const Block& bb = this->Blocks[b.Block];
+    if (ba.Level != bb.Level)
+    {
+      return ba.Level > bb.Level;
+    }
+    if (a.Status != b.Status)
+    {
+      return a.Status == SampleStatus::Ok;
+    }
+    if (a.Claim != b.Claim)
+    {
+      return a.Claim < b.Claim;
+    }
+    return ba.Index < bb.Index;
+  }
+
+  bool RivalHolds(int b, const double x[3]) const
+  {
+    for (int r : this->Blocks[b].Rivals)
+    {
+      if (InBox(this->Blocks[r].Bounds, x))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  SampleStatus Take(const Answer& a, double v[3], CompositeCache& c) const
+  {
+    const int n = static_cast<int>(this->Blocks.size());
+    v[0] = a.V[0];
+    v[1] = a.V[1];
+    v[2] = a.V[2];
+    c.Last = a.Block;
+    c.Claim = a.Claim;
+    const long long h = c.Caches[a.Block]->Hint;
+    c.Hint = h >= 0 ? h * n + a.Block : -1;
+    return a.Status;
+  }
+
+  /// Sample a 3 x 3 x 3 lattice of the boxes' intersection in both blocks:
+  /// true when a point both hold (unflagged, valid) has different vectors.
+  /// shared: some point is held by both.
+  static bool Disagree(const Block& a, const Block& b, bool& shared)
+  {
+    auto ca = a.F->NewCache();
+    auto cb = b.F->NewCache();
+    bool differ = false;
+    for (int p = 0; p < 27; ++p)
+    {
+      const int ijk[3] = { p % 3, (p / 3) % 3, p / 9 };
+      double x[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double lo = std::max(a.Bounds[2 * k], b.Bounds[2 * k]);
+        const double hi = std::min(a.Bounds[2 * k + 1], b.Bounds[2 * k + 1]);
+        x[k] = lo + (hi - lo) * (ijk[k] + 0.5) / 3.0;
+      }
+      double va[3], vb[3];
+      if (a.F->Sample(x, va, *ca) != SampleStatus::Ok || b.F->Sample(x, vb, *cb) != SampleStatus::Ok ||
+        a.F->Flagged(x, *ca) || b.F->Flagged(x, *cb))
+      {
+        continue;
+      }
+      shared = true;
+      const double scale = std::max(vtkMath::Norm(va), vtkMath::Norm(vb));
+      if (std::sqrt(vtkMath::Distance2BetweenPoints(va, vb)) > 1e-5 * scale)
+      {
+        differ = true;
+      }
+    }
+    return differ;
+  }
+
+  std::vector<Block> Blocks;
+  std::vector<int> Order; // canonical: finest level first, then traversal order
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };
 
+//------------------------------------------------------------------------------
+// Geometry checks: a flow volume needs a 3D field.
+
+const char* AxisName(int r)
+{
+  static const char* names[3] = { "x", "y", "z" };
+  return names[r];
+}
+
+/// Image data: 3D, finite, invertible geometry. flat: the problem is a
+/// missing thickness (a composite skips such a block).
+bool CheckImage(vtkImageData* img, std::string& why, bool& flat)
+{
+  int dims[3];
+  img->GetDimensions(dims);
+  const double* origin = img->GetOrigin();
+  const double* spacing = img->GetSpacing();
+  const double* dir = img->GetDirectionMatrix()->GetData();
+  for (int r = 0; r < 3; ++r)
+  {
+    if (!std::isfinite(origin[r]) || !std::isfinite(spacing[r]))
+    {
+      why = "the image's origin or spacing is not finite";
+      return false;
+    }
+  }
+  for (int k = 0; k < 9; ++k)
+  {
+    if (!std::isfinite(dir[k]))
+    {
+      why = "the image's direction matrix is not finite";
+      return false;
+    }
+  }
+  flat = true;
+  for (int r = 0; r < 3; ++r)
+  {
+    if (dims[r] < 2)
+    {
+      why = std::string("it is a 2D image (1 point along axis ") + "ijk"[r] + ")";
+      return false;
+    }
+    if (spacing[r] == 0.0)
+    {
+      why = std::string("its spacing along axis ") + "ijk"[r] + " is 0";
+      return false;
+    }
+  }
+  // Columns of M = D diag(spacing): singular when their volume vanishes.
+  double c[3][3];
+  for (int col = 0; col < 3; ++col)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      c[col][row] = dir[3 * row + col] * spacing[col];
+    }
+  }
+  const double det = vtkMath::Determinant3x3(c[0], c[1], c[2]);
+  const double scale = vtkMath::Norm(c[0]) * vtkMath::Norm(c[1]) * vtkMath::Norm(c[2]);
+  if (!(std::abs(det) > 1e-12 * scale))
+  {
+    why = "its direction matrix is singular (the image is a plane or a line)";
+    return false;
+  }
+  flat = false;
+  return true;
+}
+
+/// Rectilinear grid: 3D, enough finite, increasing coordinates.
+bool CheckRectilinear(vtkRectilinearGrid* grid, std::string& why, bool& flat)
+{
+  int dims[3];
+  grid->GetDimensions(dims);
+  vtkDataArray* c[3] = { grid->GetXCoordinates(), grid->GetYCoordinates(),
+    grid->GetZCoordinates() };
+  for (int r = 0; r < 3; ++r)
+  {
+    const vtkIdType have = c[r] ? c[r]->GetNumberOfTuples() : 0;
+    if (have < dims[r])
+    {
+      why = "the rectilinear grid has " + std::to_string(have) + " " + AxisName(r) +
+        " coordinates for " + std::to_string(dims[r]) + " points along " + AxisName(r);
+      return false;
+    }
+    for (int k = 0; k < dims[r]; ++k)
+    {
+      const double x = c[r]->GetComponent(k, 0);
+      if (!std::isfinite(x))
+      {
+        why = std::string("the rectilinear grid's ") + AxisName(r) +
+          " coordinates are not finite (index " + std::to_string(k) + ")";
+        return false;
+      }
+      if (k > 0 && !(x > c[r]->GetComponent(k - 1, 0)))
+      {
+        if (x == c[r]->GetComponent(0, 0) && dims[r] == 2)
+        {
+          break; // two equal coordinates: flat, said below
+        }
+        why = std::string("the rectilinear grid's ") + AxisName(r) +
+          " coordinates do not increase strictly (index " + std::to_string(k) +
+          "); they must";
+        return false;
+      }
+    }
+  }
+  flat = true;
+  for (int r = 0; r < 3; ++r)
+  {
+    if (dims[r] < 2 || c[r]->GetComponent(0, 0) == c[r]->GetComponent(dims[r] - 1, 0))
+    {
+      why = std::string("it is a 2D rectilinear grid (no extent along ") + AxisName(r) + ")";
+      return false;
+    }
+  }
+  flat = false;
+  return true;
+}
+
+/// Point sets: some 3D cell, finite points not all in one plane.
+bool CheckPointSet(vtkDataSet* ds, std::string& why, bool& flat)
+{
+  int maxDim = 0;
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(ds))
+  {
+    vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+    for (vtkIdType k = 0; distinct && k < distinct->GetNumberOfTuples(); ++k)
+    {
+      maxDim = std::max(maxDim, vtkCellTypes::GetDimension(distinct->GetValue(k)));
+    }
+  }
+  else
+  {
+    vtkNew<vtkCellTypes> types;
+    ds->GetCellTypes(types);
+    for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
+    {
+      maxDim = std::max(maxDim, vtkCellTypes::GetDimension(types->GetCellType(k)));
+    }
+  }
+  // Finite points, and the spread of the points about their mean: the
+  // least principal axis of a flat set is zero.
+  double b[6];
+  ds->GetBounds(b);
+  const vtkIdType n = ds->GetNumberOfPoints();
+  double center[3], scale = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    center[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
+    scale = std::max(scale, b[2 * k + 1] - b[2 * k]);
+  }
+  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    ds->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      why = "point " + std::to_string(i) + " of the field is not finite";
+      return false;
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      p[r] = scale > 0.0 ? (p[r] - center[r]) / scale : 0.0;
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        cov[r][q] += p[r] * p[q];
+      }
+    }
+  }
+  flat = true;
+  if (maxDim < 3)
+  {
+    why = maxDim == 2 ? "it has no 3D cells, only polygons (a surface)"
+                      : (maxDim == 1 ? "it has no 3D cells, only lines" : "it has no 3D cells, only vertices");
+    return false;
+  }
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double eig[3], vec0[3], vec1[3], vec2[3];
+  double* vecs[3] = { vec0, vec1, vec2 };
+  vtkMath::Jacobi(rows, eig, vecs); // eigenvalues in decreasing order
+  if (!(scale > 0.0) || !(eig[2] > 1e-18 * eig[0]))
+  {
+    why = "its points lie in a plane (or on a line)";
+    return false;
+  }
+  flat = false;
+  return true;
+}
+
+bool CheckGeometry(vtkDataSet* ds, std::string& why, bool& flat)
+{
+  flat = false;
+  if (auto* img = vtkImageData::SafeDownCast(ds))
+  {
+    return CheckImage(img, why, flat);
+  }
+  if (auto* rg = vtkRectilinearGrid::SafeDownCast(ds))
+  {
+    return CheckRectilinear(rg, why, flat);
+  }
+  return CheckPointSet(ds, why, flat);
+}
+
+std::string NoThickness(const std::string& why)
+{
+  return "the field has no thickness: " + why + "; a flow volume needs a 3D field";
+}
+
+/// The REFINEDCELL and HIDDENCELL flags of a leaf's cells; empty when none.
+std::vector<unsigned char> CellFlags(vtkDataSet* ds)
+{
+  std::vector<unsigned char> flags;
+  vtkUnsignedCharArray* g = ds->GetCellData() ? ds->GetCellData()->GetGhostArray() : nullptr;
+  if (!g || g->GetNumberOfComponents() != 1)
+  {
+    return flags;
+  }
+  const unsigned char mask = vtkDataSetAttributes::REFINEDCELL | vtkDataSetAttributes::HIDDENCELL;
+  const vtkIdType n = std::min(g->GetNumberOfTuples(), ds->GetNumberOfCells());
+  bool any = false;
+  flags.resize(static_cast<std::size_t>(ds->GetNumberOfCells()), 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    flags[i] = (g->GetValue(i) & mask) ? 1 : 0;
+    any = any || flags[i];
+  }
+  if (!any)
+  {
+    flags.clear();
+  }
+  return flags;
+}
+
 template <typename T>
-std::unique_ptr<Field> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
+std::unique_ptr<Leaf> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
 {
   Vectors<T> vec;
   InitVectors<T>(a, vec);
@@ -613,12 +1254,29 @@ std::unique_ptr<Field> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
   return std::make_unique<LocatorField<T>>(ds, std::move(vec), cell);
 }
 
-std::unique_ptr<Field> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error)
+/// The field of one leaf; nullptr with error empty: skipped (no points or
+/// cells; flat, in a composite: counted in info.FlatBlocks).
+std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
+  DataSetFieldInfo& info, std::string& error, bool inComposite)
 {
   if (ds->GetNumberOfPoints() == 0 || ds->GetNumberOfCells() == 0)
   {
     return nullptr; // nothing to sample: skipped
+  }
+  std::string why;
+  bool flat = false;
+  if (!CheckGeometry(ds, why, flat))
+  {
+    if (flat && inComposite)
+    {
+      if (info.FlatBlocks++ == 0)
+      {
+        info.FlatReason = why;
+      }
+      return nullptr;
+    }
+    error = flat ? NoThickness(why) : why;
+    return nullptr;
   }
   int association = -1;
   vtkDataArray* a = select ? select(ds, association) : nullptr;
@@ -661,14 +1319,116 @@ std::unique_ptr<Field> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
       ++info.NonFiniteVectors;
     }
   }
-  if (a->GetDataType() == VTK_FLOAT)
+  std::unique_ptr<Leaf> leaf = a->GetDataType() == VTK_FLOAT ? MakeLeafT<float>(ds, a, cell)
+                                                             : MakeLeafT<double>(ds, a, cell);
+  if (inComposite)
   {
-    return MakeLeafT<float>(ds, a, cell);
+    leaf->Flags = CellFlags(ds);
   }
-  return MakeLeafT<double>(ds, a, cell);
+  return leaf;
+}
+
+std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySelector& select,
+  DataSetFieldInfo& info, std::string& error)
+{
+  std::vector<Block> blocks;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cd->NewIterator());
+  auto* amr = vtkUniformGridAMRDataIterator::SafeDownCast(it);
+  int index = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    if (!ds)
+    {
+      continue;
+    }
+    auto f = MakeLeaf(ds, select, info, error, true);
+    if (!error.empty())
+    {
+      return nullptr;
+    }
+    if (f)
+    {
+      Block b;
+      f->GetBounds(b.Bounds.data());
+      b.F = std::move(f);
+      b.Level = amr ? static_cast<int>(amr->GetCurrentLevel()) : 0;
+      b.Index = index++;
+      blocks.push_back(std::move(b));
+    }
+  }
+  if (blocks.empty())
+  {
+    error = info.FlatBlocks > 0
+      ? "every block of the field has no thickness (" + info.FlatReason +
+        "); a flow volume needs a 3D field"
+      : "the field is empty: no block has points and cells";
+    return nullptr;
+  }
+  if (blocks.size() == 1)
+  {
+    return std::move(blocks.front().F);
+  }
+  auto field = std::make_unique<CompositeField>(std::move(blocks));
+  field->CheckOverlaps(info.OverlappingBlockPairs, info.DisagreeingBlockPairs);
+  return field;
 }
 
 } // namespace
+
+bool ReadAnalyticMarker(vtkImageData* image, double params[16], std::string& error)
+{
+  vtkFieldData* fd = image ? image->GetFieldData() : nullptr;
+  vtkDataArray* flow = fd ? fd->GetArray("AnalyticFlow") : nullptr;
+  if (!flow || flow->GetNumberOfComponents() != 1 ||
+    flow->GetNumberOfTuples() != flows::NumberOfParameters)
+  {
+    error = "UseAnalyticField needs the output of vtkAnalyticFlowSource (image data with the "
+            "field-data array 'AnalyticFlow')";
+    return false;
+  }
+  for (int i = 0; i < flows::NumberOfParameters; ++i)
+  {
+    params[i] = flow->GetComponent(i, 0);
+    if (!std::isfinite(params[i]))
+    {
+      error = "the 'AnalyticFlow' parameters are not finite";
+      return false;
+    }
+  }
+  vtkDataArray* geometry = fd->GetArray("AnalyticFlowGeometry");
+  if (!geometry || geometry->GetNumberOfComponents() != 1 ||
+    geometry->GetNumberOfTuples() != flows::NumberOfGeometryValues)
+  {
+    error = "UseAnalyticField: the image carries 'AnalyticFlow' without 'AnalyticFlowGeometry' "
+            "(the geometry the closed form was sampled on); regenerate it with "
+            "vtkAnalyticFlowSource or turn UseAnalyticField off";
+    return false;
+  }
+  double packed[flows::NumberOfGeometryValues];
+  for (int i = 0; i < flows::NumberOfGeometryValues; ++i)
+  {
+    packed[i] = geometry->GetComponent(i, 0);
+  }
+  if (const char* what = flows::GeometryDiffers(packed, image->GetOrigin(), image->GetSpacing(),
+        image->GetDirectionMatrix()->GetData(), image->GetExtent()))
+  {
+    error = std::string("UseAnalyticField: ") + what +
+      " differs from the geometry the 'AnalyticFlow' closed form was sampled on (the image was "
+      "moved or resampled after vtkAnalyticFlowSource); turn UseAnalyticField off to "
+      "interpolate the samples";
+    return false;
+  }
+  std::string why;
+  bool flat = false;
+  if (!CheckImage(image, why, flat))
+  {
+    error = flat ? NoThickness(why) : why;
+    return false;
+  }
+  return true;
+}
 
 std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelector& select,
   DataSetFieldInfo& info, std::string& error)
@@ -677,7 +1437,7 @@ std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelecto
   error.clear();
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
-    auto f = MakeLeaf(ds, select, info, error);
+    auto f = MakeLeaf(ds, select, info, error, false);
     if (!f && error.empty())
     {
       error = "the field is empty (no points or no cells)";
@@ -690,36 +1450,7 @@ std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelecto
     error = "the field must be a vtkDataSet or a composite dataset";
     return nullptr;
   }
-  std::vector<std::unique_ptr<Field>> blocks;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cd->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-    if (!ds)
-    {
-      continue;
-    }
-    auto f = MakeLeaf(ds, select, info, error);
-    if (!error.empty())
-    {
-      return nullptr;
-    }
-    if (f)
-    {
-      blocks.push_back(std::move(f));
-    }
-  }
-  if (blocks.empty())
-  {
-    error = "the field is empty: no block has points and cells";
-    return nullptr;
-  }
-  if (blocks.size() == 1)
-  {
-    return std::move(blocks.front());
-  }
-  return std::make_unique<CompositeField>(std::move(blocks));
+  return MakeCompositeField(cd, select, info, error);
 }
 
 } // namespace flowvolumes

@@ -8,6 +8,7 @@
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -16,6 +17,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <new>
+#include <string>
 
 vtkStandardNewMacro(vtkAnalyticFlowSource);
 
@@ -39,6 +43,62 @@ const char* FlowName(int t)
       return "Uniform";
   }
 }
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnalyticFlowSource::CheckProperties(std::string& why) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    const double lo = this->ModelBounds[2 * i], hi = this->ModelBounds[2 * i + 1];
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+    {
+      why = "ModelBounds is not finite";
+      return false;
+    }
+    if (!(lo < hi))
+    {
+      why = std::string("ModelBounds is empty along ") + "xyz"[i] + " (min " + std::to_string(lo) +
+        " >= max " + std::to_string(hi) + ")";
+      return false;
+    }
+  }
+  struct Named
+  {
+    const char* Name;
+    const double* Values;
+    int Count;
+  } props[] = { { "TornadoTime", &this->TornadoTime, 1 }, { "Omega", &this->Omega, 1 },
+    { "Matrix", this->Matrix, 9 }, { "UniformVector", this->UniformVector, 3 } };
+  for (const Named& p : props)
+  {
+    for (int k = 0; k < p.Count; ++k)
+    {
+      if (!std::isfinite(p.Values[k]))
+      {
+        why = std::string(p.Name) + " is not finite";
+        return false;
+      }
+    }
+  }
+  // Points, and bytes of the two arrays (3 + 1 doubles a point): within
+  // vtkIdType and size_t.
+  double points = 1.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    points *= std::max(2, this->Dimensions[i]);
+  }
+  const double limit = std::min(static_cast<double>(std::numeric_limits<vtkIdType>::max()),
+                         static_cast<double>(std::numeric_limits<std::size_t>::max())) /
+    (4.0 * sizeof(double));
+  if (!(points <= limit))
+  {
+    why = "Dimensions " + std::to_string(this->Dimensions[0]) + " x " +
+      std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
+      " give " + std::to_string(points) + " points, more than can be addressed";
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -71,6 +131,14 @@ int vtkAnalyticFlowSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  std::string why;
+  if (!this->CheckProperties(why))
+  {
+    // Said by RequestData (the output is then empty).
+    int empty[6] = { 0, -1, 0, -1, 0, -1 };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
+    return 1;
+  }
   int dims[3];
   double origin[3], spacing[3];
   for (int i = 0; i < 3; ++i)
@@ -78,7 +146,7 @@ int vtkAnalyticFlowSource::RequestInformation(
     dims[i] = std::max(2, this->Dimensions[i]);
     origin[i] = this->ModelBounds[2 * i];
     const double len = this->ModelBounds[2 * i + 1] - this->ModelBounds[2 * i];
-    spacing[i] = len > 0.0 ? len / (dims[i] - 1) : 1.0;
+    spacing[i] = len / (dims[i] - 1); // len > 0: CheckProperties
   }
   int extent[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -95,18 +163,45 @@ int vtkAnalyticFlowSource::RequestInformation(
 void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   vtkDataObject* output, vtkInformation* outInfo)
 {
-  vtkImageData* img = this->AllocateOutputData(output, outInfo);
-  // AllocateOutputData made a scalar array we do not need.
-  img->GetPointData()->SetScalars(nullptr);
-  const int* ext = img->GetExtent();
+  vtkImageData* img = vtkImageData::SafeDownCast(output);
+  if (!img)
+  {
+    return;
+  }
+  img->Initialize();
+  std::string why;
+  if (!this->CheckProperties(why))
+  {
+    vtkErrorMacro("Cannot sample the flow: " << why << ".");
+    return;
+  }
+  int ext[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  img->SetExtent(ext);
   const vtkIdType n = img->GetNumberOfPoints();
   vtkNew<vtkDoubleArray> vel;
-  vel->SetName("Velocity");
-  vel->SetNumberOfComponents(3);
-  vel->SetNumberOfTuples(n);
   vtkNew<vtkDoubleArray> speed;
+  bool allocated = false;
+  try
+  {
+    vel->SetNumberOfComponents(3);
+    allocated = vel->SetNumberOfValues(3 * n) && speed->SetNumberOfValues(n);
+  }
+  catch (const std::bad_alloc&)
+  {
+    allocated = false;
+  }
+  if (!allocated)
+  {
+    img->Initialize();
+    vtkErrorMacro("Cannot allocate " << n << " points (" << (4.0 * sizeof(double) * n / 1e9)
+                                     << " GB) for Dimensions " << this->Dimensions[0] << " x "
+                                     << this->Dimensions[1] << " x " << this->Dimensions[2]
+                                     << ".");
+    return;
+  }
+  vel->SetName("Velocity");
   speed->SetName("Speed");
-  speed->SetNumberOfTuples(n);
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
   double params[flowvolumes::flows::NumberOfParameters];
   this->GetParameters(params);
@@ -116,7 +211,8 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
     for (vtkIdType id = begin; id < end; ++id)
     {
       const int ijk[3] = { ext[0] + static_cast<int>(id % nx),
-        ext[2] + static_cast<int>((id / nx) % ny), ext[4] + static_cast<int>(id / (nx * ny)) };
+        ext[2] + static_cast<int>((id / nx) % ny),
+        ext[4] + static_cast<int>(id / (static_cast<vtkIdType>(nx) * ny)) };
       double x[3];
       img->TransformIndexToPhysicalPoint(ijk, x);
       flowvolumes::flows::Evaluate(params, x, v + 3 * id);
@@ -127,12 +223,22 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   img->GetPointData()->SetVectors(vel);
   img->GetPointData()->AddArray(speed);
   // The closed form travels with the samples (vtkFlowVolumeFilter's
-  // UseAnalyticField evaluates it instead of interpolating).
+  // UseAnalyticField evaluates it instead of interpolating), with the
+  // geometry it was sampled on: a filter that moves the image keeps the
+  // field data, so the consumer compares the geometry before trusting it.
   vtkNew<vtkDoubleArray> flow;
   flow->SetName("AnalyticFlow");
   flow->SetNumberOfTuples(flowvolumes::flows::NumberOfParameters);
   std::copy(params, params + flowvolumes::flows::NumberOfParameters, flow->GetPointer(0));
   img->GetFieldData()->AddArray(flow);
+  int whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  vtkNew<vtkDoubleArray> geometry;
+  geometry->SetName("AnalyticFlowGeometry");
+  geometry->SetNumberOfTuples(flowvolumes::flows::NumberOfGeometryValues);
+  flowvolumes::flows::PackGeometry(img->GetOrigin(), img->GetSpacing(),
+    img->GetDirectionMatrix()->GetData(), whole, geometry->GetPointer(0));
+  img->GetFieldData()->AddArray(geometry);
 }
 
 //------------------------------------------------------------------------------

@@ -14,7 +14,15 @@
  *  - Uniform: a constant vector.
  *
  * The grid covers ModelBounds with Dimensions points. Point data also carry
- * "Speed" (the magnitude).
+ * "Speed" (the magnitude). Field data carry the closed form ("AnalyticFlow",
+ * see GetParameters) and the geometry it was sampled on
+ * ("AnalyticFlowGeometry": origin, spacing, direction matrix, whole extent;
+ * see flowvolumes::flows::PackGeometry), so that a consumer can tell a moved
+ * image from the original.
+ *
+ * Bad properties give an error naming them and an empty output: ModelBounds
+ * with min >= max on an axis, a property that is not finite (NaN or Inf),
+ * Dimensions whose point count cannot be addressed or allocated.
  *
  * @sa vtkFlowVolumeFilter
  */
@@ -23,6 +31,8 @@
 
 #include "FlowVolumesFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string> // for CheckProperties
 
 class FLOWVOLUMESFILTERS_EXPORT vtkAnalyticFlowSource : public vtkImageAlgorithm
 {
@@ -57,7 +67,8 @@ public:
 
   ///@{
   /**
-   * Number of grid points along x, y and z (each at least 2). Default: 32 32 32.
+   * Number of grid points along x, y and z. Values below 2 are taken as 2; a
+   * grid too large to allocate is an error (empty output). Default: 32 32 32.
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
@@ -65,8 +76,9 @@ public:
 
   ///@{
   /**
-   * Box sampled (xmin, xmax, ymin, ymax, zmin, zmax). Default: the unit cube,
-   * the tornado's domain.
+   * Box sampled (xmin, xmax, ymin, ymax, zmin, zmax); min < max on every axis
+   * (else an error, empty output). Default: the unit cube, the tornado's
+   * domain.
    */
   vtkSetVector6Macro(ModelBounds, double);
   vtkGetVector6Macro(ModelBounds, double);
@@ -125,6 +137,9 @@ public:
 protected:
   vtkAnalyticFlowSource();
   ~vtkAnalyticFlowSource() override = default;
+
+  /// False (and why) when a property cannot give a grid.
+  bool CheckProperties(std::string& why) const;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   void ExecuteDataWithInformation(vtkDataObject* output, vtkInformation* outInfo) override;

@@ -304,31 +304,17 @@ vtkIdType CountHiddenCells(vtkDataObject* input)
 }
 
 /// The closed form carried by vtkAnalyticFlowSource's output (field-data
-/// array "AnalyticFlow"), defined inside the image's bounds; nullptr (and why)
-/// when the input does not carry one.
+/// arrays "AnalyticFlow" and "AnalyticFlowGeometry"), defined inside the
+/// image's bounds; nullptr (and why) when the input does not carry one or
+/// was moved since it was sampled.
 std::unique_ptr<fv::Field> MakeAnalyticField(
   vtkDataObject* input, fv::DataSetFieldInfo& info, std::string& error)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(input);
-  vtkDataArray* flow = image && image->GetFieldData()
-    ? image->GetFieldData()->GetArray("AnalyticFlow")
-    : nullptr;
-  if (!flow || flow->GetNumberOfComponents() != 1 ||
-    flow->GetNumberOfTuples() != fv::flows::NumberOfParameters)
-  {
-    error = "UseAnalyticField needs the output of vtkAnalyticFlowSource (image data with the "
-            "field-data array 'AnalyticFlow')";
-    return nullptr;
-  }
   std::array<double, fv::flows::NumberOfParameters> params;
-  for (int i = 0; i < fv::flows::NumberOfParameters; ++i)
+  if (!fv::ReadAnalyticMarker(image, params.data(), error))
   {
-    params[i] = flow->GetComponent(i, 0);
-    if (!std::isfinite(params[i]))
-    {
-      error = "the 'AnalyticFlow' parameters are not finite";
-      return nullptr;
-    }
+    return nullptr;
   }
   info = fv::DataSetFieldInfo();
   info.Blocks = 1;

@@ -10,7 +10,8 @@ set(tests
   TestFlowVolumeRealData
   TestFlowVolumeStability
   TestFlowVolumeFuzz
-  TestFlowVolumeCollective)
+  TestFlowVolumeCollective
+  TestFlowVolumeFieldInput)
 
 set(test_sources)
 foreach (t IN LISTS tests)
