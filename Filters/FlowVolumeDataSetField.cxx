@@ -474,7 +474,7 @@ public:
     auto c = std::make_unique<LocatorCache>();
     c->Weights.resize(this->MaxCellSize);
     c->CandidateWeights.resize(this->MaxCellSize);
-    c->Derivs.resize(3 * static_cast<std::size_t>(this->MaxCellSize));
+    c->Derivs.resize(4 * static_cast<std::size_t>(this->MaxCellSize));
     return c;
   }
 
@@ -627,7 +627,7 @@ private:
     {
       return MinWeight(w, n);
     }
-    Polish(cell, x, pc, w, Room(derivs, 3 * n));
+    Polish(cell, x, pc, w, Room(derivs, 4 * n));
     const double r = pc[0], s = pc[1], t = pc[2];
     switch (family)
     {
@@ -640,55 +640,78 @@ private:
     }
   }
 
+  /// x(q) = sum of the cell's points weighted by its functions at q.
+  static void Map(vtkCell* cell, const double q[3], double* w, double out[3])
+  {
+    cell->InterpolateFunctions(q, w);
+    vtkPoints* pts = cell->GetPoints();
+    out[0] = out[1] = out[2] = 0.0;
+    for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+    {
+      double p[3];
+      pts->GetPoint(k, p);
+      out[0] += w[k] * p[0];
+      out[1] += w[k] * p[1];
+      out[2] += w[k] * p[2];
+    }
+  }
+
   /// A few Newton steps on x(pc) = x (EvaluatePosition of non-linear cells
-  /// stops at about 1e-5), then the weights at the polished pc.
-  static void Polish(vtkCell* cell, const double x[3], double pc[3], double* w, double* derivs)
+  /// stops at about 1e-5 in pc), with the Jacobian by forward differences of
+  /// the interpolation functions (no assumption on a cell's layout of
+  /// derivatives); kept only where they reduce the residual. w: the weights
+  /// at the final pc; scratch: 4 x (points) doubles.
+  static void Polish(vtkCell* cell, const double x[3], double pc[3], double* w, double* scratch)
   {
     const vtkIdType n = cell->GetNumberOfPoints();
-    vtkPoints* pts = cell->GetPoints();
+    double* tmp = scratch + n;
     double q[3] = { pc[0], pc[1], pc[2] };
-    for (int it = 0; it < 4; ++it)
+    double xc[3];
+    Map(cell, q, tmp, xc);
+    double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
+    const double start = vtkMath::Norm(res);
+    double last = start;
+    for (int it = 0; it < 3 && last > 0.0; ++it)
     {
-      cell->InterpolateFunctions(q, w);
-      cell->InterpolateDerivs(q, derivs);
-      double xc[3] = { 0, 0, 0 }, c0[3] = { 0, 0, 0 }, c1[3] = { 0, 0, 0 }, c2[3] = { 0, 0, 0 };
-      for (vtkIdType k = 0; k < n; ++k)
+      const double h = 1e-7;
+      double col[3][3];
+      for (int j = 0; j < 3; ++j)
       {
-        double p[3];
-        pts->GetPoint(k, p);
+        double qj[3] = { q[0], q[1], q[2] };
+        qj[j] += h;
+        Map(cell, qj, tmp, col[j]);
         for (int i = 0; i < 3; ++i)
         {
-          xc[i] += w[k] * p[i];
-          c0[i] += derivs[k] * p[i];
-          c1[i] += derivs[n + k] * p[i];
-          c2[i] += derivs[2 * n + k] * p[i];
+          col[j][i] = (col[j][i] - xc[i]) / h;
         }
       }
-      const double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
-      const double det = vtkMath::Determinant3x3(c0, c1, c2);
+      const double det = vtkMath::Determinant3x3(col[0], col[1], col[2]);
       if (!(std::abs(det) > 0.0) || !std::isfinite(det))
       {
         break;
       }
-      // Cramer's rule: J d = res, J's columns c0, c1, c2.
-      const double d[3] = { vtkMath::Determinant3x3(res, c1, c2) / det,
-        vtkMath::Determinant3x3(c0, res, c2) / det, vtkMath::Determinant3x3(c0, c1, res) / det };
-      if (!(std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) < 1.0))
+      const double d[3] = { vtkMath::Determinant3x3(res, col[1], col[2]) / det,
+        vtkMath::Determinant3x3(col[0], res, col[2]) / det,
+        vtkMath::Determinant3x3(col[0], col[1], res) / det };
+      const double next[3] = { q[0] + d[0], q[1] + d[1], q[2] + d[2] };
+      double xn[3];
+      Map(cell, next, tmp, xn);
+      const double rn[3] = { x[0] - xn[0], x[1] - xn[1], x[2] - xn[2] };
+      const double r = vtkMath::Norm(rn);
+      if (!(r < last))
       {
-        break; // diverging: keep what EvaluatePosition found
+        break; // no better: keep the last pc
       }
-      q[0] += d[0];
-      q[1] += d[1];
-      q[2] += d[2];
-      pc[0] = q[0];
-      pc[1] = q[1];
-      pc[2] = q[2];
-      if (std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) < 1e-15)
-      {
-        break;
-      }
+      std::copy(next, next + 3, q);
+      std::copy(xn, xn + 3, xc);
+      std::copy(rn, rn + 3, res);
+      last = r;
     }
-    cell->InterpolateFunctions(pc, w);
+    if (last < start)
+    {
+      std::copy(q, q + 3, pc);
+      cell->InterpolateFunctions(pc, w);
+    }
   }
 
   /// A fixed function of a cell's points (the same for a cell and its copy

@@ -17,8 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
-#include <new>
 #include <string>
 
 vtkStandardNewMacro(vtkAnalyticFlowSource);
@@ -179,20 +179,15 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
   img->SetExtent(ext);
   const vtkIdType n = img->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> vel;
-  vtkNew<vtkDoubleArray> speed;
-  bool allocated = false;
-  try
+  // The two arrays are allocated here, so that a failure is an error and
+  // not an abort (vtkDataArray's own resize aborts when out of memory).
+  const std::size_t count = static_cast<std::size_t>(n);
+  double* vbuf = count ? static_cast<double*>(std::malloc(3 * count * sizeof(double))) : nullptr;
+  double* sbuf = count ? static_cast<double*>(std::malloc(count * sizeof(double))) : nullptr;
+  if (count && (!vbuf || !sbuf))
   {
-    vel->SetNumberOfComponents(3);
-    allocated = vel->SetNumberOfValues(3 * n) && speed->SetNumberOfValues(n);
-  }
-  catch (const std::bad_alloc&)
-  {
-    allocated = false;
-  }
-  if (!allocated)
-  {
+    std::free(vbuf);
+    std::free(sbuf);
     img->Initialize();
     vtkErrorMacro("Cannot allocate " << n << " points (" << (4.0 * sizeof(double) * n / 1e9)
                                      << " GB) for Dimensions " << this->Dimensions[0] << " x "
@@ -200,13 +195,21 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
                                      << ".");
     return;
   }
+  vtkNew<vtkDoubleArray> vel;
+  vtkNew<vtkDoubleArray> speed;
+  vel->SetNumberOfComponents(3);
+  if (count)
+  {
+    vel->SetArray(vbuf, static_cast<vtkIdType>(3 * count), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    speed->SetArray(sbuf, n, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  }
   vel->SetName("Velocity");
   speed->SetName("Speed");
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
   double params[flowvolumes::flows::NumberOfParameters];
   this->GetParameters(params);
-  double* v = vel->GetPointer(0);
-  double* s = speed->GetPointer(0);
+  double* v = vbuf;
+  double* s = sbuf;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType id = begin; id < end; ++id)
     {

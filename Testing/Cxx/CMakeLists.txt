@@ -28,6 +28,7 @@ target_link_libraries(FlowVolumesCxxTests
     VTK::FiltersCore
     VTK::FiltersExtraction
     VTK::FiltersGeneral
+    VTK::FiltersSources
     VTK::IOExodus
     VTK::IOParallel
     VTK::ImagingCore
