@@ -33,5 +33,5 @@ if (FLOWVOLUMES_PARAVIEW)
   # Bad input in the GUI path: the error must reach the output, and the
   # pipeline must go on to draw a good flow volume.
   flowvolumes_add_gui_test(FlowVolumes.GUI.BadInput FlowVolumeGUIBadInput.xml
-    "the seed lies entirely outside the field")
+    "the field has no thickness")
 endif ()

@@ -1,7 +1,7 @@
 <?xml version="1.0" ?>
 <!-- FlowVolumes GUI test, bad input: Flow Volume applied to a sphere's
-     surface (its 3-component Normals are no flow field: the seed lies
-     outside any cell) reports an error; the pipeline stays usable: a flow
+     surface (a 2D field: no flow volume can be made in it) reports
+     that the field has no thickness; the pipeline stays usable: a flow
      volume of the Analytic Flow is then shown and compared with a baseline. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
