@@ -11,7 +11,8 @@ set(tests
   TestFlowVolumeStability
   TestFlowVolumeFuzz
   TestFlowVolumeCollective
-  TestFlowVolumeAdversarial)
+  TestFlowVolumeAdversarial
+  TestFlowVolumeFieldInput)
 
 set(test_sources)
 foreach (t IN LISTS tests)
@@ -28,6 +29,7 @@ target_link_libraries(FlowVolumesCxxTests
     VTK::FiltersCore
     VTK::FiltersExtraction
     VTK::FiltersGeneral
+    VTK::FiltersSources
     VTK::IOExodus
     VTK::IOParallel
     VTK::ImagingCore
