@@ -10,6 +10,7 @@ set(tests
   TestFlowVolumeRealData
   TestFlowVolumeStability
   TestFlowVolumeFuzz
+  TestFlowVolumeFilterFuzz
   TestFlowVolumeCollective)
 
 set(test_sources)
@@ -40,9 +41,12 @@ set(FLOWVOLUMES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real CFD datasets (tests that need them skip when absent)")
 
 set(FLOWVOLUMES_TEST_TIMEOUT 300 CACHE STRING "Timeout of each C++ test, in seconds")
+# The filter fuzz in CI: 400 seeded cases (seeds 1..400); FLOWVOLUMES_FUZZ_CASES
+# in the environment runs more (Scripts/run-sanitizers.sh).
+set(TestFlowVolumeFilterFuzz_args 400 1)
 foreach (t IN LISTS tests)
   add_test(NAME FlowVolumes.Cxx.${t}
-    COMMAND FlowVolumesCxxTests ${t} "${FLOWVOLUMES_DATA_DIR}")
+    COMMAND FlowVolumesCxxTests ${t} "${FLOWVOLUMES_DATA_DIR}" ${${t}_args})
   set_tests_properties(FlowVolumes.Cxx.${t} PROPERTIES
     SKIP_RETURN_CODE 125
     TIMEOUT ${FLOWVOLUMES_TEST_TIMEOUT}

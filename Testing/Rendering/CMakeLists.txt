@@ -4,7 +4,8 @@ set(tests
   TestFlowVolumeMapperBadInput
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
-  TestFlowVolumeMapperStability)
+  TestFlowVolumeMapperStability
+  TestFlowVolumeMapperFuzz)
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
@@ -16,7 +17,10 @@ target_link_libraries(FlowVolumesRenderingTests
     FlowVolumes::Filters
     FlowVolumes::Rendering
     VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersGeneral
     VTK::FiltersSources
+    VTK::ImagingCore
     VTK::IOImage
     VTK::RenderingCore
     VTK::RenderingOpenGL2
@@ -24,7 +28,9 @@ target_link_libraries(FlowVolumesRenderingTests
     VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# The fuzz shares its random inputs with the filter fuzz (Testing/Cxx).
+target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
@@ -34,7 +40,11 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperBadInput)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperStability)
+# 200 seeded cases (seeds 1..200).
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
+  FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
   FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   FlowVolumes.Rendering.TestFlowVolumeMapperStability)
 foreach (scene IN LISTS scenes)

@@ -1,0 +1,492 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Mapper fuzz: vtkFlowVolumeMapper renders, offscreen, random inputs in all
+// modes (Exact, ExpTexture, LinearAlpha) with random Tau, colour, puff and
+// density settings: random tetrahedral grids (NaN / Inf / huge / denormal
+// points, bad connectivity, short cells, mixed cell types, degenerate tets,
+// odd cell arrays), flow volumes of random filter cases
+// (FlowVolumeFuzzInputs.h) and inputs of other types. Checks: no crash or
+// hang; an input the mapper must refuse (non-tetrahedral cells, ids out of
+// range, short cells, non-finite points) gives an error and draws nothing;
+// a flow volume the filter built renders without error; good input still
+// draws after every tenth case.
+//
+// Usage: TestFlowVolumeMapperFuzz [cases] [first seed] [--skip=s1,s2,...]
+//   [--report-only] [--verbose]   (default 200 cases from seed 1; case i
+//   uses seed first + i; a crash prints the seed and the case)
+#include "FlowVolumeFuzzInputs.h"
+#include "FlowVolumeRenderingTestUtilities.h"
+
+#include <vtkCommand.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <set>
+#include <string>
+#include <unistd.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void));
+#endif
+
+namespace
+{
+class Counter : public vtkCommand
+{
+public:
+  static Counter* New() { return new Counter; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
+    this->Text = data ? static_cast<const char*>(data) : "";
+  }
+  int Errors = 0, Warnings = 0;
+  std::string Text;
+};
+
+class QuietOutput : public vtkOutputWindow
+{
+public:
+  static QuietOutput* New() { return new QuietOutput; }
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override {}
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+};
+
+char CurrentCase[2048];
+
+void SayCurrent(const char* what)
+{
+  char buf[2300];
+  const int n = std::snprintf(buf, sizeof(buf), "\nMAPPER FUZZ %s in %s\n", what, CurrentCase);
+  if (n > 0 && write(STDOUT_FILENO, buf, static_cast<std::size_t>(n)) < 0)
+  {
+    return;
+  }
+}
+
+void OnSignal(int sig)
+{
+  SayCurrent(sig == SIGALRM ? "HANG (time limit)" : strsignal(sig));
+  signal(sig, SIG_DFL);
+  if (sig == SIGALRM)
+  {
+    _exit(124);
+  }
+  raise(sig);
+}
+
+void OnSanitizerDeath()
+{
+  SayCurrent("SANITIZER REPORT");
+}
+
+bool Blank(vtkRenderWindow* rw)
+{
+  auto px = fvrtest::Pixels(rw);
+  for (vtkIdType i = 0; i < px->GetNumberOfValues(); ++i)
+  {
+    if (px->GetValue(i) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A cell array of a random type, sometimes with the wrong tuple count or
+/// components, values special or not.
+vtkSmartPointer<vtkDataArray> CellArray(fvfuzz::Rng& r, const char* name, vtkIdType n, bool step)
+{
+  vtkSmartPointer<vtkDataArray> a;
+  const int t = r.I(4);
+  a.TakeReference(vtkDataArray::CreateDataArray(t == 0 ? VTK_FLOAT : t == 1 ? VTK_DOUBLE
+                                                  : t == 2 ? VTK_INT : VTK_UNSIGNED_CHAR));
+  a->SetName(name);
+  a->SetNumberOfComponents(r.P(0.9) ? 1 : 3);
+  const vtkIdType m = r.P(0.9) ? n : std::max<vtkIdType>(0, n + r.Range(-3, 3));
+  a->SetNumberOfTuples(m);
+  const bool integral = t >= 2;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    double v = step ? r.Range(0, 9) : r.LogU(1e-3, 1e3);
+    if (r.P(0.05))
+    {
+      v = integral ? -r.Range(0, 100) : r.Special();
+    }
+    if (integral)
+    {
+      v = std::min(std::max(v, a->GetDataTypeMin()), a->GetDataTypeMax());
+    }
+    a->SetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents(), v);
+  }
+  return a;
+}
+
+/// A random tetrahedral grid; `mustRefuse` is set when it breaks the
+/// mapper's documented input (non-tetra cells, bad ids, non-finite points).
+vtkSmartPointer<vtkUnstructuredGrid> RandomGrid(fvfuzz::Rng& r, bool& mustRefuse)
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataType(r.P(0.5) ? VTK_FLOAT : VTK_DOUBLE);
+  const int np = r.Range(4, 200);
+  double scale = 1.0;
+  const int sm = r.I(12);
+  if (sm == 0)
+  {
+    scale = r.P(0.5) ? r.LogU(1e20, 1e38) : r.LogU(1e-38, 1e-20);
+  }
+  else if (sm == 1)
+  {
+    scale = r.P(0.5) ? 1e300 : 1e-310;
+  }
+  for (int i = 0; i < np; ++i)
+  {
+    pts->InsertNextPoint(scale * r.U(), scale * r.U(), scale * r.U());
+  }
+  ug->SetPoints(pts);
+  const int nt = r.Range(0, 300);
+  const int flaw = r.I(14);
+  static const char* flaws[] = { "none", "id-1e9", "id<0", "id=npts", "short", "mixed", "nan-pt",
+    "inf-pt", "degenerate", "all-degenerate", "none", "none", "none", "none" };
+  ug->Allocate(nt);
+  for (int c = 0; c < nt; ++c)
+  {
+    vtkIdType ids[8];
+    for (vtkIdType& id : ids)
+    {
+      id = r.I(np);
+    }
+    if (flaw == 9 || (flaw == 8 && r.P(0.3)))
+    {
+      ids[1] = ids[2] = ids[3] = ids[0];
+    }
+    if (c == 0 && flaw >= 1 && flaw <= 3)
+    {
+      ids[r.I(4)] = flaw == 1 ? 1000000000 : flaw == 2 ? -1 : np;
+    }
+    if (c == 0 && flaw == 4)
+    {
+      ug->InsertNextCell(VTK_TETRA, 3, ids);
+      continue;
+    }
+    if (c == 0 && flaw == 5)
+    {
+      static const int types[] = { VTK_HEXAHEDRON, VTK_TRIANGLE, VTK_WEDGE, VTK_VERTEX,
+        VTK_QUADRATIC_TETRA };
+      static const int counts[] = { 8, 3, 6, 1, 10 };
+      const int k = r.I(5);
+      vtkIdType q[10];
+      for (int j = 0; j < 10; ++j)
+      {
+        q[j] = r.I(np);
+      }
+      ug->InsertNextCell(types[k], counts[k], q);
+      continue;
+    }
+    ug->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  if ((flaw == 6 || flaw == 7) && nt > 0)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    ug->GetCells()->GetCellAtId(0, n, ids);
+    pts->SetPoint(ids[0], flaw == 6 ? std::nan("") : HUGE_VAL, 0.5, 0.5);
+  }
+  mustRefuse = nt > 0 && flaw >= 1 && flaw <= 7;
+  if (r.P(0.5))
+  {
+    ug->GetCellData()->AddArray(CellArray(r, "DensityScale", nt, false));
+  }
+  if (r.P(0.5))
+  {
+    ug->GetCellData()->AddArray(CellArray(r, "StepIndex", nt, true));
+  }
+  r.Say("grid " + std::to_string(np) + "pts " + std::to_string(nt) + "tets scale" +
+    fvfuzz::Num(scale) + " flaw=" + flaws[flaw]);
+  return ug;
+}
+
+/// Random mapper settings.
+void Configure(fvfuzz::Rng& r, vtkFlowVolumeMapper* m, bool& texelLimit)
+{
+  m->SetCompositeMode(r.I(3));
+  static const char* modes[] = { "LinearAlpha", "ExpTexture", "Exact" };
+  std::string d = std::string("| ") + modes[m->GetCompositeMode()];
+  double tau = r.LogU(1e-2, 1e2);
+  if (r.P(0.1))
+  {
+    static const double t[] = { 0.0, -1.0, 1e39, 1e300, 4e-320, HUGE_VAL };
+    tau = r.P(0.5) ? t[r.I(6)] : r.Special();
+  }
+  m->SetTau(tau);
+  d += " tau" + fvfuzz::Num(tau);
+  double c[3] = { r.U(), r.U(), r.U() };
+  if (r.P(0.05))
+  {
+    c[r.I(3)] = r.P(0.5) ? r.Special() : r.U(-5, 5);
+    d += " colour=" + fvfuzz::Num(c[0]) + "," + fvfuzz::Num(c[1]) + "," + fvfuzz::Num(c[2]);
+  }
+  m->SetSmokeColor(c);
+  m->SetCompressible(r.P(0.3));
+  static const char* densityNames[] = { "DensityScale", "Missing", nullptr, "StepIndex" };
+  m->SetDensityArrayName(densityNames[r.I(4)]);
+  if (m->GetCompressible())
+  {
+    d += std::string(" compressible:") + (m->GetDensityArrayName() ? m->GetDensityArrayName() : "null");
+  }
+  m->SetPuffs(r.P(0.3));
+  m->SetPuffPeriod(r.P(0.9) ? r.U(0.5, 20) : r.Special());
+  m->SetPuffDutyCycle(r.P(0.9) ? r.U() : r.Special());
+  m->SetPuffPhase(r.P(0.9) ? r.U(-10, 10) : r.Special());
+  static const char* stepNames[] = { "StepIndex", "Missing", nullptr, "DensityScale" };
+  m->SetStepArrayName(stepNames[r.I(4)]);
+  if (m->GetPuffs())
+  {
+    d += " puffs period" + fvfuzz::Num(m->GetPuffPeriod()) + " duty" +
+      fvfuzz::Num(m->GetPuffDutyCycle()) + " phase" + fvfuzz::Num(m->GetPuffPhase()) + " " +
+      (m->GetStepArrayName() ? m->GetStepArrayName() : "null");
+  }
+  texelLimit = r.P(0.05);
+  m->SetMaximumTextureBufferTexels(texelLimit ? r.Range(1, 400) : 0);
+  if (texelLimit)
+  {
+    d += " texels" + std::to_string(m->GetMaximumTextureBufferTexels());
+  }
+  m->SetSuspendWhileInteracting(r.P(0.1));
+  r.Say(d);
+}
+
+/// One tetrahedron filling the view: good input that must draw.
+vtkSmartPointer<vtkUnstructuredGrid> OneTet()
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> p;
+  p->InsertNextPoint(0, 0, 0);
+  p->InsertNextPoint(1, 0, 0);
+  p->InsertNextPoint(0, 1, 0);
+  p->InsertNextPoint(0, 0, 1);
+  ug->SetPoints(p);
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  ug->InsertNextCell(VTK_TETRA, 4, ids);
+  return ug;
+}
+}
+
+int TestFlowVolumeMapperFuzz(int argc, char* argv[])
+{
+  const int cases = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 200;
+  const std::uint64_t first = argc > 2 && argv[2][0] != '-' ? std::strtoull(argv[2], nullptr, 10) : 1;
+  bool reportOnly = false, verbose = false;
+  std::set<std::uint64_t> skip;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    reportOnly = reportOnly || a == "--report-only";
+    verbose = verbose || a == "--verbose";
+    if (a.rfind("--skip=", 0) == 0)
+    {
+      const char* p = a.c_str() + 7;
+      while (*p)
+      {
+        char* end;
+        skip.insert(std::strtoull(p, &end, 10));
+        p = *end ? end + 1 : end;
+      }
+    }
+  }
+  vtkNew<QuietOutput> quiet;
+  vtkOutputWindow::SetInstance(quiet);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+
+  vtkNew<vtkFlowVolumeMapper> mapper;
+  vtkNew<Counter> counter;
+  mapper->AddObserver(vtkCommand::ErrorEvent, counter);
+  mapper->AddObserver(vtkCommand::WarningEvent, counter);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0, 0, 0);
+  ren->AddVolume(volume);
+  vtkNew<vtkRenderWindow> rw;
+  rw->SetMultiSamples(0);
+  rw->SetSize(96, 72);
+  rw->AddRenderer(ren);
+  if (!vtkFlowVolumeMapper::IsSupported(rw))
+  {
+    std::printf("SKIP: the OpenGL context lacks what vtkFlowVolumeMapper needs\n");
+    return 125;
+  }
+  signal(SIGSEGV, OnSignal);
+  signal(SIGBUS, OnSignal);
+  signal(SIGFPE, OnSignal);
+  signal(SIGABRT, OnSignal);
+  signal(SIGALRM, OnSignal);
+#if defined(__SANITIZE_ADDRESS__)
+  __sanitizer_set_death_callback(OnSanitizerDeath);
+#endif
+  auto good = OneTet();
+  int failures = 0, refusedOk = 0, drawn = 0, filterCases = 0, rawCases = 0;
+  double slowest = 0.0;
+  std::uint64_t slowestSeed = first;
+  std::string failing;
+  auto fail = [&](std::uint64_t seed, const std::string& why, const std::string& desc) {
+    std::printf("MAPPER FUZZ FAILURE seed %llu: %s\n  input: %s\n",
+      static_cast<unsigned long long>(seed), why.c_str(), desc.c_str());
+    std::fflush(stdout);
+    failing += " " + std::to_string(seed);
+    ++failures;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int c = 0; c < cases; ++c)
+  {
+    const std::uint64_t seed = first + static_cast<std::uint64_t>(c);
+    if (skip.count(seed))
+    {
+      continue;
+    }
+    std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (making the input)",
+      static_cast<unsigned long long>(seed));
+    const auto c0 = std::chrono::steady_clock::now();
+    alarm(60);
+    fvfuzz::Rng r(seed);
+    bool mustRefuse = false, mustRender = false;
+    vtkSmartPointer<vtkDataObject> input;
+    const int kind = r.I(10);
+    if (kind < 4)
+    {
+      // A flow volume of a random filter case (or its empty output).
+      std::string fdesc;
+      auto fv = fvfuzz::MakeCase(seed, fdesc);
+      vtkNew<Counter> fc;
+      fv->AddObserver(vtkCommand::ErrorEvent, fc);
+      fv->AddObserver(vtkCommand::WarningEvent, fc);
+      std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (the filter on: %s)",
+        static_cast<unsigned long long>(seed), fdesc.c_str());
+      fv->Update();
+      auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      out->ShallowCopy(fv->GetOutput());
+      input = out;
+      mustRender = fc->Errors == 0 && out->GetNumberOfCells() > 0;
+      r.Say("flow-volume " + std::to_string(out->GetNumberOfCells()) + "tets of [" + fdesc + "]");
+      ++filterCases;
+    }
+    else if (kind < 9)
+    {
+      input = RandomGrid(r, mustRefuse);
+      ++rawCases;
+    }
+    else
+    {
+      const int k = r.I(3);
+      if (k == 0)
+      {
+        input = vtkSmartPointer<vtkUnstructuredGrid>::New();
+        r.Say("empty-grid");
+      }
+      else if (k == 1)
+      {
+        input = fvfuzz::MakeImage(r);
+      }
+      else
+      {
+        input = fvfuzz::MakePolyDataField(r);
+      }
+    }
+    bool texelLimit = false;
+    Configure(r, mapper, texelLimit);
+    std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu: %s",
+      static_cast<unsigned long long>(seed), r.Desc.c_str());
+    counter->Errors = counter->Warnings = 0;
+    counter->Text.clear();
+    mapper->SetInputDataObject(input);
+    const int view = r.I(6);
+    ren->GetActiveCamera()->SetParallelProjection(view == 1);
+    ren->ResetCamera();
+    if (view == 2)
+    {
+      // The camera inside the data.
+      double b[6];
+      if (auto* ds = vtkDataSet::SafeDownCast(input))
+      {
+        ds->GetBounds(b);
+        ren->GetActiveCamera()->SetPosition(
+          0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+        ren->ResetCameraClippingRange();
+      }
+    }
+    rw->SetDesiredUpdateRate(r.P(0.1) ? 30.0 : 0.0001);
+    rw->Render();
+    const bool blank = Blank(rw);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    alarm(0);
+    if (sec > slowest)
+    {
+      slowest = sec;
+      slowestSeed = seed;
+    }
+    if (verbose)
+    {
+      std::printf("seed %llu %.3fs errors %d warnings %d %s | %s | %s\n",
+        static_cast<unsigned long long>(seed), sec, counter->Errors, counter->Warnings,
+        blank ? "blank" : "drawn", r.Desc.c_str(), counter->Text.c_str());
+    }
+    drawn += blank ? 0 : 1;
+    if (mustRefuse)
+    {
+      if (counter->Errors == 0 || !blank)
+      {
+        fail(seed, std::string("bad input not refused: ") + std::to_string(counter->Errors) +
+            " errors, " + (blank ? "nothing drawn" : "DRAWN"),
+          r.Desc);
+      }
+      else
+      {
+        ++refusedOk;
+      }
+    }
+    if (mustRender && !texelLimit && counter->Errors)
+    {
+      fail(seed, "a flow volume the filter built: mapper error: " + counter->Text, r.Desc);
+    }
+    if (c % 10 == 9 || c == cases - 1)
+    {
+      // Good input still draws.
+      counter->Errors = 0;
+      mapper->SetInputData(good);
+      mapper->SetTau(5.0);
+      mapper->SetSmokeColor(1, 1, 1);
+      mapper->SetPuffs(0);
+      mapper->SetCompressible(0);
+      mapper->SetMaximumTextureBufferTexels(0);
+      mapper->SetSuspendWhileInteracting(0);
+      ren->GetActiveCamera()->SetParallelProjection(0);
+      ren->ResetCamera();
+      rw->Render();
+      if (Blank(rw) || counter->Errors)
+      {
+        fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->Text + ")", r.Desc);
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("mapper fuzz: %d cases from seed %llu (%zu skipped), %.1f s: %d flow volumes, %d "
+              "random grids, %d drawn, %d bad inputs refused, %d failures; slowest seed %llu "
+              "%.3f s\n",
+    cases, static_cast<unsigned long long>(first), skip.size(), wall, filterCases, rawCases, drawn,
+    refusedOk, failures, static_cast<unsigned long long>(slowestSeed), slowest);
+  if (failures)
+  {
+    std::printf("  failing seeds:%s\n", failing.c_str());
+  }
+  return failures && !reportOnly ? EXIT_FAILURE : EXIT_SUCCESS;
+}
