@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # The C++ tests of the filter (the algorithmic core, the stability cases, the
-# bad input and a fuzz smoke) built with AddressSanitizer + UndefinedBehavior
-# Sanitizer and run; any report fails. Needs what Scripts/setup.sh installs
-# (it runs it first). The build goes to build-asan/ (FLOWVOLUMES_ASAN_DIR).
+# bad input, the core fuzz and the filter fuzz on real VTK data) and the
+# mapper fuzz (offscreen under xvfb-run) built with AddressSanitizer +
+# UndefinedBehavior Sanitizer and run; any report fails. Needs what
+# Scripts/setup.sh installs (it runs it first). The build goes to build-asan/
+# (FLOWVOLUMES_ASAN_DIR). Leaks inside Mesa / X are suppressed
+# (Scripts/lsan.supp: libraries outside the project only).
 #
-#   bash Scripts/run-sanitizers.sh            # about 4 minutes on 2 cores
-#   FLOWVOLUMES_FUZZ_CASES=100000 bash Scripts/run-sanitizers.sh   # a long fuzz run too (4.5 min per 10^5)
+#   bash Scripts/run-sanitizers.sh
+#   FLOWVOLUMES_FUZZ_CASES=100000 bash Scripts/run-sanitizers.sh   # long fuzz runs too
+# The long run: the core fuzz and the filter fuzz (each case in a child
+# process, so every failure is listed and the run goes on) with that many
+# cases. FLOWVOLUMES_FUZZ_SKIP=s1,s2 skips seeds of the filter fuzz.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan=${FLOWVOLUMES_ASAN_DIR:-$root/build-asan}
@@ -16,11 +22,18 @@ if [ ! -f "$asan/build.ninja" ]; then
 fi
 # Debug + sanitizers run the C++ tests about 10x slower: a longer timeout.
 cmake -DFLOWVOLUMES_TEST_TIMEOUT=1500 "$asan" >/dev/null
-cmake --build "$asan" --target FlowVolumesCxxTests
+cmake --build "$asan" --target FlowVolumesCxxTests FlowVolumesRenderingTests
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$asan"
+# The filter fuzz (400 cases) runs here as a CTest test, with the others.
 ctest --output-on-failure -L Cxx -j 2
+# The mapper fuzz: Mesa / X leaks suppressed, the project's are not.
+LSAN_OPTIONS="suppressions=$root/Scripts/lsan.supp:print_suppressions=0" \
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+  ./bin/FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1
 if [ -n "${FLOWVOLUMES_FUZZ_CASES:-}" ]; then
   ./bin/FlowVolumesCxxTests TestFlowVolumeFuzz "" "$FLOWVOLUMES_FUZZ_CASES"
+  ./bin/FlowVolumesCxxTests TestFlowVolumeFilterFuzz "" "$FLOWVOLUMES_FUZZ_CASES" 1 --fork \
+    --time-limit="${FLOWVOLUMES_FUZZ_TIME_LIMIT:-120}" --skip="${FLOWVOLUMES_FUZZ_SKIP:-}"
 fi
