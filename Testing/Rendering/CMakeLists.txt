@@ -5,7 +5,8 @@ set(tests
   TestFlowVolumeMapperMemory
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
-  TestFlowVolumeMapperStability)
+  TestFlowVolumeMapperStability
+  TestFlowVolumeMapperFuzz)
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
@@ -17,7 +18,10 @@ target_link_libraries(FlowVolumesRenderingTests
     FlowVolumes::Filters
     FlowVolumes::Rendering
     VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersGeneral
     VTK::FiltersSources
+    VTK::ImagingCore
     VTK::IOImage
     VTK::RenderingCore
     VTK::RenderingOpenGL2
@@ -25,7 +29,9 @@ target_link_libraries(FlowVolumesRenderingTests
     VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# The fuzz shares its random inputs with the filter fuzz (Testing/Cxx).
+target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
@@ -37,7 +43,11 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperStability)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperMemory
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperMemory)
+# 200 seeded cases (seeds 1..200).
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
+  FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
   FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   FlowVolumes.Rendering.TestFlowVolumeMapperMemory
   FlowVolumes.Rendering.TestFlowVolumeMapperStability)
