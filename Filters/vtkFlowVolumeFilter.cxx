@@ -894,12 +894,15 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
   {
     // Counts and bounds of the whole field, and the field that samples it
     // across the ranks.
-    double counts[2] = { static_cast<double>(ctx.Info.Vectors),
-      static_cast<double>(ctx.Info.NonFiniteVectors) };
-    double all[2] = { 0, 0 };
-    ctrl->AllReduce(counts, all, 2, vtkCommunicator::SUM_OP);
+    double counts[4] = { static_cast<double>(ctx.Info.Vectors),
+      static_cast<double>(ctx.Info.NonFiniteVectors), static_cast<double>(ctx.Info.FlatBlocks),
+      static_cast<double>(ctx.Info.DisagreeingBlockPairs) };
+    double all[4] = { 0, 0, 0, 0 };
+    ctrl->AllReduce(counts, all, 4, vtkCommunicator::SUM_OP);
     ctx.Info.Vectors = static_cast<vtkIdType>(all[0]);
     ctx.Info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
+    ctx.Info.FlatBlocks = static_cast<long long>(all[2]);
+    ctx.Info.DisagreeingBlockPairs = static_cast<long long>(all[3]);
     // A rank without a piece adds an empty box.
     double b[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
     if (ctx.Field)
@@ -953,10 +956,31 @@ void vtkFlowVolumeFilter::WarnAboutInput(
     cache.WarnedTimes = nTimes;
     cache.WarnedInput = input;
   }
-  // Blanked (hidden) cells and points: their vectors are used as they are.
-  if (const vtkIdType hidden = CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL))
+  // Blocks of a composite: skipped (no thickness) or overlapping with
+  // different vectors.
+  const fv::DataSetFieldInfo& info = ctx.Info;
+  if (info.FlatBlocks > 0 && ctx.Speak)
   {
-    vtkWarningMacro(<< hidden << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
+    vtkWarningMacro(<< info.FlatBlocks << " blocks of the input have no thickness and are not "
+                                          "used as a field"
+                    << (info.FlatReason.empty() ? std::string() : " (" + info.FlatReason + ")")
+                    << ".");
+  }
+  if (info.DisagreeingBlockPairs > 0 && ctx.Speak)
+  {
+    vtkWarningMacro(<< info.DisagreeingBlockPairs
+                    << " pairs of overlapping blocks of the input have different vectors where "
+                       "they overlap; there a point is answered by the first block in order.");
+  }
+  // Blanked (hidden) cells and points. In a composite (AMR above all) a
+  // blanked cell does not answer where another block holds the point: no
+  // warning. Elsewhere their vectors are used as they are.
+  const bool composite = vtkCompositeDataSet::SafeDownCast(input) != nullptr;
+  const vtkIdType hiddenCells =
+    composite ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
+  if (hiddenCells > 0)
+  {
+    vtkWarningMacro(<< hiddenCells << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
                              "the flow volume does not skip them: their vectors are interpolated "
                              "like any other. Remove them first (for example with Extract Ghost "
                              "Cells / Threshold) if their vectors are not valid.");
