@@ -61,7 +61,19 @@
  * serial output) with the counts of the whole run, and this rank's traffic:
  * "CollectiveExchanges", "CollectiveReductions", "CollectivePoints",
  * "CollectiveFirstTry", "LocalSamples" and "CollectiveBytes". Rank 0 outputs
- * the seed and says the warnings.
+ * the seed and says the warnings. A seed source whose pieces differ between
+ * the ranks (distributed upstream, or held by some ranks only) is gathered
+ * into the whole seed on every rank first. Every error, wherever it arises
+ * (a parameter, one rank's piece of the field or of the seed, the run), is
+ * agreed on by all ranks before any returns: every rank reports the same
+ * error ("rank k: ..." when it arose on some ranks only) and outputs
+ * nothing. A rank whose piece has points but no cells takes part without a
+ * piece.
+ *
+ * Bad input never crashes or hangs: NaN in any floating property is refused
+ * with a message naming it; running out of memory in any step is an error;
+ * progress is reported, and abort honoured, several times per layer (the
+ * vertices advance in rounds of bounded work).
  *
  * @sa vtkAnalyticFlowSource vtkStreamTracer vtkStreamSurface
  */
