@@ -68,7 +68,7 @@ if (FLOWVOLUMES_PVPYTHON)
     flowvolumes_add_python_test(FlowVolumes.Python.MPI.BadInput "FlowVolumes;Python;ParaView;MPI"
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIBadInput.py" "${FLOWVOLUMES_PVBATCH}"
       "${FLOWVOLUMES_MPIRUN}" "${flowvolumes_python_dir}"
-      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-bad-input")
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-bad-input" "$<TARGET_FILE:FlowVolumes>")
     # The parallel benchmark, tornado on 1 and 2 ranks: keeps the script working.
     flowvolumes_add_python_test(FlowVolumes.Benchmark.MPIQuick "FlowVolumes;Benchmark;MPI"
       "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mpi.py" --plugin "$<TARGET_FILE:FlowVolumes>"

@@ -11,7 +11,14 @@ Checks:
   reference run (the field distributed, the whole seed on every rank), with
   no error.
 
-    python3 TestMPIBadInput.py <pvbatch> <mpirun> <python dir> <temporary dir>
+Also the exact pipeline of the report: a seed from Sphere ->
+RedistributeDataSet -> ExtractSurface (every rank holds a different part,
+with the same counts) through ParaView's proxies on 2 ranks
+(MPIDistributedSeed.py): the seed used must be the serial one (points and
+triangles) and the flow volume built (its vertex order follows the gathered
+seed, so its refinement may differ from serial by a few tets: within 1%).
+
+    python3 TestMPIBadInput.py <pvbatch> <mpirun> <python dir> <temporary dir> <FlowVolumes.so>
 """
 import json
 import os
@@ -19,7 +26,7 @@ import re
 import subprocess
 import sys
 
-pvbatch, mpirun, pydir, tmp = sys.argv[1:5]
+pvbatch, mpirun, pydir, tmp, plugin = sys.argv[1:6]
 os.makedirs(tmp, exist_ok=True)
 for f in os.listdir(tmp):
     if f.endswith(".json"):
@@ -86,6 +93,29 @@ for case, expect in CASES.items():
         if expect not in errs[0] or any(p["cells"] or p["points"] for p in per_rank):
             failures.append("%s: expected an error with '%s' and an empty output, got %d cells: '%s'"
                             % (case, expect, cells, errs[0]))
+
+# The report's pipeline through ParaView's proxies, serial and on 2 ranks.
+seed_script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MPIDistributedSeed.py")
+found = {}
+for ranks in (1, 2):
+    prefix = [] if ranks == 1 else cmd[:5]
+    try:
+        p = subprocess.run(prefix + [pvbatch, seed_script, plugin], timeout=LIMIT,
+                           capture_output=True, text=True)
+    except subprocess.TimeoutExpired:
+        failures.append("distributed seed pipeline: %d ranks did not end within %d s" % (ranks, LIMIT))
+        continue
+    lines = [l for l in p.stdout.splitlines() if l.startswith("RESULT")]
+    if p.returncode != 0 or not lines:
+        failures.append("distributed seed pipeline on %d ranks: rc %d, %s" % (ranks, p.returncode,
+                                                                               p.stdout[-1500:]))
+        continue
+    found[ranks] = [int(v) for v in lines[-1].split()[1:]]
+    print("pipeline, %d rank(s): %d tets, seed %d points, %d triangles" % ((ranks,) + tuple(found[ranks])))
+if len(found) == 2:
+    (c1, p1, t1), (c2, p2, t2) = found[1], found[2]
+    if (p1, t1) != (p2, t2) or c2 == 0 or abs(c2 - c1) > 0.01 * c1:
+        failures.append("distributed seed pipeline: serial %s, 2 ranks %s" % (found[1], found[2]))
 
 if failures:
     for f in failures:
