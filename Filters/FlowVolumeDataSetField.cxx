@@ -5,6 +5,7 @@
 
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCell.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkCompositeDataIterator.h>
@@ -16,7 +17,9 @@
 #include <vtkFieldData.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
@@ -25,14 +28,17 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRectilinearGrid.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkStructuredGrid.h>
 #include <vtkUniformGridAMRDataIterator.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -1025,6 +1031,582 @@ private:
 };
 
 //------------------------------------------------------------------------------
+// Connectivity checks. VTK trusts a dataset's cells: a point id out of range,
+// a point count that does not fit the cell's type or a malformed polyhedron
+// would be read out of bounds by the locator and the cells. One pass, when
+// the field is built, refuses them (the first bad cell, named).
+
+/// The VTKCellType name of type (vtkCellTypes::GetClassNameFromTypeId of
+/// VTK 9.2 is off by one from VTK_LAGRANGE_QUADRILATERAL on).
+const char* TypeName(int type)
+{
+  static const std::pair<int, const char*> names[] = { { VTK_EMPTY_CELL, "VTK_EMPTY_CELL" },
+    { VTK_VERTEX, "VTK_VERTEX" }, { VTK_POLY_VERTEX, "VTK_POLY_VERTEX" }, { VTK_LINE, "VTK_LINE" },
+    { VTK_POLY_LINE, "VTK_POLY_LINE" }, { VTK_TRIANGLE, "VTK_TRIANGLE" },
+    { VTK_TRIANGLE_STRIP, "VTK_TRIANGLE_STRIP" }, { VTK_POLYGON, "VTK_POLYGON" },
+    { VTK_PIXEL, "VTK_PIXEL" }, { VTK_QUAD, "VTK_QUAD" }, { VTK_TETRA, "VTK_TETRA" },
+    { VTK_VOXEL, "VTK_VOXEL" }, { VTK_HEXAHEDRON, "VTK_HEXAHEDRON" }, { VTK_WEDGE, "VTK_WEDGE" },
+    { VTK_PYRAMID, "VTK_PYRAMID" }, { VTK_PENTAGONAL_PRISM, "VTK_PENTAGONAL_PRISM" },
+    { VTK_HEXAGONAL_PRISM, "VTK_HEXAGONAL_PRISM" }, { VTK_QUADRATIC_EDGE, "VTK_QUADRATIC_EDGE" },
+    { VTK_QUADRATIC_TRIANGLE, "VTK_QUADRATIC_TRIANGLE" }, { VTK_QUADRATIC_QUAD, "VTK_QUADRATIC_QUAD" },
+    { VTK_QUADRATIC_POLYGON, "VTK_QUADRATIC_POLYGON" }, { VTK_QUADRATIC_TETRA, "VTK_QUADRATIC_TETRA" },
+    { VTK_QUADRATIC_HEXAHEDRON, "VTK_QUADRATIC_HEXAHEDRON" },
+    { VTK_QUADRATIC_WEDGE, "VTK_QUADRATIC_WEDGE" }, { VTK_QUADRATIC_PYRAMID, "VTK_QUADRATIC_PYRAMID" },
+    { VTK_BIQUADRATIC_QUAD, "VTK_BIQUADRATIC_QUAD" },
+    { VTK_TRIQUADRATIC_HEXAHEDRON, "VTK_TRIQUADRATIC_HEXAHEDRON" },
+    { VTK_TRIQUADRATIC_PYRAMID, "VTK_TRIQUADRATIC_PYRAMID" },
+    { VTK_QUADRATIC_LINEAR_QUAD, "VTK_QUADRATIC_LINEAR_QUAD" },
+    { VTK_QUADRATIC_LINEAR_WEDGE, "VTK_QUADRATIC_LINEAR_WEDGE" },
+    { VTK_BIQUADRATIC_QUADRATIC_WEDGE, "VTK_BIQUADRATIC_QUADRATIC_WEDGE" },
+    { VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, "VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON" },
+    { VTK_BIQUADRATIC_TRIANGLE, "VTK_BIQUADRATIC_TRIANGLE" }, { VTK_CUBIC_LINE, "VTK_CUBIC_LINE" },
+    { VTK_CONVEX_POINT_SET, "VTK_CONVEX_POINT_SET" }, { VTK_POLYHEDRON, "VTK_POLYHEDRON" },
+    { VTK_LAGRANGE_CURVE, "VTK_LAGRANGE_CURVE" }, { VTK_LAGRANGE_TRIANGLE, "VTK_LAGRANGE_TRIANGLE" },
+    { VTK_LAGRANGE_QUADRILATERAL, "VTK_LAGRANGE_QUADRILATERAL" },
+    { VTK_LAGRANGE_TETRAHEDRON, "VTK_LAGRANGE_TETRAHEDRON" },
+    { VTK_LAGRANGE_HEXAHEDRON, "VTK_LAGRANGE_HEXAHEDRON" }, { VTK_LAGRANGE_WEDGE, "VTK_LAGRANGE_WEDGE" },
+    { VTK_LAGRANGE_PYRAMID, "VTK_LAGRANGE_PYRAMID" }, { VTK_BEZIER_CURVE, "VTK_BEZIER_CURVE" },
+    { VTK_BEZIER_TRIANGLE, "VTK_BEZIER_TRIANGLE" },
+    { VTK_BEZIER_QUADRILATERAL, "VTK_BEZIER_QUADRILATERAL" },
+    { VTK_BEZIER_TETRAHEDRON, "VTK_BEZIER_TETRAHEDRON" },
+    { VTK_BEZIER_HEXAHEDRON, "VTK_BEZIER_HEXAHEDRON" }, { VTK_BEZIER_WEDGE, "VTK_BEZIER_WEDGE" },
+    { VTK_BEZIER_PYRAMID, "VTK_BEZIER_PYRAMID" } };
+  for (const auto& n : names)
+  {
+    if (n.first == type)
+    {
+      return n.second;
+    }
+  }
+  if (type >= VTK_PARAMETRIC_CURVE && type <= VTK_PARAMETRIC_HEX_REGION)
+  {
+    return "a parametric cell";
+  }
+  if (type >= VTK_HIGHER_ORDER_EDGE && type <= VTK_HIGHER_ORDER_HEXAHEDRON)
+  {
+    return "a generic higher-order cell";
+  }
+  return "unknown";
+}
+
+std::string CellName(vtkIdType c, int type)
+{
+  return "cell " + std::to_string(c) + " (type " + std::to_string(type) + ", " + TypeName(type) + ")";
+}
+
+/// The point count of a fixed-size cell type; 0: variable; -1: a type the
+/// field cannot sample (empty, parametric, generic higher order, unknown).
+vtkIdType FixedCount(int type)
+{
+  switch (type)
+  {
+    case VTK_VERTEX:
+      return 1;
+    case VTK_LINE:
+      return 2;
+    case VTK_TRIANGLE:
+    case VTK_QUADRATIC_EDGE:
+      return 3;
+    case VTK_PIXEL:
+    case VTK_QUAD:
+    case VTK_TETRA:
+    case VTK_CUBIC_LINE:
+      return 4;
+    case VTK_PYRAMID:
+      return 5;
+    case VTK_WEDGE:
+    case VTK_QUADRATIC_TRIANGLE:
+    case VTK_QUADRATIC_LINEAR_QUAD:
+      return 6;
+    case VTK_BIQUADRATIC_TRIANGLE:
+      return 7;
+    case VTK_VOXEL:
+    case VTK_HEXAHEDRON:
+    case VTK_QUADRATIC_QUAD:
+      return 8;
+    case VTK_BIQUADRATIC_QUAD:
+      return 9;
+    case VTK_PENTAGONAL_PRISM:
+    case VTK_QUADRATIC_TETRA:
+      return 10;
+    case VTK_HEXAGONAL_PRISM:
+    case VTK_QUADRATIC_LINEAR_WEDGE:
+      return 12;
+    case VTK_QUADRATIC_PYRAMID:
+      return 13;
+    case VTK_QUADRATIC_WEDGE:
+      return 15;
+    case VTK_BIQUADRATIC_QUADRATIC_WEDGE:
+      return 18;
+    case VTK_TRIQUADRATIC_PYRAMID:
+      return 19;
+    case VTK_QUADRATIC_HEXAHEDRON:
+      return 20;
+    case VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON:
+      return 24;
+    case VTK_TRIQUADRATIC_HEXAHEDRON:
+      return 27;
+    case VTK_POLY_VERTEX:
+    case VTK_POLY_LINE:
+    case VTK_TRIANGLE_STRIP:
+    case VTK_POLYGON:
+    case VTK_QUADRATIC_POLYGON:
+    case VTK_CONVEX_POINT_SET:
+    case VTK_POLYHEDRON:
+    case VTK_LAGRANGE_CURVE:
+    case VTK_LAGRANGE_TRIANGLE:
+    case VTK_LAGRANGE_QUADRILATERAL:
+    case VTK_LAGRANGE_TETRAHEDRON:
+    case VTK_LAGRANGE_HEXAHEDRON:
+    case VTK_LAGRANGE_WEDGE:
+    case VTK_BEZIER_CURVE:
+    case VTK_BEZIER_TRIANGLE:
+    case VTK_BEZIER_QUADRILATERAL:
+    case VTK_BEZIER_TETRAHEDRON:
+    case VTK_BEZIER_HEXAHEDRON:
+    case VTK_BEZIER_WEDGE:
+      return 0;
+    default:
+      return -1; // VTK_EMPTY_CELL, parametric, VTK_HIGHER_ORDER_*, pyramids of order n, unknown
+  }
+}
+
+/// Least point count of a variable-size type.
+vtkIdType LeastCount(int type)
+{
+  switch (type)
+  {
+    case VTK_POLY_VERTEX:
+      return 1;
+    case VTK_POLY_LINE:
+    case VTK_LAGRANGE_CURVE:
+    case VTK_BEZIER_CURVE:
+      return 2;
+    case VTK_TRIANGLE_STRIP:
+    case VTK_POLYGON:
+    case VTK_LAGRANGE_TRIANGLE:
+    case VTK_BEZIER_TRIANGLE:
+      return 3;
+    case VTK_QUADRATIC_POLYGON:
+      return 6;
+    default: // convex point set, polyhedron, the quadrilaterals and 3D cells of order n
+      return 4;
+  }
+}
+
+/// Some order p >= 1 with f(p) == n (f increasing).
+template <typename F>
+bool SomeOrder(vtkIdType n, F f)
+{
+  for (vtkIdType p = 1;; ++p)
+  {
+    const vtkIdType m = f(p);
+    if (m >= n)
+    {
+      return m == n;
+    }
+  }
+}
+
+/// The point count of a Lagrange or Bezier cell of type with the degrees
+/// deg (nullptr: uniform order, from n as VTK infers it): n fits.
+bool HigherOrderFits(int type, vtkIdType n, const double* deg)
+{
+  switch (type)
+  {
+    case VTK_LAGRANGE_TRIANGLE:
+    case VTK_BEZIER_TRIANGLE:
+      return n == 7 || SomeOrder(n, [](vtkIdType p) { return (p + 1) * (p + 2) / 2; });
+    case VTK_LAGRANGE_TETRAHEDRON:
+    case VTK_BEZIER_TETRAHEDRON:
+      return n == 15 || SomeOrder(n, [](vtkIdType p) { return (p + 1) * (p + 2) * (p + 3) / 6; });
+    case VTK_LAGRANGE_QUADRILATERAL:
+    case VTK_BEZIER_QUADRILATERAL:
+      return deg ? (deg[0] + 1) * (deg[1] + 1) == static_cast<double>(n)
+                 : SomeOrder(n, [](vtkIdType p) { return (p + 1) * (p + 1); });
+    case VTK_LAGRANGE_HEXAHEDRON:
+    case VTK_BEZIER_HEXAHEDRON:
+      return deg ? (deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1) == static_cast<double>(n)
+                 : SomeOrder(n, [](vtkIdType p) { return (p + 1) * (p + 1) * (p + 1); });
+    case VTK_LAGRANGE_WEDGE:
+    case VTK_BEZIER_WEDGE:
+      if (deg)
+      {
+        return deg[0] == deg[1] &&
+          (n == 21 ? deg[0] == 2 && deg[2] == 2
+                   : (deg[0] + 1) * (deg[0] + 2) / 2 * (deg[2] + 1) == static_cast<double>(n));
+      }
+      return n == 21 || SomeOrder(n, [](vtkIdType p) { return (p + 1) * (p + 1) * (p + 2) / 2; });
+    default:
+      return true; // curves: any n >= 2
+  }
+}
+
+/// Lagrange and Bezier quadrilaterals, hexahedra and wedges read their
+/// orders from the cell data's HigherOrderDegrees when it is set.
+bool TakesDegrees(int type)
+{
+  return type == VTK_LAGRANGE_QUADRILATERAL || type == VTK_LAGRANGE_HEXAHEDRON ||
+    type == VTK_LAGRANGE_WEDGE || type == VTK_BEZIER_QUADRILATERAL ||
+    type == VTK_BEZIER_HEXAHEDRON || type == VTK_BEZIER_WEDGE;
+}
+
+bool IsBezier(int type)
+{
+  return type >= VTK_BEZIER_CURVE && type <= VTK_BEZIER_WEDGE;
+}
+
+/// What a cell's type needs of its point count and of the attribute arrays
+/// its cells read: the HigherOrderDegrees (cell data; 3 components, one
+/// tuple per cell, whole degrees >= 1) and RationalWeights (point data; 1
+/// component, one tuple per point) that VTK reads without a check.
+struct TypeRules
+{
+  vtkDataArray* Degrees = nullptr;
+  std::string DegreesProblem; // non-empty: Degrees cannot be read
+  vtkIdType NumberOfPoints = 0;
+  std::string WeightsProblem; // non-empty: RationalWeights cannot be read
+
+  void Init(vtkDataSet* ds)
+  {
+    const vtkIdType cells = ds->GetNumberOfCells();
+    this->NumberOfPoints = ds->GetNumberOfPoints();
+    this->Degrees = ds->GetCellData()->GetHigherOrderDegrees();
+    if (this->Degrees &&
+      (this->Degrees->GetNumberOfComponents() != 3 || this->Degrees->GetNumberOfTuples() < cells))
+    {
+      this->DegreesProblem = "the cell data's HigherOrderDegrees array has " +
+        std::to_string(this->Degrees->GetNumberOfComponents()) + " components and " +
+        std::to_string(this->Degrees->GetNumberOfTuples()) + " tuples for " +
+        std::to_string(cells) + " cells (3 components, a tuple per cell are needed)";
+    }
+    vtkDataArray* w = ds->GetPointData()->GetRationalWeights();
+    if (w && (w->GetNumberOfComponents() != 1 || w->GetNumberOfTuples() < this->NumberOfPoints))
+    {
+      this->WeightsProblem = "the point data's RationalWeights array has " +
+        std::to_string(w->GetNumberOfComponents()) + " components and " +
+        std::to_string(w->GetNumberOfTuples()) + " tuples for " +
+        std::to_string(this->NumberOfPoints) + " points (1 component, a tuple per point are needed)";
+    }
+  }
+
+  /// A cell c of type with n points can be sampled; else why (when asked).
+  bool Fits(vtkIdType c, int type, vtkIdType n, std::string* why) const
+  {
+    const vtkIdType fixed = FixedCount(type);
+    if (fixed < 0)
+    {
+      return Say(why, type == VTK_EMPTY_CELL ? "is an empty cell, which cannot be sampled"
+                                             : "has a type the field cannot sample");
+    }
+    if (fixed > 0)
+    {
+      return n == fixed ||
+        Say(why, "has " + std::to_string(n) + " points; its type needs " + std::to_string(fixed));
+    }
+    if (n < LeastCount(type))
+    {
+      return Say(why, "has " + std::to_string(n) + " points; its type needs at least " +
+          std::to_string(LeastCount(type)));
+    }
+    if (type == VTK_QUADRATIC_POLYGON && n % 2 != 0)
+    {
+      return Say(why, "has " + std::to_string(n) + " points; a quadratic polygon needs an even count");
+    }
+    if (IsBezier(type) && !this->WeightsProblem.empty())
+    {
+      return Say(why, "is a Bezier cell and " + this->WeightsProblem);
+    }
+    double deg[3];
+    const bool degrees = this->Degrees && TakesDegrees(type);
+    if (degrees)
+    {
+      if (!this->DegreesProblem.empty())
+      {
+        return Say(why, "reads its orders from HigherOrderDegrees and " + this->DegreesProblem);
+      }
+      this->Degrees->GetTuple(c, deg);
+      for (double d : deg)
+      {
+        if (!(d >= 1.0 && d <= static_cast<double>(n) && d == std::floor(d)))
+        {
+          return Say(why, "has HigherOrderDegrees (" + std::to_string(deg[0]) + ", " +
+              std::to_string(deg[1]) + ", " + std::to_string(deg[2]) +
+              "); the degrees must be whole numbers from 1");
+        }
+      }
+    }
+    return HigherOrderFits(type, n, degrees ? deg : nullptr) ||
+      Say(why, "has " + std::to_string(n) + " points, a count no order of its type has" +
+          (degrees ? " with its HigherOrderDegrees" : ""));
+  }
+
+  static bool Say(std::string* why, const std::string& text)
+  {
+    if (why)
+    {
+      *why = text;
+    }
+    return false;
+  }
+};
+
+/// The offsets and connectivity of a vtkCellArray, read in place.
+template <typename T>
+struct CellSpan
+{
+  const T* Offsets = nullptr;
+  const T* Conn = nullptr;
+  vtkIdType Size = 0; // connectivity length
+};
+
+/// Cell c of span (numbered first + c in the dataset) is well formed: its
+/// offsets within the connectivity, its ids in [0, points), its type's
+/// rules (type < 0: any count >= least).
+template <typename T>
+bool CellOk(const CellSpan<T>& s, vtkIdType c, vtkIdType first, int type, vtkIdType least,
+  const TypeRules& rules, std::string* why)
+{
+  const vtkIdType b = static_cast<vtkIdType>(s.Offsets[c]);
+  const vtkIdType e = static_cast<vtkIdType>(s.Offsets[c + 1]);
+  if (!(b >= 0 && b <= e && e <= s.Size))
+  {
+    return TypeRules::Say(why, "has offsets [" + std::to_string(b) + ", " + std::to_string(e) +
+        ") outside the connectivity of " + std::to_string(s.Size) + " ids");
+  }
+  const vtkIdType np = rules.NumberOfPoints;
+  for (vtkIdType k = b; k < e; ++k)
+  {
+    const vtkIdType id = static_cast<vtkIdType>(s.Conn[k]);
+    if (id < 0 || id >= np)
+    {
+      return TypeRules::Say(why, "has point id " + std::to_string(id) + ", out of range [0, " +
+          std::to_string(np) + ")");
+    }
+  }
+  if (type < 0)
+  {
+    return e - b >= least ||
+      TypeRules::Say(why, "has " + std::to_string(e - b) + " points; it needs at least " +
+          std::to_string(least));
+  }
+  return rules.Fits(first + c, type, e - b, why);
+}
+
+/// The first bad cell of cells (numbered from first), with its types
+/// (nullptr: every cell is of type -1 and needs least points), in parallel;
+/// -1 when none.
+template <typename T>
+vtkIdType FirstBadCell(const CellSpan<T>& s, vtkIdType n, vtkIdType first,
+  const unsigned char* types, vtkIdType least, const TypeRules& rules)
+{
+  std::atomic<vtkIdType> bad(n);
+  vtkSMPTools::For(0, n, 4096, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end && c < bad.load(std::memory_order_relaxed); ++c)
+    {
+      const int type = types ? types[first + c] : -1;
+      if (!CellOk(s, c, first, type, least, rules, nullptr))
+      {
+        vtkIdType seen = bad.load();
+        while (c < seen && !bad.compare_exchange_weak(seen, c))
+        {
+        }
+        return;
+      }
+    }
+  });
+  return bad.load() < n ? bad.load() : -1;
+}
+
+/// The cells of ca (numbered from first) are well formed; else why.
+bool CheckCellArray(vtkCellArray* ca, vtkIdType first, const unsigned char* types,
+  vtkIdType least, const char* what, const TypeRules& rules, std::string& why)
+{
+  const vtkIdType n = ca ? ca->GetNumberOfCells() : 0;
+  if (n == 0)
+  {
+    return true;
+  }
+  auto check = [&](auto span) {
+    const vtkIdType c = FirstBadCell(span, n, first, types, least, rules);
+    if (c < 0)
+    {
+      return true;
+    }
+    std::string cause;
+    CellOk(span, c, first, types ? types[first + c] : -1, least, rules, &cause);
+    why = types ? CellName(first + c, types[first + c]) + " " + cause
+                : "cell " + std::to_string(first + c) + " (" + what + ") " + cause;
+    return false;
+  };
+  if (ca->IsStorage64Bit())
+  {
+    CellSpan<vtkTypeInt64> s{ ca->GetOffsetsArray64()->GetPointer(0),
+      ca->GetConnectivityArray64()->GetPointer(0),
+      ca->GetConnectivityArray64()->GetNumberOfValues() };
+    return check(s);
+  }
+  CellSpan<vtkTypeInt32> s{ ca->GetOffsetsArray32()->GetPointer(0),
+    ca->GetConnectivityArray32()->GetPointer(0),
+    ca->GetConnectivityArray32()->GetNumberOfValues() };
+  return check(s);
+}
+
+/// The face stream of polyhedron c: at least 4 faces of at least 3 ids,
+/// within the faces array, every id one of the cell's points.
+bool PolyhedronOk(vtkUnstructuredGrid* ug, vtkIdType c, vtkIdList* ids, std::string& why)
+{
+  vtkIdTypeArray* faces = ug->GetFaces();
+  vtkIdTypeArray* locs = ug->GetFaceLocations();
+  const vtkIdType size = faces ? faces->GetNumberOfValues() : 0;
+  const vtkIdType loc = locs && c < locs->GetNumberOfValues() ? locs->GetValue(c) : -1;
+  if (loc < 0 || loc >= size)
+  {
+    why = "has no face stream (a polyhedron needs its faces)";
+    return false;
+  }
+  const vtkIdType* f = faces->GetPointer(0);
+  const vtkIdType nf = f[loc];
+  if (nf < 4)
+  {
+    why = "has " + std::to_string(nf) + " faces; a polyhedron needs at least 4";
+    return false;
+  }
+  ug->GetCellPoints(c, ids);
+  std::vector<vtkIdType> own(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+  std::sort(own.begin(), own.end());
+  vtkIdType p = loc + 1;
+  for (vtkIdType k = 0; k < nf; ++k)
+  {
+    const vtkIdType m = p < size ? f[p] : -1;
+    if (m < 3 || m > size - p - 1)
+    {
+      why = "has face " + std::to_string(k) + " of " +
+        (m < 0 ? std::string("no size") : std::to_string(m) + " ids") +
+        (m >= 0 && m < 3 ? " (3 are needed)" : " past the end of the faces array");
+      return false;
+    }
+    for (vtkIdType j = p + 1; j <= p + m; ++j)
+    {
+      if (!std::binary_search(own.begin(), own.end(), f[j]))
+      {
+        why = "has face " + std::to_string(k) + " with point id " + std::to_string(f[j]) +
+          ", not one of the cell's points";
+        return false;
+      }
+    }
+    p += m + 1;
+  }
+  return true;
+}
+
+bool CheckUnstructured(vtkUnstructuredGrid* ug, const TypeRules& rules, std::string& why)
+{
+  const vtkIdType n = ug->GetNumberOfCells();
+  vtkUnsignedCharArray* types = ug->GetCellTypesArray();
+  if (!types || types->GetNumberOfValues() < n)
+  {
+    why = "the unstructured grid has " + std::to_string(types ? types->GetNumberOfValues() : 0) +
+      " cell types for " + std::to_string(n) + " cells";
+    return false;
+  }
+  if (!CheckCellArray(ug->GetCells(), 0, types->GetPointer(0), 0, "", rules, why))
+  {
+    return false;
+  }
+  vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+  bool polyhedra = false;
+  for (vtkIdType k = 0; distinct && k < distinct->GetNumberOfValues(); ++k)
+  {
+    polyhedra = polyhedra || distinct->GetValue(k) == VTK_POLYHEDRON;
+  }
+  if (polyhedra)
+  {
+    vtkNew<vtkIdList> ids;
+    const unsigned char* t = types->GetPointer(0);
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      std::string cause;
+      if (t[c] == VTK_POLYHEDRON && !PolyhedronOk(ug, c, ids, cause))
+      {
+        why = CellName(c, VTK_POLYHEDRON) + " " + cause;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool CheckPolyData(vtkPolyData* pd, const TypeRules& rules, std::string& why)
+{
+  struct Part
+  {
+    vtkCellArray* Cells;
+    vtkIdType Least;
+    const char* What;
+  };
+  const Part parts[4] = { { pd->GetVerts(), 1, "a vertex" }, { pd->GetLines(), 2, "a line" },
+    { pd->GetPolys(), 3, "a polygon" }, { pd->GetStrips(), 3, "a triangle strip" } };
+  vtkIdType first = 0;
+  for (const Part& p : parts)
+  {
+    if (!CheckCellArray(p.Cells, first, nullptr, p.Least, p.What, rules, why))
+    {
+      return false;
+    }
+    first += p.Cells ? p.Cells->GetNumberOfCells() : 0;
+  }
+  return true;
+}
+
+/// Any other point set (mapped grids): serially, through the generic API.
+bool CheckOtherCells(vtkDataSet* ds, const TypeRules& rules, std::string& why)
+{
+  vtkNew<vtkIdList> ids;
+  const vtkIdType np = ds->GetNumberOfPoints();
+  for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
+  {
+    const int type = ds->GetCellType(c);
+    ds->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      if (ids->GetId(k) < 0 || ids->GetId(k) >= np)
+      {
+        why = CellName(c, type) + " has point id " + std::to_string(ids->GetId(k)) +
+          ", out of range [0, " + std::to_string(np) + ")";
+        return false;
+      }
+    }
+    std::string cause;
+    if (!rules.Fits(c, type, ids->GetNumberOfIds(), &cause))
+    {
+      why = CellName(c, type) + " " + cause;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A structured grid has one point per node of its dimensions.
+bool CheckStructuredPoints(vtkStructuredGrid* sg, std::string& why)
+{
+  int dims[3];
+  sg->GetDimensions(dims);
+  const long long nodes = static_cast<long long>(std::max(dims[0], 0)) * std::max(dims[1], 0) *
+    std::max(dims[2], 0);
+  const long long have = sg->GetPoints() ? sg->GetPoints()->GetNumberOfPoints() : -1;
+  if (nodes > 0 && have != nodes)
+  {
+    why = "structured grid of dimensions " + std::to_string(dims[0]) + " x " +
+      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " has " +
+      (have < 0 ? std::string("no points array") : std::to_string(have) + " points") +
+      " for " + std::to_string(nodes) + " nodes";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 // Geometry checks: a flow volume needs a 3D field.
 
 const char* AxisName(int r)
@@ -1278,15 +1860,28 @@ std::unique_ptr<Leaf> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
 }
 
 /// The field of one leaf; nullptr with error empty: skipped (no points or
-/// cells; flat, in a composite: counted in info.FlatBlocks).
+/// cells; flat, in a composite: counted in info.FlatBlocks). where names
+/// the leaf in errors about its cells.
 std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error, bool inComposite)
+  DataSetFieldInfo& info, std::string& error, bool inComposite, const std::string& where)
 {
+  std::string why;
+  auto* sg = vtkStructuredGrid::SafeDownCast(ds);
+  if (sg && !CheckStructuredPoints(sg, why))
+  {
+    error = where + why;
+    return nullptr;
+  }
   if (ds->GetNumberOfPoints() == 0 || ds->GetNumberOfCells() == 0)
   {
     return nullptr; // nothing to sample: skipped
   }
-  std::string why;
+  // Before anything reads the cells (bounds of a polydata, the locator).
+  if (!CheckFieldCells(ds, why))
+  {
+    error = where + why;
+    return nullptr;
+  }
   bool flat = false;
   if (!CheckGeometry(ds, why, flat))
   {
@@ -1359,6 +1954,7 @@ std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySe
   it.TakeReference(cd->NewIterator());
   auto* amr = vtkUniformGridAMRDataIterator::SafeDownCast(it);
   int index = 0;
+  int leaf = 0; // datasets in traversal order, for messages
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
@@ -1366,7 +1962,13 @@ std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySe
     {
       continue;
     }
-    auto f = MakeLeaf(ds, select, info, error, true);
+    std::string where = "field block " + std::to_string(leaf);
+    if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+    {
+      where += std::string(" '") + it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) + "'";
+    }
+    ++leaf;
+    auto f = MakeLeaf(ds, select, info, error, true, where + ": ");
     if (!error.empty())
     {
       return nullptr;
@@ -1399,6 +2001,29 @@ std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySe
 }
 
 } // namespace
+
+bool CheckFieldCells(vtkDataSet* ds, std::string& why)
+{
+  if (!ds || vtkImageData::SafeDownCast(ds) || vtkRectilinearGrid::SafeDownCast(ds))
+  {
+    return true; // implicit cells
+  }
+  if (auto* sg = vtkStructuredGrid::SafeDownCast(ds))
+  {
+    return CheckStructuredPoints(sg, why);
+  }
+  TypeRules rules;
+  rules.Init(ds);
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(ds))
+  {
+    return CheckUnstructured(ug, rules, why);
+  }
+  if (auto* pd = vtkPolyData::SafeDownCast(ds))
+  {
+    return CheckPolyData(pd, rules, why);
+  }
+  return CheckOtherCells(ds, rules, why);
+}
 
 bool ReadAnalyticMarker(vtkImageData* image, double params[16], std::string& error)
 {
@@ -1460,7 +2085,7 @@ std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelecto
   error.clear();
   if (auto* ds = vtkDataSet::SafeDownCast(input))
   {
-    auto f = MakeLeaf(ds, select, info, error, false);
+    auto f = MakeLeaf(ds, select, info, error, false, "the field's ");
     if (!f && error.empty())
     {
       error = "the field is empty (no points or no cells)";

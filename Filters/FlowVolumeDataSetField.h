@@ -60,7 +60,9 @@ struct DataSetFieldInfo
 };
 
 /// Build the field of input (a vtkDataSet or vtkCompositeDataSet). On error
-/// returns nullptr and says why in error. A flow volume needs a 3D field: a
+/// returns nullptr and says why in error. Every leaf's cells are validated
+/// first (CheckFieldCells): a malformed cell is an error naming the block
+/// (in a composite), the cell, its type and the cause. A flow volume needs a 3D field: a
 /// dataset without thickness (an image or rectilinear grid of one point, or
 /// zero extent, along an axis, a singular direction matrix, points in one
 /// plane, only 0D/1D/2D cells) is an error; in a composite such blocks are
@@ -74,6 +76,26 @@ struct DataSetFieldInfo
 /// independent of the hint and the thread.
 FLOWVOLUMESFILTERS_EXPORT std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelector& select,
   DataSetFieldInfo& info, std::string& error);
+
+/// One pass over the cells of ds (in parallel, vtkSMPTools): true when VTK
+/// can read and sample every cell; else false and why, naming the first bad
+/// cell, its type and the cause. Refused: a point id out of range; offsets
+/// outside the connectivity; a point count that does not fit the cell's
+/// type (exact for fixed-size types; a count some order has for Lagrange
+/// and Bezier cells: (p+1)(p+2)/2 or 7 for triangles, (p+1)^2 for
+/// quadrilaterals, (p+1)(p+2)(p+3)/6 or 15 for tetrahedra, (p+1)^3 for
+/// hexahedra, (p+1)^2(p+2)/2 or 21 for wedges, or that of the cell data's
+/// HigherOrderDegrees where set); a HigherOrderDegrees or RationalWeights
+/// array too short, or with other than 3 resp. 1 components, where such
+/// cells read it; a polyhedron whose face stream is missing, has fewer than
+/// 4 faces, a face of fewer than 3 ids, runs past the faces array or names
+/// a point not of the cell; fewer ids than a polydata vertex (1), line (2),
+/// polygon or strip (3) needs; VTK_EMPTY_CELL, parametric, generic
+/// higher-order and unknown types (EvaluatePosition cannot sample them); a
+/// vtkStructuredGrid whose points are not one per node of its dimensions
+/// (or missing). Images and rectilinear grids (implicit cells) pass.
+/// MakeDataSetField runs it on every leaf before anything reads its cells.
+FLOWVOLUMESFILTERS_EXPORT bool CheckFieldCells(vtkDataSet* ds, std::string& why);
 
 /// The closed form of vtkAnalyticFlowSource carried by image (field-data
 /// arrays "AnalyticFlow" and "AnalyticFlowGeometry") into params. False (and

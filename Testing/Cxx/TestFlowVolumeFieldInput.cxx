@@ -7,7 +7,12 @@
 //  - overlapping AMR and overlapping multiblocks (finest level, canonical);
 //  - flat fields (2D images, degenerate geometry, surfaces, lines);
 //  - rectilinear grids with bad coordinates;
-//  - vtkAnalyticFlowSource's bad properties and its marker after a transform.
+//  - vtkAnalyticFlowSource's bad properties and its marker after a transform;
+//  - malformed cells (ids out of range, counts that do not fit the type,
+//    Lagrange/Bezier counts and degrees, polyhedron face streams, polydata,
+//    structured grids, types that cannot be sampled): refused, named.
+// TestFlowVolumeFieldInput --time-cells [n]: the cost of the cell check on
+// n^3 hexahedra against building the locator (not run by CTest).
 #include "vtkAnalyticFlowSource.h"
 #include "vtkFlowVolumeFilter.h"
 
@@ -38,7 +43,13 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkInformation.h>
+#include <vtkIdTypeArray.h>
+#include <vtkStructuredGrid.h>
+#include <vtkStaticCellLocator.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -657,10 +668,351 @@ int TestSource()
   }
   return EXIT_SUCCESS;
 }
+
+//------------------------------------------------------------------------------
+// Malformed cells in the field: one validation pass refuses them, naming the
+// block, the cell, its type and the cause (they used to crash the locator).
+
+/// n points of a unit cube's corners and interior (all finite, 3D spread),
+/// with point vectors.
+vtkSmartPointer<vtkPoints> CubePoints(int n)
+{
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  pts->SetDataTypeToDouble();
+  for (int i = 0; i < n; ++i)
+  {
+    // The 8 corners first, then points along the diagonal.
+    const double t = i < 8 ? 0.0 : (i - 7.0) / (n - 6.0);
+    pts->InsertNextPoint(i < 8 ? (i & 1) : t, i < 8 ? ((i >> 1) & 1) : t * t, i < 8 ? ((i >> 2) & 1) : 1.0 - t);
+  }
+  return pts;
 }
 
-int TestFlowVolumeFieldInput(int, char*[])
+/// A grid of n points with point vectors and, per cell, a type and its ids.
+vtkSmartPointer<vtkUnstructuredGrid> Grid(int n, const std::vector<std::pair<int, std::vector<vtkIdType>>>& cells)
 {
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  ug->SetPoints(CubePoints(n));
+  for (const auto& c : cells)
+  {
+    ug->InsertNextCell(c.first, static_cast<vtkIdType>(c.second.size()), c.second.data());
+  }
+  AddLinear(ug);
+  return ug;
+}
+
+/// 0, 1, ..., n - 1.
+std::vector<vtkIdType> Iota(int n, vtkIdType first = 0)
+{
+  std::vector<vtkIdType> ids(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    ids[static_cast<std::size_t>(i)] = first + i;
+  }
+  return ids;
+}
+
+/// The error of building the field of ds ("" when it is accepted).
+std::string FieldError(vtkDataObject* ds)
+{
+  flowvolumes::DataSetFieldInfo info;
+  std::string error;
+  auto f = flowvolumes::MakeDataSetField(
+    ds,
+    [](vtkDataSet* d, int& association) {
+      association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+      return d->GetPointData()->GetVectors();
+    },
+    info, error);
+  return f ? std::string() : error;
+}
+
+/// A unit cube as a polyhedron (8 points, 6 faces).
+vtkSmartPointer<vtkUnstructuredGrid> CubePolyhedron()
+{
+  const vtkIdType faces[] = { 0, 2, 6, 4, 1, 3, 7, 5, 0, 1, 5, 4, 2, 3, 7, 6, 0, 1, 3, 2, 4, 5, 7, 6 };
+  std::vector<vtkIdType> stream = { 6 };
+  for (int f = 0; f < 6; ++f)
+  {
+    stream.push_back(4);
+    stream.insert(stream.end(), faces + 4 * f, faces + 4 * f + 4);
+  }
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  ug->SetPoints(CubePoints(8));
+  const std::vector<vtkIdType> ids = Iota(8);
+  ug->InsertNextCell(VTK_POLYHEDRON, 8, ids.data(), 6, stream.data() + 1);
+  AddLinear(ug);
+  return ug;
+}
+
+struct BadCase
+{
+  const char* Name;
+  std::function<vtkSmartPointer<vtkDataObject>()> Make;
+  const char* Says; // "" : accepted
+};
+
+int TestBadCells()
+{
+  using Cells = std::vector<std::pair<int, std::vector<vtkIdType>>>;
+  auto ug = [](int n, Cells cells) {
+    return [n, cells]() -> vtkSmartPointer<vtkDataObject> { return Grid(n, cells); };
+  };
+  auto withDegrees = [](int n, int type, double d0, double d1, double d2, int tuples) {
+    return [=]() -> vtkSmartPointer<vtkDataObject> {
+      auto g = Grid(n, { { type, Iota(n) } });
+      vtkNew<vtkDoubleArray> deg;
+      deg->SetName("HigherOrderDegrees");
+      deg->SetNumberOfComponents(3);
+      if (tuples > 0)
+      {
+        deg->InsertNextTuple3(d0, d1, d2);
+      }
+      g->GetCellData()->SetHigherOrderDegrees(deg);
+      return g;
+    };
+  };
+  auto polyhedron = [](std::function<void(vtkUnstructuredGrid*)> spoil) {
+    return [spoil]() -> vtkSmartPointer<vtkDataObject> {
+      auto g = CubePolyhedron();
+      spoil(g);
+      return g;
+    };
+  };
+  const BadCase cases[] = {
+    { "tetra with id 1000000", ug(4, { { VTK_TETRA, { 0, 1, 2, 1000000 } } }),
+      "the field's cell 0 (type 10, VTK_TETRA) has point id 1000000, out of range [0, 4)" },
+    { "second tetra with id -1", ug(5, { { VTK_TETRA, { 0, 1, 2, 4 } }, { VTK_TETRA, { 0, 1, -1, 4 } } }),
+      "the field's cell 1 (type 10, VTK_TETRA) has point id -1, out of range [0, 5)" },
+    { "tetra of 3 ids", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_TETRA, { 0, 1, 2 } } }),
+      "cell 1 (type 10, VTK_TETRA) has 3 points; its type needs 4" },
+    { "hexahedron of 9 ids", ug(9, { { VTK_HEXAHEDRON, Iota(9) } }),
+      "cell 0 (type 12, VTK_HEXAHEDRON) has 9 points; its type needs 8" },
+    { "quadratic tetra of 11 ids", ug(11, { { VTK_QUADRATIC_TETRA, Iota(11) } }),
+      "(type 24, VTK_QUADRATIC_TETRA) has 11 points; its type needs 10" },
+    { "Lagrange quadrilateral of 5 points (not a square)",
+      ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_QUADRILATERAL, Iota(5) } }),
+      "cell 1 (type 70, VTK_LAGRANGE_QUADRILATERAL) has 5 points, a count no order of its type has" },
+    { "Lagrange hexahedron of 26 points", ug(26, { { VTK_LAGRANGE_HEXAHEDRON, Iota(26) } }),
+      "(type 72, VTK_LAGRANGE_HEXAHEDRON) has 26 points, a count no order of its type has" },
+    { "Lagrange tetrahedron of 11 points", ug(11, { { VTK_LAGRANGE_TETRAHEDRON, Iota(11) } }),
+      "(type 71, VTK_LAGRANGE_TETRAHEDRON) has 11 points, a count no order of its type has" },
+    { "Lagrange wedge of 19 points", ug(19, { { VTK_LAGRANGE_WEDGE, Iota(19) } }),
+      "(type 73, VTK_LAGRANGE_WEDGE) has 19 points, a count no order of its type has" },
+    { "Bezier triangle of 8 points", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_BEZIER_TRIANGLE, Iota(8) } }),
+      "(type 76, VTK_BEZIER_TRIANGLE) has 8 points, a count no order of its type has" },
+    { "Lagrange curve of 1 point", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_CURVE, { 0 } } }),
+      "(type 68, VTK_LAGRANGE_CURVE) has 1 points; its type needs at least 2" },
+    { "Lagrange hexahedron of 12 points, degrees (2, 2, 2)",
+      withDegrees(12, VTK_LAGRANGE_HEXAHEDRON, 2, 2, 2, 3),
+      "has 12 points, a count no order of its type has with its HigherOrderDegrees" },
+    { "Lagrange hexahedron, HigherOrderDegrees without tuples",
+      withDegrees(12, VTK_LAGRANGE_HEXAHEDRON, 1, 2, 1, 0),
+      "the cell data's HigherOrderDegrees array has 3 components and 0 tuples for 1 cells" },
+    { "Lagrange hexahedron, degree 0", withDegrees(12, VTK_LAGRANGE_HEXAHEDRON, 0, 5, 1, 3),
+      "the degrees must be whole numbers from 1" },
+    { "Bezier hexahedron, short RationalWeights",
+      [] {
+        auto g = Grid(8, { { VTK_BEZIER_HEXAHEDRON, Iota(8) } });
+        vtkNew<vtkDoubleArray> w;
+        w->SetNumberOfTuples(3);
+        w->FillValue(1.0);
+        g->GetPointData()->SetRationalWeights(w);
+        return vtkSmartPointer<vtkDataObject>(g);
+      },
+      "is a Bezier cell and the point data's RationalWeights array has 1 components and 3 "
+      "tuples for 8 points" },
+    { "quadratic polygon of 7 ids", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_QUADRATIC_POLYGON, Iota(7) } }),
+      "has 7 points; a quadratic polygon needs an even count" },
+    { "convex point set of 3 ids", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_CONVEX_POINT_SET, { 0, 1, 2 } } }),
+      "(type 41, VTK_CONVEX_POINT_SET) has 3 points; its type needs at least 4" },
+    { "empty cell", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_EMPTY_CELL, {} } }),
+      "cell 1 (type 0, VTK_EMPTY_CELL) is an empty cell, which cannot be sampled" },
+    { "parametric cell type", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_PARAMETRIC_HEX_REGION, Iota(8) } }),
+      "(type 56, a parametric cell) has a type the field cannot sample" },
+    { "unknown cell type 200", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { 200, Iota(8) } }),
+      "cell 1 (type 200, unknown) has a type the field cannot sample" },
+    { "offsets past the connectivity",
+      [] {
+        auto g = Grid(8, { { VTK_HEXAHEDRON, Iota(8) } });
+        vtkNew<vtkIdTypeArray> off, conn;
+        off->InsertNextValue(0);
+        off->InsertNextValue(4);
+        off->InsertNextValue(9);
+        for (vtkIdType i = 0; i < 8; ++i)
+        {
+          conn->InsertNextValue(i);
+        }
+        vtkNew<vtkCellArray> ca;
+        ca->SetData(off, conn);
+        vtkNew<vtkUnsignedCharArray> types;
+        types->InsertNextValue(VTK_TETRA);
+        types->InsertNextValue(VTK_TETRA);
+        g->SetCells(types, ca);
+        return vtkSmartPointer<vtkDataObject>(g);
+      },
+      "cell 1 (type 10, VTK_TETRA) has offsets [4, 9) outside the connectivity of 8 ids" },
+    { "polyhedron without a face stream",
+      polyhedron([](vtkUnstructuredGrid* g) { g->GetFaceLocations()->SetValue(0, -1); }),
+      "cell 0 (type 42, VTK_POLYHEDRON) has no face stream" },
+    { "polyhedron of 3 faces", polyhedron([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(0, 3); }),
+      "cell 0 (type 42, VTK_POLYHEDRON) has 3 faces; a polyhedron needs at least 4" },
+    { "polyhedron face of 2 ids", polyhedron([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(1, 2); }),
+      "cell 0 (type 42, VTK_POLYHEDRON) has face 0 of 2 ids (3 are needed)" },
+    { "polyhedron face past the end", polyhedron([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(26, 100); }),
+      "cell 0 (type 42, VTK_POLYHEDRON) has face 5 of 100 ids past the end of the faces array" },
+    { "polyhedron face naming another point",
+      polyhedron([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(3, 1000000); }),
+      "cell 0 (type 42, VTK_POLYHEDRON) has face 0 with point id 1000000, not one of the cell's points" },
+    { "polydata polygon with id 99 (block 1 of a multiblock)",
+      [] {
+        vtkNew<vtkPolyData> pd;
+        pd->SetPoints(CubePoints(8));
+        vtkNew<vtkCellArray> polys;
+        const vtkIdType good[3] = { 0, 1, 2 }, bad[3] = { 0, 1, 99 };
+        polys->InsertNextCell(3, good);
+        polys->InsertNextCell(3, bad);
+        pd->SetPolys(polys);
+        vtkNew<vtkCellArray> verts;
+        const vtkIdType v0 = 0;
+        verts->InsertNextCell(1, &v0);
+        pd->SetVerts(verts);
+        AddLinear(pd);
+        auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+        mb->SetBlock(0, Box());
+        mb->SetBlock(1, pd);
+        mb->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "surface");
+        return vtkSmartPointer<vtkDataObject>(mb);
+      },
+      "field block 1 'surface': cell 2 (a polygon) has point id 99, out of range [0, 8)" },
+    { "polydata line of 1 id",
+      [] {
+        vtkNew<vtkPolyData> pd;
+        pd->SetPoints(CubePoints(8));
+        vtkNew<vtkCellArray> lines;
+        const vtkIdType one = 3;
+        lines->InsertNextCell(1, &one);
+        pd->SetLines(lines);
+        AddLinear(pd);
+        return vtkSmartPointer<vtkDataObject>(pd);
+      },
+      "the field's cell 0 (a line) has 1 points; it needs at least 2" },
+    { "structured grid 3 x 3 x 3 of 20 points",
+      [] {
+        vtkNew<vtkStructuredGrid> sg;
+        sg->SetDimensions(3, 3, 3);
+        sg->SetPoints(CubePoints(20));
+        AddLinear(sg);
+        return vtkSmartPointer<vtkDataObject>(sg);
+      },
+      "the field's structured grid of dimensions 3 x 3 x 3 has 20 points for 27 nodes" },
+    { "structured grid without points",
+      [] {
+        vtkNew<vtkStructuredGrid> sg;
+        sg->SetDimensions(3, 3, 3);
+        return vtkSmartPointer<vtkDataObject>(sg);
+      },
+      "the field's structured grid of dimensions 3 x 3 x 3 has no points array for 27 nodes" },
+    // Accepted: every count VTK gives an order, and degrees that fit.
+    { "Lagrange hexahedron of 27 points", ug(27, { { VTK_LAGRANGE_HEXAHEDRON, Iota(27) } }), "" },
+    { "Lagrange tetrahedra of 15 and 20 points",
+      ug(20, { { VTK_LAGRANGE_TETRAHEDRON, Iota(15) }, { VTK_LAGRANGE_TETRAHEDRON, Iota(20) } }), "" },
+    { "Lagrange wedges of 18 and 21 points",
+      ug(21, { { VTK_LAGRANGE_WEDGE, Iota(18) }, { VTK_LAGRANGE_WEDGE, Iota(21) } }), "" },
+    { "Lagrange triangles of 7 and 10 points, quadrilateral of 9",
+      ug(10, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_TRIANGLE, Iota(7) },
+               { VTK_LAGRANGE_TRIANGLE, Iota(10) }, { VTK_LAGRANGE_QUADRILATERAL, Iota(9) } }),
+      "" },
+    { "Lagrange hexahedron of 12 points, degrees (1, 2, 1)",
+      withDegrees(12, VTK_LAGRANGE_HEXAHEDRON, 1, 2, 1, 3), "" },
+    { "polyhedron (a cube)", polyhedron([](vtkUnstructuredGrid*) {}), "" },
+  };
+  int failures = 0;
+  for (const BadCase& c : cases)
+  {
+    vtkSmartPointer<vtkDataObject> input = c.Make();
+    const std::string error = FieldError(input);
+    const bool ok = *c.Says ? error.find(c.Says) != std::string::npos : error.empty();
+    std::printf("bad cells, %s: %s%s\n", c.Name, ok ? "" : "UNEXPECTED: ",
+      error.empty() ? "accepted" : error.c_str());
+    failures += ok ? 0 : 1;
+  }
+  FV_CHECK(failures == 0, "%d bad-cell cases answered otherwise", failures);
+  // Through the filter: an error event naming the cell, an empty output.
+  Result r = Run(Grid(4, { { VTK_TETRA, { 0, 1, 2, 1000000 } } }));
+  std::printf("filter, tetra with id 1000000: %d errors, %lld tets: %s", r.Errors,
+    static_cast<long long>(r.Out->GetNumberOfCells()), r.Text.c_str());
+  FV_CHECK(r.Errors > 0 && r.Out->GetNumberOfCells() == 0 &&
+      r.Text.find("cell 0 (type 10, VTK_TETRA) has point id 1000000") != std::string::npos,
+    "filter: %s", r.Text.c_str());
+  return EXIT_SUCCESS;
+}
+
+/// The cost of the validation pass against building the locator, on n^3
+/// hexahedra (5 repeats each; --time-cells, not run by CTest).
+int TimeCellCheck(int n)
+{
+  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  const int m = n + 1;
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(m) * m * m);
+  for (int k = 0; k < m; ++k)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      for (int i = 0; i < m; ++i)
+      {
+        pts->SetPoint(i + m * (j + static_cast<vtkIdType>(m) * k), i, j, k);
+      }
+    }
+  }
+  g->SetPoints(pts);
+  g->AllocateExact(static_cast<vtkIdType>(n) * n * n, 8LL * n * n * n);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType o = i + m * (j + static_cast<vtkIdType>(m) * k);
+        const vtkIdType dy = m, dz = static_cast<vtkIdType>(m) * m;
+        const vtkIdType ids[8] = { o, o + 1, o + 1 + dy, o + dy, o + dz, o + 1 + dz, o + 1 + dy + dz,
+          o + dy + dz };
+        g->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+      }
+    }
+  }
+  std::vector<double> check, locate;
+  for (int rep = 0; rep < 5; ++rep)
+  {
+    std::string why;
+    auto t0 = std::chrono::steady_clock::now();
+    const bool ok = flowvolumes::CheckFieldCells(g, why);
+    auto t1 = std::chrono::steady_clock::now();
+    vtkNew<vtkStaticCellLocator> loc;
+    loc->SetDataSet(g);
+    loc->BuildLocator();
+    auto t2 = std::chrono::steady_clock::now();
+    FV_CHECK(ok, "the hexahedra were refused: %s", why.c_str());
+    check.push_back(std::chrono::duration<double>(t1 - t0).count());
+    locate.push_back(std::chrono::duration<double>(t2 - t1).count());
+  }
+  std::sort(check.begin(), check.end());
+  std::sort(locate.begin(), locate.end());
+  std::printf("%lld hexahedra: cell check min/median/max %.4f/%.4f/%.4f s; locator build "
+              "%.4f/%.4f/%.4f s\n",
+    static_cast<long long>(g->GetNumberOfCells()), check[0], check[2], check[4], locate[0],
+    locate[2], locate[4]);
+  return EXIT_SUCCESS;
+}
+}
+
+int TestFlowVolumeFieldInput(int argc, char* argv[])
+{
+  if (argc > 1 && std::string(argv[1]) == "--time-cells")
+  {
+    return TimeCellCheck(argc > 2 ? std::atoi(argv[2]) : 100);
+  }
   int rc = EXIT_SUCCESS;
   auto box = Box();
   Result reference = Run(box);
@@ -670,7 +1022,7 @@ int TestFlowVolumeFieldInput(int, char*[])
     [&] { return TestLagrange(reference.Out); }, [] { return TestAMR(0); },
     [] { return TestAMR(vtkDataSetAttributes::REFINEDCELL); },
     [] { return TestAMR(vtkDataSetAttributes::HIDDENCELL); }, TestOverlaps,
-    [&] { return TestFlat(box); }, TestRectilinear, TestSource };
+    [&] { return TestFlat(box); }, TestRectilinear, TestSource, TestBadCells };
   for (const auto& test : tests)
   {
     if (test() != EXIT_SUCCESS)
