@@ -373,22 +373,46 @@ vtkIdType CountGhosts(vtkDataObject* input, bool cells, unsigned char flag)
   return n;
 }
 
-/// The seed used, as polydata.
+/// The seed used, as polydata: its triangles with three finite, distinct
+/// points (those the builder can use) and the points they use.
 void WriteSeed(const fv::SeedSurface& seed, vtkPolyData* seedOutput)
 {
+  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
+  auto usable = [&](std::int64_t id) {
+    return id >= 0 && id < np && std::isfinite(seed.Points[3 * id]) &&
+      std::isfinite(seed.Points[3 * id + 1]) && std::isfinite(seed.Points[3 * id + 2]);
+  };
+  auto keep = [&](const std::int64_t* ids) {
+    return usable(ids[0]) && usable(ids[1]) && usable(ids[2]) && ids[0] != ids[1] &&
+      ids[1] != ids[2] && ids[2] != ids[0];
+  };
+  // The points of the kept triangles, in their order.
+  std::vector<vtkIdType> map(static_cast<std::size_t>(np), -1);
+  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
+  {
+    if (keep(&seed.Triangles[t]))
+    {
+      map[seed.Triangles[t]] = map[seed.Triangles[t + 1]] = map[seed.Triangles[t + 2]] = 0;
+    }
+  }
   vtkNew<vtkPoints> sp;
   sp->SetDataTypeToDouble();
-  const vtkIdType nsp = static_cast<vtkIdType>(seed.Points.size() / 3);
-  sp->SetNumberOfPoints(nsp);
-  for (vtkIdType i = 0; i < nsp; ++i)
+  for (std::int64_t i = 0; i < np; ++i)
   {
-    sp->SetPoint(i, &seed.Points[3 * i]);
+    if (map[i] == 0)
+    {
+      map[i] = sp->InsertNextPoint(&seed.Points[3 * i]);
+    }
   }
   vtkNew<vtkCellArray> tris;
   for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
   {
-    const vtkIdType tri[3] = { seed.Triangles[t], seed.Triangles[t + 1], seed.Triangles[t + 2] };
-    tris->InsertNextCell(3, tri);
+    const std::int64_t* ids = &seed.Triangles[t];
+    if (keep(ids))
+    {
+      const vtkIdType tri[3] = { map[ids[0]], map[ids[1]], map[ids[2]] };
+      tris->InsertNextCell(3, tri);
+    }
   }
   seedOutput->SetPoints(sp);
   seedOutput->SetPolys(tris);
