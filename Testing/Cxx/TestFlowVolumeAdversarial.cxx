@@ -11,12 +11,14 @@
 //    not "not finite";
 //  - NaN in every floating property is refused with a message naming it;
 //  - blanked points (HIDDENPOINT) are warned about;
+//  - a NaN point of the seed source does not reach the seed output;
 //  - a huge seed under an address-space limit: an error, no abort (in a
 //    child process; not under the sanitizers, which abort on any failed
 //    allocation by design).
 #include "FlowVolumeTestUtilities.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataSetAttributes.h>
@@ -316,6 +318,46 @@ int HiddenPointCase()
   return EXIT_SUCCESS;
 }
 
+int NaNSeedPointCase()
+{
+  // A seed source with a NaN point: its triangle is skipped (counted), and
+  // the seed output (the seed used) holds only finite points.
+  auto field = Image(5, false, Rotation);
+  vtkNew<vtkPolyData> seed;
+  vtkNew<vtkPoints> pts;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double xyz[5][3] = { { 0.6, 0.45, 0.4 }, { 0.7, 0.45, 0.4 }, { 0.7, 0.55, 0.4 },
+    { 0.6, 0.55, 0.4 }, { nan, 0.5, 0.4 } };
+  for (const auto& p : xyz)
+  {
+    pts->InsertNextPoint(p);
+  }
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 }, c[3] = { 3, 2, 4 };
+  polys->InsertNextCell(3, a);
+  polys->InsertNextCell(3, b);
+  polys->InsertNextCell(3, c);
+  seed->SetPoints(pts);
+  seed->SetPolys(polys);
+  vtkNew<fvtest::Observer> obs;
+  auto f = Filter(field, obs);
+  f->SetSourceData(seed);
+  f->SetSeedTypeToSource();
+  f->Update();
+  auto* used = vtkPolyData::SafeDownCast(f->GetOutputDataObject(1));
+  bool finite = used && used->GetNumberOfPoints() == 4 && used->GetNumberOfCells() == 2;
+  for (vtkIdType i = 0; used && i < used->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    used->GetPoint(i, p);
+    finite = finite && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  }
+  FV_CHECK(finite && fvtest::Count(f->GetOutput(), "DegenerateSeedTriangles") == 1 &&
+      f->GetOutput()->GetNumberOfCells() > 0,
+    "NaN seed point: the seed output is not the 2 finite triangles: %s", obs->All.c_str());
+  return EXIT_SUCCESS;
+}
+
 int HugeSeedCase()
 {
 #ifdef FV_SANITIZED
@@ -366,7 +408,7 @@ int TestFlowVolumeAdversarial(int, char*[])
 {
   int rc = EXIT_SUCCESS;
   for (auto* c : { JumpCase, ProgressCase, HugeTimeStepCase, ExtremeSpeedCase, NaNPropertiesCase,
-         HiddenPointCase, HugeSeedCase })
+         HiddenPointCase, NaNSeedPointCase, HugeSeedCase })
   {
     if (c() != EXIT_SUCCESS)
     {
