@@ -326,8 +326,9 @@ int NaNSeedPointCase()
   vtkNew<vtkPolyData> seed;
   vtkNew<vtkPoints> pts;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double xyz[5][3] = { { 0.6, 0.45, 0.4 }, { 0.7, 0.45, 0.4 }, { 0.7, 0.55, 0.4 },
-    { 0.6, 0.55, 0.4 }, { nan, 0.5, 0.4 } };
+  // In the plane y = 0.5, across the rotation's flow (+y there).
+  const double xyz[5][3] = { { 0.6, 0.5, 0.4 }, { 0.7, 0.5, 0.4 }, { 0.7, 0.5, 0.5 },
+    { 0.6, 0.5, 0.5 }, { nan, 0.5, 0.45 } };
   for (const auto& p : xyz)
   {
     pts->InsertNextPoint(p);
@@ -354,7 +355,11 @@ int NaNSeedPointCase()
   }
   FV_CHECK(finite && fvtest::Count(f->GetOutput(), "DegenerateSeedTriangles") == 1 &&
       f->GetOutput()->GetNumberOfCells() > 0,
-    "NaN seed point: the seed output is not the 2 finite triangles: %s", obs->All.c_str());
+    "NaN seed point: %lld points, %lld triangles used, %g degenerate, %lld tets: %s",
+    static_cast<long long>(used ? used->GetNumberOfPoints() : -1),
+    static_cast<long long>(used ? used->GetNumberOfCells() : -1),
+    fvtest::Count(f->GetOutput(), "DegenerateSeedTriangles"),
+    static_cast<long long>(f->GetOutput()->GetNumberOfCells()), obs->All.c_str());
   return EXIT_SUCCESS;
 }
 
