@@ -393,6 +393,13 @@ struct LocatorCache : public FieldCache
   // dataset (NewCache) and grown before a cell larger than them is used.
   std::vector<double> Weights;
   std::vector<double> Derivs;
+  // Non-linear cells: the inverse Jacobian of x(pc) last computed (for the
+  // cell JacobianCell, at some pc of it), and the parametric coordinates of
+  // the last sample located in CellId (Newton's start for the next one).
+  vtkIdType JacobianCell = -1;
+  double Jinv[3][3];
+  double PC[3];
+  bool HavePC = false;
   // The canonical search near faces.
   vtkNew<vtkIdList> Candidates;
   vtkNew<vtkGenericCell> Candidate;
@@ -457,6 +464,12 @@ public:
     // Every per-cell buffer is sized from the largest cell (Lagrange cells,
     // polyhedra and polygons have far more than 8 points).
     this->MaxCellSize = std::max(8, ds->GetMaxCellSize());
+    vtkNew<vtkCellTypes> types;
+    ds->GetCellTypes(types);
+    for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
+    {
+      this->AnyNonLinear |= FamilyOf(types->GetCellType(k)) != Family::Other;
+    }
     // Length scale for the locator tolerance.
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
                  dz = this->Bounds[5] - this->Bounds[4];
@@ -502,21 +515,36 @@ public:
     {
       this->DS->GetCell(c.Hint, c.Cell);
       c.CellId = c.Hint;
+      c.HavePC = false;
     }
     if (c.CellId >= 0)
     {
       double* w = Room(c.Weights, c.Cell->GetNumberOfPoints());
-      found = c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, w) == 1 &&
-        dist2 <= this->Tol2 && Inside(c.Cell, xx, pc, w, c.Derivs) >= Band;
+      if (c.HavePC && NonLinear(c.Cell) != Family::Other)
+      {
+        // Newton from the last sample's coordinates in this cell (no
+        // search by VTK): x clearly inside where it converges there.
+        std::copy(c.PC, c.PC + 3, pc);
+        found = this->Solve(c, c.Cell, c.CellId, xx, pc, w) &&
+          Distance(NonLinear(c.Cell), pc) >= Band;
+      }
+      else
+      {
+        double mw;
+        found = this->Locate(c, c.Cell, c.CellId, xx, pc, w, mw) && mw >= Band;
+      }
     }
     base.Claim = -HUGE_VAL;
-    if (!found)
+    if (!found && !this->AnyNonLinear)
     {
-      // 2. The locator's cell: when x lies clearly inside it, done.
+      // 2. The locator's cell: when x lies clearly inside it, done (not
+      // with non-linear cells: VTK's search costs hundreds of evaluations
+      // of their functions per cell).
       const vtkIdType id =
         this->Locator->FindCell(xx, this->Tol2, c.Cell, subId, pc, c.Weights.data());
       c.CellId = id;
-      found = id >= 0 && Inside(c.Cell, xx, pc, c.Weights.data(), c.Derivs) >= Band;
+      c.HavePC = false;
+      found = id >= 0 && this->Inside(c, c.Cell, id, xx, pc, c.Weights.data()) >= Band;
     }
     if (!found)
     {
@@ -530,6 +558,7 @@ public:
       double box[6] = { x[0] - e, x[0] + e, x[1] - e, x[1] + e, x[2] - e, x[2] + e };
       this->Locator->FindCellsWithinBounds(box, c.Candidates);
       vtkIdType best = -1;
+      double bestPC[3] = { 0, 0, 0 };
       int bestClass = 3;
       double bestKey = HUGE_VAL;
       for (vtkIdType k = 0; k < c.Candidates->GetNumberOfIds(); ++k)
@@ -544,17 +573,17 @@ public:
         }
         this->DS->GetCell(id, c.Candidate);
         double* cw = Room(c.CandidateWeights, c.Candidate->GetNumberOfPoints());
-        if (c.Candidate->EvaluatePosition(xx, closest, subId, pc, dist2, cw) != 1 ||
-          dist2 > this->Tol2)
+        double mw;
+        if (!this->Locate(c, c.Candidate, id, xx, pc, cw, mw))
         {
           continue;
         }
-        const double mw = Inside(c.Candidate, xx, pc, cw, c.Derivs);
         const int cls = mw >= Band ? 0 : (mw >= -Band ? 1 : 2);
         const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(c.Candidate) : -mw);
         if (cls < bestClass || (cls == bestClass && key < bestKey))
         {
           best = id;
+          std::copy(pc, pc + 3, bestPC);
           bestClass = cls;
           bestKey = key;
           if (cls == 0)
@@ -570,12 +599,22 @@ public:
       }
       this->DS->GetCell(best, c.Cell);
       c.CellId = best;
+      c.HavePC = false;
       double* w = Room(c.Weights, c.Cell->GetNumberOfPoints());
-      c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, w);
-      Inside(c.Cell, xx, pc, w, c.Derivs); // the same (polished) weights as in the search
+      if (NonLinear(c.Cell) != Family::Other)
+      {
+        std::copy(bestPC, bestPC + 3, pc); // Newton's answer in the search
+        this->Solve(c, c.Cell, best, xx, pc, w);
+      }
+      else
+      {
+        c.Cell->EvaluatePosition(xx, closest, subId, pc, dist2, w);
+      }
       base.Claim = bestClass == 0 ? -HUGE_VAL : (bestClass == 1 ? bestKey : HUGE_VAL);
     }
     c.Hint = c.CellId;
+    c.HavePC = true;
+    std::copy(pc, pc + 3, c.PC);
     if (this->Cell)
     {
       this->Vec.Get(c.CellId, v);
@@ -618,22 +657,17 @@ private:
     return m;
   }
 
-  /// How far inside the cell x is (its parametric coordinates pc and
-  /// interpolation weights w from EvaluatePosition): > Band clearly inside,
-  /// within +-Band on a face. Linear cells: the least weight (barycentric
-  /// coordinates). Non-linear cells, whose weights are negative inside the
-  /// cell: pc is first polished by Newton's method (w recomputed), then the
-  /// distance of pc to the faces of the reference cell of its family.
-  static double Inside(vtkCell* cell, const double x[3], double pc[3], double* w,
-    std::vector<double>& derivs)
+  /// The reference-cell family of a cell that Inside() polishes; Other
+  /// for linear cells and the types it does not know.
+  static Family NonLinear(vtkCell* cell)
   {
-    const vtkIdType n = cell->GetNumberOfPoints();
-    const Family family = cell->IsLinear() ? Family::Other : FamilyOf(cell->GetCellType());
-    if (family == Family::Other)
-    {
-      return MinWeight(w, n);
-    }
-    Polish(cell, x, pc, w, Room(derivs, 4 * n));
+    return cell->IsLinear() ? Family::Other : FamilyOf(cell->GetCellType());
+  }
+
+  /// The distance of pc to the faces of the reference cell of its family
+  /// (negative outside).
+  static double Distance(Family family, const double pc[3])
+  {
     const double r = pc[0], s = pc[1], t = pc[2];
     switch (family)
     {
@@ -644,6 +678,60 @@ private:
       default: // wedge
         return std::min(std::min(std::min(r, s), 1.0 - r - s), std::min(t, 1.0 - t));
     }
+  }
+
+  /// How far inside the cell x is (its parametric coordinates pc and
+  /// interpolation weights w from EvaluatePosition): > Band clearly inside,
+  /// within +-Band on a face. Linear cells: the least weight (barycentric
+  /// coordinates). Non-linear cells, whose weights are negative inside the
+  /// cell: pc is first polished by Newton's method (Solve, w recomputed),
+  /// then the distance of pc to the faces of the reference cell of its
+  /// family. id: the cell's id (for the cached Jacobian).
+  /// Locate x in cell: its parametric coordinates pc, weights w and how far
+  /// inside it is (mw, as Inside()). Non-linear cells: Newton's method from
+  /// the reference cell's centre (Solve); where it converges, x is in the
+  /// cell iff mw >= -Band (a point further out is outside, not sampled by
+  /// extrapolation); VTK's EvaluatePosition only where it does not
+  /// converge (it costs hundreds of evaluations of a higher-order cell's
+  /// functions). Linear cells: EvaluatePosition. False: x is not in it.
+  bool Locate(LocatorCache& c, vtkCell* cell, vtkIdType id, const double x[3], double pc[3],
+    double* w, double& mw) const
+  {
+    const Family family = NonLinear(cell);
+    if (family != Family::Other)
+    {
+      const double third = 1.0 / 3.0;
+      pc[0] = pc[1] = pc[2] = family == Family::Tetra ? 0.25 : 0.5;
+      if (family == Family::Wedge)
+      {
+        pc[0] = pc[1] = third;
+      }
+      if (this->Solve(c, cell, id, x, pc, w))
+      {
+        mw = Distance(family, pc);
+        return mw >= -Band;
+      }
+    }
+    double closest[3], dist2;
+    int subId;
+    if (cell->EvaluatePosition(x, closest, subId, pc, dist2, w) != 1 || !(dist2 <= this->Tol2))
+    {
+      return false;
+    }
+    mw = this->Inside(c, cell, id, x, pc, w);
+    return true;
+  }
+
+  double Inside(LocatorCache& c, vtkCell* cell, vtkIdType id, const double x[3], double pc[3],
+    double* w) const
+  {
+    const Family family = NonLinear(cell);
+    if (family == Family::Other)
+    {
+      return MinWeight(w, cell->GetNumberOfPoints());
+    }
+    this->Solve(c, cell, id, x, pc, w);
+    return Distance(family, pc);
   }
 
   /// x(q) = sum of the cell's points weighted by its functions at q.
@@ -662,62 +750,110 @@ private:
     }
   }
 
-  /// A few Newton steps on x(pc) = x (EvaluatePosition of non-linear cells
-  /// stops at about 1e-5 in pc), with the Jacobian by forward differences of
-  /// the interpolation functions (no assumption on a cell's layout of
-  /// derivatives); kept only where they reduce the residual. w: the weights
-  /// at the final pc; scratch: 4 x (points) doubles.
-  static void Polish(vtkCell* cell, const double x[3], double pc[3], double* w, double* scratch)
+  /// The inverse of the Jacobian of x(pc) at q by forward differences of the
+  /// interpolation functions (VTK's InterpolateDerivs has no common layout
+  /// across the higher-order types, and is wrong for some of them); xq =
+  /// x(q), tmp: the cell's point count of doubles. False where singular.
+  static bool Jacobian(vtkCell* cell, const double q[3], const double xq[3], double* tmp,
+    double inv[3][3])
   {
-    const vtkIdType n = cell->GetNumberOfPoints();
-    double* tmp = scratch + n;
-    double q[3] = { pc[0], pc[1], pc[2] };
-    double xc[3];
-    Map(cell, q, tmp, xc);
-    double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
-    const double start = vtkMath::Norm(res);
-    double last = start;
-    for (int it = 0; it < 3 && last > 0.0; ++it)
+    const double h = 1e-7;
+    double col[3][3];
+    for (int j = 0; j < 3; ++j)
     {
-      const double h = 1e-7;
-      double col[3][3];
+      double qj[3] = { q[0], q[1], q[2] };
+      qj[j] += h;
+      Map(cell, qj, tmp, col[j]);
+      for (int i = 0; i < 3; ++i)
+      {
+        col[j][i] = (col[j][i] - xq[i]) / h;
+      }
+    }
+    // col[j] is column j of the Jacobian; invert its transpose's transpose.
+    double m[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
       for (int j = 0; j < 3; ++j)
       {
-        double qj[3] = { q[0], q[1], q[2] };
-        qj[j] += h;
-        Map(cell, qj, tmp, col[j]);
-        for (int i = 0; i < 3; ++i)
-        {
-          col[j][i] = (col[j][i] - xc[i]) / h;
-        }
+        m[i][j] = col[j][i];
       }
-      const double det = vtkMath::Determinant3x3(col[0], col[1], col[2]);
-      if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    }
+    const double det = vtkMath::Determinant3x3(m);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    {
+      return false;
+    }
+    vtkMath::Invert3x3(m, inv);
+    return true;
+  }
+
+  /// Newton's method on x(pc) = x from pc (EvaluatePosition of non-linear
+  /// cells stops at about 1e-5 in pc; a previous sample's pc is closer
+  /// still): the Jacobian is reused while the residual keeps falling by 4x
+  /// per step (it is cached per cell, so a particle inside one cell often
+  /// needs no new one), and recomputed otherwise; a step is kept only where
+  /// it reduces the residual; it stops once the correction is below
+  /// round-off or the residual cannot fall, and after MaxMaps evaluations of
+  /// the cell's functions at most. pc and w: the best coordinates and their
+  /// weights. True where x(pc) is within the locator's tolerance of x.
+  bool Solve(LocatorCache& c, vtkCell* cell, vtkIdType id, const double x[3], double pc[3],
+    double* w) const
+  {
+    constexpr int MaxMaps = 12;
+    const vtkIdType n = cell->GetNumberOfPoints();
+    double* trial = Room(c.Derivs, n);
+    double xc[3];
+    Map(cell, pc, w, xc);
+    int maps = 1;
+    double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
+    double last = vtkMath::Norm(res);
+    bool fresh = false; // the Jacobian was computed at pc
+    while (last > 0.0 && maps < MaxMaps)
+    {
+      if (c.JacobianCell != id || id < 0)
       {
-        break;
+        if (maps + 4 > MaxMaps || !Jacobian(cell, pc, xc, trial, c.Jinv))
+        {
+          c.JacobianCell = -1;
+          break;
+        }
+        maps += 3;
+        c.JacobianCell = id;
+        fresh = true;
       }
-      const double d[3] = { vtkMath::Determinant3x3(res, col[1], col[2]) / det,
-        vtkMath::Determinant3x3(col[0], res, col[2]) / det,
-        vtkMath::Determinant3x3(col[0], col[1], res) / det };
-      const double next[3] = { q[0] + d[0], q[1] + d[1], q[2] + d[2] };
+      double d[3];
+      vtkMath::Multiply3x3(c.Jinv, res, d);
+      if (!(std::max(std::max(std::abs(d[0]), std::abs(d[1])), std::abs(d[2])) > 1e-14))
+      {
+        break; // below round-off (or not finite)
+      }
+      const double next[3] = { pc[0] + d[0], pc[1] + d[1], pc[2] + d[2] };
       double xn[3];
-      Map(cell, next, tmp, xn);
+      Map(cell, next, trial, xn);
+      ++maps;
       const double rn[3] = { x[0] - xn[0], x[1] - xn[1], x[2] - xn[2] };
       const double r = vtkMath::Norm(rn);
       if (!(r < last))
       {
-        break; // no better: keep the last pc
+        if (fresh)
+        {
+          break; // no better with the Jacobian at pc: round-off reached
+        }
+        c.JacobianCell = -1; // an old Jacobian: compute one at pc
+        continue;
       }
-      std::copy(next, next + 3, q);
+      if (!(r <= 0.25 * last))
+      {
+        c.JacobianCell = -1; // slow: a new Jacobian for the next step
+      }
+      fresh = false;
+      std::copy(next, next + 3, pc);
       std::copy(xn, xn + 3, xc);
       std::copy(rn, rn + 3, res);
+      std::copy(trial, trial + n, w);
       last = r;
     }
-    if (last < start)
-    {
-      std::copy(q, q + 3, pc);
-      cell->InterpolateFunctions(pc, w);
-    }
+    return last * last <= this->Tol2;
   }
 
   /// A fixed function of a cell's points (the same for a cell and its copy
@@ -746,6 +882,7 @@ private:
   double Tol2 = 0.0; // squared distance from a cell (a 2D cell's plane) still inside
   double Bounds[6];
   int MaxCellSize;
+  bool AnyNonLinear = false; // a cell that Locate() finds by Newton's method
 };
 
 struct CompositeCache : public FieldCache
