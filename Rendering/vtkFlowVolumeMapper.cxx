@@ -1110,10 +1110,12 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.UploadedInput = input;
     in.UploadTime.Modified();
     in.GeometryKey = key;
+    // A new upload reports its own problems, even one an earlier input had
+    // (an empty input in between must not silence them).
+    in.LastError.clear();
     if (this->PrepareAndUpload(renWin, input))
     {
       in.Valid = true;
-      in.LastError.clear();
       this->NumberOfUploadedTets = in.Tets;
       in.FaceProgram = nullptr;
       in.BoundProgram = nullptr;

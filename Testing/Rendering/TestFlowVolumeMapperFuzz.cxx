@@ -5,10 +5,13 @@
 // points, bad connectivity, short cells, mixed cell types, degenerate tets,
 // odd cell arrays), flow volumes of random filter cases
 // (FlowVolumeFuzzInputs.h) and inputs of other types. Checks: no crash or
-// hang; an input the mapper must refuse (non-tetrahedral cells, ids out of
-// range, short cells, non-finite points) gives an error and draws nothing;
-// a flow volume the filter built renders without error; good input still
-// draws after every tenth case.
+// hang; the cells the mapper must skip (vtkFlowVolumeMapper.h: not
+// VTK_TETRA, not 4 ids, ids out of range, NaN/Inf points, bad density or
+// layer values where used), counted here independently, are named in one
+// warning ("k of n cells are not drawn", an error when none is left) and
+// the image equals, pixel for pixel, that of the grid without them; a flow
+// volume the filter built renders without error; good input still draws
+// after every tenth case.
 //
 // Usage: TestFlowVolumeMapperFuzz [cases] [first seed] [--skip=s1,s2,...]
 //   [--report-only] [--verbose]   (default 200 cases from seed 1; case i
@@ -16,8 +19,12 @@
 #include "FlowVolumeFuzzInputs.h"
 #include "FlowVolumeRenderingTestUtilities.h"
 
+#include <vtkCellData.h>
 #include <vtkCommand.h>
+#include <vtkCullerCollection.h>
+#include <vtkIdList.h>
 #include <vtkLogger.h>
+#include <vtkMath.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -28,6 +35,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <set>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
@@ -44,7 +52,7 @@ public:
   void Execute(vtkObject*, unsigned long event, void* data) override
   {
     (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text = data ? static_cast<const char*>(data) : "";
+    this->Text += data ? static_cast<const char*>(data) : "";
   }
   int Errors = 0, Warnings = 0;
   std::string Text;
@@ -131,9 +139,9 @@ vtkSmartPointer<vtkDataArray> CellArray(fvfuzz::Rng& r, const char* name, vtkIdT
   return a;
 }
 
-/// A random tetrahedral grid; `mustRefuse` is set when it breaks the
-/// mapper's documented input (non-tetra cells, bad ids, non-finite points).
-vtkSmartPointer<vtkUnstructuredGrid> RandomGrid(fvfuzz::Rng& r, bool& mustRefuse)
+/// A random tetrahedral grid, sometimes with one flaw of the mapper's
+/// documented input (non-tetra cells, bad ids, non-finite points).
+vtkSmartPointer<vtkUnstructuredGrid> RandomGrid(fvfuzz::Rng& r)
 {
   auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> pts;
@@ -202,7 +210,6 @@ vtkSmartPointer<vtkUnstructuredGrid> RandomGrid(fvfuzz::Rng& r, bool& mustRefuse
     ug->GetCells()->GetCellAtId(0, n, ids);
     pts->SetPoint(ids[0], flaw == 6 ? std::nan("") : HUGE_VAL, 0.5, 0.5);
   }
-  mustRefuse = nt > 0 && flaw >= 1 && flaw <= 7;
   if (r.P(0.5))
   {
     ug->GetCellData()->AddArray(CellArray(r, "DensityScale", nt, false));
@@ -214,6 +221,87 @@ vtkSmartPointer<vtkUnstructuredGrid> RandomGrid(fvfuzz::Rng& r, bool& mustRefuse
   r.Say("grid " + std::to_string(np) + "pts " + std::to_string(nt) + "tets scale" +
     fvfuzz::Num(scale) + " flaw=" + flaws[flaw]);
   return ug;
+}
+
+/// The cell array `name` as the mapper uses it (present, enough values), or
+/// nullptr.
+vtkDataArray* UsedArray(vtkUnstructuredGrid* ug, bool used, const char* name)
+{
+  vtkDataArray* a = used && name ? ug->GetCellData()->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() >= ug->GetNumberOfCells() ? a : nullptr;
+}
+
+/// Which cells the mapper must skip, from its documented rules
+/// (vtkFlowVolumeMapper.h), computed here independently of its code.
+std::vector<bool> MustSkip(vtkUnstructuredGrid* ug, vtkFlowVolumeMapper* m, vtkIdType& count)
+{
+  const vtkIdType nc = ug->GetNumberOfCells(), np = ug->GetNumberOfPoints();
+  vtkDataArray* density = UsedArray(ug, m->GetCompressible(), m->GetDensityArrayName());
+  vtkDataArray* step = UsedArray(ug, m->GetPuffs(), m->GetStepArrayName());
+  std::vector<bool> skip(static_cast<std::size_t>(nc), false);
+  count = 0;
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    ug->GetCellPoints(c, ids);
+    bool bad = ug->GetCellType(c) != VTK_TETRA || ids->GetNumberOfIds() != 4;
+    for (vtkIdType k = 0; !bad && k < 4; ++k)
+    {
+      const vtkIdType id = ids->GetId(k);
+      bad = id < 0 || id >= np;
+      double x[3];
+      if (!bad)
+      {
+        ug->GetPoints()->GetPoint(id, x);
+        bad = !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]);
+      }
+    }
+    const double d = density ? density->GetComponent(c, 0) : 1.0;
+    bad = bad || !(d >= 0.0 && std::isfinite(d)) ||
+      (step && !std::isfinite(step->GetComponent(c, 0)));
+    skip[static_cast<std::size_t>(c)] = bad;
+    count += bad ? 1 : 0;
+  }
+  return skip;
+}
+
+/// `ug` without the cells `skip` marks (same points; cell arrays filtered
+/// alike, a short one kept short so that the mapper ignores it again).
+vtkSmartPointer<vtkUnstructuredGrid> Without(vtkUnstructuredGrid* ug, const std::vector<bool>& skip)
+{
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->SetPoints(ug->GetPoints());
+  out->Allocate(ug->GetNumberOfCells());
+  vtkCellData* in = ug->GetCellData();
+  for (int a = 0; a < in->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* src = in->GetArray(a);
+    vtkSmartPointer<vtkDataArray> dst;
+    dst.TakeReference(src->NewInstance());
+    dst->SetName(src->GetName());
+    dst->SetNumberOfComponents(src->GetNumberOfComponents());
+    if (src->GetNumberOfTuples() >= ug->GetNumberOfCells())
+    {
+      for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c)
+      {
+        if (!skip[static_cast<std::size_t>(c)])
+        {
+          dst->InsertNextTuple(src->GetTuple(c));
+        }
+      }
+    }
+    out->GetCellData()->AddArray(dst);
+  }
+  for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c)
+  {
+    if (!skip[static_cast<std::size_t>(c)])
+    {
+      vtkNew<vtkIdList> ids;
+      ug->GetCellPoints(c, ids);
+      out->InsertNextCell(ug->GetCellType(c), ids);
+    }
+  }
+  return out;
 }
 
 /// Random mapper settings.
@@ -266,6 +354,43 @@ void Configure(fvfuzz::Rng& r, vtkFlowVolumeMapper* m, bool& texelLimit)
   r.Say(d);
 }
 
+/// The camera of every case before its own changes: looking down -z at
+/// the visible props (the orientation is reset, so that no case inherits a
+/// camera left degenerate by the one before).
+void StandardView(vtkRenderer* ren, bool parallel)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(0, 0, 1);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetParallelProjection(parallel);
+  ren->ResetCamera();
+}
+
+/// The camera inside the data: at the centre of the finite bounds, looking
+/// down -z (position and focal point distinct). Nothing changes when the
+/// input has no finite bounds (empty, or not a data set).
+void CameraInside(vtkRenderer* ren, vtkDataObject* input)
+{
+  auto* ds = vtkDataSet::SafeDownCast(input);
+  double b[6];
+  if (!ds)
+  {
+    return;
+  }
+  ds->GetBounds(b);
+  if (!vtkMath::AreBoundsInitialized(b) || !std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]))
+  {
+    return;
+  }
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double d = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(c);
+  cam->SetFocalPoint(c[0], c[1], c[2] - (d > 0.0 && std::isfinite(d) ? d : 1.0));
+  ren->ResetCameraClippingRange();
+}
+
 /// One tetrahedron filling the view: good input that must draw.
 vtkSmartPointer<vtkUnstructuredGrid> OneTet()
 {
@@ -279,6 +404,66 @@ vtkSmartPointer<vtkUnstructuredGrid> OneTet()
   const vtkIdType ids[4] = { 0, 1, 2, 3 };
   ug->InsertNextCell(VTK_TETRA, 4, ids);
   return ug;
+}
+
+/// The skipped cells of a grid input: counted in the mapper's message (an
+/// error when none is left, nothing drawn), and the image equals that of
+/// the grid without them. Returns false with `why` on a failure; `why` is
+/// "skipped" when there were cells to skip and all is as documented.
+bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, Counter* counter,
+  vtkRenderWindow* rw, bool blank, bool texelLimit, std::string& why)
+{
+  auto* ug = vtkUnstructuredGrid::SafeDownCast(input);
+  vtkIdType k = 0;
+  if (!ug || ug->GetNumberOfCells() == 0 || ug->GetNumberOfPoints() == 0 || texelLimit)
+  {
+    return true; // nothing validated, or refused as a whole before validation
+  }
+  const auto skip = MustSkip(ug, m, k);
+  const std::string said = std::to_string(k) + " of " + std::to_string(ug->GetNumberOfCells()) +
+    " cells are not drawn";
+  const bool named = counter->Text.find(said) != std::string::npos;
+  const bool spanError = counter->Text.find("float range") != std::string::npos;
+  if (k == 0)
+  {
+    why = counter->Text.find("cells are not drawn") == std::string::npos
+      ? ""
+      : "cells skipped that the documented rules keep: " + counter->Text;
+    return why.empty();
+  }
+  if (spanError)
+  {
+    why = "skipped";
+    return true; // the whole input is refused first
+  }
+  if (!named)
+  {
+    why = "expected \"" + said + "\", got: " + counter->Text;
+    return false;
+  }
+  if (k == ug->GetNumberOfCells())
+  {
+    why = counter->Errors == 0 || !blank ? "nothing left to draw, yet no error or drawn: " + counter->Text : "skipped";
+    return why == "skipped";
+  }
+  // The image of the grid without the skipped cells, same settings and view.
+  auto px = fvrtest::Pixels(rw);
+  m->SetInputData(Without(ug, skip));
+  rw->Render();
+  auto ref = fvrtest::Pixels(rw);
+  m->SetInputDataObject(input);
+  for (vtkIdType i = 0; i < px->GetNumberOfValues(); ++i)
+  {
+    if (px->GetValue(i) != ref->GetValue(i))
+    {
+      why = "the image differs from that of the grid without its " + std::to_string(k) +
+        " skipped cells (value " + std::to_string(i) + ": " + std::to_string(px->GetValue(i)) +
+        " instead of " + std::to_string(ref->GetValue(i)) + ")";
+      return false;
+    }
+  }
+  why = "skipped";
+  return true;
 }
 }
 
@@ -316,6 +501,10 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
   volume->SetMapper(mapper);
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(0, 0, 0);
+  // Every input reaches the mapper: VTK's frustum culler drops a volume of
+  // tiny extent (1e-29) that fills the view, and the mapper would never be
+  // asked to validate it.
+  ren->GetCullers()->RemoveAllItems();
   ren->AddVolume(volume);
   vtkNew<vtkRenderWindow> rw;
   rw->SetMultiSamples(0);
@@ -336,7 +525,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
 #endif
   auto good = OneTet();
   int failures = 0, refusedOk = 0, drawn = 0, filterCases = 0, rawCases = 0;
-  double slowest = 0.0;
+  double slowest = 0.0, filterSeconds = 0.0;
   std::uint64_t slowestSeed = first;
   std::string failing;
   auto fail = [&](std::uint64_t seed, const std::string& why, const std::string& desc) {
@@ -359,7 +548,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     const auto c0 = std::chrono::steady_clock::now();
     alarm(60);
     fvfuzz::Rng r(seed);
-    bool mustRefuse = false, mustRender = false;
+    bool mustRender = false;
     vtkSmartPointer<vtkDataObject> input;
     const int kind = r.I(10);
     if (kind < 4)
@@ -372,7 +561,9 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       fv->AddObserver(vtkCommand::WarningEvent, fc);
       std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (the filter on: %s)",
         static_cast<unsigned long long>(seed), fdesc.c_str());
+      const auto f0 = std::chrono::steady_clock::now();
       fv->Update();
+      filterSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
       auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
       out->ShallowCopy(fv->GetOutput());
       input = out;
@@ -382,7 +573,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     }
     else if (kind < 9)
     {
-      input = RandomGrid(r, mustRefuse);
+      input = RandomGrid(r);
       ++rawCases;
     }
     else
@@ -408,21 +599,13 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       static_cast<unsigned long long>(seed), r.Desc.c_str());
     counter->Errors = counter->Warnings = 0;
     counter->Text.clear();
+    std::string why;
     mapper->SetInputDataObject(input);
     const int view = r.I(6);
-    ren->GetActiveCamera()->SetParallelProjection(view == 1);
-    ren->ResetCamera();
+    StandardView(ren, view == 1);
     if (view == 2)
     {
-      // The camera inside the data.
-      double b[6];
-      if (auto* ds = vtkDataSet::SafeDownCast(input))
-      {
-        ds->GetBounds(b);
-        ren->GetActiveCamera()->SetPosition(
-          0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
-        ren->ResetCameraClippingRange();
-      }
+      CameraInside(ren, input);
     }
     rw->SetDesiredUpdateRate(r.P(0.1) ? 30.0 : 0.0001);
     rw->Render();
@@ -441,18 +624,13 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
         blank ? "blank" : "drawn", r.Desc.c_str(), counter->Text.c_str());
     }
     drawn += blank ? 0 : 1;
-    if (mustRefuse)
+    if (!CheckSkipped(input, mapper, counter, rw, blank, texelLimit, why))
     {
-      if (counter->Errors == 0 || !blank)
-      {
-        fail(seed, std::string("bad input not refused: ") + std::to_string(counter->Errors) +
-            " errors, " + (blank ? "nothing drawn" : "DRAWN"),
-          r.Desc);
-      }
-      else
-      {
-        ++refusedOk;
-      }
+      fail(seed, why, r.Desc);
+    }
+    else if (!why.empty())
+    {
+      ++refusedOk;
     }
     if (mustRender && !texelLimit && counter->Errors)
     {
@@ -469,8 +647,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       mapper->SetCompressible(0);
       mapper->SetMaximumTextureBufferTexels(0);
       mapper->SetSuspendWhileInteracting(0);
-      ren->GetActiveCamera()->SetParallelProjection(0);
-      ren->ResetCamera();
+      StandardView(ren, false);
       rw->Render();
       if (Blank(rw) || counter->Errors)
       {
@@ -479,10 +656,11 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("mapper fuzz: %d cases from seed %llu (%zu skipped), %.1f s: %d flow volumes, %d "
-              "random grids, %d drawn, %d bad inputs refused, %d failures; slowest seed %llu "
+  std::printf("mapper fuzz: %d cases from seed %llu (%zu skipped), %.1f s (%.1f s in the filter): "
+              "%d flow volumes, %d "
+              "random grids, %d drawn, %d inputs with cells skipped as documented, %d failures; slowest seed %llu "
               "%.3f s\n",
-    cases, static_cast<unsigned long long>(first), skip.size(), wall, filterCases, rawCases, drawn,
+    cases, static_cast<unsigned long long>(first), skip.size(), wall, filterSeconds, filterCases, rawCases, drawn,
     refusedOk, failures, static_cast<unsigned long long>(slowestSeed), slowest);
   if (failures)
   {
