@@ -120,6 +120,10 @@ int TestFlowVolumeMapperBadInput(int, char*[])
   mapper->SetInputData(good);
   rw->Render();
   expect("only non-tetrahedral cells", [&] { mapper->SetInputData(hexes); }, true, false);
+  // An empty input leaves nothing behind: the same bad input after it (same
+  // message) is refused again with its error, not silenced as a repeat.
+  expect("empty grid after bad input", [&] { mapper->SetInputData(empty); }, false, false);
+  expect("the same non-tetrahedral cells again", [&] { mapper->SetInputData(hexes); }, true, false);
 
   // One tet whose point id is 1e9 in a 4-point grid: an error, nothing drawn.
   vtkNew<vtkUnstructuredGrid> farId;
