@@ -23,6 +23,9 @@
 set -euo pipefail
 start=$SECONDS
 stage() { echo "run-sanitizers: $1: $((SECONDS - ${2:-$start})) s"; }
+# Every stage runs even when one before it failed; the failures are listed
+# at the end and make the exit status 1.
+failed=()
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan=${FLOWVOLUMES_ASAN_DIR:-$root/build-asan}
 FLOWVOLUMES_BUILD_DIR=${FLOWVOLUMES_BUILD_DIR:-$root/build} "$root/Scripts/setup.sh" >/dev/null
@@ -39,7 +42,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$asan"
 # The filter fuzz (400 cases) runs here as a CTest test, with the others.
 t=$SECONDS
-ctest --output-on-failure -L Cxx -j 2
+ctest --output-on-failure -L Cxx -j 2 || failed+=("C++ tests (ctest -L Cxx)")
 stage "C++ tests" "$t"
 # The rendering tests: the Mesa driver kept loaded (see above), Mesa / X
 # leaks suppressed, the project's are not. Only the test process gets the
@@ -57,13 +60,20 @@ rendering() {
     ./bin/FlowVolumesRenderingTests "$@"
 }
 t=$SECONDS
-rendering TestFlowVolumeMapperBadInput
+rendering TestFlowVolumeMapperBadInput || failed+=(TestFlowVolumeMapperBadInput)
 # The CI run's cases (Testing/Rendering/CMakeLists.txt).
-rendering TestFlowVolumeMapperFuzz 200 1 --skip=137,196
+rendering TestFlowVolumeMapperFuzz 200 1 --skip=137,196 || failed+=(TestFlowVolumeMapperFuzz)
 stage "rendering tests (mapper bad input, mapper fuzz)" "$t"
 if [ -n "${FLOWVOLUMES_FUZZ_CASES:-}" ]; then
-  ./bin/FlowVolumesCxxTests TestFlowVolumeFuzz "" "$FLOWVOLUMES_FUZZ_CASES"
+  ./bin/FlowVolumesCxxTests TestFlowVolumeFuzz "" "$FLOWVOLUMES_FUZZ_CASES" ||
+    failed+=("long core fuzz")
   ./bin/FlowVolumesCxxTests TestFlowVolumeFilterFuzz "" "$FLOWVOLUMES_FUZZ_CASES" 1 --fork \
-    --time-limit="${FLOWVOLUMES_FUZZ_TIME_LIMIT:-120}" --skip="${FLOWVOLUMES_FUZZ_SKIP:-}"
+    --time-limit="${FLOWVOLUMES_FUZZ_TIME_LIMIT:-120}" --skip="${FLOWVOLUMES_FUZZ_SKIP:-}" ||
+    failed+=("long filter fuzz")
 fi
 stage "whole sanitizer pass"
+if [ ${#failed[@]} -gt 0 ]; then
+  printf 'run-sanitizers: FAILED: %s\n' "${failed[@]}"
+  exit 1
+fi
+echo "run-sanitizers: all passed"
