@@ -15,7 +15,9 @@
  * grid of only degenerate tets is a warning saying so. Points spanning more
  * than the float range are an error. Running out of host memory while
  * preparing the buffers is an error naming the bytes needed (nothing is
- * drawn, nothing leaks); see EstimateHostBytes. No scalars are needed:
+ * drawn, nothing leaks); see EstimateHostBytes. Each message comes once per
+ * upload (not at every render of the same input), and again when a new
+ * upload meets the same problem. No scalars are needed:
  * the smoke colour (SmokeColor) and the differential opacity Tau, per unit
  * length, are the mapper's own properties (the vtkVolumeProperty is not
  * used). Optional cell arrays: a tau scale (DensityArrayName, used when
