@@ -43,13 +43,9 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperStability)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperMemory
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperMemory)
-# 200 seeded cases (seeds 1..200). Skipped: seeds 137 and 196, whose filter
-# case (a vtkUnstructuredGrid field with point ids out of range) crashes the
-# filter (vtkStaticCellLocator::BuildLocator in the field sampling) before
-# the mapper is reached: a filter defect, to be dropped from the list once
-# it is fixed.
+# 200 seeded cases (seeds 1..200).
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
-  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1 --skip=137,196)
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
   FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
   FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
