@@ -62,7 +62,7 @@ rendering() {
 t=$SECONDS
 rendering TestFlowVolumeMapperBadInput || failed+=(TestFlowVolumeMapperBadInput)
 # The CI run's cases (Testing/Rendering/CMakeLists.txt).
-rendering TestFlowVolumeMapperFuzz 200 1 --skip=137,196 || failed+=(TestFlowVolumeMapperFuzz)
+rendering TestFlowVolumeMapperFuzz 200 1 || failed+=(TestFlowVolumeMapperFuzz)
 stage "rendering tests (mapper bad input, mapper fuzz)" "$t"
 if [ -n "${FLOWVOLUMES_FUZZ_CASES:-}" ]; then
   ./bin/FlowVolumesCxxTests TestFlowVolumeFuzz "" "$FLOWVOLUMES_FUZZ_CASES" ||
