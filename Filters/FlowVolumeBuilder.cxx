@@ -44,6 +44,37 @@ inline double Volume6(const double* p0, const double* p1, const double* p2, cons
     a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
+/// Whether triangle abc is degenerate (area below 1e-12 of its longest
+/// edge squared), judged on edges scaled to their largest component so
+/// that neither the squares nor the cross product overflow or underflow.
+inline bool Degenerate(const double* a, const double* b, const double* c)
+{
+  double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  double w[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
+  double m = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    m = std::max({ m, std::abs(u[k]), std::abs(v[k]), std::abs(w[k]) });
+  }
+  if (!(m > 0.0) || !std::isfinite(m))
+  {
+    return true;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    u[k] /= m;
+    v[k] /= m;
+    w[k] /= m;
+  }
+  double n[3];
+  Cross(u, v, n);
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  const double l2 = std::max({ Dist2(zero, u), Dist2(zero, v), Dist2(zero, w) });
+  const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  return !(area2 > 1e-24 * l2 * l2);
+}
+
 inline std::uint64_t EdgeKey(int a, int b)
 {
   if (a > b)
@@ -651,15 +682,10 @@ bool Impl::SetupSeed(const SeedSurface& seed)
       const double* a = &seed.Points[3 * ids[0]];
       const double* b = &seed.Points[3 * ids[1]];
       const double* c = &seed.Points[3 * ids[2]];
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      double n[3];
-      Cross(u, v, n);
       const double l2 = std::max({ Dist2(a, b), Dist2(b, c), Dist2(c, a) });
-      const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
       this->SeedEdge2 = std::max(this->SeedEdge2, l2);
       ok = ids[0] != ids[1] && ids[1] != ids[2] && ids[2] != ids[0] && l2 > 0.0 &&
-        area2 > 1e-24 * l2 * l2;
+        !Degenerate(a, b, c);
     }
     if (!ok)
     {
@@ -1522,7 +1548,15 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
   }
   if (nTets == 0)
   {
-    w << "the flow volume is empty: no tetrahedron has a positive volume\n";
+    w << "the flow volume is empty: no tetrahedron has a positive volume";
+    if (this->Out.Counters.DroppedTets > 0)
+    {
+      w << " (" << this->Out.Counters.DroppedTets
+        << " were dropped as flat: |6 V| below 1e-12 of their longest edge cubed; a seed much "
+           "smaller than the distance the flow moves it in one TimeStep makes only such "
+           "needles: use a larger seed or a smaller TimeStep)";
+    }
+    w << "\n";
   }
   this->Msg = w.str();
   return Builder::Success;

@@ -196,6 +196,7 @@ public:
       }
     }
     m->Invert();
+    bool finite = true;
     for (int r = 0; r < 3; ++r)
     {
       this->Origin[r] = origin[r];
@@ -203,6 +204,21 @@ public:
       for (int c = 0; c < 3; ++c)
       {
         this->Minv[3 * r + c] = m->GetElement(r, c);
+        finite = finite && std::isfinite(this->Minv[3 * r + c]);
+      }
+    }
+    if (!finite || !(std::abs(vtkMatrix3x3::Determinant(m->GetData())) > 1e-300))
+    {
+      // The determinant of D diag(spacing) over- or underflowed (spacing
+      // near 1e±100): M^-1 = diag(1 / spacing) D^-1, D being well scaled.
+      m->DeepCopy(img->GetDirectionMatrix());
+      m->Invert();
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Minv[3 * r + c] = m->GetElement(r, c) / spacing[r];
+        }
       }
     }
     img->GetBounds(this->Bounds);
@@ -1430,11 +1446,14 @@ struct TypeRules
   /// A cell c of type with n points can be sampled; else why (when asked).
   bool Fits(vtkIdType c, int type, vtkIdType n, std::string* why) const
   {
+    if (type == VTK_EMPTY_CELL)
+    {
+      return true; // holds no point (a blanked cell of an explicit structured grid)
+    }
     const vtkIdType fixed = FixedCount(type);
     if (fixed < 0)
     {
-      return Say(why, type == VTK_EMPTY_CELL ? "is an empty cell, which cannot be sampled"
-                                             : "has a type the field cannot sample");
+      return Say(why, "has a type the field cannot sample");
     }
     if (fixed > 0)
     {
@@ -1792,17 +1811,31 @@ bool CheckImage(vtkImageData* img, std::string& why, bool& flat)
     }
   }
   // Columns of M = D diag(spacing): singular when their volume vanishes.
+  // The spacing (non-zero) only scales the columns: the test takes the
+  // direction's columns made unit (scaled by their largest component first,
+  // so no square overflows), whatever the spacing's magnitude.
   double c[3][3];
+  bool zeroColumn = false;
   for (int col = 0; col < 3; ++col)
   {
+    double m = 0.0;
     for (int row = 0; row < 3; ++row)
     {
-      c[col][row] = dir[3 * row + col] * spacing[col];
+      m = std::max(m, std::abs(dir[3 * row + col]));
+    }
+    zeroColumn = zeroColumn || !(m > 0.0);
+    for (int row = 0; row < 3; ++row)
+    {
+      c[col][row] = m > 0.0 ? dir[3 * row + col] / m : 0.0;
+    }
+    const double n = vtkMath::Norm(c[col]);
+    for (int row = 0; row < 3 && n > 0.0; ++row)
+    {
+      c[col][row] /= n;
     }
   }
   const double det = vtkMath::Determinant3x3(c[0], c[1], c[2]);
-  const double scale = vtkMath::Norm(c[0]) * vtkMath::Norm(c[1]) * vtkMath::Norm(c[2]);
-  if (!(std::abs(det) > 1e-12 * scale))
+  if (zeroColumn || !(std::abs(det) > 1e-12))
   {
     why = "its direction matrix is singular (the image is a plane or a line)";
     return false;

@@ -34,6 +34,8 @@
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStructuredGrid.h>
+#include <vtkExplicitStructuredGrid.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -418,6 +420,42 @@ void WriteSeed(const fv::SeedSurface& seed, vtkPolyData* seedOutput)
   seedOutput->SetPolys(tris);
 }
 
+/// " (the filter was asked for ...)": the array the filter was told to
+/// process, for the message that none was found.
+std::string RequestedArray(vtkInformation* info)
+{
+  if (!info || !info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    return " (no array was named and the input has no active vectors)";
+  }
+  const int association = info->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : -1;
+  const char* where = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point "
+    : association == vtkDataObject::FIELD_ASSOCIATION_CELLS                 ? "cell "
+    : association == vtkDataObject::FIELD_ASSOCIATION_NONE                  ? "field-data "
+                                                                            : "";
+  return std::string(" (the filter was asked for the ") + where + "array '" +
+    info->Get(vtkDataObject::FIELD_NAME()) + "')";
+}
+
+/// The points the seed's triangles use (valid ids, counted once).
+std::int64_t UsedPoints(const fv::SeedSurface& seed)
+{
+  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
+  std::vector<char> used(static_cast<std::size_t>(np), 0);
+  std::int64_t n = 0;
+  for (std::int64_t id : seed.Triangles)
+  {
+    if (id >= 0 && id < np && !used[id])
+    {
+      used[id] = 1;
+      ++n;
+    }
+  }
+  return n;
+}
+
 /// Offsets 0, 4, 8, ... of n tets.
 template <typename ArrayT>
 vtkSmartPointer<ArrayT> TetOffsets(vtkIdType nTets)
@@ -736,6 +774,32 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
   {
     return e.str();
   }
+  if (this->MaximumAngle > 180.0)
+  {
+    return "MaximumAngle must be at most 180 degrees (it is " + std::to_string(this->MaximumAngle) +
+      ")";
+  }
+  struct Count
+  {
+    const char* Name;
+    long long Value, Least;
+  };
+  const Count counts[] = { { "NumberOfSubSteps", this->NumberOfSubSteps, 1 },
+    { "MaximumNumberOfSubSteps", this->MaximumNumberOfSubSteps, 1 },
+    { "MaximumNumberOfVertices", this->MaximumNumberOfVertices, 3 } };
+  for (const Count& c : counts)
+  {
+    if (c.Value < c.Least)
+    {
+      return std::string(c.Name) + " must be at least " + std::to_string(c.Least) + " (it is " +
+        std::to_string(c.Value) + ")";
+    }
+  }
+  if (this->NumberOfThreads < 0)
+  {
+    return "NumberOfThreads must be 0 (all cores) or more (it is " +
+      std::to_string(this->NumberOfThreads) + ")";
+  }
   if (std::isnan(this->MaximumEdgeLength))
   {
     return "MaximumEdgeLength is NaN (0: the seed's longest edge; < 0: no length criterion)";
@@ -807,6 +871,10 @@ std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPie
   }
   if (!cache.Field)
   {
+    if (error == "no vector array to process")
+    {
+      error += RequestedArray(this->GetInputArrayInformation(0));
+    }
     return "Cannot use the input as a vector field: " + (error.empty() ? "it is empty" : error) +
       ".";
   }
@@ -865,6 +933,14 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
     if (ctx.Seed.Triangles.empty())
     {
       return "The seed source has no polygons.";
+    }
+    const std::int64_t used = UsedPoints(ctx.Seed);
+    if (used > this->MaximumNumberOfVertices)
+    {
+      return "The seed source has " + std::to_string(used) +
+        " points in its polygons, more than MaximumNumberOfVertices (" +
+        std::to_string(this->MaximumNumberOfVertices) +
+        ", the cap on the vertices of every surface): use a coarser seed or raise the cap.";
     }
   }
   ctx.Collective = holders > 1;
@@ -999,9 +1075,14 @@ void vtkFlowVolumeFilter::WarnAboutInput(
   // Blanked (hidden) cells and points. In a composite (AMR above all) a
   // blanked cell does not answer where another block holds the point: no
   // warning. Elsewhere their vectors are used as they are.
+  // Structured and explicit structured grids make their blanked cells
+  // empty: those are skipped (a point there is outside the field).
   const bool composite = vtkCompositeDataSet::SafeDownCast(input) != nullptr;
-  const vtkIdType hiddenCells =
-    composite ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
+  const bool skipsBlanked = vtkStructuredGrid::SafeDownCast(input) != nullptr ||
+    vtkExplicitStructuredGrid::SafeDownCast(input) != nullptr;
+  const vtkIdType hiddenCells = composite || skipsBlanked
+    ? 0
+    : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
   if (hiddenCells > 0)
   {
     vtkWarningMacro(<< hiddenCells << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
@@ -1098,7 +1179,7 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
 }
 
 //------------------------------------------------------------------------------
-void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions& opt) const
+void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions& opt)
 {
   opt.TimeStep = this->TimeStep;
   opt.NumberOfSteps = this->NumberOfSteps;
@@ -1114,6 +1195,22 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
     io.AbsoluteTolerance = 1e-15 * scale; // both zero: as tight as doubles allow
   }
   io.LengthScale = scale;
+  // A seed tiny against the field: the DOPRI5 tolerances (scaled by the
+  // field) are then near the size of the seed, and its flow volume would be
+  // integration noise (inverted tets): say so.
+  const double seedEdge = LongestEdge(ctx.Seed);
+  const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
+  if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge &&
+    ctx.Speak)
+  {
+    vtkWarningMacro("The seed (edge " << seedEdge << ") is tiny against the field (diagonal "
+                                       << scale << "): the DOPRI5 tolerance there (" << atSeed
+                                       << ") is over 1% of the seed's edge, so the flow volume "
+                                          "may be integration noise (inverted tetrahedra). "
+                                          "Lower AbsoluteTolerance and RelativeTolerance, use "
+                                          "RK4 (its errors are alike for neighbouring vertices), "
+                                          "or use a larger seed.");
+  }
   for (int k = 0; k < 3; ++k)
   {
     io.Center[k] = 0.5 * (ctx.Bounds[2 * k] + ctx.Bounds[2 * k + 1]);

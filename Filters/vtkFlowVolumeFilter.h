@@ -222,27 +222,32 @@ public:
 
   ///@{
   /**
-   * RK4: sub-steps per TimeStep (>= 1). Default: 4.
+   * RK4: sub-steps per TimeStep (>= 1; below is an error). Default: 4.
    */
-  vtkSetClampMacro(NumberOfSubSteps, int, 1, VTK_INT_MAX);
+  vtkSetMacro(NumberOfSubSteps, int);
   vtkGetMacro(NumberOfSubSteps, int);
   ///@}
 
   ///@{
   /**
    * DOPRI5 absolute tolerance on positions, in units of the field's
-   * bounding-box diagonal (so it does not depend on units). Default: 1e-6.
+   * bounding-box diagonal (so it does not depend on units). When the
+   * tolerance at the seed exceeds 1 % of the seed's edge (a seed tiny
+   * against the field) a warning says the flow volume may be integration
+   * noise. Negative, NaN or infinite: an error.
+   * Default: 1e-6.
    */
-  vtkSetClampMacro(AbsoluteTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(AbsoluteTolerance, double);
   vtkGetMacro(AbsoluteTolerance, double);
   ///@}
 
   ///@{
   /**
    * DOPRI5 relative tolerance, times the distance from the field's centre
-   * (so a shifted field gets the same accuracy). Default: 1e-6.
+   * (so a shifted field gets the same accuracy). Negative, NaN or infinite:
+   * an error. Default: 1e-6.
    */
-  vtkSetClampMacro(RelativeTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(RelativeTolerance, double);
   vtkGetMacro(RelativeTolerance, double);
   ///@}
 
@@ -252,7 +257,7 @@ public:
    * accepted even above the tolerance (counted). 0: 1e-10 TimeStep.
    * Default: 0.
    */
-  vtkSetClampMacro(MinimumStepSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(MinimumStepSize, double);
   vtkGetMacro(MinimumStepSize, double);
   ///@}
 
@@ -260,16 +265,16 @@ public:
   /**
    * DOPRI5 largest sub-step, in time units. 0: TimeStep. Default: 0.
    */
-  vtkSetClampMacro(MaximumStepSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(MaximumStepSize, double);
   vtkGetMacro(MaximumStepSize, double);
   ///@}
 
   ///@{
   /**
    * Cap on sub-steps of one vertex in one layer; a vertex past it stops
-   * (VertexState 3, counted). Default: 100000.
+   * (VertexState 3, counted); below 1 is an error. Default: 100000.
    */
-  vtkSetClampMacro(MaximumNumberOfSubSteps, int, 1, VTK_INT_MAX);
+  vtkSetMacro(MaximumNumberOfSubSteps, int);
   vtkGetMacro(MaximumNumberOfSubSteps, int);
   ///@}
 
@@ -296,9 +301,10 @@ public:
   ///@{
   /**
    * Split edges whose advected midpoint D makes an angle between D-A and B-D
-   * above this, in degrees; 0: no angle test. Default: 10.
+   * above this, in degrees; 0: no angle test; outside [0, 180] an error.
+   * Default: 10.
    */
-  vtkSetClampMacro(MaximumAngle, double, 0.0, 180.0);
+  vtkSetMacro(MaximumAngle, double);
   vtkGetMacro(MaximumAngle, double);
   ///@}
 
@@ -319,9 +325,10 @@ public:
    * Cap on the vertices of a surface S_n; refinement stops there with a
    * warning. It bounds the output at about 6 x cap x NumberOfSteps tets when
    * the flow stretches the surfaces without end (chaotic or vortex flows).
-   * Default: 20000.
+   * A seed (the polygon or a seed source) with more vertices than the cap
+   * is an error; below 3 is an error. Default: 20000.
    */
-  vtkSetClampMacro(MaximumNumberOfVertices, vtkIdType, 3, VTK_ID_MAX);
+  vtkSetMacro(MaximumNumberOfVertices, vtkIdType);
   vtkGetMacro(MaximumNumberOfVertices, vtkIdType);
   ///@}
 
@@ -355,10 +362,10 @@ public:
 
   ///@{
   /**
-   * Threads for the integration: 0 all cores, 1 serial, k at most k.
-   * Default: 0.
+   * Threads for the integration: 0 all cores, 1 serial, k at most k;
+   * negative is an error. Default: 0.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -423,7 +430,7 @@ private:
   std::string SetUpField(vtkInformationVector** inputVector, RunContext& ctx);
   void WarnAboutInput(vtkInformationVector* inputInfo, vtkDataObject* input, RunContext& ctx);
   std::string MakeDiskSeed(RunContext& ctx);
-  void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt) const;
+  void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
   void WriteCounts(const RunContext& ctx, const flowvolumes::BuilderOutput& out,
     vtkUnstructuredGrid* output) const;

@@ -1281,7 +1281,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
   prog->SetUniformf("puffPeriod", static_cast<float>(this->PuffPeriod));
   prog->SetUniformf("puffDuty", static_cast<float>(this->PuffDutyCycle));
-  prog->SetUniformf("puffPhase", static_cast<float>(this->PuffPhase));
+  // The phase modulo the period, in double: a large phase (a long
+  // animation) keeps its fraction in the float uniform.
+  const double phase = this->PuffPhase - this->PuffPeriod * std::floor(this->PuffPhase / this->PuffPeriod);
+  prog->SetUniformf("puffPhase", static_cast<float>(std::isfinite(phase) ? phase : 0.0));
   prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
   prog->SetUniformi("mode", this->CompositeMode);
   prog->SetUniform3f("smokeColor", this->SmokeColor);
@@ -1504,6 +1507,21 @@ bool vtkFlowVolumeMapper::Refuse(const char* name, double value, const char* rul
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetCompositeMode(int mode)
+{
+  if (mode != LINEAR_ALPHA && mode != EXP_TEXTURE && mode != EXACT)
+  {
+    this->Refuse("CompositeMode", mode, "it must be 0 (LinearAlpha), 1 (ExpTexture) or 2 (Exact)");
+    return;
+  }
+  if (this->CompositeMode != mode)
+  {
+    this->CompositeMode = mode;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkFlowVolumeMapper::SetTau(double tau)
 {
   if (std::isnan(tau) && this->Refuse("Tau", tau, "it must be a number >= 0"))
@@ -1548,8 +1566,9 @@ void vtkFlowVolumeMapper::SetSmokeColor(double r, double g, double b)
 //------------------------------------------------------------------------------
 void vtkFlowVolumeMapper::SetPuffPeriod(double period)
 {
-  if (!(period > 0.0 && period <= FLT_MAX) &&
-    this->Refuse("PuffPeriod", period, "it must be positive and at most the largest float"))
+  if (!(period >= FLT_MIN && period <= FLT_MAX) &&
+    this->Refuse("PuffPeriod", period,
+      "it must be between the smallest and the largest normal float (1.2e-38 .. 3.4e38)"))
   {
     return;
   }
@@ -1567,7 +1586,11 @@ void vtkFlowVolumeMapper::SetPuffDutyCycle(double duty)
   {
     return;
   }
-  duty = std::min(1.0, std::max(0.0, duty));
+  if (!(duty >= 0.0 && duty <= 1.0))
+  {
+    vtkWarningMacro("PuffDutyCycle " << duty << " is outside [0, 1]: clamped.");
+    duty = std::min(1.0, std::max(0.0, duty));
+  }
   if (this->PuffDutyCycle != duty)
   {
     this->PuffDutyCycle = duty;
@@ -1578,8 +1601,7 @@ void vtkFlowVolumeMapper::SetPuffDutyCycle(double duty)
 //------------------------------------------------------------------------------
 void vtkFlowVolumeMapper::SetPuffPhase(double phase)
 {
-  if (!(std::abs(phase) <= FLT_MAX) &&
-    this->Refuse("PuffPhase", phase, "it must be finite and within the float range"))
+  if (!std::isfinite(phase) && this->Refuse("PuffPhase", phase, "it must be finite"))
   {
     return;
   }

@@ -83,9 +83,10 @@ public:
 
   ///@{
   /**
-   * How fragments are composited (see the class description). Default: EXACT.
+   * How fragments are composited (see the class description); another value
+   * is refused with an error (the mode stays). Default: EXACT.
    */
-  vtkSetClampMacro(CompositeMode, int, LINEAR_ALPHA, EXACT);
+  void SetCompositeMode(int mode);
   vtkGetMacro(CompositeMode, int);
   void SetCompositeModeToLinearAlpha() { this->SetCompositeMode(LINEAR_ALPHA); }
   void SetCompositeModeToExpTexture() { this->SetCompositeMode(EXP_TEXTURE); }
@@ -132,9 +133,11 @@ public:
    * Smoke puffs: a tet of layer n (cell array StepArrayName) is drawn when
    * fract((n - PuffPhase) / PuffPeriod) < PuffDutyCycle. Changing the phase
    * only changes a uniform: no upload. Defaults: off, period 10 layers,
-   * duty cycle 0.5, phase 0, array "StepIndex". A period that is not
-   * positive and finite, a NaN duty cycle and a non-finite phase are refused
-   * with an error (the value stays); the duty cycle is clamped to [0, 1].
+   * duty cycle 0.5, phase 0, array "StepIndex". A period outside the normal
+   * float range (1.2e-38 .. 3.4e38), a NaN duty cycle and a non-finite phase
+   * are refused with an error (the value stays); a duty cycle outside
+   * [0, 1] is clamped with a warning. The phase is taken modulo the period
+   * (in double), so any finite phase keeps its fraction.
    */
   vtkSetMacro(Puffs, vtkTypeBool);
   vtkGetMacro(Puffs, vtkTypeBool);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeRepresentation.h"
 
+#include <cmath>
+
 #include "vtkFlowVolumeMapper.h"
 
 #include <vtkDataSet.h>
@@ -77,6 +79,11 @@ void vtkFlowVolumeRepresentation::SetSmokeColor(double r, double g, double b)
 //------------------------------------------------------------------------------
 void vtkFlowVolumeRepresentation::SetPuffPhase(double phase)
 {
+  if (!std::isfinite(phase))
+  {
+    vtkErrorMacro("PuffPhase " << phase << " refused: it must be finite; it stays as it was.");
+    return;
+  }
   this->PuffPhase = phase;
   this->FlowMapper->SetPuffPhase(phase);
   this->Modified();
@@ -85,6 +92,11 @@ void vtkFlowVolumeRepresentation::SetPuffPhase(double phase)
 //------------------------------------------------------------------------------
 void vtkFlowVolumeRepresentation::SetPuffSpeed(double speed)
 {
+  if (!std::isfinite(speed))
+  {
+    vtkErrorMacro("PuffSpeed " << speed << " refused: it must be finite; it stays as it was.");
+    return;
+  }
   this->PuffSpeed = speed;
   this->Modified();
 }
@@ -101,7 +113,18 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
     {
       t = view->GetViewTime();
     }
-    this->FlowMapper->SetPuffPhase(this->PuffPhase + this->PuffSpeed * t);
+    const double phase = this->PuffPhase + this->PuffSpeed * t;
+    if (std::isfinite(phase))
+    {
+      this->FlowMapper->SetPuffPhase(phase);
+    }
+    else if (!this->PhaseOverflowWarned)
+    {
+      vtkWarningMacro("PuffPhase + PuffSpeed x time (" << this->PuffPhase << " + "
+                                                      << this->PuffSpeed << " x " << t
+                                                      << ") is not finite: the puffs stand still.");
+      this->PhaseOverflowWarned = true;
+    }
   }
   const int result = this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
   if (request_type == vtkPVView::REQUEST_UPDATE())

@@ -74,6 +74,7 @@ protected:
   vtkFlowVolumeMapper* FlowMapper;
   double PuffPhase = 0.0;
   double PuffSpeed = 0.0;
+  bool PhaseOverflowWarned = false;
 
 private:
   vtkFlowVolumeRepresentation(const vtkFlowVolumeRepresentation&) = delete;

@@ -12,6 +12,11 @@
 //  - NaN in every floating property is refused with a message naming it;
 //  - blanked points (HIDDENPOINT) are warned about;
 //  - a NaN point of the seed source does not reach the seed output;
+//  - integer properties below their least value, an angle above 180 and a
+//    negative tolerance are refused by name (no silent clamp);
+//  - a seed source above the vertex cap is refused; a seed of size 1e89 is
+//    not degenerate; a seed 1e-7 of the field is warned about (DOPRI5 noise);
+//    a seed that makes only needles says so; a missing array is named;
 //  - a huge seed under an address-space limit: an error, no abort (in a
 //    child process; not under the sanitizers, which abort on any failed
 //    allocation by design).
@@ -363,6 +368,139 @@ int NaNSeedPointCase()
   return EXIT_SUCCESS;
 }
 
+int IntegerPropertiesCase()
+{
+  // Values a clamp used to change silently: now refused, naming them.
+  auto field = Image(5, false, Rotation);
+  const std::pair<const char*, std::function<void(vtkFlowVolumeFilter*)>> cases[] = {
+    { "MaximumNumberOfVertices", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfVertices(0); } },
+    { "NumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetNumberOfSubSteps(0); } },
+    { "MaximumNumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfSubSteps(-5); } },
+    { "NumberOfThreads", [](vtkFlowVolumeFilter* f) { f->SetNumberOfThreads(-1); } },
+    { "MaximumAngle", [](vtkFlowVolumeFilter* f) { f->SetMaximumAngle(200.0); } },
+    { "AbsoluteTolerance", [](vtkFlowVolumeFilter* f) { f->SetAbsoluteTolerance(-1e-6); } },
+  };
+  for (const auto& c : cases)
+  {
+    vtkNew<fvtest::Observer> obs;
+    auto f = Filter(field, obs, 0.7, 0.5, 0.5);
+    c.second(f);
+    f->Update();
+    FV_CHECK(obs->Errors > 0 && obs->All.find(c.first) != std::string::npos &&
+        f->GetOutput()->GetNumberOfCells() == 0,
+      "bad %s: %s", c.first, obs->All.c_str());
+  }
+  return EXIT_SUCCESS;
+}
+
+/// A square seed source in the plane z = z0: n x n quads of size h from (x0, y0).
+vtkSmartPointer<vtkPolyData> GridSeed(int n, double x0, double y0, double z0, double h)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      pts->InsertNextPoint(x0 + h * i / n, y0 + h * j / n, z0);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType q[4] = { j * (n + 1) + i, j * (n + 1) + i + 1, (j + 1) * (n + 1) + i + 1,
+        (j + 1) * (n + 1) + i };
+      polys->InsertNextCell(4, q);
+    }
+  }
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+int SeedSizeCase()
+{
+  auto up = [](const double*, double* v) {
+    v[0] = 0.1;
+    v[1] = 0.2;
+    v[2] = 1.0;
+  };
+  // A seed source with more points than the vertex cap: refused, naming both.
+  {
+    auto field = Image(5, false, up);
+    vtkNew<fvtest::Observer> obs;
+    auto f = Filter(field, obs);
+    f->SetSourceData(GridSeed(20, 0.4, 0.4, 0.2, 0.2)); // 441 points
+    f->SetSeedTypeToSource();
+    f->SetMaximumNumberOfVertices(400);
+    f->Update();
+    FV_CHECK(obs->Errors > 0 && obs->All.find("441 points") != std::string::npos &&
+        obs->All.find("MaximumNumberOfVertices (400") != std::string::npos,
+      "seed above the cap: %s", obs->All.c_str());
+  }
+  // A huge seed in a huge field (coordinates ~1e89): its triangles are not
+  // degenerate (their area squared, ~1e356, would overflow). (Volumes, ~L^3,
+  // hold to about 1e100.)
+  {
+    auto field = Image(5, false, up);
+    field->SetSpacing(1e89, 1e89, 1e89);
+    vtkNew<fvtest::Observer> obs;
+    auto f = Filter(field, obs);
+    f->SetSourceData(GridSeed(2, 1.5e89, 1.5e89, 1e89, 1e89));
+    f->SetSeedTypeToSource();
+    f->SetTimeStep(1e88);
+    f->SetNumberOfSteps(2);
+    f->Update();
+    FV_CHECK(obs->Errors == 0 && fvtest::Count(f->GetOutput(), "DegenerateSeedTriangles") == 0 &&
+        f->GetOutput()->GetNumberOfCells() > 0,
+      "seed of size 1e89: %s", obs->All.c_str());
+  }
+  // A seed 1e-7 of the field (DOPRI5): warned that the tolerance is near the
+  // seed's size; 1e-2: no such warning.
+  for (double r : { 1e-2, 1e-7 })
+  {
+    auto field = Image(9, false, Rotation);
+    vtkNew<fvtest::Observer> obs;
+    auto f = Filter(field, obs, 0.7, 0.5, 0.5);
+    f->SetSeedRadius(r);
+    f->SetNumberOfSteps(3);
+    f->Update();
+    const bool warned = obs->All.find("integration noise") != std::string::npos;
+    FV_CHECK(obs->Errors == 0 && warned == (r < 1e-3), "seed radius %g: %s", r, obs->All.c_str());
+  }
+  // A seed 1e-9 of what the flow moves it per step: only needles, dropped;
+  // the message says why and what helps.
+  {
+    auto field = Image(5, false, up);
+    vtkNew<fvtest::Observer> obs;
+    auto f = Filter(field, obs);
+    f->SetSeedRadius(1e-10);
+    f->SetTimeStep(0.1);
+    f->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
+    f->Update();
+    FV_CHECK(f->GetOutput()->GetNumberOfCells() == 0 &&
+        obs->All.find("needles") != std::string::npos,
+      "needles: %lld tets: %s", static_cast<long long>(f->GetOutput()->GetNumberOfCells()),
+      obs->All.c_str());
+  }
+  return EXIT_SUCCESS;
+}
+
+int MissingArrayCase()
+{
+  auto field = Image(5, false, Rotation);
+  vtkNew<fvtest::Observer> obs;
+  auto f = Filter(field, obs, 0.7, 0.5, 0.5);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Momentum");
+  f->Update();
+  FV_CHECK(obs->Errors > 0 && obs->All.find("point array 'Momentum'") != std::string::npos,
+    "missing array not named: %s", obs->All.c_str());
+  return EXIT_SUCCESS;
+}
+
 int HugeSeedCase()
 {
 #ifdef FV_SANITIZED
@@ -413,7 +551,8 @@ int TestFlowVolumeAdversarial(int, char*[])
 {
   int rc = EXIT_SUCCESS;
   for (auto* c : { JumpCase, ProgressCase, HugeTimeStepCase, ExtremeSpeedCase, NaNPropertiesCase,
-         HiddenPointCase, NaNSeedPointCase, HugeSeedCase })
+         HiddenPointCase, NaNSeedPointCase, IntegerPropertiesCase, SeedSizeCase, MissingArrayCase,
+         HugeSeedCase })
   {
     if (c() != EXIT_SUCCESS)
     {

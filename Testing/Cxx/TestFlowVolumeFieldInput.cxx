@@ -826,8 +826,9 @@ int TestBadCells()
       "has 7 points; a quadratic polygon needs an even count" },
     { "convex point set of 3 ids", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_CONVEX_POINT_SET, { 0, 1, 2 } } }),
       "(type 41, VTK_CONVEX_POINT_SET) has 3 points; its type needs at least 4" },
-    { "empty cell", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_EMPTY_CELL, {} } }),
-      "cell 1 (type 0, VTK_EMPTY_CELL) is an empty cell, which cannot be sampled" },
+    // An empty cell (a blanked cell of an explicit structured grid) holds no
+    // point: accepted beside the hexahedron.
+    { "empty cell", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_EMPTY_CELL, {} } }), "" },
     { "parametric cell type", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_PARAMETRIC_HEX_REGION, Iota(8) } }),
       "(type 56, a parametric cell) has a type the field cannot sample" },
     { "unknown cell type 200", ug(8, { { VTK_HEXAHEDRON, Iota(8) }, { 200, Iota(8) } }),

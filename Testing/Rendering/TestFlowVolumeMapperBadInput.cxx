@@ -337,9 +337,18 @@ int TestFlowVolumeMapperBadInput(int, char*[])
   refused("PuffPeriod", [&] { mapper->SetPuffPeriod(nanValue); }, true);
   refused("PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(nanValue); }, true);
   refused("PuffPhase", [&] { mapper->SetPuffPhase(inf); }, true);
+  // A period that is 0 as a float, a mode that does not exist.
+  refused("PuffPeriod", [&] { mapper->SetPuffPeriod(1e-300); }, true);
+  refused("CompositeMode", [&] { mapper->SetCompositeMode(3); }, true);
+  refused("CompositeMode", [&] { mapper->SetCompositeMode(-1); }, true);
+  const int mode = mapper->GetCompositeMode();
+  // Out of [0, 1]: clamped with a warning (then set back).
+  refused("PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(2.0); }, false);
+  const bool clamped = mapper->GetPuffDutyCycle() == 1.0;
+  mapper->SetPuffDutyCycle(0.5);
   if (mapper->GetTau() != 20.0 || mapper->GetSmokeColor()[0] != 1.0 ||
     mapper->GetPuffPeriod() != 10.0 || mapper->GetPuffDutyCycle() != 0.5 ||
-    mapper->GetPuffPhase() != 0.0)
+    mapper->GetPuffPhase() != 0.0 || mode != vtkFlowVolumeMapper::EXACT || !clamped)
   {
     std::printf("FAILED: a refused value was stored\n");
     rc = EXIT_FAILURE;
