@@ -16,6 +16,8 @@
 #include <vtkDataSetAttributes.h>
 #include <vtkFieldData.h>
 #include <vtkGenericCell.h>
+#include <vtkHigherOrderTetra.h>
+#include <vtkConvexPointSet.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -40,6 +42,9 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <unordered_map>
 #include <vector>
 
 namespace flowvolumes
@@ -420,7 +425,12 @@ struct LocatorCache : public FieldCache
   vtkNew<vtkIdList> Candidates;
   vtkNew<vtkGenericCell> Candidate;
   std::vector<double> CandidateWeights;
+  // Convex point sets triangulate themselves in every GetCell: the
+  // candidates of this thread, kept (at most MaxConvexCells).
+  std::unordered_map<vtkIdType, vtkSmartPointer<vtkGenericCell>> ConvexCells;
 };
+
+constexpr std::size_t MaxConvexCells = 256;
 
 /// Make w hold at least n values.
 inline double* Room(std::vector<double>& w, vtkIdType n)
@@ -485,6 +495,7 @@ public:
     for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
     {
       this->AnyNonLinear |= FamilyOf(types->GetCellType(k)) != Family::Other;
+      this->AnyPolyhedron |= types->GetCellType(k) == VTK_POLYHEDRON;
     }
     // Length scale for the locator tolerance.
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
@@ -497,6 +508,17 @@ public:
     if (ds->GetNumberOfCells() > 0)
     {
       ds->GetCell(0, warm);
+    }
+    if (types->IsType(VTK_BEZIER_TETRAHEDRON))
+    {
+      for (vtkIdType id = 0; id < ds->GetNumberOfCells(); ++id)
+      {
+        if (ds->GetCellType(id) == VTK_BEZIER_TETRAHEDRON && !this->Tables.count(ds->GetCellSize(id)))
+        {
+          ds->GetCell(id, warm);
+          this->BuildBernstein(warm);
+        }
+      }
     }
     if (auto* pd = vtkPolyData::SafeDownCast(ds))
     {
@@ -519,6 +541,15 @@ public:
           x[1] <= this->Bounds[3] && x[2] >= this->Bounds[4] && x[2] <= this->Bounds[5]))
     {
       return SampleStatus::Outside;
+    }
+    // vtkPolyhedron::IsInside (from EvaluatePosition, also in FindCell)
+    // casts rays in directions drawn from vtkMath::Random, one global
+    // sequence that is not thread-safe: polyhedral fields sample one
+    // thread at a time.
+    std::unique_lock<std::mutex> lock;
+    if (this->AnyPolyhedron)
+    {
+      lock = std::unique_lock<std::mutex>(PolyhedronMutex());
     }
     LocatorCache& c = static_cast<LocatorCache&>(base);
     double pc[3], closest[3], dist2;
@@ -587,15 +618,15 @@ public:
         {
           continue;
         }
-        this->DS->GetCell(id, c.Candidate);
-        double* cw = Room(c.CandidateWeights, c.Candidate->GetNumberOfPoints());
+        vtkCell* cand = this->Fetch(c, id);
+        double* cw = Room(c.CandidateWeights, cand->GetNumberOfPoints());
         double mw;
-        if (!this->Locate(c, c.Candidate, id, xx, pc, cw, mw))
+        if (!this->Locate(c, cand, id, xx, pc, cw, mw))
         {
           continue;
         }
         const int cls = mw >= Band ? 0 : (mw >= -Band ? 1 : 2);
-        const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(c.Candidate) : -mw);
+        const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(cand) : -mw);
         if (cls < bestClass || (cls == bestClass && key < bestKey))
         {
           best = id;
@@ -613,7 +644,10 @@ public:
         c.CellId = -1;
         return SampleStatus::Outside;
       }
-      this->DS->GetCell(best, c.Cell);
+      if (best != c.CellId)
+      {
+        this->DS->GetCell(best, c.Cell);
+      }
       c.CellId = best;
       c.HavePC = false;
       double* w = Room(c.Weights, c.Cell->GetNumberOfPoints());
@@ -659,6 +693,30 @@ public:
   void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
 
 private:
+  /// Cell id for the search near faces: c.Candidate, or for a convex
+  /// point set (triangulated by GetCell) this thread's kept copy of it.
+  vtkCell* Fetch(LocatorCache& c, vtkIdType id) const
+  {
+    if (this->DS->GetCellType(id) != VTK_CONVEX_POINT_SET)
+    {
+      this->DS->GetCell(id, c.Candidate);
+      return c.Candidate;
+    }
+    auto it = c.ConvexCells.find(id);
+    if (it != c.ConvexCells.end())
+    {
+      return it->second;
+    }
+    if (c.ConvexCells.size() >= MaxConvexCells)
+    {
+      c.ConvexCells.clear();
+    }
+    auto cell = vtkSmartPointer<vtkGenericCell>::New();
+    this->DS->GetCell(id, cell);
+    c.ConvexCells.emplace(id, cell);
+    return cell;
+  }
+
   /// Interpolation weights above Band: clearly inside (Newton's parametric
   /// coordinates are good to about 1e-6); within +-Band: on a face.
   static constexpr double Band = 1e-4;
@@ -671,6 +729,25 @@ private:
       m = std::min(m, w[i]);
     }
     return m;
+  }
+
+  /// A convex point set's weights are the barycentric coordinates of one
+  /// tetrahedron of its triangulation, 0 for its other points (so the least
+  /// weight is 0 everywhere): the least of the 4 that are not 0, or 0 where
+  /// fewer are (x on a face of that tetrahedron: maybe on the cell's face).
+  static double ConvexWeight(const double* w, vtkIdType n)
+  {
+    double m = HUGE_VAL;
+    int nonzero = 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (w[i] != 0.0)
+      {
+        ++nonzero;
+        m = std::min(m, w[i]);
+      }
+    }
+    return n <= 4 ? MinWeight(w, n) : (nonzero >= 4 ? m : 0.0);
   }
 
   /// The reference-cell family of a cell that Inside() polishes; Other
@@ -744,16 +821,128 @@ private:
     const Family family = NonLinear(cell);
     if (family == Family::Other)
     {
-      return MinWeight(w, cell->GetNumberOfPoints());
+      return cell->GetCellType() == VTK_CONVEX_POINT_SET
+        ? ConvexWeight(w, cell->GetNumberOfPoints())
+        : MinWeight(w, cell->GetNumberOfPoints());
     }
     this->Solve(c, cell, id, x, pc, w);
     return Distance(family, pc);
   }
 
-  /// x(q) = sum of the cell's points weighted by its functions at q.
-  static void Map(vtkCell* cell, const double q[3], double* w, double out[3])
+  /// Bernstein basis of a Bezier tetrahedron of one order: per point its
+  /// exponents of the barycentric coordinates (Lambda order) and its
+  /// multinomial coefficient.
+  struct Bernstein
   {
+    int Order = 0;
+    int Lambda[4] = { 0, 1, 2, 3 }; // slot j of an index: barycentric Lambda[j]
+    std::vector<std::array<int, 4>> Exponents;
+    std::vector<double> Coefficients;
+  };
+
+  /// The interpolation functions of cell at q. VTK 9.2's
+  /// vtkBezierTetra::InterpolateFunctions recurses de Casteljau's algorithm
+  /// over every path (4^order calls: about 1 ms at order 3, over 100 ms at
+  /// order 6); a Bezier tetrahedron with a table (BuildBernstein) is
+  /// evaluated here in closed form instead.
+  void Functions(vtkCell* cell, const double q[3], double* w) const
+  {
+    if (cell->GetCellType() == VTK_BEZIER_TETRAHEDRON)
+    {
+      auto it = this->Tables.find(cell->GetNumberOfPoints());
+      if (it != this->Tables.end())
+      {
+        EvalBernstein(it->second, q, w);
+        return;
+      }
+    }
     cell->InterpolateFunctions(q, w);
+  }
+
+  static void EvalBernstein(const Bernstein& b, const double q[3], double* w)
+  {
+    const double bary[4] = { q[0], q[1], q[2], 1.0 - q[0] - q[1] - q[2] };
+    double pw[4][32];
+    for (int j = 0; j < 4; ++j)
+    {
+      const double l = bary[b.Lambda[j]];
+      pw[j][0] = 1.0;
+      for (int e = 1; e <= b.Order; ++e)
+      {
+        pw[j][e] = pw[j][e - 1] * l;
+      }
+    }
+    for (std::size_t k = 0; k < b.Exponents.size(); ++k)
+    {
+      const auto& e = b.Exponents[k];
+      w[k] = b.Coefficients[k] * pw[0][e[0]] * pw[1][e[1]] * pw[2][e[2]] * pw[3][e[3]];
+    }
+  }
+
+  /// A table for the Bezier tetrahedra of cell's order, kept only where it
+  /// gives VTK's functions (to 1e-10) at test points, whichever barycentric
+  /// coordinate each slot of VTK's index is; none for rational cells, the
+  /// 15-point tetrahedron and orders above 30.
+  void BuildBernstein(vtkCell* cell)
+  {
+    const vtkIdType n = cell->GetNumberOfPoints();
+    if (this->Tables.count(n) || n == 15 || this->DS->GetPointData()->GetRationalWeights())
+    {
+      return;
+    }
+    int p = 1;
+    while ((p + 1) * (p + 2) * (p + 3) / 6 < n)
+    {
+      ++p;
+    }
+    if ((p + 1) * (p + 2) * (p + 3) / 6 != n || p > 30)
+    {
+      return;
+    }
+    Bernstein b;
+    b.Order = p;
+    std::vector<double> fact(p + 1, 1.0);
+    for (int i = 1; i <= p; ++i)
+    {
+      fact[i] = fact[i - 1] * i;
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      vtkIdType bi[4];
+      vtkHigherOrderTetra::BarycentricIndex(k, bi, p);
+      b.Exponents.push_back({ static_cast<int>(bi[0]), static_cast<int>(bi[1]),
+        static_cast<int>(bi[2]), static_cast<int>(bi[3]) });
+      b.Coefficients.push_back(fact[p] / (fact[bi[0]] * fact[bi[1]] * fact[bi[2]] * fact[bi[3]]));
+    }
+    const double tests[2][3] = { { 0.13, 0.21, 0.29 }, { 0.41, 0.07, 0.17 } };
+    std::vector<double> ref(2 * n), mine(n);
+    cell->InterpolateFunctions(tests[0], ref.data());
+    cell->InterpolateFunctions(tests[1], ref.data() + n);
+    int perm[4] = { 0, 1, 2, 3 };
+    do
+    {
+      std::copy(perm, perm + 4, b.Lambda);
+      bool same = true;
+      for (int t = 0; t < 2 && same; ++t)
+      {
+        EvalBernstein(b, tests[t], mine.data());
+        for (vtkIdType k = 0; k < n && same; ++k)
+        {
+          same = std::abs(mine[k] - ref[t * n + k]) <= 1e-10;
+        }
+      }
+      if (same)
+      {
+        this->Tables.emplace(n, std::move(b));
+        return;
+      }
+    } while (std::next_permutation(perm, perm + 4));
+  }
+
+  /// x(q) = sum of the cell's points weighted by its functions at q.
+  void Map(vtkCell* cell, const double q[3], double* w, double out[3]) const
+  {
+    this->Functions(cell, q, w);
     vtkPoints* pts = cell->GetPoints();
     out[0] = out[1] = out[2] = 0.0;
     for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
@@ -770,8 +959,8 @@ private:
   /// interpolation functions (VTK's InterpolateDerivs has no common layout
   /// across the higher-order types, and is wrong for some of them); xq =
   /// x(q), tmp: the cell's point count of doubles. False where singular.
-  static bool Jacobian(vtkCell* cell, const double q[3], const double xq[3], double* tmp,
-    double inv[3][3])
+  bool Jacobian(vtkCell* cell, const double q[3], const double xq[3], double* tmp,
+    double inv[3][3]) const
   {
     const double h = 1e-7;
     double col[3][3];
@@ -779,7 +968,7 @@ private:
     {
       double qj[3] = { q[0], q[1], q[2] };
       qj[j] += h;
-      Map(cell, qj, tmp, col[j]);
+      this->Map(cell, qj, tmp, col[j]);
       for (int i = 0; i < 3; ++i)
       {
         col[j][i] = (col[j][i] - xq[i]) / h;
@@ -819,7 +1008,7 @@ private:
     const vtkIdType n = cell->GetNumberOfPoints();
     double* trial = Room(c.Derivs, n);
     double xc[3];
-    Map(cell, pc, w, xc);
+    this->Map(cell, pc, w, xc);
     int maps = 1;
     double res[3] = { x[0] - xc[0], x[1] - xc[1], x[2] - xc[2] };
     double last = vtkMath::Norm(res);
@@ -828,7 +1017,7 @@ private:
     {
       if (c.JacobianCell != id || id < 0)
       {
-        if (maps + 4 > MaxMaps || !Jacobian(cell, pc, xc, trial, c.Jinv))
+        if (maps + 4 > MaxMaps || !this->Jacobian(cell, pc, xc, trial, c.Jinv))
         {
           c.JacobianCell = -1;
           break;
@@ -845,7 +1034,7 @@ private:
       }
       const double next[3] = { pc[0] + d[0], pc[1] + d[1], pc[2] + d[2] };
       double xn[3];
-      Map(cell, next, trial, xn);
+      this->Map(cell, next, trial, xn);
       ++maps;
       const double rn[3] = { x[0] - xn[0], x[1] - xn[1], x[2] - xn[2] };
       const double r = vtkMath::Norm(rn);
@@ -899,6 +1088,14 @@ private:
   double Bounds[6];
   int MaxCellSize;
   bool AnyNonLinear = false; // a cell that Locate() finds by Newton's method
+  bool AnyPolyhedron = false; // sampled under PolyhedronMutex()
+  std::map<vtkIdType, Bernstein> Tables; // Bezier tetrahedra by point count
+
+  static std::mutex& PolyhedronMutex()
+  {
+    static std::mutex m;
+    return m;
+  }
 };
 
 struct CompositeCache : public FieldCache
@@ -1491,6 +1688,14 @@ struct TypeRules
               "); the degrees must be whole numbers from 1");
         }
       }
+    }
+    const bool wedge = type == VTK_LAGRANGE_WEDGE || type == VTK_BEZIER_WEDGE;
+    if (wedge && (degrees ? (deg[0] < 2.0 || deg[1] < 2.0) : n == 6))
+    {
+      // VTK 9.2 asserts (or reads out of bounds) evaluating the triangle
+      // faces of such a wedge: vtkHigherOrderTriangle::Index needs order >= 1.
+      return Say(why, "is a wedge of triangle order 1 (" + std::to_string(n) +
+          " points), which VTK cannot evaluate; use VTK_WEDGE");
     }
     return HigherOrderFits(type, n, degrees ? deg : nullptr) ||
       Say(why, "has " + std::to_string(n) + " points, a count no order of its type has" +

@@ -10,7 +10,9 @@
 //  - vtkAnalyticFlowSource's bad properties and its marker after a transform;
 //  - malformed cells (ids out of range, counts that do not fit the type,
 //    Lagrange/Bezier counts and degrees, polyhedron face streams, polydata,
-//    structured grids, types that cannot be sampled): refused, named.
+//    structured grids, types that cannot be sampled): refused, named;
+//  - cells VTK 9.2 aborts on, cannot sample in threads or samples slowly
+//    (wedges of order 1, polyhedra, Bezier tetrahedra, convex point sets).
 // TestFlowVolumeFieldInput --time-cells [n]: the cost of the cell check on
 // n^3 hexahedra against building the locator (not run by CTest).
 #include "vtkAnalyticFlowSource.h"
@@ -19,6 +21,10 @@
 #include "FlowVolumeTestUtilities.h"
 #include "FlowVolumeDataSetField.h"
 #include <random>
+#include <thread>
+
+#include <vtkBezierTetra.h>
+#include <vtkGenericCell.h>
 
 #include <vtkAMRBox.h>
 #include <vtkCellArray.h>
@@ -1008,6 +1014,136 @@ int TimeCellCheck(int n)
 }
 }
 
+/// The field of ds with its point vectors "Velocity"/GetVectors().
+std::unique_ptr<flowvolumes::Field> PointField(vtkDataObject* ds, std::string& error)
+{
+  flowvolumes::DataSetFieldInfo info;
+  return flowvolumes::MakeDataSetField(ds, [](vtkDataSet* d, int& a) {
+    a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    return d->GetPointData()->GetVectors(); }, info, error);
+}
+
+/// Largest difference between f and LinearAt at n points x(pc) of random
+/// pc in the unit tetrahedron (r, s, t >= 0, r + s + t <= 1; inside
+/// != nullptr: of the unit cube) mapped by x = 2 pc - 0.5.
+double CellProbe(const flowvolumes::Field& f, int n, bool cube, unsigned seed, vtkCell* within = nullptr)
+{
+  int used = 0;
+  auto cache = f.NewCache();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.01, 0.99);
+  double worst = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    double pc[3] = { u(rng), u(rng), u(rng) };
+    if (!cube && pc[0] + pc[1] + pc[2] > 0.97)
+    {
+      --i;
+      continue;
+    }
+    double x[3], v[3], e[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = cube ? pc[k] : 2.0 * pc[k] - 0.5;
+    }
+    double cl[3], p[3], d2, w[64];
+    int sub;
+    if (within && within->EvaluatePosition(x, cl, sub, p, d2, w) != 1)
+    {
+      continue; // not in within's own idea of the cell
+    }
+    ++used;
+    if (f.Sample(x, v, *cache) != flowvolumes::SampleStatus::Ok)
+    {
+      return HUGE_VAL;
+    }
+    LinearAt(x, e);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(v, e)));
+  }
+  return used > n / 2 ? worst : HUGE_VAL;
+}
+
+/// Cells on which VTK 9.2 aborts, is not thread-safe or is very slow.
+int TestCostlyCells()
+{
+  // Lagrange and Bezier wedges of triangle order 1 (6 points): refused.
+  for (int type : { VTK_LAGRANGE_WEDGE, VTK_BEZIER_WEDGE })
+  {
+    const std::string e = FieldError(Grid(8, { { type, Iota(6) }, { VTK_TETRA, { 0, 1, 2, 4 } } }));
+    std::printf("wedge of order 1: %s\n", e.c_str());
+    FV_CHECK(e.find("triangle order 1") != std::string::npos, "wedge of order 1 (%d): '%s'", type,
+      e.c_str());
+  }
+  // A Bezier tetrahedron of order 6 (84 points) with its control points on
+  // the lattice of x = 2 pc - 0.5: x(pc) is linear and so is the field.
+  // VTK's functions take ~100 ms a call there; sampling must be exact and fast.
+  vtkNew<vtkBezierTetra> bt;
+  bt->GetPointIds()->SetNumberOfIds(84);
+  bt->GetPoints()->SetNumberOfPoints(84);
+  bt->Initialize();
+  const double* pcs = bt->GetParametricCoords();
+  auto tet = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  for (int k = 0; k < 84; ++k)
+  {
+    pts->InsertNextPoint(2 * pcs[3 * k] - 0.5, 2 * pcs[3 * k + 1] - 0.5, 2 * pcs[3 * k + 2] - 0.5);
+  }
+  tet->SetPoints(pts);
+  tet->InsertNextCell(VTK_BEZIER_TETRAHEDRON, 84, Iota(84).data());
+  AddLinear(tet);
+  std::string error;
+  auto bf = PointField(tet, error);
+  FV_CHECK(bf, "Bezier tetra: %s", error.c_str());
+  auto t0 = std::chrono::steady_clock::now();
+  const double be = CellProbe(*bf, 300, false, 3);
+  const double bs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("Bezier tetrahedron of order 6: 300 samples, error %.3g, %.3f s\n", be, bs);
+  FV_CHECK(be < 1e-9 && bs < 5.0, "Bezier tetra: error %g, %g s", be, bs);
+  // A convex point set of 7 points: the corners of the probe's tetrahedron
+  // and 3 inside it; exact for a linear field (its weights are those of one
+  // tetrahedron of its triangulation, so their least is 0). Probed where
+  // VTK's EvaluatePosition holds the point inside: VTK 9.2's triangulation
+  // of a convex point set leaves gaps in its hull.
+  auto cps = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> cpts;
+  const double corners[7][3] = { { -0.5, -0.5, -0.5 }, { 1.5, -0.5, -0.5 }, { -0.5, 1.5, -0.5 },
+    { -0.5, -0.5, 1.5 }, { 0.1, 0.0, -0.1 }, { -0.2, 0.3, 0.15 }, { 0.05, -0.25, 0.4 } };
+  for (const auto& p : corners)
+  {
+    cpts->InsertNextPoint(p);
+  }
+  cps->SetPoints(cpts);
+  cps->InsertNextCell(VTK_CONVEX_POINT_SET, 7, Iota(7).data());
+  AddLinear(cps);
+  auto cf = PointField(cps, error);
+  FV_CHECK(cf, "convex point set: %s", error.c_str());
+  t0 = std::chrono::steady_clock::now();
+  vtkNew<vtkGenericCell> cpsCell;
+  cps->GetCell(0, cpsCell);
+  const double ce = CellProbe(*cf, 3000, false, 4, cpsCell);
+  const double cs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("convex point set: 3000 samples, error %.3g, %.3f s\n", ce, cs);
+  FV_CHECK(ce < 1e-9, "convex point set: error %g", ce);
+  // A polyhedron sampled by 4 threads at once (vtkPolyhedron draws ray
+  // directions from vtkMath's one global random sequence).
+  auto pf = PointField(CubePolyhedron(), error);
+  FV_CHECK(pf, "polyhedron: %s", error.c_str());
+  double worst[4] = { 0, 0, 0, 0 };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+  {
+    threads.emplace_back([&, t] { worst[t] = CellProbe(*pf, 2000, true, 10 + t); });
+  }
+  for (auto& th : threads)
+  {
+    th.join();
+  }
+  const double pe = *std::max_element(worst, worst + 4);
+  std::printf("polyhedron, 4 threads: error %.3g\n", pe);
+  FV_CHECK(pe < 1e-9, "polyhedron in threads: error %g", pe);
+  return EXIT_SUCCESS;
+}
+
 int TestFlowVolumeFieldInput(int argc, char* argv[])
 {
   if (argc > 1 && std::string(argv[1]) == "--time-cells")
@@ -1023,7 +1159,8 @@ int TestFlowVolumeFieldInput(int argc, char* argv[])
     [&] { return TestLagrange(reference.Out); }, [] { return TestAMR(0); },
     [] { return TestAMR(vtkDataSetAttributes::REFINEDCELL); },
     [] { return TestAMR(vtkDataSetAttributes::HIDDENCELL); }, TestOverlaps,
-    [&] { return TestFlat(box); }, TestRectilinear, TestSource, TestBadCells };
+    [&] { return TestFlat(box); }, TestRectilinear, TestSource, TestBadCells,
+    TestCostlyCells };
   for (const auto& test : tests)
   {
     if (test() != EXIT_SUCCESS)
