@@ -15,7 +15,10 @@
  *
  * Per-cell buffers are sized from the largest cell of each leaf (Lagrange
  * cells, polyhedra). Non-linear cells (quadratic, Lagrange, Bezier) are
- * classified by their parametric coordinates, polished by Newton's method.
+ * classified by their parametric coordinates, polished by Newton's method;
+ * Bezier tetrahedra are evaluated in closed form (VTK's functions cost
+ * 4^order). Polyhedral leaves are sampled one thread at a time
+ * (vtkPolyhedron draws from vtkMath's global random sequence).
  */
 #ifndef FlowVolumeDataSetField_h
 #define FlowVolumeDataSetField_h
@@ -85,7 +88,8 @@ FLOWVOLUMESFILTERS_EXPORT std::unique_ptr<Field> MakeDataSetField(vtkDataObject*
 /// and Bezier cells: (p+1)(p+2)/2 or 7 for triangles, (p+1)^2 for
 /// quadrilaterals, (p+1)(p+2)(p+3)/6 or 15 for tetrahedra, (p+1)^3 for
 /// hexahedra, (p+1)^2(p+2)/2 or 21 for wedges, or that of the cell data's
-/// HigherOrderDegrees where set); a HigherOrderDegrees or RationalWeights
+/// HigherOrderDegrees where set); a Lagrange or Bezier wedge of triangle
+/// order 1 (VTK 9.2 cannot evaluate it); a HigherOrderDegrees or RationalWeights
 /// array too short, or with other than 3 resp. 1 components, where such
 /// cells read it; a polyhedron whose face stream is missing, has fewer than
 /// 4 faces, a face of fewer than 3 ids, runs past the faces array or names
