@@ -495,7 +495,12 @@ public:
     for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
     {
       this->AnyNonLinear |= FamilyOf(types->GetCellType(k)) != Family::Other;
-      this->AnyPolyhedron |= types->GetCellType(k) == VTK_POLYHEDRON;
+      // Also the higher-order wedges: VTK's Lagrange and Bezier wedge shape
+      // functions evaluate through one function-static triangle shared by
+      // all threads (a crash when two threads sample wedges at once).
+      const int type = types->GetCellType(k);
+      this->AnyPolyhedron |= type == VTK_POLYHEDRON || type == VTK_BEZIER_WEDGE ||
+        type == VTK_LAGRANGE_WEDGE;
     }
     // Length scale for the locator tolerance.
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
@@ -544,8 +549,8 @@ public:
     }
     // vtkPolyhedron::IsInside (from EvaluatePosition, also in FindCell)
     // casts rays in directions drawn from vtkMath::Random, one global
-    // sequence that is not thread-safe: polyhedral fields sample one
-    // thread at a time.
+    // sequence that is not thread-safe, and the higher-order wedges share
+    // a function-static triangle: such fields sample one thread at a time.
     std::unique_lock<std::mutex> lock;
     if (this->AnyPolyhedron)
     {
@@ -1088,7 +1093,7 @@ private:
   double Bounds[6];
   int MaxCellSize;
   bool AnyNonLinear = false; // a cell that Locate() finds by Newton's method
-  bool AnyPolyhedron = false; // sampled under PolyhedronMutex()
+  bool AnyPolyhedron = false; // a polyhedron or higher-order wedge: sampled under PolyhedronMutex()
   std::map<vtkIdType, Bernstein> Tables; // Bezier tetrahedra by point count
 
   static std::mutex& PolyhedronMutex()
