@@ -1552,9 +1552,10 @@ Builder::Result Impl::Run(const SeedSurface& seed, const Builder::ProgressFuncti
     if (this->Out.Counters.DroppedTets > 0)
     {
       w << " (" << this->Out.Counters.DroppedTets
-        << " were dropped as flat: |6 V| below 1e-12 of their longest edge cubed; a seed much "
-           "smaller than the distance the flow moves it in one TimeStep makes only such "
-           "needles: use a larger seed or a smaller TimeStep)";
+        << " were dropped as flat: |6 V| below 1e-12 of their longest edge cubed; a seed "
+           "that lies along the flow, or one much smaller than the distance the flow moves it in "
+           "one TimeStep (needles), makes only such tets: turn the seed across the flow, or use "
+           "a larger seed or a smaller TimeStep)";
     }
     w << "\n";
   }

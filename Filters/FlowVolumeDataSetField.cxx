@@ -490,15 +490,33 @@ public:
     // Every per-cell buffer is sized from the largest cell (Lagrange cells,
     // polyhedra and polygons have far more than 8 points).
     this->MaxCellSize = std::max(8, ds->GetMaxCellSize());
-    vtkNew<vtkCellTypes> types;
-    ds->GetCellTypes(types);
-    for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
+    // The distinct cell types (vtkUnstructuredGrid's own list: its
+    // GetCellTypes is deprecated and warns).
+    std::vector<int> typeList;
+    if (auto* ug = vtkUnstructuredGrid::SafeDownCast(ds))
     {
-      this->AnyNonLinear |= FamilyOf(types->GetCellType(k)) != Family::Other;
+      vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+      for (vtkIdType k = 0; distinct && k < distinct->GetNumberOfTuples(); ++k)
+      {
+        typeList.push_back(distinct->GetValue(k));
+      }
+    }
+    else
+    {
+      vtkNew<vtkCellTypes> types;
+      ds->GetCellTypes(types);
+      for (vtkIdType k = 0; k < types->GetNumberOfTypes(); ++k)
+      {
+        typeList.push_back(types->GetCellType(k));
+      }
+    }
+    for (const int cellType : typeList)
+    {
+      this->AnyNonLinear |= FamilyOf(cellType) != Family::Other;
       // Also the higher-order wedges: VTK's Lagrange and Bezier wedge shape
       // functions evaluate through one function-static triangle shared by
       // all threads (a crash when two threads sample wedges at once).
-      const int type = types->GetCellType(k);
+      const int type = cellType;
       this->AnyPolyhedron |= type == VTK_POLYHEDRON || type == VTK_BEZIER_WEDGE ||
         type == VTK_LAGRANGE_WEDGE;
     }
@@ -514,7 +532,7 @@ public:
     {
       ds->GetCell(0, warm);
     }
-    if (types->IsType(VTK_BEZIER_TETRAHEDRON))
+    if (std::find(typeList.begin(), typeList.end(), VTK_BEZIER_TETRAHEDRON) != typeList.end())
     {
       for (vtkIdType id = 0; id < ds->GetNumberOfCells(); ++id)
       {
