@@ -46,7 +46,9 @@ set(FLOWVOLUMES_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 set(FLOWVOLUMES_TEST_TIMEOUT 300 CACHE STRING "Timeout of each C++ test, in seconds")
 # The filter fuzz in CI: 400 seeded cases (seeds 1..400); FLOWVOLUMES_FUZZ_CASES
 # in the environment runs more (Scripts/run-sanitizers.sh).
-set(TestFlowVolumeFilterFuzz_args 400 1)
+# 60 s a case before it counts as a hang: the slowest takes about 1 s in
+# Release alone, but CI runs two tests at once on a loaded machine.
+set(TestFlowVolumeFilterFuzz_args 400 1 --time-limit=60)
 foreach (t IN LISTS tests)
   add_test(NAME FlowVolumes.Cxx.${t}
     COMMAND FlowVolumesCxxTests ${t} "${FLOWVOLUMES_DATA_DIR}" ${${t}_args})

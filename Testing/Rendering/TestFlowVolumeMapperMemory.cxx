@@ -8,9 +8,8 @@
 // the peak resident memory the first upload adds (VmHWM, reset through
 // /proc/self/clear_refs; on a software OpenGL it includes the driver's copies
 // of the buffers), per tet; and, per repeat, the mapper's validation and
-// preparation times (min/median/max and their ratio). Asserted: something is
-// drawn, every tet is uploaded, and the validation costs less than the
-// preparation. Default: 20 cubes per axis (48 k tets), 3 repeats, Exact.
+// preparation times (min/median/max and their ratio, printed). Asserted:
+// something is drawn, every tet is uploaded, both times are measured. Default: 20 cubes per axis (48 k tets), 3 repeats, Exact.
 #include "FlowVolumeRenderingTestUtilities.h"
 
 #include <vtkCellArray.h>
@@ -181,9 +180,11 @@ int TestFlowVolumeMapperMemory(int argc, char* argv[])
       static_cast<long long>(mapper->GetNumberOfUploadedTets()), static_cast<long long>(tets));
     rc = EXIT_FAILURE;
   }
-  if (!(Median(val) > 0.0) || !(Median(val) < Median(prep)))
+  // The ratio is a figure (printed above, in docs/rendering.md), not a
+  // pass/fail: timings under a loaded CI machine are not deterministic.
+  if (!(Median(val) >= 0.0) || !(Median(prep) > 0.0))
   {
-    std::printf("FAILED: the validation should cost less than the preparation\n");
+    std::printf("FAILED: the validation and preparation times were not measured\n");
     rc = EXIT_FAILURE;
   }
   return rc;
