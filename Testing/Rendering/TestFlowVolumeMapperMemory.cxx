@@ -9,7 +9,8 @@
 // /proc/self/clear_refs; on a software OpenGL it includes the driver's copies
 // of the buffers), per tet; and, per repeat, the mapper's validation and
 // preparation times (min/median/max and their ratio, printed). Asserted:
-// something is drawn, every tet is uploaded, both times are measured. Default: 20 cubes per axis (48 k tets), 3 repeats, Exact.
+// something is drawn, every tet is uploaded, both times are measured.
+// Default: 20 cubes per axis (48 k tets), 3 repeats, Exact.
 #include "FlowVolumeRenderingTestUtilities.h"
 
 #include <vtkCellArray.h>
