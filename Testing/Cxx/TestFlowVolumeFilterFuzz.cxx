@@ -17,6 +17,7 @@
 //   --report-only     exit 0 even with failures (for classification runs)
 //   --verbose         one line per case
 // Any failure fails the test unless --report-only.
+#include "FlowVolumeFuzzCrashReport.h"
 #include "FlowVolumeFuzzInputs.h"
 #include "FlowVolumeTestUtilities.h"
 
@@ -36,9 +37,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" void __sanitizer_set_death_callback(void (*callback)(void));
-#endif
 
 namespace
 {
@@ -56,36 +54,8 @@ public:
   std::string Last;
 };
 
-// The case being run, for the crash and hang handlers.
-char CurrentCase[2048];
 // In a child (--fork): where the description goes, before the case runs.
 int DescriptionFd = -1;
-
-void SayCurrent(const char* what)
-{
-  char buf[2300];
-  const int n = std::snprintf(buf, sizeof(buf), "\nFUZZ %s in %s\n", what, CurrentCase);
-  if (n > 0 && write(STDOUT_FILENO, buf, static_cast<std::size_t>(n)) < 0)
-  {
-    return;
-  }
-}
-
-void OnSignal(int sig)
-{
-  SayCurrent(sig == SIGALRM ? "HANG (time limit)" : strsignal(sig));
-  signal(sig, SIG_DFL);
-  if (sig == SIGALRM)
-  {
-    _exit(124);
-  }
-  raise(sig);
-}
-
-void OnSanitizerDeath()
-{
-  SayCurrent("SANITIZER REPORT");
-}
 
 enum Outcome
 {
@@ -214,10 +184,10 @@ Result RunCase(std::uint64_t seed, bool verbose)
 {
   Result res;
   std::string desc;
-  std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (making the input)",
+  std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (making the input)",
     static_cast<unsigned long long>(seed));
   auto fv = fvfuzz::MakeCase(seed, desc);
-  std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu: %s",
+  std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu: %s",
     static_cast<unsigned long long>(seed), desc.c_str());
   if (DescriptionFd >= 0)
   {
@@ -391,14 +361,7 @@ int TestFlowVolumeFilterFuzz(int argc, char* argv[])
   vtkNew<QuietOutput> quiet;
   vtkOutputWindow::SetInstance(quiet);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  signal(SIGSEGV, OnSignal);
-  signal(SIGBUS, OnSignal);
-  signal(SIGFPE, OnSignal);
-  signal(SIGABRT, OnSignal);
-  signal(SIGALRM, OnSignal);
-#if defined(__SANITIZE_ADDRESS__)
-  __sanitizer_set_death_callback(OnSanitizerDeath);
-#endif
+  fvfuzz::InstallCrashReport("FUZZ");
 
   std::map<int, int> counts;
   std::map<std::string, int> refusals;

@@ -22,42 +22,12 @@
 #include <limits>
 #include <string>
 
-namespace
-{
-class Counter : public vtkCommand
-{
-public:
-  static Counter* New() { return new Counter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0, Warnings = 0;
-  std::string Text;
-};
-
-bool Blank(vtkRenderWindow* rw)
-{
-  auto px = fvrtest::Pixels(rw);
-  for (vtkIdType i = 0; i < px->GetNumberOfValues(); ++i)
-  {
-    if (px->GetValue(i) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-}
-
 int TestFlowVolumeMapperBadInput(int, char*[])
 {
   auto good = fvrtest::TornadoVolume(10);
   vtkNew<vtkFlowVolumeMapper> mapper;
-  vtkNew<Counter> counter;
-  mapper->AddObserver(vtkCommand::ErrorEvent, counter);
-  mapper->AddObserver(vtkCommand::WarningEvent, counter);
+  vtkNew<fvrtest::Messages> counter;
+  counter->Watch(mapper);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   vtkNew<vtkRenderer> ren;
@@ -76,7 +46,7 @@ int TestFlowVolumeMapperBadInput(int, char*[])
   mapper->SetTau(20.0);
   ren->ResetCamera();
   rw->Render();
-  if (Blank(rw) || counter->Errors || counter->Warnings)
+  if (fvrtest::Blank(rw) || counter->Errors || counter->Warnings)
   {
     std::printf("FAILED: good input not drawn (%d errors)\n", counter->Errors);
     return EXIT_FAILURE;
@@ -88,7 +58,7 @@ int TestFlowVolumeMapperBadInput(int, char*[])
     counter->Errors = counter->Warnings = 0;
     setup();
     rw->Render();
-    const bool blank = Blank(rw);
+    const bool blank = fvrtest::Blank(rw);
     std::printf("%s: %d errors, %d warnings, %s\n", name, counter->Errors, counter->Warnings,
       blank ? "nothing drawn" : "DRAWN");
     if (!blank || (error && counter->Errors == 0) || (warning && counter->Warnings == 0) ||
@@ -183,7 +153,7 @@ int TestFlowVolumeMapperBadInput(int, char*[])
     }
     std::printf("%s: %d errors, %d warnings (\"%s\"), %ld values differ from the reference\n",
       name, counter->Errors, counter->Warnings, counter->Text.c_str(), diff);
-    if (diff || counter->Errors || counter->Warnings != 1 || Blank(rw))
+    if (diff || counter->Errors || counter->Warnings != 1 || fvrtest::Blank(rw))
     {
       std::printf("FAILED: %s\n", name);
       rc = EXIT_FAILURE;
@@ -303,9 +273,9 @@ int TestFlowVolumeMapperBadInput(int, char*[])
     mapper->SetInputData(small);
     rw->Render();
     std::printf("smaller data under the limit of %lld bytes: %s, peak %lld bytes\n",
-      static_cast<long long>(limit), Blank(rw) ? "nothing drawn" : "drawn",
+      static_cast<long long>(limit), fvrtest::Blank(rw) ? "nothing drawn" : "drawn",
       static_cast<long long>(mapper->GetLastHostPeakBytes()));
-    if (Blank(rw) || counter->Errors || mapper->GetLastHostPeakBytes() > limit)
+    if (fvrtest::Blank(rw) || counter->Errors || mapper->GetLastHostPeakBytes() > limit)
     {
       std::printf("FAILED: smaller data not drawn under the limit\n");
       rc = EXIT_FAILURE;
@@ -371,7 +341,7 @@ int TestFlowVolumeMapperBadInput(int, char*[])
   counter->Errors = counter->Warnings = 0;
   mapper->SetTau(20.0);
   rw->Render();
-  if (Blank(rw) || counter->Errors)
+  if (fvrtest::Blank(rw) || counter->Errors)
   {
     std::printf("FAILED: good input not drawn after bad input\n");
     rc = EXIT_FAILURE;

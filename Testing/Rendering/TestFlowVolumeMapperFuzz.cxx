@@ -16,6 +16,7 @@
 // Usage: TestFlowVolumeMapperFuzz [cases] [first seed] [--skip=s1,s2,...]
 //   [--report-only] [--verbose]   (default 200 cases from seed 1; case i
 //   uses seed first + i; a crash prints the seed and the case)
+#include "FlowVolumeFuzzCrashReport.h"
 #include "FlowVolumeFuzzInputs.h"
 #include "FlowVolumeRenderingTestUtilities.h"
 
@@ -39,25 +40,8 @@
 #include <string>
 #include <unistd.h>
 
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" void __sanitizer_set_death_callback(void (*callback)(void));
-#endif
-
 namespace
 {
-class Counter : public vtkCommand
-{
-public:
-  static Counter* New() { return new Counter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text += data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0, Warnings = 0;
-  std::string Text;
-};
-
 class QuietOutput : public vtkOutputWindow
 {
 public:
@@ -68,47 +52,6 @@ public:
   void DisplayGenericWarningText(const char*) override {}
   void DisplayDebugText(const char*) override {}
 };
-
-char CurrentCase[2048];
-
-void SayCurrent(const char* what)
-{
-  char buf[2300];
-  const int n = std::snprintf(buf, sizeof(buf), "\nMAPPER FUZZ %s in %s\n", what, CurrentCase);
-  if (n > 0 && write(STDOUT_FILENO, buf, static_cast<std::size_t>(n)) < 0)
-  {
-    return;
-  }
-}
-
-void OnSignal(int sig)
-{
-  SayCurrent(sig == SIGALRM ? "HANG (time limit)" : strsignal(sig));
-  signal(sig, SIG_DFL);
-  if (sig == SIGALRM)
-  {
-    _exit(124);
-  }
-  raise(sig);
-}
-
-void OnSanitizerDeath()
-{
-  SayCurrent("SANITIZER REPORT");
-}
-
-bool Blank(vtkRenderWindow* rw)
-{
-  auto px = fvrtest::Pixels(rw);
-  for (vtkIdType i = 0; i < px->GetNumberOfValues(); ++i)
-  {
-    if (px->GetValue(i) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 /// A cell array of a random type, sometimes with the wrong tuple count or
 /// components, values special or not.
@@ -410,7 +353,7 @@ vtkSmartPointer<vtkUnstructuredGrid> OneTet()
 /// error when none is left, nothing drawn), and the image equals that of
 /// the grid without them. Returns false with `why` on a failure; `why` is
 /// "skipped" when there were cells to skip and all is as documented.
-bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, Counter* counter,
+bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvrtest::Messages* counter,
   vtkRenderWindow* rw, bool blank, bool texelLimit, std::string& why)
 {
   auto* ug = vtkUnstructuredGrid::SafeDownCast(input);
@@ -422,13 +365,13 @@ bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, Counter* counter
   const auto skip = MustSkip(ug, m, k);
   const std::string said = std::to_string(k) + " of " + std::to_string(ug->GetNumberOfCells()) +
     " cells are not drawn";
-  const bool named = counter->Text.find(said) != std::string::npos;
-  const bool spanError = counter->Text.find("float range") != std::string::npos;
+  const bool named = counter->All.find(said) != std::string::npos;
+  const bool spanError = counter->All.find("float range") != std::string::npos;
   if (k == 0)
   {
-    why = counter->Text.find("cells are not drawn") == std::string::npos
+    why = counter->All.find("cells are not drawn") == std::string::npos
       ? ""
-      : "cells skipped that the documented rules keep: " + counter->Text;
+      : "cells skipped that the documented rules keep: " + counter->All;
     return why.empty();
   }
   if (spanError)
@@ -438,12 +381,12 @@ bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, Counter* counter
   }
   if (!named)
   {
-    why = "expected \"" + said + "\", got: " + counter->Text;
+    why = "expected \"" + said + "\", got: " + counter->All;
     return false;
   }
   if (k == ug->GetNumberOfCells())
   {
-    why = counter->Errors == 0 || !blank ? "nothing left to draw, yet no error or drawn: " + counter->Text : "skipped";
+    why = counter->Errors == 0 || !blank ? "nothing left to draw, yet no error or drawn: " + counter->All : "skipped";
     return why == "skipped";
   }
   // The image of the grid without the skipped cells, same settings and view.
@@ -494,7 +437,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
   vtkNew<vtkFlowVolumeMapper> mapper;
-  vtkNew<Counter> counter;
+  vtkNew<fvrtest::Messages> counter;
   mapper->AddObserver(vtkCommand::ErrorEvent, counter);
   mapper->AddObserver(vtkCommand::WarningEvent, counter);
   vtkNew<vtkVolume> volume;
@@ -515,14 +458,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     std::printf("SKIP: the OpenGL context lacks what vtkFlowVolumeMapper needs\n");
     return 125;
   }
-  signal(SIGSEGV, OnSignal);
-  signal(SIGBUS, OnSignal);
-  signal(SIGFPE, OnSignal);
-  signal(SIGABRT, OnSignal);
-  signal(SIGALRM, OnSignal);
-#if defined(__SANITIZE_ADDRESS__)
-  __sanitizer_set_death_callback(OnSanitizerDeath);
-#endif
+  fvfuzz::InstallCrashReport("MAPPER FUZZ");
   auto good = OneTet();
   int failures = 0, refusedOk = 0, drawn = 0, filterCases = 0, rawCases = 0;
   double slowest = 0.0, filterSeconds = 0.0;
@@ -543,7 +479,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     {
       continue;
     }
-    std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (making the input)",
+    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (making the input)",
       static_cast<unsigned long long>(seed));
     const auto c0 = std::chrono::steady_clock::now();
     alarm(60);
@@ -556,10 +492,10 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       // A flow volume of a random filter case (or its empty output).
       std::string fdesc;
       auto fv = fvfuzz::MakeCase(seed, fdesc);
-      vtkNew<Counter> fc;
+      vtkNew<fvrtest::Messages> fc;
       fv->AddObserver(vtkCommand::ErrorEvent, fc);
       fv->AddObserver(vtkCommand::WarningEvent, fc);
-      std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu (the filter on: %s)",
+      std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (the filter on: %s)",
         static_cast<unsigned long long>(seed), fdesc.c_str());
       const auto f0 = std::chrono::steady_clock::now();
       fv->Update();
@@ -595,10 +531,10 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     }
     bool texelLimit = false;
     Configure(r, mapper, texelLimit);
-    std::snprintf(CurrentCase, sizeof(CurrentCase), "seed %llu: %s",
+    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu: %s",
       static_cast<unsigned long long>(seed), r.Desc.c_str());
     counter->Errors = counter->Warnings = 0;
-    counter->Text.clear();
+    counter->All.clear();
     std::string why;
     mapper->SetInputDataObject(input);
     const int view = r.I(6);
@@ -609,7 +545,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     }
     rw->SetDesiredUpdateRate(r.P(0.1) ? 30.0 : 0.0001);
     rw->Render();
-    const bool blank = Blank(rw);
+    const bool blank = fvrtest::Blank(rw);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     alarm(0);
     if (sec > slowest)
@@ -621,7 +557,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     {
       std::printf("seed %llu %.3fs errors %d warnings %d %s | %s | %s\n",
         static_cast<unsigned long long>(seed), sec, counter->Errors, counter->Warnings,
-        blank ? "blank" : "drawn", r.Desc.c_str(), counter->Text.c_str());
+        blank ? "blank" : "drawn", r.Desc.c_str(), counter->All.c_str());
     }
     drawn += blank ? 0 : 1;
     if (!CheckSkipped(input, mapper, counter, rw, blank, texelLimit, why))
@@ -634,7 +570,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
     }
     if (mustRender && !texelLimit && counter->Errors)
     {
-      fail(seed, "a flow volume the filter built: mapper error: " + counter->Text, r.Desc);
+      fail(seed, "a flow volume the filter built: mapper error: " + counter->All, r.Desc);
     }
     if (c % 10 == 9 || c == cases - 1)
     {
@@ -649,9 +585,9 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       mapper->SetSuspendWhileInteracting(0);
       StandardView(ren, false);
       rw->Render();
-      if (Blank(rw) || counter->Errors)
+      if (fvrtest::Blank(rw) || counter->Errors)
       {
-        fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->Text + ")", r.Desc);
+        fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->All + ")", r.Desc);
       }
     }
   }

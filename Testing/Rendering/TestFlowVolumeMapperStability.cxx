@@ -17,19 +17,6 @@
 
 namespace
 {
-class Counter : public vtkCommand
-{
-public:
-  static Counter* New() { return new Counter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0, Warnings = 0;
-  std::string Text;
-};
-
 /// A flow volume of a uniform flow along +x: a slab of `steps` layers of
 /// total length `length`, seed radius r around (0, 0, 0) normal to x.
 vtkSmartPointer<vtkUnstructuredGrid> Slab(double r, double length, int steps, int sides = 8,
@@ -63,7 +50,7 @@ struct Scene
   vtkNew<vtkRenderer> Ren;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkFlowVolumeRayIntegrator> Ray;
-  vtkNew<Counter> Messages;
+  vtkNew<fvrtest::Messages> Messages;
   double Color[3] = { 1.0, 0.6, 0.2 };
   double Bg[3] = { 0.0, 0.0, 0.0 };
 
