@@ -43,6 +43,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -277,22 +278,12 @@ int ExtremeSpeedCase()
   return EXIT_SUCCESS;
 }
 
-int NaNPropertiesCase()
+/// A property set to a bad value: (its name, the setter).
+using PropertyCase = std::pair<const char*, std::function<void(vtkFlowVolumeFilter*)>>;
+
+/// Each case must be an error that names its property, with an empty output.
+int ExpectRefused(vtkImageData* field, const std::vector<PropertyCase>& cases)
 {
-  auto field = Image(5, false, Rotation);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::pair<const char*, std::function<void(vtkFlowVolumeFilter*)>> cases[] = {
-    { "TimeStep", [=](vtkFlowVolumeFilter* f) { f->SetTimeStep(nan); } },
-    { "AbsoluteTolerance", [=](vtkFlowVolumeFilter* f) { f->SetAbsoluteTolerance(nan); } },
-    { "RelativeTolerance", [=](vtkFlowVolumeFilter* f) { f->SetRelativeTolerance(nan); } },
-    { "MinimumStepSize", [=](vtkFlowVolumeFilter* f) { f->SetMinimumStepSize(nan); } },
-    { "MaximumStepSize", [=](vtkFlowVolumeFilter* f) { f->SetMaximumStepSize(nan); } },
-    { "MaximumEdgeLength", [=](vtkFlowVolumeFilter* f) { f->SetMaximumEdgeLength(nan); } },
-    { "MaximumAngle", [=](vtkFlowVolumeFilter* f) { f->SetMaximumAngle(nan); } },
-    { "SeedRadius", [=](vtkFlowVolumeFilter* f) { f->SetSeedRadius(nan); } },
-    { "SeedCenter", [=](vtkFlowVolumeFilter* f) { f->SetSeedCenter(0.5, nan, 0.5); } },
-    { "SeedNormal", [=](vtkFlowVolumeFilter* f) { f->SetSeedNormal(0, nan, 1); } },
-  };
   for (const auto& c : cases)
   {
     vtkNew<fvtest::Observer> obs;
@@ -304,6 +295,25 @@ int NaNPropertiesCase()
       "bad %s: %s", c.first, obs->All.c_str());
   }
   return EXIT_SUCCESS;
+}
+
+int NaNPropertiesCase()
+{
+  auto field = Image(5, false, Rotation);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<PropertyCase> cases = {
+    { "TimeStep", [=](vtkFlowVolumeFilter* f) { f->SetTimeStep(nan); } },
+    { "AbsoluteTolerance", [=](vtkFlowVolumeFilter* f) { f->SetAbsoluteTolerance(nan); } },
+    { "RelativeTolerance", [=](vtkFlowVolumeFilter* f) { f->SetRelativeTolerance(nan); } },
+    { "MinimumStepSize", [=](vtkFlowVolumeFilter* f) { f->SetMinimumStepSize(nan); } },
+    { "MaximumStepSize", [=](vtkFlowVolumeFilter* f) { f->SetMaximumStepSize(nan); } },
+    { "MaximumEdgeLength", [=](vtkFlowVolumeFilter* f) { f->SetMaximumEdgeLength(nan); } },
+    { "MaximumAngle", [=](vtkFlowVolumeFilter* f) { f->SetMaximumAngle(nan); } },
+    { "SeedRadius", [=](vtkFlowVolumeFilter* f) { f->SetSeedRadius(nan); } },
+    { "SeedCenter", [=](vtkFlowVolumeFilter* f) { f->SetSeedCenter(0.5, nan, 0.5); } },
+    { "SeedNormal", [=](vtkFlowVolumeFilter* f) { f->SetSeedNormal(0, nan, 1); } },
+  };
+  return ExpectRefused(field, cases);
 }
 
 int HiddenPointCase()
@@ -372,7 +382,7 @@ int IntegerPropertiesCase()
 {
   // Values a clamp used to change silently: now refused, naming them.
   auto field = Image(5, false, Rotation);
-  const std::pair<const char*, std::function<void(vtkFlowVolumeFilter*)>> cases[] = {
+  const std::vector<PropertyCase> cases = {
     { "MaximumNumberOfVertices", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfVertices(0); } },
     { "NumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetNumberOfSubSteps(0); } },
     { "MaximumNumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfSubSteps(-5); } },
@@ -380,17 +390,7 @@ int IntegerPropertiesCase()
     { "MaximumAngle", [](vtkFlowVolumeFilter* f) { f->SetMaximumAngle(200.0); } },
     { "AbsoluteTolerance", [](vtkFlowVolumeFilter* f) { f->SetAbsoluteTolerance(-1e-6); } },
   };
-  for (const auto& c : cases)
-  {
-    vtkNew<fvtest::Observer> obs;
-    auto f = Filter(field, obs, 0.7, 0.5, 0.5);
-    c.second(f);
-    f->Update();
-    FV_CHECK(obs->Errors > 0 && obs->All.find(c.first) != std::string::npos &&
-        f->GetOutput()->GetNumberOfCells() == 0,
-      "bad %s: %s", c.first, obs->All.c_str());
-  }
-  return EXIT_SUCCESS;
+  return ExpectRefused(field, cases);
 }
 
 /// A square seed source in the plane z = z0: n x n quads of size h from (x0, y0).
