@@ -16,6 +16,7 @@ set(private_headers
   FlowVolumeCollectiveField.h
   FlowVolumeDataSetField.h
   FlowVolumeField.h
+  FlowVolumeGeometry.h
   FlowVolumeIntegrator.h
   FlowVolumeParallel.h)
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FlowVolumeIntegrator.h"
+#include "FlowVolumeGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -130,18 +131,6 @@ public:
   IntegratorCounters& Count;
 };
 
-/// |v| without overflow or underflow of the squares.
-inline double Norm(const double v[3])
-{
-  const double m = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
-  if (!(m > 0.0) || !std::isfinite(m))
-  {
-    return m;
-  }
-  const double a = v[0] / m, b = v[1] / m, c = v[2] / m;
-  return m * std::sqrt(a * a + b * b + c * c);
-}
-
 /// Whether a boundary crossing is located: the shortest failing step failAt
 /// is below round-off in time (tiny) and, with a length scale, moves the
 /// particle less than 1e-9 of it (or less than round-off in position); or
@@ -160,7 +149,7 @@ inline bool CrossingFound(const IntegratorOptions& opt, const Particle& p, doubl
   {
     return true;
   }
-  const double move = failAt * Norm(p.V);
+  const double move = failAt * ScaledNorm(p.V);
   const double xmax = std::max({ std::abs(p.X[0]), std::abs(p.X[1]), std::abs(p.X[2]) });
   return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
 }

@@ -65,12 +65,13 @@ std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& min
   }
   const int size = ctrl->GetNumberOfProcesses();
   const int rank = ctrl->GetLocalProcessId();
-  // The lowest failing rank (the largest -rank) and how many failed.
-  const int local[2] = { mine.empty() ? -size : -rank, mine.empty() ? 0 : 1 };
-  int lowest[2] = { 0, 0 }, failed[2] = { 0, 0 };
-  ctrl->AllReduce(local, lowest, 2, vtkCommunicator::MAX_OP);
-  ctrl->AllReduce(local, failed, 2, vtkCommunicator::SUM_OP);
-  const int first = -lowest[0];
+  // One all-reduce (MAX): the lowest failing rank (the largest -rank) and
+  // whether any rank did not fail.
+  const int local[2] = { mine.empty() ? -size : -rank, mine.empty() ? 1 : 0 };
+  int all[2] = { 0, 0 };
+  ctrl->AllReduce(local, all, 2, vtkCommunicator::MAX_OP);
+  const int first = -all[0];
+  const bool everyRankFailed = all[1] == 0;
   if (first == size)
   {
     return std::string();
@@ -88,7 +89,7 @@ std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& min
   }
   // Said by every rank: no need to name one.
   const std::string message(text.data());
-  return failed[1] == size ? message : "rank " + std::to_string(first) + ": " + message;
+  return everyRankFailed ? message : "rank " + std::to_string(first) + ": " + message;
 }
 
 int CountRanks(vtkMultiProcessController* ctrl, bool mine)

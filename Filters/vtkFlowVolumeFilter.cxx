@@ -5,6 +5,7 @@
 #include "FlowVolumeCollectiveField.h"
 #include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeDataSetField.h"
+#include "FlowVolumeGeometry.h"
 #include "FlowVolumeParallel.h"
 
 #include <vtkCellArray.h>
@@ -289,6 +290,10 @@ struct vtkFlowVolumeFilter::FieldCache
   bool Analytic = false;
   int WarnedTimes = 0;
   vtkDataObject* WarnedInput = nullptr;
+  /// Blanked cells whose vectors are used (HIDDENCELL where blanked cells
+  /// are not skipped) and blanked points: counted once per field.
+  vtkIdType HiddenCells = 0;
+  vtkIdType HiddenPoints = 0;
 };
 
 namespace
@@ -313,18 +318,6 @@ std::unique_ptr<fv::Field> MakeAnalyticField(
   return std::make_unique<fv::FunctionField>(
     [params](const double x[3], double v[3]) { fv::flows::Evaluate(params.data(), x, v); },
     image->GetBounds());
-}
-
-/// |v| without overflow or underflow of the squares (|v| from 1e-300 to 1e300).
-double Norm3(const double v[3])
-{
-  const double m = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
-  if (!(m > 0.0) || !std::isfinite(m))
-  {
-    return m;
-  }
-  const double a = v[0] / m, b = v[1] / m, c = v[2] / m;
-  return m * std::sqrt(a * a + b * b + c * c);
 }
 
 /// Calls f on every dataset of input (a dataset or the leaves of a composite).
@@ -843,6 +836,7 @@ std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPie
     cache.Field.reset(); // nothing to sample here (another rank may hold the field)
     cache.Info = fv::DataSetFieldInfo();
     cache.Input = nullptr;
+    cache.HiddenCells = cache.HiddenPoints = 0;
     return std::string();
   }
   const vtkMTimeType inputTime = input->GetMTime();
@@ -881,6 +875,15 @@ std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPie
   cache.Input = input;
   cache.InputTime = inputTime;
   cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
+  // Blanked cells and points (warned at each run, counted once here). In a
+  // composite (AMR above all) a blanked cell does not answer where another
+  // block holds the point, and structured and explicit structured grids make
+  // their blanked cells empty (a point there is outside the field): those
+  // are not counted. Elsewhere blanked cells' vectors are used as they are.
+  const bool skipsBlanked = vtkCompositeDataSet::SafeDownCast(input) ||
+    vtkStructuredGrid::SafeDownCast(input) || vtkExplicitStructuredGrid::SafeDownCast(input);
+  cache.HiddenCells = skipsBlanked ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
+  cache.HiddenPoints = CountGhosts(input, false, vtkDataSetAttributes::HIDDENPOINT);
   return std::string();
 }
 
@@ -1072,17 +1075,7 @@ void vtkFlowVolumeFilter::WarnAboutInput(
                     << " pairs of overlapping blocks of the input have different vectors where "
                        "they overlap; there a point is answered by the first block in order.");
   }
-  // Blanked (hidden) cells and points. In a composite (AMR above all) a
-  // blanked cell does not answer where another block holds the point: no
-  // warning. Elsewhere their vectors are used as they are.
-  // Structured and explicit structured grids make their blanked cells
-  // empty: those are skipped (a point there is outside the field).
-  const bool composite = vtkCompositeDataSet::SafeDownCast(input) != nullptr;
-  const bool skipsBlanked = vtkStructuredGrid::SafeDownCast(input) != nullptr ||
-    vtkExplicitStructuredGrid::SafeDownCast(input) != nullptr;
-  const vtkIdType hiddenCells = composite || skipsBlanked
-    ? 0
-    : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
+  const vtkIdType hiddenCells = cache.HiddenCells;
   if (hiddenCells > 0)
   {
     vtkWarningMacro(<< hiddenCells << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
@@ -1090,7 +1083,7 @@ void vtkFlowVolumeFilter::WarnAboutInput(
                              "like any other. Remove them first (for example with Extract Ghost "
                              "Cells / Threshold) if their vectors are not valid.");
   }
-  if (const vtkIdType hidden = CountGhosts(input, false, vtkDataSetAttributes::HIDDENPOINT))
+  if (const vtkIdType hidden = cache.HiddenPoints)
   {
     vtkWarningMacro(<< hidden << " points of the input are blanked (vtkGhostType HIDDENPOINT); "
                              "the flow volume does not skip them: their vectors are interpolated "
@@ -1112,13 +1105,13 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
     }
   }
   double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
-  double len = Norm3(n);
+  double len = fv::ScaledNorm(n);
   if (this->AlignSeedWithFlow)
   {
     auto sampleCache = ctx.Field->NewCache();
     double v[3];
     const fv::SampleStatus s = ctx.Field->Sample(c, v, *sampleCache);
-    const double speed = Norm3(v);
+    const double speed = fv::ScaledNorm(v);
     if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
     {
       std::copy(v, v + 3, n);

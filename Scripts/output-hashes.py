@@ -226,6 +226,8 @@ def main():
     if args.compare:
         with open(args.compare) as f:
             old = dict(l.split(" ", 1) for l in f.read().splitlines() if l.strip())
+        if not args.mpi:  # the 2-rank cases were not run
+            old = {n: v for n, v in old.items() if not n.startswith("mpi2-")}
         new = dict(l.split(" ", 1) for l in lines)
         diff = [n for n in sorted(set(old) | set(new)) if old.get(n) != new.get(n)]
         for n in diff:
