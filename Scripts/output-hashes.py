@@ -14,7 +14,7 @@ mpirun; each rank hashes its share, the lines are joined in rank order).
 
     PYTHONPATH=build/lib/python3/dist-packages python3 Scripts/output-hashes.py [--output F] [--compare F] [--mpi]
 
-Prints "<case> <sha256[:16]> <tets> <points>" per case and a hash of all
+Prints "<case> <volume sha256[:16]> <seed sha256[:16]> <tets> <points>" per case and a hash of all
 lines; --compare F prints the cases whose line differs from F's and exits 1
 if any does.
 """
@@ -48,10 +48,12 @@ def digest_array(h, a):
 
 
 def digest(fv):
-    """sha256 of every output of fv, its tets and points."""
-    h = hashlib.sha256()
+    """sha256 of the flow volume (output 0) and of the seed (output 1), the
+    tets and points."""
+    hashes = []
     out = fv.GetOutput()
     for port in (0, 1):
+        h = hashlib.sha256()
         o = fv.GetOutputDataObject(port)
         if o.GetPoints() is not None:
             digest_array(h, o.GetPoints().GetData())
@@ -65,7 +67,8 @@ def digest(fv):
         for attrs in (o.GetPointData(), o.GetCellData(), o.GetFieldData()):
             for i in range(attrs.GetNumberOfArrays()):
                 digest_array(h, attrs.GetArray(i))
-    return h.hexdigest()[:16], out.GetNumberOfCells(), out.GetNumberOfPoints()
+        hashes.append(h.hexdigest()[:16])
+    return " ".join(hashes), out.GetNumberOfCells(), out.GetNumberOfPoints()
 
 
 def analytic(flow, n=24):
@@ -205,18 +208,19 @@ def main():
         env = dict(os.environ)
         p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", "pvbatch",
                             "--symmetric", here, "--rank-part"], capture_output=True, text=True, env=env)
-        parts = sorted(l.split()[1:6] for l in p.stdout.splitlines() if l.startswith("RANK "))
+        parts = sorted(l.split()[1:7] for l in p.stdout.splitlines() if l.startswith("RANK "))
         if not parts:
             print("the 2-rank run printed nothing:", p.stdout[-2000:], p.stderr[-2000:])
             return 1
         joined = {}
-        for rank, name, h, tets, pts in parts:
-            joined.setdefault(name, []).append((int(rank), h, int(tets), int(pts)))
+        for rank, name, hv, hs, tets, pts in parts:
+            joined.setdefault(name, []).append((int(rank), hv, hs, int(tets), int(pts)))
         for name, shares in sorted(joined.items()):
             shares.sort()
-            h = hashlib.sha256(" ".join(s[1] for s in shares).encode()).hexdigest()[:16]
-            lines.append("mpi2-%s %s %d %d" % (name, h, sum(s[2] for s in shares),
-                                               sum(s[3] for s in shares)))
+            hv, hs = (hashlib.sha256(" ".join(s[k] for s in shares).encode()).hexdigest()[:16]
+                      for k in (1, 2))
+            lines.append("mpi2-%s %s %s %d %d" % (name, hv, hs, sum(s[3] for s in shares),
+                                                  sum(s[4] for s in shares)))
             print(lines[-1], flush=True)
     total = hashlib.sha256("\n".join(lines).encode()).hexdigest()[:16]
     print("ALL %s (%d cases)" % (total, len(lines)))
@@ -232,7 +236,10 @@ def main():
         diff = [n for n in sorted(set(old) | set(new)) if old.get(n) != new.get(n)]
         for n in diff:
             print("DIFFERS %s: before %s, now %s" % (n, old.get(n), new.get(n)))
-        print("%d of %d cases differ" % (len(diff), len(new)))
+        part = [sum(1 for n in diff if (old.get(n) or "- -").split()[k] != (new.get(n) or "- -").split()[k])
+                for k in (0, 1)]
+        print("%d of %d cases differ (flow volume in %d, seed output in %d)"
+              % (len(diff), len(new), part[0], part[1]))
         return 1 if diff else 0
     return 0
 
