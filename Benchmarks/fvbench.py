@@ -1,6 +1,9 @@
 """Helpers shared by the benchmark scripts: timing, the machine line, the
-rotation flow volume of a given size, and VTK's projected-tetrahedra mapper
-set up as the peer of the smoke (same colour, same opacity per unit length)."""
+analytic fields and the filter runs of the work-precision report (with their
+vertex errors and the knee of a work-precision curve), the rotation flow
+volume of a given size, the offscreen window with the smoke mapper, and VTK's
+projected-tetrahedra mapper set up as the peer of the smoke (same colour,
+same opacity per unit length)."""
 import math
 import os
 import platform
@@ -19,6 +22,7 @@ def best(f, repeat=3):
 
 
 def machine():
+    """CPU, cores, memory, platform and Python version, one line."""
     cpu = platform.processor() or platform.machine()
     mem = 0.0
     try:
@@ -33,6 +37,89 @@ def machine():
         pass
     return "%s, %d cores, %.0f GiB, %s, Python %s" % (
         cpu, os.cpu_count(), mem, platform.platform(terse=True), platform.python_version())
+
+
+def knee(xs, ys):
+    """Index of the knee of a decreasing log-log curve y(x): the point farthest
+    below the chord from the first to the last point (Kneedle)."""
+    import numpy as np
+    lx, ly = np.log10(xs), np.log10(ys)
+    if len(lx) < 3:
+        return len(lx) - 1
+    d = (ly[-1] - ly[0]) * (lx - lx[0]) - (lx[-1] - lx[0]) * (ly - ly[0])
+    return int(np.argmax(-d * np.sign(lx[-1] - lx[0])))
+
+
+def analytic(kind, bounds, dims=9, matrix=None):
+    """The image data of vtkAnalyticFlowSource's flow `kind` ("Rotation",
+    "Hill", ...) on `bounds`, dims^3 samples, with `matrix` for "Linear"."""
+    from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource
+    src = vtkAnalyticFlowSource()
+    getattr(src, "SetFlowTypeTo" + kind)()
+    src.SetModelBounds(*bounds)
+    src.SetDimensions(dims, dims, dims)
+    if matrix is not None:
+        src.SetMatrix(*matrix)
+    src.Update()
+    return src.GetOutput()
+
+
+def make_filter(field, centre, radius, dt, steps, sides, exact_field=False, **kw):
+    """A vtkFlowVolumeFilter on `field` without refinement, with seed points,
+    without clamping the seed; exact_field: the closed form of an analytic
+    field instead of its samples; kw: further Set<Name>(value) calls."""
+    from flowvolumes.FlowVolumesFilters import vtkFlowVolumeFilter
+    fv = vtkFlowVolumeFilter()
+    fv.SetInputData(field)
+    fv.SetSeedCenter(*centre)
+    fv.SetSeedRadius(radius)
+    fv.SetNumberOfSides(sides)
+    fv.SetTimeStep(dt)
+    fv.SetNumberOfSteps(steps)
+    fv.SetRefinement(0)
+    fv.SetComputeSeedPoints(1)
+    fv.SetUseAnalyticField(1 if exact_field else 0)
+    fv.SetClampSeedToBounds(0)
+    for k, v in kw.items():
+        getattr(fv, "Set" + k)(v)
+    return fv
+
+
+def run_filter(fv, repeat=3):
+    """Best of `repeat` runs of fv: a dict of its time, points, point times,
+    seed points, vertex states, tets and the counts it reports."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    def go():
+        fv.Modified()
+        fv.Update()
+        return fv.GetOutput()
+    t, out = best(go, repeat)
+    fd = out.GetFieldData()
+    res = {
+        "time": t,
+        "points": vtk_to_numpy(out.GetPoints().GetData()).astype(float),
+        "t": vtk_to_numpy(out.GetPointData().GetArray("Time")).astype(float),
+        "seed": vtk_to_numpy(out.GetPointData().GetArray("SeedPoint")).astype(float),
+        "state": vtk_to_numpy(out.GetPointData().GetArray("VertexState")),
+        "tets": vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4).astype(np.int64),
+        "evals": fd.GetArray("VelocityEvaluations").GetValue(0),
+        "splits": fd.GetArray("Splits").GetValue(0),
+        "inverted": fd.GetArray("InvertedTets").GetValue(0),
+    }
+    return res
+
+
+def errors(res, exact):
+    """(max, RMS) distance of the vertices of run_filter's `res` to `exact`,
+    and the relative error of the tets' total volume."""
+    import numpy as np
+    import fvexact
+    d = np.linalg.norm(res["points"] - exact, axis=1)
+    v = fvexact.tet_volumes(res["points"], res["tets"]).sum()
+    ve = fvexact.tet_volumes(exact, res["tets"]).sum()
+    return float(d.max()), float(np.sqrt(np.mean(d * d))), abs(v - ve) / abs(ve)
 
 
 def rotation_volume(target):
@@ -59,6 +146,27 @@ def rotation_volume(target):
     g = vtkUnstructuredGrid()
     g.ShallowCopy(fv.GetOutput())
     return g
+
+
+def offscreen_render(grid, w, h):
+    """An offscreen w x h window, black background, no multisampling, with
+    vtkFlowVolumeMapper drawing `grid`: (window, renderer, mapper, volume)."""
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper
+    ren = vtkRenderer()
+    ren.SetBackground(0, 0, 0)
+    rw = vtkRenderWindow()
+    rw.SetMultiSamples(0)
+    rw.SetSize(w, h)
+    rw.SetOffScreenRendering(1)
+    rw.AddRenderer(ren)
+    mapper = vtkFlowVolumeMapper()
+    mapper.SetInputData(grid)
+    vol = vtkVolume()
+    vol.SetMapper(mapper)
+    ren.AddVolume(vol)
+    return rw, ren, mapper, vol
 
 
 def peer_volume(grid, tau, color):
