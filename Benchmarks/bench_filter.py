@@ -12,7 +12,6 @@ time step, and its steps are counted from its output points.
 """
 import argparse
 import os
-import platform
 import sys
 import time
 
@@ -23,32 +22,12 @@ from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 
 from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fvbench import best, machine  # noqa: E402
+
 parser = argparse.ArgumentParser()
 parser.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
 args = parser.parse_args()
-
-
-def best(f, repeat):
-    t = []
-    for _ in range(repeat):
-        s = time.perf_counter()
-        r = f()
-        t.append(time.perf_counter() - s)
-    return min(t), r
-
-
-def machine():
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return "%s, %d cores, Python %s, VTK SMP backends Sequential/STDThread" % (
-        cpu, os.cpu_count(), platform.python_version())
 
 
 def flow_volume(field, sides, steps, substeps=1, refine=False, integrator=0, dt=0.01,
@@ -133,7 +112,7 @@ def compare(label, field, sides, steps, repeat, substeps=1):
 
 
 print("# FlowVolumes filter benchmark")
-print("machine:", machine())
+print("machine: %s, VTK SMP backends Sequential/STDThread" % machine())
 start = time.perf_counter()
 n = 32 if args.quick else 64
 rot = vtkAnalyticFlowSource()

@@ -13,17 +13,14 @@ silhouette. The peer runs on VTK's best SMP backend of the two (STDThread).
 """
 import argparse
 import os
-import platform
 import sys
 import time
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkSMPTools, vtkUnsignedCharArray
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fvbench  # noqa: E402
-from flowvolumes.FlowVolumesRendering import vtkFlowVolumeMapper, vtkFlowVolumeRayIntegrator
+from flowvolumes.FlowVolumesRendering import vtkFlowVolumeRayIntegrator  # noqa: E402
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--quick", action="store_true")
@@ -65,7 +62,7 @@ def frame_time(rw, ren, frames):
 
 
 print("# vtkFlowVolumeMapper benchmark (%dx%d)" % (W, H))
-print("machine: %s, %d cores, Mesa llvmpipe under Xvfb" % (platform.processor() or platform.machine(), os.cpu_count()))
+print("machine: %s, Mesa llvmpipe under Xvfb" % fvbench.machine())
 start = time.perf_counter()
 sizes = [1e4, 1e5] if args.quick else [1e4, 1e5, 1e6]
 print("\n| tets | renderer | frame (s) | tets/s | max error | mean error |")
@@ -74,25 +71,14 @@ summary = []
 for target in sizes:
     grid = tets_of(target)
     n = grid.GetNumberOfCells()
-    ren = vtkRenderer()
-    ren.SetBackground(0, 0, 0)
-    rw = vtkRenderWindow()
-    rw.SetMultiSamples(0)
-    rw.SetSize(W, H)
-    rw.SetOffScreenRendering(1)
-    rw.AddRenderer(ren)
+    rw, ren, mapper, vol = fvbench.offscreen_render(grid, W, H)
     cam = ren.GetActiveCamera()
     cam.ParallelProjectionOn()
     cam.SetPosition(0.3, -3.0, 2.0)
     cam.SetFocalPoint(0, 0, 0)
     cam.SetViewUp(0, 0, 1)
-    mapper = vtkFlowVolumeMapper()
-    mapper.SetInputData(grid)
     mapper.SetTau(TAU)
     mapper.SetSmokeColor(*COLOR)
-    vol = vtkVolume()
-    vol.SetMapper(mapper)
-    ren.AddVolume(vol)
     ren.ResetCamera()
     rw.Render()
     ray = vtkFlowVolumeRayIntegrator()

@@ -37,6 +37,7 @@ target_link_libraries(FlowVolumesCxxTests
     Threads::Threads)
 target_include_directories(FlowVolumesCxxTests PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Common"
   "${PROJECT_SOURCE_DIR}/Filters")
 
 # Real datasets live beside the project (../shared/data); FLOWVOLUMES_DATA_DIR overrides.

@@ -2,18 +2,18 @@
 /**
  * @file FlowVolumeTestUtilities.h
  * @brief Shared checks of the FlowVolumes tests: mesh conformity, volumes,
- * error capture.
+ * error capture (Observer: fvtest::Messages of FlowVolumeTestMessages.h).
  */
 #ifndef FlowVolumeTestUtilities_h
 #define FlowVolumeTestUtilities_h
 
+#include "FlowVolumeTestMessages.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
-#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
@@ -43,34 +43,8 @@ namespace fvtest
     }                                                                                              \
   } while (0)
 
-/// Counts error and warning events of an object, keeps the last text (and
-/// all of them, one per line, in All).
-class Observer : public vtkCommand
-{
-public:
-  static Observer* New() { return new Observer; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text = data ? static_cast<const char*>(data) : "";
-    this->All += this->Text + "\n";
-  }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  void Reset()
-  {
-    this->Errors = this->Warnings = 0;
-    this->Text.clear();
-    this->All.clear();
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Text;
-  std::string All;
-};
+/// The tests' name for the shared error and warning observer.
+using Observer = Messages;
 
 inline double Count(vtkUnstructuredGrid* ug, const char* name)
 {

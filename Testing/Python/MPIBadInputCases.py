@@ -25,6 +25,9 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyDat
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from flowvolumes.FlowVolumesFilters import vtkFlowVolumeFilter
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fvtestmessages import Messages  # noqa: E402
+
 ctrl = vtkMultiProcessController.GetGlobalController()
 rank, ranks = ctrl.GetLocalProcessId(), ctrl.GetNumberOfProcesses()
 N = 12  # points per axis of the unit-cube field
@@ -94,16 +97,8 @@ def run(name, input_data, seed=None, setup=None, limit_memory=False):
     if only and name not in only:
         return
     f = vtkFlowVolumeFilter()
-    errors, warnings = [], []
-
-    def on(kind):
-        def cb(obj, event, data):
-            kind.append(str(data))
-        cb.CallDataType = "string0"
-        return cb
-
-    f.AddObserver(vtkCommand.ErrorEvent, on(errors), 1.0)
-    f.AddObserver(vtkCommand.WarningEvent, on(warnings), 1.0)
+    seen = Messages(f, priority=1.0)
+    errors, warnings = seen.errors, seen.warnings
     f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: None)
     f.SetInputData(input_data)
     f.SetSeedCenter(0.5, 0.5, 0.3)

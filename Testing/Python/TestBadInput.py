@@ -3,16 +3,16 @@ time-varying input, empty composite blocks, ghost cells. Each: a clear
 warning or error, or the correct answer (compared with the plain case)."""
 import sys
 
-from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
-from vtkmodules.vtkCommonCore import (VTK_STRING, vtkCommand, vtkDoubleArray, vtkIntArray,
-                                      vtkUnsignedCharArray)
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import (vtkDataObject, vtkDataSetAttributes, vtkImageData,
                                            vtkMultiBlockDataSet, vtkUnstructuredGrid)
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 from flowvolumes.FlowVolumesFilters import vtkFlowVolumeFilter
+
+from fvtestmessages import Messages
 
 
 def fail(msg):
@@ -44,24 +44,12 @@ def run(inp=None, connection=None, time=None):
     fv.SetSeedRadius(0.1)
     fv.SetTimeStep(0.05)
     fv.SetNumberOfSteps(3)
-    msgs = {"errors": [], "warnings": []}
-
-    @calldata_type(VTK_STRING)
-    def on_error(obj, event, text):
-        msgs["errors"].append(text)
-
-    @calldata_type(VTK_STRING)
-    def on_warning(obj, event, text):
-        msgs["warnings"].append(text)
-
-    fv.AddObserver(vtkCommand.ErrorEvent, on_error)
-    fv.AddObserver(vtkCommand.WarningEvent, on_warning)
-    fv._observers = (on_error, on_warning)
+    seen = Messages(fv)
     if time is not None:
         fv.UpdateTimeStep(time)
     else:
         fv.Update()
-    return fv, fv.GetOutput(), msgs
+    return fv, fv.GetOutput(), {"errors": seen.errors, "warnings": seen.warnings}
 
 
 def points(out):

@@ -1,11 +1,12 @@
 """Plain VTK Python: the wrapped FlowVolumes module builds a flow volume."""
 import sys
 
-from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import flowvolumes
 from flowvolumes.FlowVolumesFilters import vtkAnalyticFlowSource, vtkFlowVolumeFilter
+
+from fvtestmessages import Messages
 
 
 def fail(msg):
@@ -56,9 +57,8 @@ if fv.GetOutput().GetCellData().GetArray("Volume") is not None:
     fail("Volume present although off")
 
 # A field without vectors: an error event and an empty output, no exception.
-errors = []
 fv2 = vtkFlowVolumeFilter()
-fv2.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+errors = Messages(fv2).errors
 img = vtkImageData()
 img.SetDimensions(4, 4, 4)
 fv2.SetInputData(img)
@@ -106,9 +106,8 @@ if not worst[1] < 1e-5:  # O(dt^2 |grad v| |v|), about 1e-5
 if not worst[0] > 10 * worst[1]:
     fail("UseAnalyticField: no better than the 8^3 samples")
 # On an input that is not an Analytic Flow: an error and an empty output.
-errors = []
 fb = vtkFlowVolumeFilter()
-fb.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+errors = Messages(fb).errors
 fb.SetInputData(src.GetOutput().NewInstance())
 fb.SetUseAnalyticField(1)
 fb.Update()

@@ -29,9 +29,10 @@ target_link_libraries(FlowVolumesRenderingTests
     VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-# The fuzz shares its random inputs with the filter fuzz (Testing/Cxx).
+# The fuzz shares its random inputs with the filter fuzz (Testing/Cxx); the
+# message observer is shared with the C++ tests (Testing/Common).
 target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx" "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
 
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference

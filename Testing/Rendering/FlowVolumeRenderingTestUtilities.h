@@ -11,8 +11,9 @@
 #include "vtkFlowVolumeMapper.h"
 #include "vtkFlowVolumeRayIntegrator.h"
 
+#include "FlowVolumeTestMessages.h"
+
 #include <vtkCamera.h>
-#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -142,32 +143,8 @@ inline bool CompareWithExact(vtkRenderWindow* rw, vtkRenderer* ren, vtkFlowVolum
   s = Compare(Pixels(rw), image, depth, ray->GetHitCounts(), size[0], size[1]);
   return true;
 }
-/// Counts the errors and warnings of the objects it observes: Text is the
-/// last message, All every message since the last Reset.
-class Messages : public vtkCommand
-{
-public:
-  static Messages* New() { return new Messages; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Text = data ? static_cast<const char*>(data) : "";
-    this->All += this->Text;
-  }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  void Reset()
-  {
-    this->Errors = this->Warnings = 0;
-    this->Text.clear();
-    this->All.clear();
-  }
-  int Errors = 0, Warnings = 0;
-  std::string Text, All;
-};
+/// The error and warning observer shared with the C++ tests.
+using Messages = fvtest::Messages;
 
 /// Whether the window's image is all zero (nothing drawn on black).
 inline bool Blank(vtkRenderWindow* rw)
