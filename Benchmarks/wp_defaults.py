@@ -26,16 +26,16 @@ def run(report, adv, flows, refine, real, render):
     report.say("## 6. Recommended defaults")
     report.say()
     report.say("Integration: the accuracy target is a max vertex error of %g of the seed radius R "
-        "(a seed 1000 pixels across is then off by a tenth of a pixel); the recommended "
-        "setting is the cheapest that meets it on every flow of section 1 but ABC (chaotic: "
-        "its error grows like e^(lambda t) and no fixed tolerance bounds it over long "
-        "times). The knee of each flow's error-time curve (over the settings that are not "
-        "dominated, the point farthest below the chord of the log-log curve: Kneedle) is "
-        "given beside it. Refinement: the midpoint method that removes the vertex error at "
-        "less than twice the time on the smooth flows without more than doubling the tets or "
-        "reaching the vertex cap on the sampled CFD field; the thresholds with the fewest tets (Readvect, both flows "
-        "of section 2) whose chordal error is at most %g R on each (a seed 100 pixels "
-        "across is then off by about a pixel), the knees beside." % (TARGET, CHORDAL_TARGET))
+               "(a seed 1000 pixels across is then off by a tenth of a pixel); the recommended "
+               "setting is the cheapest that meets it on every flow of section 1 but ABC (chaotic: "
+               "its error grows like e^(lambda t) and no fixed tolerance bounds it over long "
+               "times). The knee of each flow's error-time curve (over the settings that are not "
+               "dominated, the point farthest below the chord of the log-log curve: Kneedle) is "
+               "given beside it. Refinement: the midpoint method that removes the vertex error at "
+               "less than twice the time on the smooth flows without more than doubling the tets or "
+               "reaching the vertex cap on the sampled CFD field; the thresholds with the fewest tets (Readvect, both flows "
+               "of section 2) whose chordal error is at most %g R on each (a seed 100 pixels "
+               "across is then off by about a pixel), the knees beside." % (TARGET, CHORDAL_TARGET))
     report.say()
     fv = vtkFlowVolumeFilter()
     rows = integration_rows(fv, adv, flows)

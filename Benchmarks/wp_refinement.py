@@ -11,10 +11,9 @@ import fvexact
 import wp_refinement_real_data
 
 
-
 def surface_error(reference, c, surface, p, seed):
     """Distance of the points p of S_N (pre-image estimates seed) to the exact
-    S_N: the nearest point on the grid's bilinear patches, then two
+    S_N: the nearest point on the grid's bilinear patches, then three
     Gauss-Newton steps on exact images (reference integration of the
     pre-images) with the patch tangents."""
     e1, e2, lo, h, images = surface

@@ -20,8 +20,9 @@ def run(report, smoke):
     report.say("### A sampled CFD field: the combustor (PLOT3D)")
     report.say()
     if smoke or not (os.path.exists(xyz) and os.path.exists(q)):
-        report.say("skipped: %s" % ("smoke run" if smoke else "the combustor data is not in the data folder "
-                             "(FLOWVOLUMES_DATA_DIR)"))
+        report.say("skipped: %s" % ("smoke run" if smoke else
+                                    "the combustor data is not in the data folder "
+                                    "(FLOWVOLUMES_DATA_DIR)"))
         report.say()
         return None
     from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
@@ -33,7 +34,7 @@ def run(report, smoke):
     r.SetVectorFunctionNumber(200)
     r.Update()
     report.say("Seed (3, 0, 28), radius 0.6, dt 5e-4, 40 steps, the filter's defaults otherwise "
-        "(angle 10, length 0, vertex cap 20000 per surface).")
+               "(angle 10, length 0, vertex cap 20000 per surface).")
     report.say()
     rows, res = [], {}
     for method in (0, 1):
@@ -48,15 +49,15 @@ def run(report, smoke):
         fv.Update()
         t, o = fvbench.best(lambda: (fv.Modified(), fv.Update(), fv.GetOutput())[2], 2)
         fd = o.GetFieldData()
-        c = {k: fd.GetArray(k).GetValue(0) for k in ("Splits", "SplitsRefusedByCap", "InvertedTets",
-                                                        "DroppedTets")}
+        c = {k: fd.GetArray(k).GetValue(0)
+             for k in ("Splits", "SplitsRefusedByCap", "InvertedTets", "DroppedTets")}
         res[method] = (o.GetNumberOfCells(), t, c)
-        rows.append((("Estimate", "Readvect")[method], o.GetNumberOfCells(), "%.3f" % t, c["Splits"],
-                     c["SplitsRefusedByCap"], "%.1f%%" % (100.0 * c["InvertedTets"] / max(1, o.GetNumberOfCells())),
-                     c["DroppedTets"]))
-    report.table(("midpoints", "tets", "time (s)", "splits", "splits refused (vertex cap)", "inverted",
-           "dropped"), rows)
+        inverted = 100.0 * c["InvertedTets"] / max(1, o.GetNumberOfCells())
+        rows.append((("Estimate", "Readvect")[method], o.GetNumberOfCells(), "%.3f" % t,
+                     c["Splits"], c["SplitsRefusedByCap"], "%.1f%%" % inverted, c["DroppedTets"]))
+    report.table(("midpoints", "tets", "time (s)", "splits", "splits refused (vertex cap)",
+                  "inverted", "dropped"), rows)
     report.note("- refinement on sampled CFD data (combustor): %d tets with the estimate, %d "
-                   "re-advected (%d splits refused at the vertex cap)" % (
-                       res[0][0], res[1][0], res[1][2]["SplitsRefusedByCap"]))
+                "re-advected (%d splits refused at the vertex cap)" % (
+                    res[0][0], res[1][0], res[1][2]["SplitsRefusedByCap"]))
     return res

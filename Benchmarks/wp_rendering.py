@@ -13,6 +13,7 @@ import fvbench
 
 
 def pixels(rw, w, h):
+    """The window's RGB pixels, an (h, w, 3) int array."""
     from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
     px = vtkUnsignedCharArray()
     rw.GetPixelData(0, 0, w - 1, h - 1, 0, px, 0)
@@ -20,6 +21,8 @@ def pixels(rw, w, h):
 
 
 def reference_image(grid, ren, tau, color, w, h):
+    """The exact image of grid as ren shows it (vtkFlowVolumeRayIntegrator):
+    (RGB (h, w, 3), pixels away from the silhouette, those inside the smoke)."""
     from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkUnsignedCharArray
     from flowvolumes.FlowVolumesRendering import vtkFlowVolumeRayIntegrator
     ray = vtkFlowVolumeRayIntegrator()
@@ -46,6 +49,7 @@ def reference_image(grid, ren, tau, color, w, h):
 
 
 def frame_time(rw, ren, w, h, frames):
+    """fvbench.frame_time, each frame read back."""
     return fvbench.frame_time(rw, ren, lambda: pixels(rw, w, h), frames)
 
 
@@ -60,11 +64,11 @@ def run(report, smoke):
     w, h = (200, 150) if smoke else (800, 600)
     tau, color = 6.0, (1.0, 0.6, 0.2)
     report.say("A flow volume of solid-body rotation (half a turn), %dx%d, parallel projection, "
-        "Mesa llvmpipe (no GPU). Error: 8-bit levels against vtkFlowVolumeRayIntegrator "
-        "(double precision per pixel), over pixels not on the silhouette. Frame time: "
-        "median over renders with the camera turned between them. "
-        "vtkOpenGLProjectedTetrahedraMapper: same tets, constant scalar, the same opacity per "
-        "unit length, STDThread." % (w, h))
+               "Mesa llvmpipe (no GPU). Error: 8-bit levels against vtkFlowVolumeRayIntegrator "
+               "(double precision per pixel), over pixels not on the silhouette. Frame time: "
+               "median over renders with the camera turned between them. "
+               "vtkOpenGLProjectedTetrahedraMapper: same tets, constant scalar, the same opacity per "
+               "unit length, STDThread." % (w, h))
     report.say()
     sizes = [3e3, 2e4] if smoke else [1e4, 1e5, 1e6]
     rows, curves = [], {}
@@ -124,8 +128,8 @@ def run(report, smoke):
             a[3], b[0] / a[0], a[2], b[2]))
     a, b = ex[-1], peer[-1]
     report.note("- rendering, %d tets on llvmpipe: Exact compositing %.1fx "
-                   "vtkOpenGLProjectedTetrahedraMapper's frame rate at mean error %.3f vs %.2f "
-                   "levels (max %d vs %d)" % (a[3], b[0] / a[0], a[2], b[2], a[1], b[1]))
+                "vtkOpenGLProjectedTetrahedraMapper's frame rate at mean error %.3f vs %.2f "
+                "levels (max %d vs %d)" % (a[3], b[0] / a[0], a[2], b[2], a[1], b[1]))
     report.say()
     eight_bit(report, smoke)
     return best_mode
@@ -136,17 +140,17 @@ def eight_bit(report, smoke):
     report.say("### The 8-bit problem: many thin layers")
     report.say()
     report.say("A uniform flow along the view direction makes a slab of N layers of total "
-        "thickness 1 (the ray crosses about 2N tets); tau = 1, so the exact answer is "
-        "1 - e^-1 of the smoke colour whatever N is. Each layer adds 1/N of the optical "
-        "depth: 8-bit blending rounds every contribution, the float target does not.")
+               "thickness 1 (the ray crosses about 2N tets); tau = 1, so the exact answer is "
+               "1 - e^-1 of the smoke colour whatever N is. Each layer adds 1/N of the optical "
+               "depth: 8-bit blending rounds every contribution, the float target does not.")
     report.say()
     uni = fvbench.analytic("Uniform", (-1, 1, -1, 1, -1, 2))
     layers = [1, 10, 100] if smoke else [1, 3, 10, 30, 100, 300, 1000]
     lrows, lcurves = [], {}
     ww, hh = 64, 64
     for nl in layers:
-        fv = fvbench.make_filter(uni, (0, 0, 0), 0.8, 1.0 / nl, nl, 8, SeedNormal=(1, 0, 0), AlignSeedWithFlow=1,
-                         Integrator=0, NumberOfSubSteps=1)
+        fv = fvbench.make_filter(uni, (0, 0, 0), 0.8, 1.0 / nl, nl, 8, SeedNormal=(1, 0, 0),
+                                 AlignSeedWithFlow=1, Integrator=0, NumberOfSubSteps=1)
         fv.Update()
         g = vtkUnstructuredGrid()
         g.ShallowCopy(fv.GetOutput())
@@ -173,12 +177,12 @@ def eight_bit(report, smoke):
         row.append("%.0f" % ref[core].mean())
         lrows.append(row)
         rw.Finalize()
-    report.table(("layers", "tets", "Exact (float) error", "ExpTexture (8-bit) error", "LinearAlpha (8-bit) error",
-           "exact value"), lrows)
+    report.table(("layers", "tets", "Exact (float) error", "ExpTexture (8-bit) error",
+                  "LinearAlpha (8-bit) error", "exact value"), lrows)
     ex_err = [p[1] for p in lcurves["Exact"]]
     report.note("- the 8-bit problem: at %d layers of small tau, 8-bit ExpTexture is off by %s "
-                   "levels (of %s), LinearAlpha by %s; float Exact by %s" % (
-                       lrows[-1][0], lrows[-1][3], lrows[-1][5], lrows[-1][4], lrows[-1][2]))
+                "levels (of %s), LinearAlpha by %s; float Exact by %s" % (
+                    lrows[-1][0], lrows[-1][3], lrows[-1][5], lrows[-1][4], lrows[-1][2]))
     report.check("float compositing stays within 1 level at every layer count (%s)" % ", ".join(
         "%.2f" % e for e in ex_err), max(ex_err) <= 1.0)
     fig, ax = plt.subplots(figsize=(5.5, 3.6))

@@ -12,18 +12,18 @@ import fvexact
 
 
 def run(report, smoke, reference):
-    """Section 3."""
+    """Section 3: the sampled fields' error against n."""
     report.say("## 3. Field sampling: image data, unstructured grid, point and cell vectors")
     report.say()
     report.say("Hill's vortex on [-1.5, 1.5]^3 sampled at n^3 points; DOPRI5 tol 1e-10, so the "
-        "error is the interpolation's. The unstructured grid is the image split into "
-        "tetrahedra (vtkDataSetTriangleFilter, linear interpolation in each); cell vectors "
-        "are the image's point vectors averaged to its cells (vtkPointDataToCellData; the "
-        "filter takes cell vectors as constant per cell). Error against the closed form. "
-        "(ABC is no test of this: each of its components is a sum of functions of one "
-        "coordinate, which trilinear and tetrahedral interpolation reproduce identically.) "
-        "Cell vectors make the field jump at every cell face: a tight DOPRI5 tolerance then "
-        "rejects sub-steps at each crossing, which the evaluations show.")
+               "error is the interpolation's. The unstructured grid is the image split into "
+               "tetrahedra (vtkDataSetTriangleFilter, linear interpolation in each); cell vectors "
+               "are the image's point vectors averaged to its cells (vtkPointDataToCellData; the "
+               "filter takes cell vectors as constant per cell). Error against the closed form. "
+               "(ABC is no test of this: each of its components is a sum of functions of one "
+               "coordinate, which trilinear and tetrahedral interpolation reproduce identically.) "
+               "Cell vectors make the field jump at every cell face: a tight DOPRI5 tolerance then "
+               "rejects sub-steps at each crossing, which the evaluations show.")
     report.say()
     sizes = [8, 16] if smoke else [16, 32, 64, 128]
     rows, curves = [], {}
@@ -51,11 +51,9 @@ def run(report, smoke, reference):
             rows.append((vname, n, "%.4f" % res["time"], res["evals"], "%.2e" % d.max()))
             curves.setdefault(vname, []).append((n, d.max(), res["time"]))
     report.table(("field", "n", "time (s)", "evaluations", "max error"), rows)
-    order = {}
     for vname, pts in curves.items():
         if len(pts) >= 2:
             p = np.polyfit(np.log([q[0] for q in pts]), np.log([q[1] for q in pts]), 1)
-            order[vname] = -p[0]
             report.say("- %s: error ~ n^-%.2f" % (vname, -p[0]))
             report.note("- field sampling (Hill's vortex), %s: error ~ n^-%.2f, %.4f s at n = %d" % (
                 vname, -p[0], pts[-1][2], pts[-1][0]))

@@ -53,10 +53,10 @@ def run(report, smoke, render):
     report.say("## 5. Scaling: generation and rendering from 10^3 to 10^7 tets")
     report.say()
     report.say("Solid-body rotation, no refinement, each size in a fresh process: generation time "
-        "(best of 2) and the peak resident memory it adds (VmHWM, output and scratch); the "
-        "Exact mapper at 800x600 on llvmpipe: the first frame (upload included), a frame "
-        "after a camera turn (median of 3), and the peak memory the rendering adds (with "
-        "llvmpipe the GPU buffers live in host memory).")
+               "(best of 2) and the peak resident memory it adds (VmHWM, output and scratch); the "
+               "Exact mapper at 800x600 on llvmpipe: the first frame (upload included), a frame "
+               "after a camera turn (median of 3), and the peak memory the rendering adds (with "
+               "llvmpipe the GPU buffers live in host memory).")
     report.say()
     sizes = [1e3, 1e4] if smoke else [1e3, 1e4, 1e5, 1e6, 3e6, 1e7]
     code = SCALE_CODE % dict(bench=os.path.dirname(os.path.abspath(__file__)))
@@ -71,8 +71,8 @@ def run(report, smoke, render):
         pts.append((n, gen, gmem, first, frame, rmem))
         rows.append((int(n), "%.4f" % gen, "%.3g" % (n / gen), "%.0f" % (gmem / n), "%.3f" % first,
                      "%.4f" % frame, "%.0f" % (rmem / n)))
-    report.table(("tets", "generation (s)", "tets/s", "generation bytes/tet", "first frame (s)", "frame (s)",
-           "rendering bytes/tet"), rows)
+    report.table(("tets", "generation (s)", "tets/s", "generation bytes/tet", "first frame (s)",
+                  "frame (s)", "rendering bytes/tet"), rows)
     big = [p for p in pts if p[0] >= 1e5]
     fits = {}
     for idx, name in ((1, "generation"), (4, "frame")):
