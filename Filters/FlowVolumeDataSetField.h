@@ -19,6 +19,9 @@
  * Bezier tetrahedra are evaluated in closed form (VTK's functions cost
  * 4^order). Polyhedral leaves are sampled one thread at a time
  * (vtkPolyhedron draws from vtkMath's global random sequence).
+ *
+ * The implementation is split by concept; FlowVolumeDataSetFieldInternals.h
+ * lists the pieces.
  */
 #ifndef FlowVolumeDataSetField_h
 #define FlowVolumeDataSetField_h
