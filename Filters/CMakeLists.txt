@@ -2,13 +2,18 @@ set(classes
   vtkAnalyticFlowSource
   vtkFlowVolumeFilter)
 
-# The algorithmic core: plain C++ (no VTK types in its interfaces), not wrapped.
+# Not wrapped: the algorithmic core, plain C++ (no VTK types in its interfaces),
+# and the filter's VTK-side rooms (FlowVolumeDataSetField, FlowVolumeOutput,
+# FlowVolumeParallel, FlowVolumePreparedField, FlowVolumeSeedPolyData).
 set(sources
   FlowVolumeBuilder.cxx
   FlowVolumeCollectiveField.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeIntegrator.cxx
-  FlowVolumeParallel.cxx)
+  FlowVolumeOutput.cxx
+  FlowVolumeParallel.cxx
+  FlowVolumePreparedField.cxx
+  FlowVolumeSeedPolyData.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
   FlowVolumeBuffer.h
@@ -18,7 +23,10 @@ set(private_headers
   FlowVolumeField.h
   FlowVolumeGeometry.h
   FlowVolumeIntegrator.h
-  FlowVolumeParallel.h)
+  FlowVolumeOutput.h
+  FlowVolumeParallel.h
+  FlowVolumePreparedField.h
+  FlowVolumeSeedPolyData.h)
 
 vtk_module_add_module(FlowVolumes::Filters
   CLASSES ${classes}

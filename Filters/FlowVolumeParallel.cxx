@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -17,12 +18,12 @@ namespace flowvolumes
 
 int ControllerCommunicator::GetRank() const
 {
-  return this->C->GetLocalProcessId();
+  return this->Controller->GetLocalProcessId();
 }
 
 int ControllerCommunicator::GetSize() const
 {
-  return this->C->GetNumberOfProcesses();
+  return this->Controller->GetNumberOfProcesses();
 }
 
 void ControllerCommunicator::AllReduceMin(int* values, std::size_t n)
@@ -30,7 +31,8 @@ void ControllerCommunicator::AllReduceMin(int* values, std::size_t n)
   if (n > 0)
   {
     std::vector<int> in(values, values + n);
-    this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
+    this->Controller->AllReduce(
+      in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
   }
 }
 
@@ -39,7 +41,8 @@ void ControllerCommunicator::AllReduceMin(double* values, std::size_t n)
   if (n > 0)
   {
     std::vector<double> in(values, values + n);
-    this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
+    this->Controller->AllReduce(
+      in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP);
   }
 }
 
@@ -48,80 +51,8 @@ void ControllerCommunicator::AllReduceSum(double* values, std::size_t n)
   if (n > 0)
   {
     std::vector<double> in(values, values + n);
-    this->C->AllReduce(in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
-  }
-}
-
-bool IsParallel(vtkMultiProcessController* ctrl)
-{
-  return ctrl && ctrl->GetNumberOfProcesses() > 1;
-}
-
-std::string AgreeOnError(vtkMultiProcessController* ctrl, const std::string& mine)
-{
-  if (!IsParallel(ctrl))
-  {
-    return mine;
-  }
-  const int size = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
-  // One all-reduce (MAX): the lowest failing rank (the largest -rank) and
-  // whether any rank did not fail.
-  const int local[2] = { mine.empty() ? -size : -rank, mine.empty() ? 1 : 0 };
-  int all[2] = { 0, 0 };
-  ctrl->AllReduce(local, all, 2, vtkCommunicator::MAX_OP);
-  const int first = -all[0];
-  const bool everyRankFailed = all[1] == 0;
-  if (first == size)
-  {
-    return std::string();
-  }
-  long long length = rank == first ? static_cast<long long>(mine.size()) : 0;
-  ctrl->Broadcast(&length, 1, first);
-  std::vector<char> text(static_cast<std::size_t>(length) + 1, '\0');
-  if (rank == first)
-  {
-    std::copy(mine.begin(), mine.end(), text.begin());
-  }
-  if (length > 0)
-  {
-    ctrl->Broadcast(text.data(), static_cast<vtkIdType>(length), first);
-  }
-  // Said by every rank: no need to name one.
-  const std::string message(text.data());
-  return everyRankFailed ? message : "rank " + std::to_string(first) + ": " + message;
-}
-
-int CountRanks(vtkMultiProcessController* ctrl, bool mine)
-{
-  if (!IsParallel(ctrl))
-  {
-    return mine ? 1 : 0;
-  }
-  int local = mine ? 1 : 0, all = 0;
-  ctrl->AllReduce(&local, &all, 1, vtkCommunicator::SUM_OP);
-  return all;
-}
-
-void AllMinMax(vtkMultiProcessController* ctrl, const double* values, int n, double* lo, double* hi)
-{
-  if (!IsParallel(ctrl))
-  {
-    std::copy(values, values + n, lo);
-    std::copy(values, values + n, hi);
-    return;
-  }
-  std::vector<double> mine(2 * n), all(2 * n);
-  for (int i = 0; i < n; ++i)
-  {
-    mine[i] = values[i];
-    mine[n + i] = -values[i];
-  }
-  ctrl->AllReduce(mine.data(), all.data(), 2 * n, vtkCommunicator::MIN_OP);
-  for (int i = 0; i < n; ++i)
-  {
-    lo[i] = all[i];
-    hi[i] = -all[n + i];
+    this->Controller->AllReduce(
+      in.data(), values, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
   }
 }
 
@@ -195,12 +126,148 @@ void Merge(SeedSurface& seed)
 
 } // namespace
 
-bool MakeSeedWhole(vtkMultiProcessController* ctrl, SeedSurface& seed)
+//------------------------------------------------------------------------------
+ParallelContext::ParallelContext(vtkMultiProcessController* controller)
+  : Controller(controller)
+  , Communicator(controller)
 {
-  if (!IsParallel(ctrl))
+}
+
+bool ParallelContext::IsParallel() const
+{
+  return this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+}
+
+int ParallelContext::GetRank() const
+{
+  return this->Controller ? this->Controller->GetLocalProcessId() : 0;
+}
+
+int ParallelContext::GetSize() const
+{
+  return this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+}
+
+std::string ParallelContext::AgreeOnError(const std::string& mine) const
+{
+  if (!this->IsParallel())
+  {
+    return mine;
+  }
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int size = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  // One all-reduce (MAX): the lowest failing rank (the largest -rank) and
+  // whether any rank did not fail.
+  const int local[2] = { mine.empty() ? -size : -rank, mine.empty() ? 1 : 0 };
+  int all[2] = { 0, 0 };
+  ctrl->AllReduce(local, all, 2, vtkCommunicator::MAX_OP);
+  const int first = -all[0];
+  const bool everyRankFailed = all[1] == 0;
+  if (first == size)
+  {
+    return std::string();
+  }
+  long long length = rank == first ? static_cast<long long>(mine.size()) : 0;
+  ctrl->Broadcast(&length, 1, first);
+  std::vector<char> text(static_cast<std::size_t>(length) + 1, '\0');
+  if (rank == first)
+  {
+    std::copy(mine.begin(), mine.end(), text.begin());
+  }
+  if (length > 0)
+  {
+    ctrl->Broadcast(text.data(), static_cast<vtkIdType>(length), first);
+  }
+  // Said by every rank: no need to name one.
+  const std::string message(text.data());
+  return everyRankFailed ? message : "rank " + std::to_string(first) + ": " + message;
+}
+
+int ParallelContext::Count(bool mine) const
+{
+  if (!this->IsParallel())
+  {
+    return mine ? 1 : 0;
+  }
+  int local = mine ? 1 : 0, all = 0;
+  this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::SUM_OP);
+  return all;
+}
+
+bool ParallelContext::Any(bool mine) const
+{
+  if (!this->IsParallel())
+  {
+    return mine;
+  }
+  int local = mine ? 1 : 0, any = 0;
+  this->Controller->AllReduce(&local, &any, 1, vtkCommunicator::MAX_OP);
+  return any != 0;
+}
+
+DataSetFieldInfo ParallelContext::WholeFieldInfo(const DataSetFieldInfo& piece) const
+{
+  DataSetFieldInfo whole = piece;
+  if (!this->IsParallel())
+  {
+    return whole;
+  }
+  const double counts[4] = { static_cast<double>(piece.Vectors),
+    static_cast<double>(piece.NonFiniteVectors), static_cast<double>(piece.FlatBlocks),
+    static_cast<double>(piece.DisagreeingBlockPairs) };
+  double all[4] = { 0, 0, 0, 0 };
+  this->Controller->AllReduce(counts, all, 4, vtkCommunicator::SUM_OP);
+  whole.Vectors = static_cast<vtkIdType>(all[0]);
+  whole.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
+  whole.FlatBlocks = static_cast<long long>(all[2]);
+  whole.DisagreeingBlockPairs = static_cast<long long>(all[3]);
+  return whole;
+}
+
+std::unique_ptr<CollectiveField> ParallelContext::SampleCollectively(const Field* piece)
+{
+  // A rank without a piece adds an empty box.
+  double b[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  if (piece)
+  {
+    piece->GetBounds(b);
+  }
+  double lo[6], hi[6];
+  this->AllMinMax(b, 6, lo, hi); // the least minimum, the largest maximum
+  const double bounds[6] = { lo[0], hi[1], lo[2], hi[3], lo[4], hi[5] };
+  return std::make_unique<CollectiveField>(piece, this->Communicator, bounds);
+}
+
+void ParallelContext::AllMinMax(const double* values, int n, double* lo, double* hi) const
+{
+  if (!this->IsParallel())
+  {
+    std::copy(values, values + n, lo);
+    std::copy(values, values + n, hi);
+    return;
+  }
+  std::vector<double> mine(2 * n), all(2 * n);
+  for (int i = 0; i < n; ++i)
+  {
+    mine[i] = values[i];
+    mine[n + i] = -values[i];
+  }
+  this->Controller->AllReduce(mine.data(), all.data(), 2 * n, vtkCommunicator::MIN_OP);
+  for (int i = 0; i < n; ++i)
+  {
+    lo[i] = all[i];
+    hi[i] = -all[n + i];
+  }
+}
+
+bool ParallelContext::MakeSeedWhole(SeedSurface& seed) const
+{
+  if (!this->IsParallel())
   {
     return false;
   }
+  vtkMultiProcessController* ctrl = this->Controller;
   // The same seed everywhere: min and max of the hash agree.
   const std::uint64_t h = Hash(seed);
   const unsigned long long mine[2] = { h, ~h };

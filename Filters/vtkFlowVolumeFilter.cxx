@@ -3,47 +3,24 @@
 
 #include "FlowVolumeBuilder.h"
 #include "FlowVolumeCollectiveField.h"
-#include "FlowVolumeAnalyticFlows.h"
-#include "FlowVolumeDataSetField.h"
 #include "FlowVolumeGeometry.h"
+#include "FlowVolumeOutput.h"
 #include "FlowVolumeParallel.h"
+#include "FlowVolumePreparedField.h"
+#include "FlowVolumeSeedPolyData.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
-#include <vtkCellData.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
 #include <vtkDataObject.h>
-#include <vtkDataSet.h>
 #include <vtkDataSetAttributes.h>
-#include <vtkDoubleArray.h>
-#include <vtkFieldData.h>
-#include <vtkIdList.h>
-#include <vtkIdTypeArray.h>
-#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolygon.h>
 #include <vtkSMPTools.h>
-#include <vtkSmartPointer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
-#include <vtkStructuredGrid.h>
-#include <vtkExplicitStructuredGrid.h>
-#include <vtkTypeInt32Array.h>
-#include <vtkTypeInt64Array.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -54,133 +31,6 @@ vtkStandardNewMacro(vtkFlowVolumeFilter);
 namespace
 {
 namespace fv = flowvolumes;
-
-static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "FlowVolumes needs 64-bit vtkIdType");
-
-template <typename ArrayT, typename T>
-vtkSmartPointer<ArrayT> Adopt(fv::Buffer<T>& buf, const char* name, int components)
-{
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  const vtkIdType n = static_cast<vtkIdType>(buf.size());
-  T* p = buf.release();
-  if (p)
-  {
-    a->SetArray(reinterpret_cast<typename ArrayT::ValueType*>(p), n, 0,
-      ArrayT::VTK_DATA_ARRAY_FREE);
-  }
-  return a;
-}
-
-void AddCount(vtkFieldData* fd, const char* name, std::int64_t value)
-{
-  vtkNew<vtkTypeInt64Array> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-}
-
-/// Whether a polygon or strip of pd refers to a point outside [0, points):
-/// the first such cell and id.
-bool BadPointId(vtkPolyData* pd, vtkIdType points, vtkIdType& cell, vtkIdType& id)
-{
-  cell = 0;
-  for (vtkCellArray* ca : { pd->GetPolys(), pd->GetStrips() })
-  {
-    auto it = vtk::TakeSmartPointer(ca->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= points)
-        {
-          id = ids[k];
-          return true;
-        }
-      }
-    }
-  }
-  return false;
-}
-
-/// Triangles of the polygons and strips of a vtkPolyData; an error (and no
-/// triangles) when a cell refers to a point the polydata does not have.
-std::string Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& skipped)
-{
-  vtkPoints* pts = pd->GetPoints();
-  const vtkIdType np = pts ? pts->GetNumberOfPoints() : 0;
-  vtkIdType cell, bad;
-  if (BadPointId(pd, np, cell, bad))
-  {
-    return "The seed source's cell " + std::to_string(cell) + " refers to point " +
-      std::to_string(bad) + ", but it has " + std::to_string(np) + " points.";
-  }
-  seed.Points.resize(static_cast<std::size_t>(3 * np));
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    pts->GetPoint(i, &seed.Points[3 * i]);
-  }
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> tris;
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n < 3)
-    {
-      ++skipped;
-      continue;
-    }
-    if (n == 3)
-    {
-      seed.Triangles.insert(seed.Triangles.end(), ids, ids + 3);
-      continue;
-    }
-    polygon->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), pts);
-    tris->Reset();
-    if (polygon->Triangulate(tris) && tris->GetNumberOfIds() == 3 * (n - 2))
-    {
-      for (vtkIdType k = 0; k < tris->GetNumberOfIds(); ++k)
-      {
-        seed.Triangles.push_back(ids[tris->GetId(k)]);
-      }
-    }
-    else
-    {
-      // Not a simple planar polygon: a fan keeps every point.
-      for (vtkIdType k = 1; k + 1 < n; ++k)
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { ids[0], ids[k], ids[k + 1] });
-      }
-    }
-  }
-  auto st = vtk::TakeSmartPointer(pd->GetStrips()->NewIterator());
-  for (st->GoToFirstCell(); !st->IsDoneWithTraversal(); st->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    st->GetCurrentCell(n, ids);
-    for (vtkIdType k = 0; k + 2 < n; ++k)
-    {
-      if (k % 2 == 0)
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { ids[k], ids[k + 1], ids[k + 2] });
-      }
-      else
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { ids[k + 1], ids[k], ids[k + 2] });
-      }
-    }
-  }
-  return std::string();
-}
 
 /**
  * The built-in seed: a regular polygon of ns sides (its vertices on the circle
@@ -279,159 +129,8 @@ double LongestEdge(const fv::SeedSurface& seed)
 }
 } // namespace
 
-//------------------------------------------------------------------------------
-struct vtkFlowVolumeFilter::FieldCache
-{
-  std::unique_ptr<fv::Field> Field;
-  fv::DataSetFieldInfo Info;
-  vtkDataObject* Input = nullptr;
-  vtkMTimeType InputTime = 0;
-  vtkMTimeType FilterTime = 0; // the array selection lives in the filter's MTime
-  bool Analytic = false;
-  int WarnedTimes = 0;
-  vtkDataObject* WarnedInput = nullptr;
-  /// Blanked cells whose vectors are used (HIDDENCELL where blanked cells
-  /// are not skipped) and blanked points: counted once per field.
-  vtkIdType HiddenCells = 0;
-  vtkIdType HiddenPoints = 0;
-};
-
 namespace
 {
-/// The closed form carried by vtkAnalyticFlowSource's output (field-data
-/// arrays "AnalyticFlow" and "AnalyticFlowGeometry"), defined inside the
-/// image's bounds; nullptr (and why) when the input does not carry one or
-/// was moved since it was sampled.
-std::unique_ptr<fv::Field> MakeAnalyticField(
-  vtkDataObject* input, fv::DataSetFieldInfo& info, std::string& error)
-{
-  vtkImageData* image = vtkImageData::SafeDownCast(input);
-  std::array<double, fv::flows::NumberOfParameters> params;
-  if (!fv::ReadAnalyticMarker(image, params.data(), error))
-  {
-    return nullptr;
-  }
-  info = fv::DataSetFieldInfo();
-  info.Blocks = 1;
-  info.Vectors = 1;
-  info.ArrayName = "AnalyticFlow";
-  return std::make_unique<fv::FunctionField>(
-    [params](const double x[3], double v[3]) { fv::flows::Evaluate(params.data(), x, v); },
-    image->GetBounds());
-}
-
-/// Calls f on every dataset of input (a dataset or the leaves of a composite).
-template <typename F>
-void ForEachDataSet(vtkDataObject* input, F&& f)
-{
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        f(ds);
-      }
-    }
-    return;
-  }
-  if (auto* ds = vtkDataSet::SafeDownCast(input))
-  {
-    f(ds);
-  }
-}
-
-/// Whether input has a dataset with points and cells: something to sample.
-/// (A piece with points but no cells is no piece of the field.)
-bool HasCells(vtkDataObject* input)
-{
-  bool any = false;
-  ForEachDataSet(input, [&any](vtkDataSet* ds) {
-    any = any || (ds->GetNumberOfPoints() > 0 && ds->GetNumberOfCells() > 0);
-  });
-  return any;
-}
-
-/// Cells (or points) of input's datasets whose ghost array has flag set.
-vtkIdType CountGhosts(vtkDataObject* input, bool cells, unsigned char flag)
-{
-  vtkIdType n = 0;
-  ForEachDataSet(input, [&](vtkDataSet* ds) {
-    vtkUnsignedCharArray* ghost = cells ? ds->GetCellGhostArray() : ds->GetPointGhostArray();
-    for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfValues(); ++i)
-    {
-      n += (ghost->GetValue(i) & flag) != 0;
-    }
-  });
-  return n;
-}
-
-/// The seed used, as polydata: its triangles with three finite, distinct
-/// points (those the builder can use) and the points they use.
-void WriteSeed(const fv::SeedSurface& seed, vtkPolyData* seedOutput)
-{
-  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
-  auto usable = [&](std::int64_t id) {
-    return id >= 0 && id < np && std::isfinite(seed.Points[3 * id]) &&
-      std::isfinite(seed.Points[3 * id + 1]) && std::isfinite(seed.Points[3 * id + 2]);
-  };
-  auto keep = [&](const std::int64_t* ids) {
-    return usable(ids[0]) && usable(ids[1]) && usable(ids[2]) && ids[0] != ids[1] &&
-      ids[1] != ids[2] && ids[2] != ids[0];
-  };
-  // The points of the kept triangles, in their order.
-  std::vector<vtkIdType> map(static_cast<std::size_t>(np), -1);
-  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
-  {
-    if (keep(&seed.Triangles[t]))
-    {
-      map[seed.Triangles[t]] = map[seed.Triangles[t + 1]] = map[seed.Triangles[t + 2]] = 0;
-    }
-  }
-  vtkNew<vtkPoints> sp;
-  sp->SetDataTypeToDouble();
-  for (std::int64_t i = 0; i < np; ++i)
-  {
-    if (map[i] == 0)
-    {
-      map[i] = sp->InsertNextPoint(&seed.Points[3 * i]);
-    }
-  }
-  vtkNew<vtkCellArray> tris;
-  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
-  {
-    const std::int64_t* ids = &seed.Triangles[t];
-    if (keep(ids))
-    {
-      const vtkIdType tri[3] = { map[ids[0]], map[ids[1]], map[ids[2]] };
-      tris->InsertNextCell(3, tri);
-    }
-  }
-  seedOutput->SetPoints(sp);
-  seedOutput->SetPolys(tris);
-}
-
-/// " (the filter was asked for ...)": the array the filter was told to
-/// process, for the message that none was found.
-std::string RequestedArray(vtkInformation* info)
-{
-  if (!info || !info->Has(vtkDataObject::FIELD_NAME()))
-  {
-    return " (no array was named and the input has no active vectors)";
-  }
-  const int association = info->Has(vtkDataObject::FIELD_ASSOCIATION())
-    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
-    : -1;
-  const char* where = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point "
-    : association == vtkDataObject::FIELD_ASSOCIATION_CELLS                 ? "cell "
-    : association == vtkDataObject::FIELD_ASSOCIATION_NONE                  ? "field-data "
-                                                                            : "";
-  return std::string(" (the filter was asked for the ") + where + "array '" +
-    info->Get(vtkDataObject::FIELD_NAME()) + "')";
-}
-
 /// The points the seed's triangles use (valid ids, counted once).
 std::int64_t UsedPoints(const fv::SeedSurface& seed)
 {
@@ -448,150 +147,14 @@ std::int64_t UsedPoints(const fv::SeedSurface& seed)
   }
   return n;
 }
-
-/// Offsets 0, 4, 8, ... of n tets.
-template <typename ArrayT>
-vtkSmartPointer<ArrayT> TetOffsets(vtkIdType nTets)
-{
-  auto offsets = vtkSmartPointer<ArrayT>::New();
-  offsets->SetNumberOfValues(nTets + 1);
-  auto* o = offsets->GetPointer(0);
-  using T = typename ArrayT::ValueType;
-  vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      o[i] = static_cast<T>(4 * i);
-    }
-  });
-  return offsets;
-}
-
-/// Hand the builder's buffers to VTK arrays of output (no copies).
-void WriteFlowVolume(fv::BuilderOutput& out, const fv::BuilderOptions& opt, vtkUnstructuredGrid* output)
-{
-  const vtkIdType nTets = out.GetNumberOfTets();
-  vtkNew<vtkPoints> points;
-  points->SetData(Adopt<vtkDoubleArray>(out.Points, "Points", 3));
-  output->SetPoints(points);
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(Adopt<vtkDoubleArray>(out.PointTime, "Time", 1));
-  pd->AddArray(Adopt<vtkIntArray>(out.PointStep, "StepIndex", 1));
-  pd->AddArray(Adopt<vtkUnsignedCharArray>(out.PointState, "VertexState", 1));
-  if (opt.ComputeSeedPoints)
-  {
-    pd->AddArray(Adopt<vtkDoubleArray>(out.SeedPoints, "SeedPoint", 3));
-  }
-  pd->SetActiveScalars("Time");
-  // 32-bit connectivity when the points fit (the usual case): 20 bytes less
-  // per tet, and what OpenGL index buffers take.
-  vtkNew<vtkCellArray> cells;
-  if (opt.Use32BitIds)
-  {
-    cells->SetData(TetOffsets<vtkTypeInt32Array>(nTets),
-      Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1));
-  }
-  else
-  {
-    cells->SetData(
-      TetOffsets<vtkIdTypeArray>(nTets), Adopt<vtkIdTypeArray>(out.Connectivity, "", 1));
-  }
-  output->SetCells(VTK_TETRA, cells);
-  vtkCellData* cd = output->GetCellData();
-  cd->AddArray(Adopt<vtkIntArray>(out.CellStep, "StepIndex", 1));
-  if (opt.ComputeVolume)
-  {
-    cd->AddArray(Adopt<vtkDoubleArray>(out.Volume, "Volume", 1));
-  }
-  if (opt.ComputeDensity)
-  {
-    cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
-    cd->SetActiveScalars("DensityScale");
-  }
-}
-
-/// Keep the tets [first, last) of out, and the points they use (in their
-/// order): this rank's share of a flow volume built on every rank.
-void KeepTets(fv::BuilderOutput& out, std::int64_t first, std::int64_t last, bool use32)
-{
-  const std::int64_t np = out.GetNumberOfPoints();
-  const std::int64_t nt = out.GetNumberOfTets();
-  first = std::max<std::int64_t>(0, std::min(first, nt));
-  last = std::max(first, std::min(last, nt));
-  auto conn = [&](std::int64_t i) -> std::int64_t {
-    return use32 ? out.Connectivity32[i] : out.Connectivity[i];
-  };
-  std::vector<std::int64_t> map(np, -1);
-  for (std::int64_t i = 4 * first; i < 4 * last; ++i)
-  {
-    map[conn(i)] = 0;
-  }
-  std::int64_t kept = 0;
-  for (std::int64_t p = 0; p < np; ++p)
-  {
-    if (map[p] == 0)
-    {
-      map[p] = kept;
-      for (int k = 0; k < 3; ++k)
-      {
-        out.Points[3 * kept + k] = out.Points[3 * p + k];
-      }
-      out.PointTime[kept] = out.PointTime[p];
-      out.PointStep[kept] = out.PointStep[p];
-      out.PointState[kept] = out.PointState[p];
-      if (out.SeedPoints.size() > 0)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          out.SeedPoints[3 * kept + k] = out.SeedPoints[3 * p + k];
-        }
-      }
-      ++kept;
-    }
-  }
-  out.Points.truncate(3 * kept);
-  out.PointTime.truncate(kept);
-  out.PointStep.truncate(kept);
-  out.PointState.truncate(kept);
-  out.SeedPoints.truncate(out.SeedPoints.size() > 0 ? 3 * kept : 0);
-  for (std::int64_t t = first; t < last; ++t)
-  {
-    const std::int64_t d = t - first;
-    for (int k = 0; k < 4; ++k)
-    {
-      if (use32)
-      {
-        out.Connectivity32[4 * d + k] = static_cast<std::int32_t>(map[out.Connectivity32[4 * t + k]]);
-      }
-      else
-      {
-        out.Connectivity[4 * d + k] = map[out.Connectivity[4 * t + k]];
-      }
-    }
-    out.CellStep[d] = out.CellStep[t];
-    if (out.Volume.size() > 0)
-    {
-      out.Volume[d] = out.Volume[t];
-    }
-    if (out.Density.size() > 0)
-    {
-      out.Density[d] = out.Density[t];
-    }
-  }
-  const std::size_t n = static_cast<std::size_t>(last - first);
-  out.Connectivity32.truncate(use32 ? 4 * n : 0);
-  out.Connectivity.truncate(use32 ? 0 : 4 * n);
-  out.CellStep.truncate(n);
-  out.Volume.truncate(out.Volume.size() > 0 ? n : 0);
-  out.Density.truncate(out.Density.size() > 0 ? n : 0);
-}
-}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
 
 //------------------------------------------------------------------------------
 vtkFlowVolumeFilter::vtkFlowVolumeFilter()
-  : Cache(new FieldCache)
+  : InputField(new fv::PreparedField)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -655,19 +218,23 @@ int vtkFlowVolumeFilter::RequestUpdateExtent(
 /// What one execution carries from step to step.
 struct vtkFlowVolumeFilter::RunContext
 {
-  vtkMultiProcessController* Controller = nullptr;
-  bool Parallel = false;   ///< more than one rank
+  explicit RunContext(vtkMultiProcessController* controller)
+    : Parallel(controller)
+  {
+  }
+  /// The ranks, and the collective questions asked of them all (it
+  /// outlives CollectiveField, which exchanges through it).
+  fv::ParallelContext Parallel;
   bool Collective = false; ///< several ranks hold pieces: sampled collectively
   bool Idle = false;       ///< another rank holds the whole field and works alone
-  int Rank = 0;            ///< in a collective run; 0 else
-  int Ranks = 1;
+  int Rank = 0;            ///< this rank's share of the tets: its rank in a collective run; 0 else
+  int Ranks = 1;           ///< the shares: the ranks in a collective run; 1 else
   bool Speak = true;       ///< warnings about the whole run: once (rank 0)
   std::string Phase;       ///< what is being done (for an out-of-memory error)
   fv::SeedSurface Seed;
   std::int64_t SkippedCells = 0;
   double NormalUsed[3] = { 0, 0, 0 };
   fv::Field* Field = nullptr;
-  std::unique_ptr<fv::ControllerCommunicator> Communicator; // outlives CollectiveField
   std::unique_ptr<fv::CollectiveField> CollectiveField;
   fv::DataSetFieldInfo Info;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -677,7 +244,7 @@ struct vtkFlowVolumeFilter::RunContext
   /// must not part before a collective step); else error as it is.
   std::string Agree(const std::string& error) const
   {
-    return this->Collective ? fv::AgreeOnError(this->Controller, error) : error;
+    return this->Collective ? this->Parallel.AgreeOnError(error) : error;
   }
 };
 
@@ -693,9 +260,7 @@ int vtkFlowVolumeFilter::RequestData(
   {
     seedOutput->Initialize();
   }
-  RunContext ctx;
-  ctx.Controller = vtkMultiProcessController::GetGlobalController();
-  ctx.Parallel = fv::IsParallel(ctx.Controller);
+  RunContext ctx(vtkMultiProcessController::GetGlobalController());
 
   // 1. Local checks: the parameters, this rank's piece of the field, the
   // seed source. 2. Agreed on by every rank before any goes on.
@@ -709,7 +274,7 @@ int vtkFlowVolumeFilter::RequestData(
   {
     error = this->ReadSeedSource(inputVector[1], ctx);
   }
-  error = fv::AgreeOnError(ctx.Controller, error);
+  error = ctx.Parallel.AgreeOnError(error);
   // 3. Which ranks work; the whole seed everywhere.
   if (error.empty())
   {
@@ -721,9 +286,9 @@ int vtkFlowVolumeFilter::RequestData(
     error = this->Execute(inputVector, ctx, output, seedOutput);
   }
   // 5. Every rank returns the same answer.
-  if (ctx.Parallel)
+  if (ctx.Parallel.IsParallel())
   {
-    error = fv::AgreeOnError(ctx.Controller, error);
+    error = ctx.Parallel.AgreeOnError(error);
   }
   if (!error.empty())
   {
@@ -829,62 +394,11 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
 //------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPiece)
 {
-  FieldCache& cache = *this->Cache;
-  hasPiece = HasCells(input);
-  if (!hasPiece)
-  {
-    cache.Field.reset(); // nothing to sample here (another rank may hold the field)
-    cache.Info = fv::DataSetFieldInfo();
-    cache.Input = nullptr;
-    cache.HiddenCells = cache.HiddenPoints = 0;
-    return std::string();
-  }
-  const vtkMTimeType inputTime = input->GetMTime();
-  if (cache.Field && cache.Input == input && cache.InputTime == inputTime &&
-    cache.FilterTime == this->GetInputArrayInformation(0)->GetMTime() &&
-    cache.Analytic == (this->UseAnalyticField != 0))
-  {
-    return std::string(); // the field is reused while nothing changed
-  }
-  std::string error;
-  cache.Field.reset();
-  cache.Input = nullptr;
-  try
-  {
-    auto select = [this](vtkDataSet* ds, int& association) {
-      return this->GetInputArrayToProcess(0, ds, association);
-    };
-    cache.Analytic = this->UseAnalyticField != 0;
-    cache.Field = cache.Analytic ? MakeAnalyticField(input, cache.Info, error)
-                                 : fv::MakeDataSetField(input, select, cache.Info, error);
-  }
-  catch (const std::exception& x)
-  {
-    cache.Field.reset();
-    error = std::string("out of memory (") + x.what() + ")";
-  }
-  if (!cache.Field)
-  {
-    if (error == "no vector array to process")
-    {
-      error += RequestedArray(this->GetInputArrayInformation(0));
-    }
-    return "Cannot use the input as a vector field: " + (error.empty() ? "it is empty" : error) +
-      ".";
-  }
-  cache.Input = input;
-  cache.InputTime = inputTime;
-  cache.FilterTime = this->GetInputArrayInformation(0)->GetMTime();
-  // Blanked cells and points (warned at each run, counted once here). In a
-  // composite (AMR above all) a blanked cell does not answer where another
-  // block holds the point, and structured and explicit structured grids make
-  // their blanked cells empty (a point there is outside the field): those
-  // are not counted. Elsewhere blanked cells' vectors are used as they are.
-  const bool skipsBlanked = vtkCompositeDataSet::SafeDownCast(input) ||
-    vtkStructuredGrid::SafeDownCast(input) || vtkExplicitStructuredGrid::SafeDownCast(input);
-  cache.HiddenCells = skipsBlanked ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
-  cache.HiddenPoints = CountGhosts(input, false, vtkDataSetAttributes::HIDDENPOINT);
-  return std::string();
+  auto select = [this](vtkDataSet* ds, int& association) {
+    return this->GetInputArrayToProcess(0, ds, association);
+  };
+  return this->InputField->Prepare(
+    input, select, this->GetInputArrayInformation(0), this->UseAnalyticField != 0, hasPiece);
 }
 
 //------------------------------------------------------------------------------
@@ -897,7 +411,7 @@ std::string vtkFlowVolumeFilter::ReadSeedSource(vtkInformationVector* seedInput,
   }
   try
   {
-    return Triangulate(source, ctx.Seed, ctx.SkippedCells);
+    return fv::ReadSeed(source, ctx.Seed, ctx.SkippedCells);
   }
   catch (const std::exception& x)
   {
@@ -913,10 +427,10 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
   // others output nothing. Several: the field is sampled collectively (every
   // rank builds the same front, each samples inside its own piece) and every
   // rank takes part, with or without a piece.
-  const int holders = fv::CountRanks(ctx.Controller, hasPiece);
+  const int holders = ctx.Parallel.Count(hasPiece);
   if (holders == 0)
   {
-    return ctx.Parallel ? "Cannot use the input as a vector field: no rank holds a point and a "
+    return ctx.Parallel.IsParallel() ? "Cannot use the input as a vector field: no rank holds a point and a "
                           "cell of it."
                         : "Cannot use the input as a vector field: the field is empty (no "
                           "dataset with points and cells).";
@@ -927,7 +441,7 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
     // the ranks (distributed upstream, or on some ranks only) is gathered.
     try
     {
-      fv::MakeSeedWhole(ctx.Controller, ctx.Seed);
+      ctx.Parallel.MakeSeedWhole(ctx.Seed);
     }
     catch (const std::exception& x)
     {
@@ -947,9 +461,9 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
     }
   }
   ctx.Collective = holders > 1;
-  ctx.Idle = ctx.Parallel && holders == 1 && !hasPiece;
-  ctx.Rank = ctx.Collective ? ctx.Controller->GetLocalProcessId() : 0;
-  ctx.Ranks = ctx.Collective ? ctx.Controller->GetNumberOfProcesses() : 1;
+  ctx.Idle = ctx.Parallel.IsParallel() && holders == 1 && !hasPiece;
+  ctx.Rank = ctx.Collective ? ctx.Parallel.GetRank() : 0;
+  ctx.Ranks = ctx.Collective ? ctx.Parallel.GetSize() : 1;
   ctx.Speak = ctx.Rank == 0;
   return std::string();
 }
@@ -989,34 +503,15 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
 std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, RunContext& ctx)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  FieldCache& cache = *this->Cache;
-  ctx.Info = cache.Info;
-  ctx.Field = cache.Field.get();
-  vtkMultiProcessController* ctrl = ctx.Controller;
+  const fv::PreparedField& prepared = *this->InputField;
+  ctx.Info = prepared.GetInfo();
+  ctx.Field = prepared.GetField();
   if (ctx.Collective)
   {
     // Counts and bounds of the whole field, and the field that samples it
     // across the ranks.
-    double counts[4] = { static_cast<double>(ctx.Info.Vectors),
-      static_cast<double>(ctx.Info.NonFiniteVectors), static_cast<double>(ctx.Info.FlatBlocks),
-      static_cast<double>(ctx.Info.DisagreeingBlockPairs) };
-    double all[4] = { 0, 0, 0, 0 };
-    ctrl->AllReduce(counts, all, 4, vtkCommunicator::SUM_OP);
-    ctx.Info.Vectors = static_cast<vtkIdType>(all[0]);
-    ctx.Info.NonFiniteVectors = static_cast<vtkIdType>(all[1]);
-    ctx.Info.FlatBlocks = static_cast<long long>(all[2]);
-    ctx.Info.DisagreeingBlockPairs = static_cast<long long>(all[3]);
-    // A rank without a piece adds an empty box.
-    double b[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    if (ctx.Field)
-    {
-      ctx.Field->GetBounds(b);
-    }
-    double lo[6], hi[6];
-    fv::AllMinMax(ctrl, b, 6, lo, hi); // the least minimum, the largest maximum
-    const double gb[6] = { lo[0], hi[1], lo[2], hi[3], lo[4], hi[5] };
-    ctx.Communicator = std::make_unique<fv::ControllerCommunicator>(ctrl);
-    ctx.CollectiveField = std::make_unique<fv::CollectiveField>(ctx.Field, *ctx.Communicator, gb);
+    ctx.Info = ctx.Parallel.WholeFieldInfo(ctx.Info);
+    ctx.CollectiveField = ctx.Parallel.SampleCollectively(ctx.Field);
     ctx.Field = ctx.CollectiveField.get();
   }
   if (ctx.Info.NonFiniteVectors == ctx.Info.Vectors)
@@ -1029,67 +524,13 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
                     << ctx.Info.ArrayName
                     << "' are NaN or infinite; vertices that reach them stop there.");
   }
-  this->WarnAboutInput(inputVector[0], input, ctx);
+  this->InputField->WarnAboutInput(
+    this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
   ctx.Field->GetBounds(ctx.Bounds);
   const double* b = ctx.Bounds;
   ctx.Diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
   return std::string();
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeFilter::WarnAboutInput(
-  vtkInformationVector* inputInfo, vtkDataObject* input, RunContext& ctx)
-{
-  FieldCache& cache = *this->Cache;
-  // A time-varying input: the field at the requested time is taken as
-  // steady (said once per input and number of time steps).
-  vtkInformation* inInfo = inputInfo->GetInformationObject(0);
-  const int nTimes = inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
-    ? inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS())
-    : 0;
-  if (nTimes > 1 && ctx.Speak && (cache.WarnedTimes != nTimes || cache.WarnedInput != input))
-  {
-    const double t = input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
-      ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
-      : 0.0;
-    vtkWarningMacro("The input has " << nTimes << " time steps: the field at time " << t
-                                     << " is taken as steady (flow volumes follow a steady "
-                                        "field; unsteady advection is not supported).");
-    cache.WarnedTimes = nTimes;
-    cache.WarnedInput = input;
-  }
-  // Blocks of a composite: skipped (no thickness) or overlapping with
-  // different vectors.
-  const fv::DataSetFieldInfo& info = ctx.Info;
-  if (info.FlatBlocks > 0 && ctx.Speak)
-  {
-    vtkWarningMacro(<< info.FlatBlocks << " blocks of the input have no thickness and are not "
-                                          "used as a field"
-                    << (info.FlatReason.empty() ? std::string() : " (" + info.FlatReason + ")")
-                    << ".");
-  }
-  if (info.DisagreeingBlockPairs > 0 && ctx.Speak)
-  {
-    vtkWarningMacro(<< info.DisagreeingBlockPairs
-                    << " pairs of overlapping blocks of the input have different vectors where "
-                       "they overlap; there a point is answered by the first block in order.");
-  }
-  const vtkIdType hiddenCells = cache.HiddenCells;
-  if (hiddenCells > 0)
-  {
-    vtkWarningMacro(<< hiddenCells << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
-                             "the flow volume does not skip them: their vectors are interpolated "
-                             "like any other. Remove them first (for example with Extract Ghost "
-                             "Cells / Threshold) if their vectors are not valid.");
-  }
-  if (const vtkIdType hidden = cache.HiddenPoints)
-  {
-    vtkWarningMacro(<< hidden << " points of the input are blanked (vtkGhostType HIDDENPOINT); "
-                             "the flow volume does not skip them: their vectors are interpolated "
-                             "like any other. Remove the cells that use them first if their "
-                             "vectors are not valid.");
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -1244,18 +685,12 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   fv::BuilderOutput out;
   std::string message;
   fv::Builder::Result result = fv::Builder::Failure;
-  vtkMultiProcessController* ctrl = ctx.Controller;
+  const fv::ParallelContext& ranks = ctx.Parallel;
   const bool collective = ctx.Collective;
   auto progress = [&](double f) {
     this->UpdateProgress(f);
-    int abort = this->CheckAbort() ? 1 : 0;
-    if (collective)
-    {
-      int any = 0; // every rank stops together
-      ctrl->AllReduce(&abort, &any, 1, vtkCommunicator::MAX_OP);
-      abort = any;
-    }
-    return abort == 0;
+    const bool abort = this->CheckAbort();
+    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
   };
   auto run = [&]() { result = fv::Builder::Run(*ctx.Field, ctx.Seed, opt, out, message, progress); };
   std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
@@ -1304,59 +739,10 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     WriteSeed(ctx.Seed, seedOutput); // the seed used: once (on rank 0)
   }
   WriteFlowVolume(out, opt, output);
-  this->WriteCounts(ctx, out, output);
+  fv::WriteCounts(out.Counters, ctx.SkippedCells,
+    ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr,
+    this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
   return std::string();
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeFilter::WriteCounts(
-  const RunContext& ctx, const fv::BuilderOutput& out, vtkUnstructuredGrid* output) const
-{
-  const fv::BuilderCounters& n = out.Counters;
-  vtkFieldData* fd = output->GetFieldData();
-  AddCount(fd, "VelocityEvaluations", n.Integration.Evaluations);
-  AddCount(fd, "AcceptedSubSteps", n.Integration.Steps);
-  AddCount(fd, "RejectedSubSteps", n.Integration.Rejected);
-  AddCount(fd, "ForcedMinimumSubSteps", n.Integration.ForcedMinimum);
-  AddCount(fd, "BoundaryRetries", n.Integration.BoundaryRetries);
-  AddCount(fd, "StabilityLimitedSubSteps", n.Integration.StabilityLimited);
-  AddCount(fd, "Splits", n.Splits);
-  AddCount(fd, "SplitsRefusedByCap", n.SplitsRefusedByCap);
-  AddCount(fd, "FrozenVertices", n.FrozenVertices());
-  AddCount(fd, "VerticesLeftDomain", n.VerticesLeftDomain);
-  AddCount(fd, "VerticesInvalidVelocity", n.VerticesInvalidVelocity);
-  AddCount(fd, "VerticesStalled", n.VerticesStalled);
-  AddCount(fd, "DroppedTets", n.DroppedTets);
-  AddCount(fd, "InvertedTets", n.InvertedTets);
-  AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + ctx.SkippedCells);
-  AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
-  if (ctx.CollectiveField)
-  {
-    const fv::CollectiveCounters& c = ctx.CollectiveField->GetCounters();
-    AddCount(fd, "CollectiveExchanges", c.Exchanges);
-    AddCount(fd, "CollectiveReductions", c.Reductions);
-    AddCount(fd, "CollectivePoints", c.Points);
-    AddCount(fd, "CollectiveFirstTry", c.FirstTry);
-    AddCount(fd, "LocalSamples", c.LocalSamples);
-    AddCount(fd, "CollectiveBytes", c.Bytes);
-  }
-  if (this->SeedType == POLYGON)
-  {
-    vtkNew<vtkDoubleArray> sn;
-    sn->SetName("SeedNormal");
-    sn->SetNumberOfComponents(3);
-    sn->InsertNextTuple(ctx.NormalUsed);
-    fd->AddArray(sn);
-  }
-  if (output->GetNumberOfCells() == 0)
-  {
-    // No tetrahedron (the builder warned why): no stray points either; the
-    // counts stay, they say what happened.
-    vtkNew<vtkFieldData> counts;
-    counts->ShallowCopy(fd);
-    output->Initialize();
-    output->GetFieldData()->ShallowCopy(counts);
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -90,7 +90,7 @@ class vtkPolyData;
 namespace flowvolumes
 {
 struct BuilderOptions;
-struct BuilderOutput;
+class PreparedField;
 }
 
 class FLOWVOLUMESFILTERS_EXPORT vtkFlowVolumeFilter : public vtkUnstructuredGridAlgorithm
@@ -428,18 +428,14 @@ private:
   std::string Execute(vtkInformationVector** inputVector, RunContext& ctx,
     vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
   std::string SetUpField(vtkInformationVector** inputVector, RunContext& ctx);
-  void WarnAboutInput(vtkInformationVector* inputInfo, vtkDataObject* input, RunContext& ctx);
   std::string MakeDiskSeed(RunContext& ctx);
   void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
-  void WriteCounts(const RunContext& ctx, const flowvolumes::BuilderOutput& out,
-    vtkUnstructuredGrid* output) const;
 
-  // The sampler of the field (locator, array views) is kept between runs and
-  // rebuilt only when the input or the selected array changes, so moving
-  // the seed costs only the advection.
-  struct FieldCache;
-  std::unique_ptr<FieldCache> Cache;
+  // The input as a field (its sampler: locator, array views) is kept between
+  // runs and rebuilt only when the input or the selected array changes, so
+  // moving the seed costs only the advection.
+  std::unique_ptr<flowvolumes::PreparedField> InputField;
 
   vtkFlowVolumeFilter(const vtkFlowVolumeFilter&) = delete;
   void operator=(const vtkFlowVolumeFilter&) = delete;

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FlowVolumeOutput.h
+ * @brief The builder's output as the filter's vtkUnstructuredGrid: its
+ * buffers handed to VTK arrays without copies, this rank's share of a
+ * collective run, and the counts in the field data.
+ *
+ * The builder (the core) writes its mesh into flowvolumes::Buffer, plain
+ * arrays it can release; here they become the VTK arrays of output 0:
+ *
+ *  - points (double), point arrays "Time", "StepIndex", "VertexState" and
+ *    optionally "SeedPoint"; active scalars "Time";
+ *  - VTK_TETRA cells (32-bit connectivity and offsets when
+ *    BuilderOptions::Use32BitIds, else vtkIdType), cell arrays "StepIndex"
+ *    and optionally "Volume" and "DensityScale" (then the active scalars);
+ *  - field data: one 64-bit count per array (VelocityEvaluations ...
+ *    SeedVerticesOutside, this rank's Collective* traffic in a collective
+ *    run) and "SeedNormal" for the built-in polygon.
+ *
+ * Not wrapped.
+ */
+#ifndef FlowVolumeOutput_h
+#define FlowVolumeOutput_h
+
+#include "FlowVolumeBuilder.h" // for BuilderOutput, BuilderOptions, BuilderCounters
+
+#include <cstdint>
+
+class vtkUnstructuredGrid;
+
+namespace flowvolumes
+{
+
+struct CollectiveCounters;
+
+/**
+ * Hand the builder's buffers of out to the VTK arrays of output (no copies:
+ * the arrays take the memory and free it; out's buffers are left empty).
+ * The optional arrays are those opt asked for.
+ */
+void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructuredGrid* output);
+
+/**
+ * Keep the tets [first, last) of out (clamped to its tets), and the points
+ * they use (in their order): this rank's share of a flow volume built on
+ * every rank. use32: whether out holds 32-bit connectivity
+ * (BuilderOptions::Use32BitIds).
+ */
+void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool use32);
+
+/**
+ * The counts of the run as one-value arrays of output's field data, in this
+ * order: VelocityEvaluations, AcceptedSubSteps, RejectedSubSteps,
+ * ForcedMinimumSubSteps, BoundaryRetries, StabilityLimitedSubSteps, Splits,
+ * SplitsRefusedByCap, FrozenVertices, VerticesLeftDomain,
+ * VerticesInvalidVelocity, VerticesStalled, DroppedTets, InvertedTets,
+ * DegenerateSeedTriangles (the builder's plus skippedSeedCells, the seed
+ * cells of fewer than 3 points), SeedVerticesOutside; then, when collective
+ * is given, this rank's CollectiveExchanges, CollectiveReductions,
+ * CollectivePoints, CollectiveFirstTry, LocalSamples and CollectiveBytes;
+ * then, when seedNormal is given (the built-in polygon), "SeedNormal".
+ * An output without tetrahedra (the builder warned why) is emptied of its
+ * points too; the counts stay, they say what happened.
+ */
+void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
+  const CollectiveCounters* collective, const double seedNormal[3], vtkUnstructuredGrid* output);
+
+} // namespace flowvolumes
+
+#endif
