@@ -131,21 +131,28 @@ double LongestEdge(const fv::SeedSurface& seed)
 
 namespace
 {
-/// The points the seed's triangles use (valid ids, counted once).
-std::int64_t UsedPoints(const fv::SeedSurface& seed)
+/**
+ * Calls run with vtkSMPTools configured for threads (0: all cores, 1: one).
+ * VTK's Sequential backend (the default of many builds) does not thread, so
+ * with threads != 1 the STDThread backend is used instead, unless the
+ * environment variable VTK_SMP_BACKEND_IN_USE names a backend explicitly.
+ */
+template <typename F>
+void RunThreaded(int threads, F&& run)
 {
-  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
-  std::vector<char> used(static_cast<std::size_t>(np), 0);
-  std::int64_t n = 0;
-  for (std::int64_t id : seed.Triangles)
+  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
+  if (threads == 1)
   {
-    if (id >= 0 && id < np && !used[id])
-    {
-      used[id] = 1;
-      ++n;
-    }
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, backend, false }, run);
   }
-  return n;
+  else
+  {
+    if (backend == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
+    {
+      backend = "STDThread";
+    }
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false }, run);
+  }
 }
 } // namespace
 
@@ -430,10 +437,10 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
   const int holders = ctx.Parallel.Count(hasPiece);
   if (holders == 0)
   {
-    return ctx.Parallel.IsParallel() ? "Cannot use the input as a vector field: no rank holds a point and a "
-                          "cell of it."
-                        : "Cannot use the input as a vector field: the field is empty (no "
-                          "dataset with points and cells).";
+    return ctx.Parallel.IsParallel()
+      ? "Cannot use the input as a vector field: no rank holds a point and a cell of it."
+      : "Cannot use the input as a vector field: the field is empty (no dataset with points and "
+        "cells).";
   }
   if (this->SeedType == SOURCE)
   {
@@ -447,17 +454,10 @@ std::string vtkFlowVolumeFilter::DecideRanks(bool hasPiece, RunContext& ctx)
     {
       return std::string("Out of memory gathering the seed (") + x.what() + ").";
     }
-    if (ctx.Seed.Triangles.empty())
+    const std::string error = fv::CheckSeedSource(ctx.Seed, this->MaximumNumberOfVertices);
+    if (!error.empty())
     {
-      return "The seed source has no polygons.";
-    }
-    const std::int64_t used = UsedPoints(ctx.Seed);
-    if (used > this->MaximumNumberOfVertices)
-    {
-      return "The seed source has " + std::to_string(used) +
-        " points in its polygons, more than MaximumNumberOfVertices (" +
-        std::to_string(this->MaximumNumberOfVertices) +
-        ", the cap on the vertices of every surface): use a coarser seed or raise the cap.";
+      return error;
     }
   }
   ctx.Collective = holders > 1;
@@ -692,20 +692,8 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     const bool abort = this->CheckAbort();
     return !(collective ? ranks.Any(abort) : abort); // every rank stops together
   };
-  auto run = [&]() { result = fv::Builder::Run(*ctx.Field, ctx.Seed, opt, out, message, progress); };
-  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
-  if (this->NumberOfThreads == 1)
-  {
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, backend, false }, run);
-  }
-  else
-  {
-    if (backend == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
-    {
-      backend = "STDThread";
-    }
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->NumberOfThreads, backend, false }, run);
-  }
+  RunThreaded(this->NumberOfThreads,
+    [&]() { result = fv::Builder::Run(*ctx.Field, ctx.Seed, opt, out, message, progress); });
   if (result == fv::Builder::Failure)
   {
     return "Cannot build the flow volume: " + message + ".";
