@@ -35,8 +35,8 @@ struct CollectiveCounters;
 
 /**
  * Hand the builder's buffers of out to the VTK arrays of output (no copies:
- * the arrays take the memory and free it; out's buffers are left empty).
- * The optional arrays are those opt asked for.
+ * the arrays take the memory and free it; the buffers handed over are left
+ * empty). The optional arrays are those opt asked for.
  */
 void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructuredGrid* output);
 

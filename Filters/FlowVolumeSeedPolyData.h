@@ -27,11 +27,12 @@ namespace flowvolumes
 
 /**
  * Read pd into seed (empty on entry): its points, and the triangles of its
- * polygons and strips (polygons first, then strips, each in cell order; a strip's odd
- * triangles turned to the strip's orientation). Polygons of fewer than 3
- * points are skipped and counted in skipped. An error (and no triangles)
- * when a polygon or strip refers to a point pd does not have: "The seed
- * source's cell c refers to point p, but it has n points."; "" else.
+ * polygons and strips (polygons first, then strips, each in cell order; a
+ * strip's odd triangles turned to the strip's orientation). Polygons of
+ * fewer than 3 points are skipped and added to skipped. An error (and no
+ * triangles) when a polygon or strip refers to a point pd does not have:
+ * "The seed source's cell c refers to point p, but it has n points."; ""
+ * else.
  */
 std::string ReadSeed(vtkPolyData* pd, SeedSurface& seed, std::int64_t& skipped);
 
