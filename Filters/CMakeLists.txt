@@ -2,7 +2,12 @@ set(classes
   vtkAnalyticFlowSource
   vtkFlowVolumeFilter)
 
-# The algorithmic core: plain C++ (no VTK types in its interfaces), not wrapped.
+# Not wrapped: the algorithmic core, plain C++ (no VTK types in its interfaces),
+# and the VTK-side rooms: the field adapter (FlowVolumeDataSetField with its
+# pieces FlowVolumeCell*, *CompositeField, *GeometryChecks, *LocatorField,
+# *StructuredFields), FlowVolumeOutput, FlowVolumeParallel,
+# FlowVolumePreparedField and FlowVolumeSeedPolyData. docs/architecture.md
+# maps them.
 set(sources
   FlowVolumeBuilder.cxx
   FlowVolumeCellChecks.cxx
@@ -14,7 +19,10 @@ set(sources
   FlowVolumeGeometryChecks.cxx
   FlowVolumeIntegrator.cxx
   FlowVolumeLocatorField.cxx
+  FlowVolumeOutput.cxx
   FlowVolumeParallel.cxx
+  FlowVolumePreparedField.cxx
+  FlowVolumeSeedPolyData.cxx
   FlowVolumeStructuredFields.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
@@ -32,7 +40,10 @@ set(private_headers
   FlowVolumeGeometryChecks.h
   FlowVolumeIntegrator.h
   FlowVolumeLocatorField.h
+  FlowVolumeOutput.h
   FlowVolumeParallel.h
+  FlowVolumePreparedField.h
+  FlowVolumeSeedPolyData.h
   FlowVolumeStructuredFields.h)
 
 vtk_module_add_module(FlowVolumes::Filters
