@@ -21,8 +21,10 @@ if any does.
 import argparse
 import hashlib
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import (vtkCellArray, vtkImageData, vtkMultiBlockDataSet,
@@ -188,15 +190,17 @@ def main():
     ap.add_argument("--output")
     ap.add_argument("--compare")
     ap.add_argument("--mpi", action="store_true", help="also the 2-rank cases (mpirun, pvbatch)")
-    ap.add_argument("--rank-part", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--rank-part", metavar="DIR", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.rank_part:
         # Inside pvbatch --symmetric: this rank's share of the MPI cases.
         from vtkmodules.vtkParallelCore import vtkMultiProcessController
         rank = vtkMultiProcessController.GetGlobalController().GetLocalProcessId()
-        for name, thunk in cases(mpi_subset=True):
-            h, tets, pts = thunk()
-            print("RANK %d %s %s %d %d" % (rank, name, h, tets, pts), flush=True)
+        # Each rank writes its own file: the ranks' stdout lines can run together.
+        with open(os.path.join(args.rank_part, "rank%d.txt" % rank), "w") as f:
+            for name, thunk in cases(mpi_subset=True):
+                h, tets, pts = thunk()
+                f.write("RANK %d %s %s %d %d\n" % (rank, name, h, tets, pts))
         return 0
     lines = []
     for name, thunk in cases():
@@ -206,11 +210,20 @@ def main():
     if args.mpi:
         here = os.path.abspath(__file__)
         env = dict(os.environ)
+        tmp = tempfile.mkdtemp(prefix="fv-hashes-")
         p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", "pvbatch",
-                            "--symmetric", here, "--rank-part"], capture_output=True, text=True, env=env)
-        parts = sorted(l.split()[1:7] for l in p.stdout.splitlines() if l.startswith("RANK "))
+                            "--symmetric", here, "--rank-part", tmp], capture_output=True, text=True,
+                           env=env)
+        parts = []
+        for r in range(2):
+            path = os.path.join(tmp, "rank%d.txt" % r)
+            if os.path.exists(path):
+                with open(path) as f:
+                    parts += [l.split()[1:7] for l in f if l.startswith("RANK ")]
+        shutil.rmtree(tmp, ignore_errors=True)
+        parts.sort()
         if not parts:
-            print("the 2-rank run printed nothing:", p.stdout[-2000:], p.stderr[-2000:])
+            print("the 2-rank run wrote no hashes:", p.stdout[-2000:], p.stderr[-2000:])
             return 1
         joined = {}
         for rank, name, hv, hs, tets, pts in parts:
