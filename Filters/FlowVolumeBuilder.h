@@ -37,6 +37,7 @@
 #include "FlowVolumeBuffer.h"
 #include "FlowVolumeField.h"
 #include "FlowVolumeIntegrator.h"
+#include "FlowVolumeSeed.h"
 #include "FlowVolumesFiltersModule.h" // for export macro
 
 #include <cstdint>
@@ -47,13 +48,7 @@
 namespace flowvolumes
 {
 
-/// The generating surface: points and triangles (indices into Points / 3).
-struct SeedSurface
-{
-  std::vector<double> Points;
-  std::vector<std::int64_t> Triangles;
-};
-
+/// How the surfaces S_n are refined (step 3 above).
 struct RefinementOptions
 {
   bool Enabled = true;
@@ -71,10 +66,12 @@ struct RefinementOptions
   std::int64_t MaximumNumberOfVertices = 1000000;
 };
 
+/// What to build: the time step and number of surfaces, how to integrate and
+/// refine, which arrays to compute.
 struct BuilderOptions
 {
-  double TimeStep = 0.1;
-  int NumberOfSteps = 10;
+  double TimeStep = DefaultTimeStep; ///< dt between surfaces (time units), > 0
+  int NumberOfSteps = 10;            ///< layers (surfaces after S0), >= 1
   IntegratorOptions Integrator;
   RefinementOptions Refinement;
   bool ComputeDensity = true;     ///< pre-image volumes and the density scale
@@ -121,12 +118,23 @@ struct BuilderOutput
   Buffer<int> CellStep;                ///< layer index n
   Buffer<double> Volume;               ///< |volume| (ComputeVolume)
   Buffer<double> Density;              ///< pre-image volume / volume (ComputeDensity)
+  /// The surface S0 the flow volume grew from: the seed's usable triangles
+  /// (checked, each turned along the flow) after the refinement of S0. Its
+  /// points are the flow volume's first points, in their order (point i of
+  /// Seed is output point i); its triangles are in those ids.
+  SeedSurface Seed;
   BuilderCounters Counters;
 
   std::int64_t GetNumberOfPoints() const { return static_cast<std::int64_t>(this->PointTime.size()); }
   std::int64_t GetNumberOfTets() const { return static_cast<std::int64_t>(this->CellStep.size()); }
 };
 
+/// Why Builder::Run refuses options (TimeStep not finite and above 0,
+/// NumberOfSteps below 1), in the words of the filter's properties; the empty
+/// string when it takes them.
+FLOWVOLUMESFILTERS_EXPORT std::string CheckBuilderOptions(const BuilderOptions& options);
+
+/// The flow-volume builder (the algorithm above).
 class FLOWVOLUMESFILTERS_EXPORT Builder
 {
 public:

@@ -154,11 +154,6 @@ inline bool CrossingFound(const IntegratorOptions& opt, const Particle& p, doubl
   return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
 }
 
-inline ParticleState StateOf(SampleStatus s)
-{
-  return s == SampleStatus::Outside ? ParticleState::LeftDomain : ParticleState::InvalidVelocity;
-}
-
 } // namespace
 
 void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
@@ -195,7 +190,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       }
       if (s != SampleStatus::Ok)
       {
-        p.State = StateOf(s);
+        p.State = StoppedState(s);
         return true;
       }
       p.HasV = true;
@@ -205,7 +200,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     {
       return true;
     }
-    const double dt = opt.LayerTime > 0.0 ? opt.LayerTime : span;
+    const double dt = opt.TimeStep > 0.0 ? opt.TimeStep : span;
     const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
     st.MaxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
     // Time below which a retry toward a known failure is pointless.
@@ -260,7 +255,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       if (CrossingFound(opt, p, failAt, tiny))
       {
         // The crossing is found to within round-off: stop here.
-        p.State = StateOf(failStatus);
+        p.State = StoppedState(failStatus);
         return true;
       }
       if (h >= failAt)

@@ -38,6 +38,10 @@
 namespace flowvolumes
 {
 
+/// The default time step dt between surfaces (time units), the same for the
+/// builder, the integrator and the filter.
+constexpr double DefaultTimeStep = 0.05;
+
 /// Why a particle stopped moving (Active: it did not).
 enum class ParticleState : unsigned char
 {
@@ -46,6 +50,13 @@ enum class ParticleState : unsigned char
   InvalidVelocity = 2,
   Stalled = 3
 };
+
+/// The state of a particle stopped by a failed sample: LeftDomain where the
+/// field answered Outside, InvalidVelocity otherwise (a non-finite velocity).
+inline ParticleState StoppedState(SampleStatus s)
+{
+  return s == SampleStatus::Outside ? ParticleState::LeftDomain : ParticleState::InvalidVelocity;
+}
 
 /// A particle: position X at time T, the velocity V there (when HasV), the
 /// step size H the error control proposes next (DOPRI5).
@@ -77,7 +88,10 @@ struct IntegratorOptions
   double MinimumStep = 0.0;               ///< DOPRI5, time units; <= 0: 1e-10 dt
   double MaximumStep = 0.0;               ///< DOPRI5, time units; <= 0: dt
   int MaximumSubStepsPerLayer = 100000;   ///< cap on sub-steps per layer of length dt
-  double LayerTime = 1.0;                 ///< dt of one layer
+  /// dt of one layer (the builder sets it to BuilderOptions::TimeStep); the
+  /// sub-step options above count per layer of this length. <= 0: one layer
+  /// is the whole advance.
+  double TimeStep = DefaultTimeStep;
   /// Size of the field (its diagonal), length units; > 0: a boundary crossing
   /// counts as found only once the failing step is also short in space
   /// (below 1e-9 of it), not only in time. 0: in time only.

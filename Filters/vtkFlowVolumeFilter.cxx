@@ -182,101 +182,6 @@ std::string Triangulate(vtkPolyData* pd, fv::SeedSurface& seed, std::int64_t& sk
   return std::string();
 }
 
-/**
- * The built-in seed: a regular polygon of ns sides (its vertices on the circle
- * of radius r), triangulated in concentric rings so that the triangles are
- * close to equilateral (a fan of thin triangles shears into inverted
- * prisms much sooner). Ring k of R has about ns k / R points; the outer ring
- * is the polygon. About ns (R + 1) / 2 + 1 points in all.
- */
-void Disk(const double c[3], const double n[3], const double u[3], const double w[3], double r,
-  int ns, int rings, fv::SeedSurface& seed)
-{
-  (void)n;
-  const double twoPi = 2.0 * 3.14159265358979323846;
-  std::vector<int> first, count;
-  seed.Points.assign(c, c + 3);
-  first.push_back(0);
-  count.push_back(1);
-  for (int k = 1; k <= rings; ++k)
-  {
-    const int m = k == rings ? ns : std::max(3, static_cast<int>(std::lround(double(ns) * k / rings)));
-    first.push_back(static_cast<int>(seed.Points.size() / 3));
-    count.push_back(m);
-    // Inner rings sit on the polygon's inscribed shape: the radius of the
-    // polygon in direction a, scaled by k / rings.
-    for (int j = 0; j < m; ++j)
-    {
-      const double a = twoPi * j / m;
-      double rr = r;
-      if (k < rings)
-      {
-        const double sector = twoPi / ns;
-        const double local = std::fmod(a, sector) - 0.5 * sector;
-        rr = r * std::cos(0.5 * sector) / std::cos(local) * k / rings;
-      }
-      const double ca = std::cos(a), sa = std::sin(a);
-      for (int d = 0; d < 3; ++d)
-      {
-        seed.Points.push_back(c[d] + rr * (ca * u[d] + sa * w[d]));
-      }
-    }
-  }
-  for (int k = 1; k <= rings; ++k)
-  {
-    const int fi = first[k - 1], mi = count[k - 1], fo = first[k], mo = count[k];
-    if (mi == 1)
-    {
-      for (int j = 0; j < mo; ++j)
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { fi, fo + j, fo + (j + 1) % mo });
-      }
-      continue;
-    }
-    // Zip the two rings by angle.
-    int i = 0, j = 0;
-    while (i < mi || j < mo)
-    {
-      const double nextOut = double(j + 1) / mo, nextIn = double(i + 1) / mi;
-      if (j < mo && (i == mi || nextOut <= nextIn))
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { fi + i % mi, fo + j % mo, fo + (j + 1) % mo });
-        ++j;
-      }
-      else
-      {
-        seed.Triangles.insert(seed.Triangles.end(), { fi + i % mi, fo + j % mo, fi + (i + 1) % mi });
-        ++i;
-      }
-    }
-  }
-}
-
-double LongestEdge(const fv::SeedSurface& seed)
-{
-  double l2 = 0.0;
-  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
-  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::int64_t a = seed.Triangles[t + k], b = seed.Triangles[t + (k + 1) % 3];
-      if (a < 0 || b < 0 || a >= np || b >= np)
-      {
-        continue;
-      }
-      const double* p = &seed.Points[3 * a];
-      const double* q = &seed.Points[3 * b];
-      const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-        (p[2] - q[2]) * (p[2] - q[2]);
-      if (std::isfinite(d2))
-      {
-        l2 = std::max(l2, d2);
-      }
-    }
-  }
-  return std::sqrt(l2);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -751,13 +656,13 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
     }
     return true;
   };
-  if (!finite("TimeStep", this->TimeStep, 0.0, true))
+  fv::BuilderOptions steps;
+  steps.TimeStep = this->TimeStep;
+  steps.NumberOfSteps = this->NumberOfSteps;
+  const std::string stepsError = fv::CheckBuilderOptions(steps);
+  if (!stepsError.empty())
   {
-    return e.str();
-  }
-  if (this->NumberOfSteps < 1)
-  {
-    return "NumberOfSteps must be at least 1 (it is " + std::to_string(this->NumberOfSteps) + ")";
+    return stepsError;
   }
   if (!finite("AbsoluteTolerance", this->AbsoluteTolerance, 0.0, false) ||
     !finite("RelativeTolerance", this->RelativeTolerance, 0.0, false) ||
@@ -1095,80 +1000,30 @@ void vtkFlowVolumeFilter::WarnAboutInput(
 //------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
 {
-  const double* bounds = ctx.Bounds;
-  double c[3] = { this->SeedCenter[0], this->SeedCenter[1], this->SeedCenter[2] };
-  if (this->ClampSeedToBounds)
+  fv::DiskSeedOptions options;
+  for (int k = 0; k < 3; ++k)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      c[k] = std::min(std::max(c[k], bounds[2 * k]), bounds[2 * k + 1]);
-    }
+    options.Center[k] = this->ClampSeedToBounds
+      ? std::min(std::max(this->SeedCenter[k], ctx.Bounds[2 * k]), ctx.Bounds[2 * k + 1])
+      : this->SeedCenter[k];
+    options.Normal[k] = this->SeedNormal[k];
   }
-  double n[3] = { this->SeedNormal[0], this->SeedNormal[1], this->SeedNormal[2] };
-  double len = fv::ScaledNorm(n);
-  if (this->AlignSeedWithFlow)
+  options.Radius = this->SeedRadius;
+  options.NumberOfSides = this->NumberOfSides;
+  options.AlignWithFlow = this->AlignSeedWithFlow != 0;
+  options.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
+  fv::DiskSeed disk;
+  const std::string error = fv::MakeDiskSeed(*ctx.Field, options, disk);
+  for (const std::string& warning : disk.Warnings)
   {
-    auto sampleCache = ctx.Field->NewCache();
-    double v[3];
-    const fv::SampleStatus s = ctx.Field->Sample(c, v, *sampleCache);
-    const double speed = fv::ScaledNorm(v);
-    if (s == fv::SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
-    {
-      std::copy(v, v + 3, n);
-      len = speed;
-    }
-    else if (ctx.Speak)
-    {
-      vtkWarningMacro("Cannot align the seed with the flow: the velocity at the seed centre ("
-        << c[0] << ", " << c[1] << ", " << c[2] << ") is "
-        << (s == fv::SampleStatus::Outside ? "outside the field"
-                                            : (s == fv::SampleStatus::Invalid ? "not finite"
-                                                                               : "zero"))
-        << "; SeedNormal is used.");
-    }
-  }
-  if (!(len > 0.0) || !std::isfinite(len))
-  {
-    return "SeedNormal must be a finite non-zero vector.";
-  }
-  for (double& x : n)
-  {
-    x /= len;
-  }
-  std::copy(n, n + 3, ctx.NormalUsed);
-  // An orthonormal basis (u, w) of the polygon's plane.
-  const int least = std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2])
-    ? 0
-    : (std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2);
-  double e[3] = { 0, 0, 0 };
-  e[least] = 1.0;
-  double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
-    n[0] * e[1] - n[1] * e[0] };
-  const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  for (double& x : u)
-  {
-    x /= ul;
-  }
-  const double w[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
-    n[0] * u[1] - n[1] * u[0] };
-  // Rings for near-equilateral triangles (ns / 2 pi), fewer when the seed
-  // would exceed the vertex cap (its triangles are then elongated radially).
-  const int ns = this->NumberOfSides;
-  int rings = std::max(1, static_cast<int>(std::lround(ns / (2.0 * 3.14159265358979323846))));
-  const double capRings = 2.0 * static_cast<double>(this->MaximumNumberOfVertices - 1) / ns - 1.0;
-  if (rings > capRings)
-  {
-    const int fewer = std::max(1, static_cast<int>(capRings));
     if (ctx.Speak)
     {
-      vtkWarningMacro("A seed of " << ns << " sides in " << rings << " rings would exceed "
-                                   << "MaximumNumberOfVertices (" << this->MaximumNumberOfVertices
-                                   << "): triangulated in " << fewer << " rings instead.");
+      vtkWarningMacro(<< warning);
     }
-    rings = fewer;
   }
-  Disk(c, n, u, w, this->SeedRadius, ns, rings, ctx.Seed);
-  return std::string();
+  ctx.Seed = std::move(disk.Surface);
+  std::copy(disk.Normal, disk.Normal + 3, ctx.NormalUsed);
+  return error;
 }
 
 //------------------------------------------------------------------------------
@@ -1191,7 +1046,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   // A seed tiny against the field: the DOPRI5 tolerances (scaled by the
   // field) are then near the size of the seed, and its flow volume would be
   // integration noise (inverted tets): say so.
-  const double seedEdge = LongestEdge(ctx.Seed);
+  const double seedEdge = fv::LongestEdge(ctx.Seed);
   const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
   if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge &&
     ctx.Speak)
@@ -1215,7 +1070,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   ro.Enabled = this->Refinement != 0;
   ro.MaximumEdgeLength = this->MaximumEdgeLength > 0.0
     ? this->MaximumEdgeLength
-    : (this->MaximumEdgeLength == 0.0 ? LongestEdge(ctx.Seed) : 0.0);
+    : (this->MaximumEdgeLength == 0.0 ? fv::LongestEdge(ctx.Seed) : 0.0);
   ro.MaximumAngle = this->MaximumAngle;
   ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
                                                   : fv::RefinementOptions::Estimate;
@@ -1301,7 +1156,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   }
   if (seedOutput && ctx.Speak)
   {
-    WriteSeed(ctx.Seed, seedOutput); // the seed used: once (on rank 0)
+    WriteSeed(out.Seed, seedOutput); // S0 as the builder used it: once (on rank 0)
   }
   WriteFlowVolume(out, opt, output);
   this->WriteCounts(ctx, out, output);

@@ -20,10 +20,10 @@ double RotationError(fv::IntegratorOptions opt, double tEnd, fv::IntegratorCount
   fv::Particle p;
   p.X[0] = 1.0;
   double t = 0.0;
-  const int layers = static_cast<int>(std::lround(tEnd / opt.LayerTime));
+  const int layers = static_cast<int>(std::lround(tEnd / opt.TimeStep));
   for (int k = 1; k <= layers; ++k)
   {
-    t = k * opt.LayerTime;
+    t = k * opt.TimeStep;
     fv::Advance(field, *cache, opt, p, t, n);
     if (p.T != t || p.State != fv::ParticleState::Active)
     {
@@ -42,7 +42,7 @@ int TestFlowVolumeIntegrator(int, char*[])
     opt.Method = fv::IntegratorOptions::DOPRI5;
     opt.AbsoluteTolerance = 1e-12;
     opt.RelativeTolerance = 1e-12;
-    opt.LayerTime = 0.1;
+    opt.TimeStep = 0.1;
     fv::IntegratorCounters n;
     const double e = RotationError(opt, 2.0 * 3.14159265358979323846, n);
     std::printf("DOPRI5 1e-12: error %.3g, %lld evaluations, %lld rejected\n", e,
@@ -61,7 +61,7 @@ int TestFlowVolumeIntegrator(int, char*[])
   {
     fv::IntegratorOptions opt;
     opt.Method = fv::IntegratorOptions::RK4;
-    opt.LayerTime = 0.5;
+    opt.TimeStep = 0.5;
     fv::IntegratorCounters n;
     opt.SubSteps = 2;
     const double e1 = RotationError(opt, 4.0, n);
@@ -84,7 +84,7 @@ int TestFlowVolumeIntegrator(int, char*[])
     auto cache = field.NewCache();
     fv::IntegratorOptions opt;
     opt.Method = method ? fv::IntegratorOptions::DOPRI5 : fv::IntegratorOptions::RK4;
-    opt.LayerTime = 0.3;
+    opt.TimeStep = 0.3;
     fv::Particle p;
     p.X[0] = 0.5;
     p.X[1] = 0.5;
@@ -111,7 +111,7 @@ int TestFlowVolumeIntegrator(int, char*[])
       box);
     auto cache = field.NewCache();
     fv::IntegratorOptions opt;
-    opt.LayerTime = 1.0;
+    opt.TimeStep = 1.0;
     fv::Particle p;
     p.X[0] = 0.2;
     fv::IntegratorCounters n;
@@ -133,7 +133,7 @@ int TestFlowVolumeIntegrator(int, char*[])
       box);
     auto cache = field.NewCache();
     fv::IntegratorOptions opt;
-    opt.LayerTime = 0.1;
+    opt.TimeStep = 0.1;
     fv::Particle p;
     p.X[0] = 0.3;
     p.X[1] = p.X[2] = 0.5;
@@ -157,7 +157,7 @@ int TestFlowVolumeIntegrator(int, char*[])
     opt.Method = fv::IntegratorOptions::RK4;
     opt.SubSteps = 8;
     opt.MaximumSubStepsPerLayer = 3;
-    opt.LayerTime = 1.0;
+    opt.TimeStep = 1.0;
     fv::Particle p;
     p.X[0] = 1.0;
     fv::IntegratorCounters n;
