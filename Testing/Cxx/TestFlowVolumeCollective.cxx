@@ -149,20 +149,13 @@ std::unique_ptr<fv::Field> FieldOf(vtkDataObject* data)
   return f;
 }
 
-/// A hexagonal fan of 6 triangles in the plane z = c[2].
+/// A hexagonal fan of 6 triangles in the plane z = c[2]: the core's disk in
+/// one ring.
 fv::SeedSurface Seed(const double c[3], double r)
 {
+  const double u[3] = { 1, 0, 0 }, w[3] = { 0, 1, 0 };
   fv::SeedSurface s;
-  s.Points = { c[0], c[1], c[2] };
-  for (int k = 0; k < 6; ++k)
-  {
-    const double a = k * 3.14159265358979323846 / 3.0;
-    s.Points.insert(s.Points.end(), { c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] });
-  }
-  for (int k = 0; k < 6; ++k)
-  {
-    s.Triangles.insert(s.Triangles.end(), { 0, 1 + k, 1 + (k + 1) % 6 });
-  }
+  fv::Disk(c, u, w, r, 6, 1, s);
   return s;
 }
 

@@ -59,16 +59,13 @@ vtkSmartPointer<vtkUnstructuredGrid> ToGrid(const fv::BuilderOutput& o)
   return ug;
 }
 
+/// A fan of sides triangles about c in the plane z = c[2]: the core's disk
+/// in one ring.
 fv::SeedSurface Disk(const double c[3], double r, int sides)
 {
+  const double u[3] = { 1, 0, 0 }, w[3] = { 0, 1, 0 };
   fv::SeedSurface s;
-  s.Points.assign(c, c + 3);
-  for (int k = 0; k < sides; ++k)
-  {
-    const double a = 2.0 * 3.14159265358979323846 * k / sides;
-    s.Points.insert(s.Points.end(), { c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] });
-    s.Triangles.insert(s.Triangles.end(), { 0, 1 + k, 1 + (k + 1) % sides });
-  }
+  fv::Disk(c, u, w, r, sides, 1, s);
   return s;
 }
 
