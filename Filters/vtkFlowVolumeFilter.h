@@ -27,8 +27,11 @@
  * crossing, found by bisection, and are flagged; zero-volume tetrahedra are
  * dropped, inverted ones counted.
  *
- * Output 1 is the seed actually used (a vtkPolyData of triangles: the
- * built-in polygon turned along the flow, or the triangulated source).
+ * Output 1 is the seed actually used, S0 as the builder took it (a
+ * vtkPolyData of triangles: the built-in polygon or the triangulated source,
+ * less its degenerate triangles, each triangle turned so that its normal
+ * points along the flow, refined to MaximumEdgeLength); its points are the
+ * first points of output 0, in their order.
  *
  * Output 0 (vtkUnstructuredGrid of VTK_TETRA):
  *  - point arrays: "Time" (the point's time, n TimeStep unless it stopped
