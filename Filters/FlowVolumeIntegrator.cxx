@@ -154,6 +154,141 @@ inline bool CrossingFound(const IntegratorOptions& opt, const Particle& p, doubl
   return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
 }
 
+/// What StartAdvance leaves to do.
+enum class StartResult
+{
+  Go,      ///< the state is set up: step
+  Pending, ///< the first sample is pending: AdvanceResumable returns false
+  Done     ///< nothing to do (stopped, or already at tEnd): it returns true
+};
+
+/// The first call of an advance: the velocity at the start (when not known)
+/// and the loop state (step sizes, sub-step cap, round-off scale).
+StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOptions& opt,
+  Particle& p, double tEnd, AdvanceState& st)
+{
+  if (!p.HasV)
+  {
+    cache.BeginStep();
+    const SampleStatus s = stepper.Eval(p.X, p.V);
+    if (s == SampleStatus::Pending)
+    {
+      return StartResult::Pending;
+    }
+    if (s != SampleStatus::Ok)
+    {
+      p.State = StoppedState(s);
+      return StartResult::Done;
+    }
+    p.HasV = true;
+  }
+  const double span = tEnd - p.T;
+  if (!(span > 0.0))
+  {
+    return StartResult::Done;
+  }
+  const double dt = opt.TimeStep > 0.0 ? opt.TimeStep : span;
+  const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
+  st.MaxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
+  // Time below which a retry toward a known failure is pointless.
+  st.Tiny = 1e-12 * std::max(std::abs(tEnd), dt);
+  // RK4: fixed; DOPRI5: proposal of the error control
+  if (opt.Method == IntegratorOptions::RK4)
+  {
+    st.HNominal = dt / std::max(1, opt.SubSteps);
+    st.HBase = st.HNominal;
+  }
+  else
+  {
+    st.HMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
+    st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
+    st.HNominal = p.H > 0.0 ? std::min(p.H, st.HMax) : std::min(st.HMax, 0.1 * dt);
+  }
+  st.FailAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
+  st.FailStatus = SampleStatus::Ok;
+  st.SubSteps = 0.0;
+  st.Started = true;
+  return StartResult::Go;
+}
+
+/// Stability: the secant Lipschitz estimate along the step, |dv| / |dx|,
+/// bounds the step an explicit method can take (h rho below about 2.78
+/// for RK4, 3.3 for DOPRI5 on the real axis). Beyond it the step is
+/// rejected and the step size limited; and a failure met with a step of
+/// h rho > 1 (where no explicit step is accurate) says nothing about the
+/// trajectory -- a stiff sink overshooting out of the field -- and is
+/// forgotten instead of bisected as a boundary crossing. Returns true when
+/// the step h (its result r, from p) is rejected as unstable (the step size
+/// limited in st).
+bool LimitForStability(const IntegratorOptions& opt, const Particle& p, const StepResult& r,
+  double h, AdvanceState& st, IntegratorCounters& counters)
+{
+  double dx2 = 0.0, dv2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    dx2 += (r.X[i] - p.X[i]) * (r.X[i] - p.X[i]);
+    dv2 += (r.V[i] - p.V[i]) * (r.V[i] - p.V[i]);
+  }
+  const double rho = dx2 > 0.0 ? std::sqrt(dv2 / dx2) : 0.0;
+  const double limit = opt.Method == IntegratorOptions::RK4 ? 2.5 : 3.0;
+  if (rho > 0.0 && std::isfinite(rho))
+  {
+    const double hStable = limit / rho;
+    if (st.FailAt < HUGE_VAL && st.FailAt * rho > 1.0)
+    {
+      st.FailAt = HUGE_VAL;
+      st.FailStatus = SampleStatus::Ok;
+    }
+    if (h > hStable && opt.Method == IntegratorOptions::RK4)
+    {
+      // A shorter step that is no more stable than the last limited one
+      // (h rho not halved): the field jumps here, it is not stiff.
+      const bool jump = st.LimitedProduct > 0.0 && h * rho >= 0.5 * st.LimitedProduct;
+      if (!jump)
+      {
+        ++counters.StabilityLimited;
+        st.LimitedProduct = h * rho;
+        st.HNominal = 0.9 * hStable;
+        return true;
+      }
+    }
+  }
+  if (opt.Method == IntegratorOptions::RK4 && st.HNominal < st.HBase)
+  {
+    // Back to the nominal step as far as the field allows.
+    st.HNominal = rho > 0.0 && std::isfinite(rho)
+      ? std::min(st.HBase, std::max(st.HNominal, 0.9 * limit / rho))
+      : st.HBase;
+  }
+  st.LimitedProduct = 0.0;
+  return false;
+}
+
+/// DOPRI5's error control: returns true when the step h (landing on tEnd
+/// or not) is rejected; proposes the next step size in st either way.
+bool ControlError(const StepResult& r, double h, bool landing, AdvanceState& st,
+  IntegratorCounters& counters)
+{
+  const double err = r.Error;
+  const double fac = err > 0.0 ? 0.9 * std::pow(err, -0.2) : 10.0;
+  if (err > 1.0 && h > st.HMin)
+  {
+    ++counters.Rejected;
+    st.HNominal = std::max(st.HMin, h * std::max(0.2, std::min(1.0, fac)));
+    return true;
+  }
+  if (err > 1.0)
+  {
+    ++counters.ForcedMinimum;
+  }
+  // Proposal for the next step; a landing step keeps the earlier proposal
+  // when it was cut short, so the next layer starts at a sensible size.
+  const double hNext = std::min(st.HMax, h * std::max(0.2, std::min(10.0, fac)));
+  st.HNominal = (landing && h < st.HNominal) ? std::max(st.HNominal, hNext) : hNext;
+  st.HNominal = std::min(st.HNominal, st.HMax);
+  return false;
+}
+
 } // namespace
 
 void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
@@ -180,49 +315,13 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   } keepHint{ cache, p };
   if (!st.Started)
   {
-    if (!p.HasV)
+    const StartResult start = StartAdvance(stepper, cache, opt, p, tEnd, st);
+    if (start != StartResult::Go)
     {
-      cache.BeginStep();
-      const SampleStatus s = stepper.Eval(p.X, p.V);
-      if (s == SampleStatus::Pending)
-      {
-        return false;
-      }
-      if (s != SampleStatus::Ok)
-      {
-        p.State = StoppedState(s);
-        return true;
-      }
-      p.HasV = true;
+      return start == StartResult::Done;
     }
-    const double span = tEnd - p.T;
-    if (!(span > 0.0))
-    {
-      return true;
-    }
-    const double dt = opt.TimeStep > 0.0 ? opt.TimeStep : span;
-    const double layers = std::max(1.0, std::ceil(span / dt - 1e-9));
-    st.MaxSubSteps = std::max(1.0, static_cast<double>(opt.MaximumSubStepsPerLayer)) * layers;
-    // Time below which a retry toward a known failure is pointless.
-    st.Tiny = 1e-12 * std::max(std::abs(tEnd), dt);
-    // RK4: fixed; DOPRI5: proposal of the error control
-    if (opt.Method == IntegratorOptions::RK4)
-    {
-      st.HNominal = dt / std::max(1, opt.SubSteps);
-      st.HBase = st.HNominal;
-    }
-    else
-    {
-      st.HMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
-      st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
-      st.HNominal = p.H > 0.0 ? std::min(p.H, st.HMax) : std::min(st.HMax, 0.1 * dt);
-    }
-    st.FailAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
-    st.FailStatus = SampleStatus::Ok;
-    st.SubSteps = 0.0;
-    st.Started = true;
   }
-  const double hMin = st.HMin, hMax = st.HMax, tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
+  const double tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
   double& hNominal = st.HNominal;
   double& failAt = st.FailAt;
   SampleStatus& failStatus = st.FailStatus;
@@ -288,71 +387,13 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       failStatus = r.Status;
       continue;
     }
-    // Stability: the secant Lipschitz estimate along the step, |dv| / |dx|,
-    // bounds the step an explicit method can take (h rho below about 2.78
-    // for RK4, 3.3 for DOPRI5 on the real axis). Beyond it the step is
-    // rejected and the step size limited; and a failure met with a step of
-    // h rho > 1 (where no explicit step is accurate) says nothing about the
-    // trajectory — a stiff sink overshooting out of the field — and is
-    // forgotten instead of bisected as a boundary crossing.
+    if (LimitForStability(opt, p, r, h, st, counters))
     {
-      double dx2 = 0.0, dv2 = 0.0;
-      for (int i = 0; i < 3; ++i)
-      {
-        dx2 += (r.X[i] - p.X[i]) * (r.X[i] - p.X[i]);
-        dv2 += (r.V[i] - p.V[i]) * (r.V[i] - p.V[i]);
-      }
-      const double rho = dx2 > 0.0 ? std::sqrt(dv2 / dx2) : 0.0;
-      const double limit = opt.Method == IntegratorOptions::RK4 ? 2.5 : 3.0;
-      if (rho > 0.0 && std::isfinite(rho))
-      {
-        const double hStable = limit / rho;
-        if (failAt < HUGE_VAL && failAt * rho > 1.0)
-        {
-          failAt = HUGE_VAL;
-          failStatus = SampleStatus::Ok;
-        }
-        if (h > hStable && opt.Method == IntegratorOptions::RK4)
-        {
-          // A shorter step that is no more stable than the last limited one
-          // (h rho not halved): the field jumps here, it is not stiff.
-          const bool jump = st.LimitedProduct > 0.0 && h * rho >= 0.5 * st.LimitedProduct;
-          if (!jump)
-          {
-            ++counters.StabilityLimited;
-            st.LimitedProduct = h * rho;
-            hNominal = 0.9 * hStable;
-            continue;
-          }
-        }
-      }
-      if (opt.Method == IntegratorOptions::RK4 && hNominal < st.HBase)
-      {
-        // Back to the nominal step as far as the field allows.
-        hNominal = rho > 0.0 && std::isfinite(rho) ? std::min(st.HBase, std::max(hNominal, 0.9 * limit / rho))
-                                                   : st.HBase;
-      }
-      st.LimitedProduct = 0.0;
+      continue;
     }
-    if (opt.Method == IntegratorOptions::DOPRI5)
+    if (opt.Method == IntegratorOptions::DOPRI5 && ControlError(r, h, landing, st, counters))
     {
-      const double err = r.Error;
-      const double fac = err > 0.0 ? 0.9 * std::pow(err, -0.2) : 10.0;
-      if (err > 1.0 && h > hMin)
-      {
-        ++counters.Rejected;
-        hNominal = std::max(hMin, h * std::max(0.2, std::min(1.0, fac)));
-        continue;
-      }
-      if (err > 1.0)
-      {
-        ++counters.ForcedMinimum;
-      }
-      // Proposal for the next step; a landing step keeps the earlier proposal
-      // when it was cut short, so the next layer starts at a sensible size.
-      const double hNext = std::min(hMax, h * std::max(0.2, std::min(10.0, fac)));
-      hNominal = (landing && h < hNominal) ? std::max(hNominal, hNext) : hNext;
-      hNominal = std::min(hNominal, hMax);
+      continue;
     }
     ++counters.Steps;
     for (int i = 0; i < 3; ++i)
