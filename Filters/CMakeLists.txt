@@ -13,15 +13,20 @@ set(sources
   FlowVolumeCellChecks.cxx
   FlowVolumeCellSolver.cxx
   FlowVolumeCellTypeRules.cxx
+  FlowVolumeCollectiveAdvection.cxx
   FlowVolumeCollectiveField.cxx
   FlowVolumeCompositeField.cxx
   FlowVolumeDataSetField.cxx
+  FlowVolumeFront.cxx
   FlowVolumeGeometryChecks.cxx
   FlowVolumeIntegrator.cxx
+  FlowVolumeLayer.cxx
   FlowVolumeLocatorField.cxx
   FlowVolumeOutput.cxx
   FlowVolumeParallel.cxx
+  FlowVolumeParticlePool.cxx
   FlowVolumePreparedField.cxx
+  FlowVolumeSeed.cxx
   FlowVolumeSeedPolyData.cxx
   FlowVolumeStructuredFields.cxx)
 set(private_headers
@@ -31,18 +36,23 @@ set(private_headers
   FlowVolumeCellChecks.h
   FlowVolumeCellSolver.h
   FlowVolumeCellTypeRules.h
+  FlowVolumeCollectiveAdvection.h
   FlowVolumeCollectiveField.h
   FlowVolumeCompositeField.h
   FlowVolumeDataSetField.h
   FlowVolumeDataSetFieldInternals.h
   FlowVolumeField.h
+  FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h
   FlowVolumeIntegrator.h
+  FlowVolumeLayer.h
   FlowVolumeLocatorField.h
   FlowVolumeOutput.h
   FlowVolumeParallel.h
+  FlowVolumeParticlePool.h
   FlowVolumePreparedField.h
+  FlowVolumeSeed.h
   FlowVolumeSeedPolyData.h
   FlowVolumeStructuredFields.h)
 
