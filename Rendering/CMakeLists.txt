@@ -27,7 +27,20 @@ foreach (file IN LISTS shader_files)
   list(APPEND shader_headers ${header})
 endforeach ()
 
+# The mapper's helpers: plain C++, not wrapped. vtkFlowVolumeTetMesh (with
+# the host budget) is the CPU side and includes no OpenGL; the other two hold
+# the GPU side.
+set(sources
+  vtkFlowVolumeCompositor.cxx
+  vtkFlowVolumeMeshBuffers.cxx
+  vtkFlowVolumeTetMesh.cxx)
+set(private_headers
+  vtkFlowVolumeCompositor.h
+  vtkFlowVolumeHostBudget.h
+  vtkFlowVolumeMeshBuffers.h
+  vtkFlowVolumeTetMesh.h)
+
 vtk_module_add_module(FlowVolumes::Rendering
   CLASSES ${classes}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  SOURCES ${sources} ${shader_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers})

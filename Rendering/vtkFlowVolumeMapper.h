@@ -58,14 +58,15 @@
 #include "FlowVolumesRenderingModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
-#include <cstddef> // for std::size_t
-#include <memory>  // for std::unique_ptr
-#include <string>  // for std::string
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkDataArray;
-class vtkOpenGLBufferObject;
+class vtkFlowVolumeTetMesh;
+class vtkOpenGLCamera;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkShaderProgram;
 
 class FLOWVOLUMESRENDERING_EXPORT vtkFlowVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -263,21 +264,30 @@ protected:
   vtkIdType LastHostPeakBytes = 0;
 
 private:
-  struct UploadState;
-  bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
+  struct ViewMatrices;
+  // Messages: each once per upload (see the class description).
   void Report(const std::string& msg, bool error);
   bool Refuse(const char* name, double value, const char* rule);
   void ReleaseGeometry(vtkWindow* win);
   double EffectiveTau();
+  // Upload, only when the input or what the buffers hold changed; true when
+  // something is uploaded to draw.
+  bool UpdateUpload(vtkOpenGLRenderWindow* renWin);
+  bool FitsLimits(vtkUnstructuredGridBase* input);
   vtkDataArray* CellArray(vtkUnstructuredGridBase* input, bool used, const char* name,
     const char* property, const char* fallback);
   bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
-  bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
-  bool UploadTets(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
-  bool UploadFaces(
-    vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s, bool everyFace);
-  bool UploadCellData(vtkOpenGLRenderWindow* renWin, UploadState& s);
-  bool UploadBuffer(vtkOpenGLBufferObject* buffer, const void* data, std::size_t bytes, int type);
+  bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
+  // The steps of a render after the upload.
+  void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
+  void ComputeMatrices(vtkRenderer* ren, vtkOpenGLCamera* cam, vtkVolume* vol, ViewMatrices& m);
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin);
+  void SetUniforms(vtkShaderProgram* prog, vtkOpenGLCamera* cam, const ViewMatrices& m, float tau,
+    int w, int h);
+  void ActivateTextures(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog);
+  void DeactivateTextures();
+  bool DrawSmoke(
+    vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 
