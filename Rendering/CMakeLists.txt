@@ -28,16 +28,18 @@ foreach (file IN LISTS shader_files)
 endforeach ()
 
 # The mapper's helpers: plain C++, not wrapped. vtkFlowVolumeTetMesh (with
-# the host budget) is the CPU side and includes no OpenGL; the other two hold
+# the host budget) is the CPU side and includes no OpenGL; the others hold
 # the GPU side.
 set(sources
   vtkFlowVolumeCompositor.cxx
   vtkFlowVolumeMeshBuffers.cxx
+  vtkFlowVolumeSmokeProgram.cxx
   vtkFlowVolumeTetMesh.cxx)
 set(private_headers
   vtkFlowVolumeCompositor.h
   vtkFlowVolumeHostBudget.h
   vtkFlowVolumeMeshBuffers.h
+  vtkFlowVolumeSmokeProgram.h
   vtkFlowVolumeTetMesh.h)
 
 vtk_module_add_module(FlowVolumes::Rendering

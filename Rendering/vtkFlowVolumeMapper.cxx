@@ -2,35 +2,22 @@
 #include "vtkFlowVolumeMapper.h"
 
 #include "vtkFlowVolumeCompositor.h"
-#include "vtkFlowVolumeFaceFS.h"
-#include "vtkFlowVolumeFaceVS.h"
-#include "vtkFlowVolumeJumpFS.h"
-#include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeMeshBuffers.h"
-#include "vtkFlowVolumeRayInTet.h"
-#include "vtkFlowVolumeTau.h"
-#include "vtkFlowVolumeTetFS.h"
-#include "vtkFlowVolumeTetGS.h"
+#include "vtkFlowVolumeSmokeProgram.h"
 #include "vtkFlowVolumeTetMesh.h"
-#include "vtkFlowVolumeTetVS.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkMath.h>
-#include <vtkMatrix3x3.h>
-#include <vtkMatrix4x4.h>
-#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLCamera.h>
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp3D.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
-#include <vtkTextureObject.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkVolume.h>
 #include <vtk_glew.h>
@@ -50,6 +37,7 @@ struct vtkFlowVolumeMapper::Internals
 {
   vtkFlowVolumeMeshBuffers Mesh;      // the uploaded geometry
   vtkFlowVolumeCompositor Compositor; // depth copy, exp table, accumulation, resolve
+  vtkFlowVolumeSmokeProgram Smoke;    // the shaders, their uniforms and textures
   bool WarnedTranslucent = false;
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
@@ -60,21 +48,6 @@ struct vtkFlowVolumeMapper::Internals
   std::string LastError;
   double Shift[3] = { 0, 0, 0 };
   vtkOpenGLRenderWindow* Context = nullptr;
-};
-
-//------------------------------------------------------------------------------
-// The matrices of one render. VTK's key matrices are transposed for the
-// shaders; products of transposes are taken in reverse order.
-struct vtkFlowVolumeMapper::ViewMatrices
-{
-  vtkMatrix4x4* ViewToDisplay = nullptr; // the camera's
-  vtkNew<vtkMatrix4x4> Model;            // model (with the upload shift) to world, not transposed
-  vtkNew<vtkMatrix4x4> ModelToWorld;
-  vtkNew<vtkMatrix4x4> ModelToView;
-  vtkNew<vtkMatrix4x4> ModelToDisplay;
-  vtkNew<vtkMatrix4x4> DisplayToView;
-  vtkNew<vtkMatrix4x4> DisplayToModel;
-  bool Mirrored = false; // the model matrix flips the winding
 };
 
 //------------------------------------------------------------------------------
@@ -439,9 +412,8 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot read the scene's depth buffer; nothing is drawn.", true);
     return;
   }
-  ViewMatrices matrices;
-  this->ComputeMatrices(ren, cam, vol, matrices);
-  vtkShaderProgram* prog = this->ReadyProgram(renWin);
+  in.Smoke.SetView(ren, cam, vol, in.Shift);
+  vtkShaderProgram* prog = in.Smoke.Ready(renWin, this, in.Mesh);
   if (!prog)
   {
     this->Report("cannot compile the smoke shaders.", true);
@@ -468,10 +440,10 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // Keep the back faces (a mirroring model matrix flips the winding).
     ostate->vtkglEnable(GL_CULL_FACE);
-    ostate->vtkglCullFace(matrices.Mirrored ? GL_BACK : GL_FRONT);
+    ostate->vtkglCullFace(in.Smoke.IsMirrored() ? GL_BACK : GL_FRONT);
   }
-  this->SetUniforms(prog, cam, matrices, tau, w, h);
-  this->ActivateTextures(renWin, prog);
+  in.Smoke.SetUniforms(this, cam, tau, w, h);
+  in.Smoke.ActivateTextures(renWin, this, in.Mesh, in.Compositor);
   const bool drawn = this->DrawSmoke(renWin, prog, x0, y0, w, h, tau);
   ostate->vtkglCullFace(cullMode);
   if (drawn)
@@ -506,189 +478,6 @@ void vtkFlowVolumeMapper::WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::ComputeMatrices(
-  vtkRenderer* ren, vtkOpenGLCamera* cam, vtkVolume* vol, ViewMatrices& m)
-{
-  vtkMatrix4x4 *worldToView, *worldToDisplay;
-  vtkMatrix3x3* normals;
-  cam->GetKeyMatrices(ren, worldToView, normals, m.ViewToDisplay, worldToDisplay);
-  {
-    vtkNew<vtkMatrix4x4> shift;
-    for (int k = 0; k < 3; ++k)
-    {
-      shift->SetElement(k, 3, this->Internal->Shift[k]);
-    }
-    vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), shift, m.Model);
-  }
-  vtkMatrix4x4::Transpose(m.Model, m.ModelToWorld);
-  vtkMatrix4x4::Multiply4x4(m.ModelToWorld, worldToView, m.ModelToView);
-  vtkMatrix4x4::Multiply4x4(m.ModelToView, m.ViewToDisplay, m.ModelToDisplay);
-  vtkMatrix4x4::Invert(m.ViewToDisplay, m.DisplayToView);
-  vtkMatrix4x4::Invert(m.ModelToDisplay, m.DisplayToModel);
-  m.Mirrored = m.Model->Determinant() < 0.0;
-}
-
-//------------------------------------------------------------------------------
-vtkShaderProgram* vtkFlowVolumeMapper::ReadyProgram(vtkOpenGLRenderWindow* renWin)
-{
-  // Shader variants: only the samplers a scene uses are declared (two
-  // samplers of different types on one texture unit make draws invalid).
-  std::string defines;
-  if (this->Compressible || this->Puffs)
-  {
-    defines += "#define FV_CELL_DATA\n";
-  }
-  if (this->CompositeMode == EXP_TEXTURE)
-  {
-    defines += "#define FV_EXP_TABLE\n";
-  }
-  vtkShaderProgram* prog = nullptr;
-  if (this->CompositeMode == LINEAR_ALPHA)
-  {
-    // Per-view thick vertex: the geometry-shader path.
-    std::string gsCode = vtkFlowVolumeTetGS, fsCode = vtkFlowVolumeTetFS;
-    vtkShaderProgram::Substitute(gsCode, "//FV::Defines", defines);
-    vtkShaderProgram::Substitute(gsCode, "//FV::Tau", vtkFlowVolumeTau);
-    vtkShaderProgram::Substitute(gsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
-    vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
-    vtkShaderProgram::Substitute(fsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
-    prog = renWin->GetShaderCache()->ReadyShaderProgram(
-      vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
-  }
-  else if (this->CompositeMode == EXACT)
-  {
-    // Only the faces where tau jumps: the optical depth is a signed sum of
-    // their distances along the ray (see vtkFlowVolumeJumpVS.glsl).
-    std::string vsCode = vtkFlowVolumeJumpVS;
-    vtkShaderProgram::Substitute(vsCode, "//FV::Defines", defines);
-    vtkShaderProgram::Substitute(vsCode, "//FV::Tau", vtkFlowVolumeTau);
-    prog = renWin->GetShaderCache()->ReadyShaderProgram(vsCode.c_str(), vtkFlowVolumeJumpFS, "");
-  }
-  else
-  {
-    // Back faces with precomputed planes: no geometry shader.
-    std::string fsCode = vtkFlowVolumeFaceFS;
-    vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
-    vtkShaderProgram::Substitute(fsCode, "//FV::Tau", vtkFlowVolumeTau);
-    prog = renWin->GetShaderCache()->ReadyShaderProgram(vtkFlowVolumeFaceVS, fsCode.c_str(), "");
-  }
-  this->Internal->Mesh.BindVertices(this->CompositeMode, prog);
-  return prog;
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::SetUniforms(vtkShaderProgram* prog, vtkOpenGLCamera* cam,
-  const ViewMatrices& m, float tau, int w, int h)
-{
-  // Exact mode accumulates the geometric sum of the density scales times
-  // the distances; tau multiplies it once, in the resolve pass.
-  prog->SetUniformf("tau", this->CompositeMode == EXACT ? 1.0f : tau);
-  prog->SetUniformi("compressible", this->Compressible ? 1 : 0);
-  prog->SetUniformi("puffs", this->Puffs ? 1 : 0);
-  prog->SetUniformf("puffPeriod", static_cast<float>(this->PuffPeriod));
-  prog->SetUniformf("puffDuty", static_cast<float>(this->PuffDutyCycle));
-  // The phase modulo the period, in double: a large phase (a long
-  // animation) keeps its fraction in the float uniform.
-  const double phase = this->PuffPhase - this->PuffPeriod * std::floor(this->PuffPhase / this->PuffPeriod);
-  prog->SetUniformf("puffPhase", static_cast<float>(std::isfinite(phase) ? phase : 0.0));
-  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
-  prog->SetUniformi("mode", this->CompositeMode);
-  prog->SetUniform3f("smokeColor", this->SmokeColor);
-  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
-  prog->SetUniform2f("viewportSize", size);
-  if (this->CompositeMode == LINEAR_ALPHA)
-  {
-    prog->SetUniformMatrix("MCVC", m.ModelToView);
-    prog->SetUniformMatrix("VCDC", m.ViewToDisplay);
-    prog->SetUniformMatrix("DCVC", m.DisplayToView);
-    return;
-  }
-  prog->SetUniformMatrix("MCDC", m.ModelToDisplay);
-  prog->SetUniformMatrix("DCMC", m.DisplayToModel);
-  prog->SetUniformMatrix("MCWC", m.ModelToWorld);
-  // Eye and view direction in (shifted) model coordinates.
-  vtkNew<vtkMatrix4x4> worldToModel;
-  vtkMatrix4x4::Invert(m.Model, worldToModel);
-  const double* eye = cam->GetPosition();
-  const double e4[4] = { eye[0], eye[1], eye[2], 1.0 };
-  double emc[4];
-  worldToModel->MultiplyPoint(e4, emc);
-  const float eyeMC[3] = { static_cast<float>(emc[0] / emc[3]),
-    static_cast<float>(emc[1] / emc[3]), static_cast<float>(emc[2] / emc[3]) };
-  const double* dop = cam->GetDirectionOfProjection();
-  const double d4[4] = { dop[0], dop[1], dop[2], 0.0 };
-  double dmc[4];
-  worldToModel->MultiplyPoint(d4, dmc);
-  const double dl = std::sqrt(dmc[0] * dmc[0] + dmc[1] * dmc[1] + dmc[2] * dmc[2]);
-  const float dirMC[3] = { static_cast<float>(dmc[0] / dl), static_cast<float>(dmc[1] / dl),
-    static_cast<float>(dmc[2] / dl) };
-  // Near plane distance in model units (the model matrix may scale).
-  const double* range = cam->GetClippingRange();
-  prog->SetUniformf("nearMC", static_cast<float>(range[0] / dl));
-  prog->SetUniform3f("eyeMC", eyeMC);
-  prog->SetUniform3f("viewDirMC", dirMC);
-  if (this->CompositeMode == EXACT)
-  {
-    prog->SetUniformi("mirrored", m.Mirrored ? 1 : 0);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::ActivateTextures(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog)
-{
-  // In this order: the texture units are handed out as they are activated.
-  Internals& in = *this->Internal;
-  if (this->CompositeMode == EXACT)
-  {
-    in.Mesh.GetJumpTetTexture()->Activate();
-    prog->SetUniformi("faceTets", in.Mesh.GetJumpTetTexture()->GetTextureUnit());
-  }
-  else if (this->CompositeMode == EXP_TEXTURE)
-  {
-    in.Mesh.GetPlaneTexture()->Activate();
-    prog->SetUniformi("planes", in.Mesh.GetPlaneTexture()->GetTextureUnit());
-  }
-  vtkTextureObject* depth = in.Compositor.GetDepth();
-  depth->Activate();
-  prog->SetUniformi("opaqueDepth", depth->GetTextureUnit());
-  if (this->Compressible || this->Puffs)
-  {
-    in.Mesh.GetCellTexture()->Activate();
-    prog->SetUniformi("cellData", in.Mesh.GetCellTexture()->GetTextureUnit());
-  }
-  if (this->CompositeMode == EXP_TEXTURE)
-  {
-    vtkTextureObject* table = in.Compositor.ReadyExpTable(renWin);
-    table->Activate();
-    prog->SetUniformi("expTable", table->GetTextureUnit());
-    prog->SetUniformf("expTableMax", vtkFlowVolumeCompositor::ExpTableMax);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::DeactivateTextures()
-{
-  Internals& in = *this->Internal;
-  in.Compositor.GetDepth()->Deactivate();
-  if (this->Compressible || this->Puffs)
-  {
-    in.Mesh.GetCellTexture()->Deactivate();
-  }
-  if (this->CompositeMode == EXACT)
-  {
-    in.Mesh.GetJumpTetTexture()->Deactivate();
-  }
-  else if (this->CompositeMode != LINEAR_ALPHA)
-  {
-    in.Mesh.GetPlaneTexture()->Deactivate();
-  }
-  if (this->CompositeMode == EXP_TEXTURE)
-  {
-    in.Compositor.GetExpTable()->Deactivate();
-  }
-}
-
-//------------------------------------------------------------------------------
 bool vtkFlowVolumeMapper::DrawSmoke(
   vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau)
 {
@@ -701,7 +490,7 @@ bool vtkFlowVolumeMapper::DrawSmoke(
     renWin->GetState()->vtkglBlendFuncSeparate(
       GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     in.Mesh.Draw(this->CompositeMode);
-    this->DeactivateTextures();
+    in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
     return true;
   }
   // Optical depth, additively, in a 32-bit float target; resolved once as
@@ -711,7 +500,7 @@ bool vtkFlowVolumeMapper::DrawSmoke(
   in.Compositor.BeginAccumulation(renWin, w, h);
   in.Mesh.Draw(EXACT);
   in.Compositor.EndAccumulation(renWin);
-  this->DeactivateTextures();
+  in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
   if (!in.Compositor.Resolve(renWin, x0, y0, w, h, this->SmokeColor, tau))
   {
     this->Report("cannot compile the resolve shader.", true);

@@ -63,7 +63,6 @@
 
 class vtkDataArray;
 class vtkFlowVolumeTetMesh;
-class vtkOpenGLCamera;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkShaderProgram;
@@ -264,7 +263,6 @@ protected:
   vtkIdType LastHostPeakBytes = 0;
 
 private:
-  struct ViewMatrices;
   // Messages: each once per upload (see the class description).
   void Report(const std::string& msg, bool error);
   bool Refuse(const char* name, double value, const char* rule);
@@ -280,12 +278,6 @@ private:
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
   // The steps of a render after the upload.
   void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
-  void ComputeMatrices(vtkRenderer* ren, vtkOpenGLCamera* cam, vtkVolume* vol, ViewMatrices& m);
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin);
-  void SetUniforms(vtkShaderProgram* prog, vtkOpenGLCamera* cam, const ViewMatrices& m, float tau,
-    int w, int h);
-  void ActivateTextures(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog);
-  void DeactivateTextures();
   bool DrawSmoke(
     vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
   struct Internals;
