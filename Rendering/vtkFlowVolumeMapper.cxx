@@ -380,17 +380,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReleaseGraphicsResources(in.Context);
   }
   in.Context = renWin;
-  if (!(this->Tau >= 0.0)) // SetTau refuses NaN and negative values; a subclass may not
-  {
-    this->Report("Tau must be >= 0 (it is " + std::to_string(this->Tau) + "); nothing is drawn.", false);
-    return;
-  }
-  if (this->Puffs && !(this->PuffPeriod > 0.0))
-  {
-    this->Report("PuffPeriod must be positive; nothing is drawn.", false);
-    return;
-  }
-  if (!this->UpdateUpload(renWin) || this->Tau == 0.0)
+  if (!this->CheckDrawSettings() || !this->UpdateUpload(renWin) || this->Tau == 0.0)
   {
     return;
   }
@@ -419,37 +409,23 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot compile the smoke shaders.", true);
     return;
   }
+  this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
+}
 
-  vtkOpenGLState* ostate = renWin->GetState();
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-  vtkOpenGLState::ScopedglBlendFuncSeparate funcSaver(ostate);
-  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
-  ostate->vtkglEnable(GL_BLEND);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDepthMask(GL_FALSE);
-  GLint cullMode = GL_BACK;
-  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
-  if (this->CompositeMode == LINEAR_ALPHA || this->CompositeMode == EXACT)
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::CheckDrawSettings()
+{
+  if (!(this->Tau >= 0.0)) // SetTau refuses NaN and negative values; a subclass may not
   {
-    ostate->vtkglDisable(GL_CULL_FACE);
+    this->Report("Tau must be >= 0 (it is " + std::to_string(this->Tau) + "); nothing is drawn.", false);
+    return false;
   }
-  else
+  if (this->Puffs && !(this->PuffPeriod > 0.0))
   {
-    // Keep the back faces (a mirroring model matrix flips the winding).
-    ostate->vtkglEnable(GL_CULL_FACE);
-    ostate->vtkglCullFace(in.Smoke.IsMirrored() ? GL_BACK : GL_FRONT);
+    this->Report("PuffPeriod must be positive; nothing is drawn.", false);
+    return false;
   }
-  in.Smoke.SetUniforms(this, cam, tau, w, h);
-  in.Smoke.ActivateTextures(renWin, this, in.Mesh, in.Compositor);
-  const bool drawn = this->DrawSmoke(renWin, prog, x0, y0, w, h, tau);
-  ostate->vtkglCullFace(cullMode);
-  if (drawn)
-  {
-    vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
-  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -478,23 +454,73 @@ void vtkFlowVolumeMapper::WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMapper::DrawSmoke(
+void vtkFlowVolumeMapper::DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam,
+  vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau)
+{
+  // Blending, no depth test or depth writes, culling per mode: all restored
+  // on return.
+  Internals& in = *this->Internal;
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate funcSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  GLint cullMode = GL_BACK;
+  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
+  if (this->CompositeMode == LINEAR_ALPHA || this->CompositeMode == EXACT)
+  {
+    ostate->vtkglDisable(GL_CULL_FACE);
+  }
+  else
+  {
+    // Keep the back faces (a mirroring model matrix flips the winding).
+    ostate->vtkglEnable(GL_CULL_FACE);
+    ostate->vtkglCullFace(in.Smoke.IsMirrored() ? GL_BACK : GL_FRONT);
+  }
+  in.Smoke.SetUniforms(this, cam, tau, w, h);
+  in.Smoke.ActivateTextures(renWin, this, in.Mesh, in.Compositor);
+  bool drawn = true;
+  if (this->CompositeMode == EXACT)
+  {
+    drawn = this->DrawExact(renWin, prog, x0, y0, w, h, tau);
+  }
+  else
+  {
+    this->DrawDirect(renWin, prog, x0, y0);
+  }
+  ostate->vtkglCullFace(cullMode);
+  if (drawn)
+  {
+    vtkOpenGLCheckErrorMacro("failed after vtkFlowVolumeMapper::Render");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::DrawDirect(
+  vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0)
+{
+  // Straight into the 8-bit frame, as the paper's hardware did.
+  Internals& in = *this->Internal;
+  const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
+  prog->SetUniform2f("viewportOrigin", origin);
+  renWin->GetState()->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  in.Mesh.Draw(this->CompositeMode);
+  in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMapper::DrawExact(
   vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau)
 {
-  Internals& in = *this->Internal;
-  if (this->CompositeMode != EXACT)
-  {
-    // Straight into the 8-bit frame, as the paper's hardware did.
-    const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
-    prog->SetUniform2f("viewportOrigin", origin);
-    renWin->GetState()->vtkglBlendFuncSeparate(
-      GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    in.Mesh.Draw(this->CompositeMode);
-    in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
-    return true;
-  }
   // Optical depth, additively, in a 32-bit float target; resolved once as
   // C (1 - exp(-tau D)) over the scene.
+  Internals& in = *this->Internal;
   const float origin[2] = { 0.0f, 0.0f };
   prog->SetUniform2f("viewportOrigin", origin);
   in.Compositor.BeginAccumulation(renWin, w, h);

@@ -63,6 +63,7 @@
 
 class vtkDataArray;
 class vtkFlowVolumeTetMesh;
+class vtkOpenGLCamera;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkShaderProgram;
@@ -276,9 +277,13 @@ private:
     const char* property, const char* fallback);
   bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
-  // The steps of a render after the upload.
+  // The steps of a render besides the upload.
+  bool CheckDrawSettings();
   void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
-  bool DrawSmoke(
+  void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
+    int x0, int y0, int w, int h, float tau);
+  void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
+  bool DrawExact(
     vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
   struct Internals;
   std::unique_ptr<Internals> Internal;
