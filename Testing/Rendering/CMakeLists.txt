@@ -6,7 +6,8 @@ set(tests
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
   TestFlowVolumeMapperStability
-  TestFlowVolumeMapperFuzz)
+  TestFlowVolumeMapperFuzz
+  TestFlowVolumeTetMesh)
 set(test_sources)
 foreach (t IN LISTS tests)
   list(APPEND test_sources ${t}.cxx)
@@ -30,10 +31,16 @@ target_link_libraries(FlowVolumesRenderingTests
 vtk_module_autoinit(TARGETS FlowVolumesRenderingTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 # The fuzz shares its random inputs with the filter fuzz (Testing/Cxx).
+# TestFlowVolumeTetMesh reads the mapper's CPU side (a private header).
 target_include_directories(FlowVolumesRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx" "${PROJECT_SOURCE_DIR}/Rendering")
 
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+# GL-free: runs without a display.
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeTetMesh
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeTetMesh)
+set_tests_properties(FlowVolumes.Rendering.TestFlowVolumeTetMesh PROPERTIES
+  LABELS "FlowVolumes;Rendering")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperReference)
 set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs)
