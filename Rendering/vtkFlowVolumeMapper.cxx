@@ -35,7 +35,7 @@ vtkStandardNewMacro(vtkFlowVolumeMapper);
 // The GPU side (geometry, render targets) and what the last upload was for.
 struct vtkFlowVolumeMapper::Internals
 {
-  vtkFlowVolumeMeshBuffers Mesh;      // the uploaded geometry
+  vtkFlowVolumeMeshBuffers Buffers;   // the uploaded geometry
   vtkFlowVolumeCompositor Compositor; // depth copy, exp table, accumulation, resolve
   vtkFlowVolumeSmokeProgram Smoke;    // the shaders, their uniforms and textures
   bool WarnedTranslucent = false;
@@ -101,7 +101,7 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 void vtkFlowVolumeMapper::ReleaseGeometry(vtkWindow* win)
 {
   Internals& in = *this->Internal;
-  in.Mesh.Release(win);
+  in.Buffers.Release(win);
   in.Valid = false;
   this->NumberOfUploadedTets = 0;
 }
@@ -180,9 +180,9 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
   }
   ++this->NumberOfUploads;
   std::string error;
-  const bool ok = exact ? in.Mesh.UploadJumpFaces(renWin, mesh, needCellData, error)
-                        : in.Mesh.UploadTets(renWin, mesh, this->CompositeMode != LINEAR_ALPHA, error);
-  if (!ok || (needCellData && !in.Mesh.UploadCellValues(renWin, mesh, error)))
+  const bool ok = exact ? in.Buffers.UploadJumpFaces(renWin, mesh, needCellData, error)
+                        : in.Buffers.UploadTets(renWin, mesh, this->CompositeMode != LINEAR_ALPHA, error);
+  if (!ok || (needCellData && !in.Buffers.UploadCellValues(renWin, mesh, error)))
   {
     this->Report(error, true);
     return false;
@@ -330,15 +330,15 @@ bool vtkFlowVolumeMapper::UpdateUpload(vtkOpenGLRenderWindow* renWin)
     if (this->PrepareAndUpload(renWin, input))
     {
       in.Valid = true;
-      this->NumberOfUploadedTets = in.Mesh.GetNumberOfTets();
-      in.Mesh.ForgetPrograms();
+      this->NumberOfUploadedTets = in.Buffers.GetNumberOfTets();
+      in.Buffers.ForgetPrograms();
     }
     else
     {
       this->ReleaseGeometry(renWin);
     }
   }
-  return in.Valid && in.Mesh.GetNumberOfTets() != 0;
+  return in.Valid && in.Buffers.GetNumberOfTets() != 0;
 }
 
 //------------------------------------------------------------------------------
@@ -403,7 +403,7 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   in.Smoke.SetView(ren, cam, vol, in.Shift);
-  vtkShaderProgram* prog = in.Smoke.Ready(renWin, this, in.Mesh);
+  vtkShaderProgram* prog = in.Smoke.Ready(renWin, this, in.Buffers);
   if (!prog)
   {
     this->Report("cannot compile the smoke shaders.", true);
@@ -483,7 +483,7 @@ void vtkFlowVolumeMapper::DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCame
     ostate->vtkglCullFace(in.Smoke.IsMirrored() ? GL_BACK : GL_FRONT);
   }
   in.Smoke.SetUniforms(this, cam, tau, w, h);
-  in.Smoke.ActivateTextures(renWin, this, in.Mesh, in.Compositor);
+  in.Smoke.ActivateTextures(renWin, this, in.Buffers, in.Compositor);
   bool drawn = true;
   if (this->CompositeMode == EXACT)
   {
@@ -510,8 +510,8 @@ void vtkFlowVolumeMapper::DrawDirect(
   prog->SetUniform2f("viewportOrigin", origin);
   renWin->GetState()->vtkglBlendFuncSeparate(
     GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  in.Mesh.Draw(this->CompositeMode);
-  in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
+  in.Buffers.Draw(this->CompositeMode);
+  in.Smoke.DeactivateTextures(this, in.Buffers, in.Compositor);
 }
 
 //------------------------------------------------------------------------------
@@ -524,9 +524,9 @@ bool vtkFlowVolumeMapper::DrawExact(
   const float origin[2] = { 0.0f, 0.0f };
   prog->SetUniform2f("viewportOrigin", origin);
   in.Compositor.BeginAccumulation(renWin, w, h);
-  in.Mesh.Draw(EXACT);
+  in.Buffers.Draw(EXACT);
   in.Compositor.EndAccumulation(renWin);
-  in.Smoke.DeactivateTextures(this, in.Mesh, in.Compositor);
+  in.Smoke.DeactivateTextures(this, in.Buffers, in.Compositor);
   if (!in.Compositor.Resolve(renWin, x0, y0, w, h, this->SmokeColor, tau))
   {
     this->Report("cannot compile the resolve shader.", true);

@@ -50,6 +50,15 @@
  * Depth: the smoke is drawn after opaque geometry, never writes depth, and
  * is clipped per pixel where an opaque surface lies inside a tet.
  *
+ * Implementation (private helpers of this module): vtkFlowVolumeTetMesh
+ * prepares an upload on the CPU (validation, oriented tets, face pairing,
+ * host buffers; no OpenGL), vtkFlowVolumeMeshBuffers holds it on the GPU,
+ * vtkFlowVolumeSmokeProgram picks the shader variant and sets its
+ * uniforms, vtkFlowVolumeCompositor copies the scene's depth and runs
+ * Exact mode's accumulation and resolve. Render is: upload (only when the
+ * input, its arrays or the settings the buffers depend on changed), depth
+ * copy, program, uniforms and textures, the draw of the mode, resolve.
+ *
  * @sa vtkFlowVolumeFilter vtkFlowVolumeRayIntegrator vtkProjectedTetrahedraMapper
  */
 #ifndef vtkFlowVolumeMapper_h
@@ -220,9 +229,8 @@ public:
   ///@{
   /**
    * The last upload: seconds taken by the validation pass, and (when it
-   * succeeded) by
-   * the preparation and upload of the buffers after it; the peak bytes the
-   * mapper's host buffers held.
+   * succeeded) by the preparation and upload of the buffers after it; the
+   * peak bytes the mapper's host buffers held.
    */
   vtkGetMacro(LastValidationSeconds, double);
   vtkGetMacro(LastPreparationSeconds, double);

@@ -481,9 +481,9 @@ void vtkFlowVolumeTetMesh::CellValues(std::vector<float>& cd)
 vtkIdType vtkFlowVolumeTetMesh::EstimateHostBytes(
   vtkIdType points, vtkIdType tets, bool exact, bool expTexture, bool cellData)
 {
-  // The peak of the buffers an upload holds at once (see
-  // vtkFlowVolumeMapper::UploadGeometry), with the worst case of 4 jump
-  // faces per tet in Exact mode.
+  // The peak of the buffers an upload holds at once (in the order
+  // vtkFlowVolumeMeshBuffers fills and frees them), with the worst case of
+  // 4 jump faces per tet in Exact mode.
   const vtkIdType cd = cellData ? 4 * tets : 0; // cell of each tet
   const vtkIdType data = cellData ? 8 * tets : 0;
   if (exact)
