@@ -50,6 +50,15 @@
  * Depth: the smoke is drawn after opaque geometry, never writes depth, and
  * is clipped per pixel where an opaque surface lies inside a tet.
  *
+ * Implementation (private helpers of this module): vtkFlowVolumeTetMesh
+ * prepares an upload on the CPU (validation, oriented tets, face pairing,
+ * host buffers; no OpenGL), vtkFlowVolumeMeshBuffers holds it on the GPU,
+ * vtkFlowVolumeSmokeProgram picks the shader variant and sets its
+ * uniforms, vtkFlowVolumeCompositor copies the scene's depth and runs
+ * Exact mode's accumulation and resolve. Render is: upload (only when the
+ * input, its arrays or the settings the buffers depend on changed), depth
+ * copy, program, uniforms and textures, the draw of the mode, resolve.
+ *
  * @sa vtkFlowVolumeFilter vtkFlowVolumeRayIntegrator vtkProjectedTetrahedraMapper
  */
 #ifndef vtkFlowVolumeMapper_h
@@ -58,14 +67,15 @@
 #include "FlowVolumesRenderingModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
-#include <cstddef> // for std::size_t
-#include <memory>  // for std::unique_ptr
-#include <string>  // for std::string
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkDataArray;
-class vtkOpenGLBufferObject;
+class vtkFlowVolumeTetMesh;
+class vtkOpenGLCamera;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkShaderProgram;
 
 class FLOWVOLUMESRENDERING_EXPORT vtkFlowVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -219,9 +229,8 @@ public:
   ///@{
   /**
    * The last upload: seconds taken by the validation pass, and (when it
-   * succeeded) by
-   * the preparation and upload of the buffers after it; the peak bytes the
-   * mapper's host buffers held.
+   * succeeded) by the preparation and upload of the buffers after it; the
+   * peak bytes the mapper's host buffers held.
    */
   vtkGetMacro(LastValidationSeconds, double);
   vtkGetMacro(LastPreparationSeconds, double);
@@ -263,21 +272,27 @@ protected:
   vtkIdType LastHostPeakBytes = 0;
 
 private:
-  struct UploadState;
-  bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
+  // Messages: each once per upload (see the class description).
   void Report(const std::string& msg, bool error);
   bool Refuse(const char* name, double value, const char* rule);
   void ReleaseGeometry(vtkWindow* win);
   double EffectiveTau();
+  // Upload, only when the input or what the buffers hold changed; true when
+  // something is uploaded to draw.
+  bool UpdateUpload(vtkOpenGLRenderWindow* renWin);
+  bool FitsLimits(vtkUnstructuredGridBase* input);
   vtkDataArray* CellArray(vtkUnstructuredGridBase* input, bool used, const char* name,
     const char* property, const char* fallback);
   bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
-  bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
-  bool UploadTets(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s);
-  bool UploadFaces(
-    vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input, UploadState& s, bool everyFace);
-  bool UploadCellData(vtkOpenGLRenderWindow* renWin, UploadState& s);
-  bool UploadBuffer(vtkOpenGLBufferObject* buffer, const void* data, std::size_t bytes, int type);
+  bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
+  // The steps of a render besides the upload.
+  bool CheckDrawSettings();
+  void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
+  void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
+    int x0, int y0, int w, int h, float tau);
+  void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
+  bool DrawExact(
+    vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 
