@@ -13,6 +13,8 @@ set(tests
   TestFlowVolumeCollective
   TestFlowVolumeAdversarial
   TestFlowVolumeFieldInput
+  TestFlowVolumeHigherOrderCells
+  TestFlowVolumeBadCells
   TestFlowVolumeFilterFuzz)
 
 set(test_sources)
