@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -92,35 +93,21 @@ inline std::vector<double> LayerVolumes(vtkUnstructuredGrid* ug)
   return v;
 }
 
+/// A triangular face of a tet: its three point ids, sorted.
+using TetFace = std::array<vtkIdType, 3>;
+
 /**
- * Conformity of a flow volume: every triangular face is shared by at most
- * two tets, no tet repeats, every face of one tet lies on S0 (all points
- * StepIndex 0), on S_N (all StepIndex N), on a side wall (all points have
- * a SeedPoint on the boundary of S0) or where the front stopped (each point
- * on S_N or the last, flagged point of its trajectory). With requirePositive, every tet has a
- * positive volume. Returns an empty string when all holds, else what failed.
- * Needs the point arrays StepIndex, SeedPoint and VertexState.
+ * The triangular faces of the tets of ug, each with the number of tets that
+ * hold it, and the number of tets of non-positive volume. Returns an empty
+ * string, or what failed: a cell that is not a VTK_TETRA, a tet twice.
  */
-inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool requirePositive)
+inline std::string CountTetFaces(
+  vtkUnstructuredGrid* ug, std::map<TetFace, int>& faces, int& nonPositive)
 {
-  vtkDataArray* step = ug->GetPointData()->GetArray("StepIndex");
-  vtkDataArray* seed = ug->GetPointData()->GetArray("SeedPoint");
-  vtkDataArray* state = ug->GetPointData()->GetArray("VertexState");
-  if (!step || !seed || !state)
-  {
-    return "StepIndex, SeedPoint or VertexState missing";
-  }
-  if (ug->GetNumberOfCells() == 0)
-  {
-    return "no cells";
-  }
-  using Face = std::array<vtkIdType, 3>;
-  std::map<Face, int> faces;
   std::set<std::array<vtkIdType, 4>> tets;
   vtkCellArray* cells = ug->GetCells();
   const vtkIdType* ids;
   vtkIdType n;
-  int nonPositive = 0;
   for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c)
   {
     if (ug->GetCellType(c) != VTK_TETRA)
@@ -144,127 +131,225 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
       faces[{ t[f[0]], t[f[1]], t[f[2]] }]++;
     }
   }
-  if (requirePositive && nonPositive)
+  return std::string();
+}
+
+/**
+ * The boundary of S0 (the rim of the seed, in seed coordinates): the edges
+ * of the boundary faces on S0 that only one such face holds. The segments
+ * lie in a uniform grid of cells of the longest seed edge, so a point is
+ * tested against the few segments near it.
+ */
+struct SeedRim
+{
+  std::vector<std::array<double, 6>> Segments; ///< a, b of each rim segment
+  double Scale = 0.0;                          ///< the longest edge of S0
+  double Cell = 1.0;                           ///< the grid's cell size
+  std::map<std::array<long long, 3>, std::vector<std::size_t>> Grid;
+  std::map<vtkIdType, bool> Memo; ///< Contains, by point id
+  vtkDataArray* Seed = nullptr;   ///< the SeedPoint array
+
+  /// The grid cell of coordinate k of p.
+  long long CellOf(const double* p, int k) const
   {
-    return std::to_string(nonPositive) + " tets with non-positive volume";
+    return static_cast<long long>(std::floor(p[k] / this->Cell));
   }
-  // S0 faces and the boundary edges of S0.
-  std::map<std::array<vtkIdType, 2>, int> s0Edges;
-  for (const auto& kv : faces)
+
+  /**
+   * The rim of the faces (with their tet counts) on the seed points seed, by
+   * StepIndex step. Returns an empty string, or "a face is shared by more
+   * than two tets".
+   */
+  std::string Build(const std::map<TetFace, int>& faces, vtkDataArray* step, vtkDataArray* seed)
   {
-    if (kv.second > 2)
+    this->Seed = seed;
+    // S0 faces and the boundary edges of S0.
+    std::map<std::array<vtkIdType, 2>, int> s0Edges;
+    for (const auto& kv : faces)
     {
-      return "a face is shared by more than two tets";
-    }
-    const Face& f = kv.first;
-    if (kv.second == 1 && step->GetComponent(f[0], 0) == 0 && step->GetComponent(f[1], 0) == 0 &&
-      step->GetComponent(f[2], 0) == 0)
-    {
-      for (int k = 0; k < 3; ++k)
+      if (kv.second > 2)
       {
-        std::array<vtkIdType, 2> e = { f[k], f[(k + 1) % 3] };
-        std::sort(e.begin(), e.end());
-        s0Edges[e]++;
+        return "a face is shared by more than two tets";
+      }
+      const TetFace& f = kv.first;
+      if (kv.second == 1 && step->GetComponent(f[0], 0) == 0 && step->GetComponent(f[1], 0) == 0 &&
+        step->GetComponent(f[2], 0) == 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          std::array<vtkIdType, 2> e = { f[k], f[(k + 1) % 3] };
+          std::sort(e.begin(), e.end());
+          s0Edges[e]++;
+        }
       }
     }
-  }
-  std::vector<std::array<double, 6>> rim; // boundary segments of S0 (seed coordinates)
-  double scale = 0.0;
-  for (const auto& kv : s0Edges)
-  {
-    double a[3], b[3];
-    seed->GetTuple(kv.first[0], a);
-    seed->GetTuple(kv.first[1], b);
-    scale = std::max(scale, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-                              (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
-    if (kv.second == 1)
+    double scale = 0.0;
+    for (const auto& kv : s0Edges)
     {
-      rim.push_back({ a[0], a[1], a[2], b[0], b[1], b[2] });
+      double a[3], b[3];
+      seed->GetTuple(kv.first[0], a);
+      seed->GetTuple(kv.first[1], b);
+      scale = std::max(scale, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
+                                (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+      if (kv.second == 1)
+      {
+        this->Segments.push_back({ a[0], a[1], a[2], b[0], b[1], b[2] });
+      }
     }
+    this->Scale = scale;
+    this->Cell = scale > 0.0 ? scale : 1.0;
+    for (std::size_t r = 0; r < this->Segments.size(); ++r)
+    {
+      const double* a = this->Segments[r].data();
+      const double* b = this->Segments[r].data() + 3;
+      long long lo[3], hi[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(this->CellOf(a, k), this->CellOf(b, k));
+        hi[k] = std::max(this->CellOf(a, k), this->CellOf(b, k));
+      }
+      for (long long i = lo[0]; i <= hi[0]; ++i)
+        for (long long j = lo[1]; j <= hi[1]; ++j)
+          for (long long k = lo[2]; k <= hi[2]; ++k)
+            this->Grid[{ i, j, k }].push_back(r);
+    }
+    return std::string();
   }
-  // The rim segments in a uniform grid of cells of the longest seed edge, so
-  // a point is tested against the few segments near it.
-  const double cell = scale > 0.0 ? scale : 1.0;
-  auto cellOf = [cell](const double* p, int k) {
-    return static_cast<long long>(std::floor(p[k] / cell));
-  };
-  std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
-  for (std::size_t r = 0; r < rim.size(); ++r)
+
+  /// Whether seed point p lies on segment s (to 1e-9 of the scale).
+  bool OnSegment(const double p[3], const std::array<double, 6>& s) const
   {
-    const double* a = rim[r].data();
-    const double* b = rim[r].data() + 3;
-    long long lo[3], hi[3];
+    double d[3], w[3];
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = std::min(cellOf(a, k), cellOf(b, k));
-      hi[k] = std::max(cellOf(a, k), cellOf(b, k));
+      d[k] = s[3 + k] - s[k];
+      w[k] = p[k] - s[k];
     }
-    for (long long i = lo[0]; i <= hi[0]; ++i)
-      for (long long j = lo[1]; j <= hi[1]; ++j)
-        for (long long k = lo[2]; k <= hi[2]; ++k)
-          grid[{ i, j, k }].push_back(r);
+    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double t = dd > 0 ? (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / dd : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    double e2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double e = w[k] - t * d[k];
+      e2 += e * e;
+    }
+    return e2 <= 1e-18 * this->Scale * this->Scale;
   }
-  std::map<vtkIdType, bool> onRimMemo;
-  auto onRim = [&](vtkIdType id) {
-    auto memo = onRimMemo.find(id);
-    if (memo != onRimMemo.end())
+
+  /// Whether the seed point of point id lies on the rim.
+  bool Contains(vtkIdType id)
+  {
+    auto memo = this->Memo.find(id);
+    if (memo != this->Memo.end())
     {
       return memo->second;
     }
     double p[3];
-    seed->GetTuple(id, p);
+    this->Seed->GetTuple(id, p);
     bool found = false;
     for (long long di = -1; di <= 1 && !found; ++di)
       for (long long dj = -1; dj <= 1 && !found; ++dj)
         for (long long dk = -1; dk <= 1 && !found; ++dk)
         {
-          auto g = grid.find({ cellOf(p, 0) + di, cellOf(p, 1) + dj, cellOf(p, 2) + dk });
-          if (g == grid.end())
+          auto g = this->Grid.find(
+            { this->CellOf(p, 0) + di, this->CellOf(p, 1) + dj, this->CellOf(p, 2) + dk });
+          if (g == this->Grid.end())
           {
             continue;
           }
           for (std::size_t r : g->second)
           {
-            const auto& s = rim[r];
-            double d[3], w[3];
-            for (int k = 0; k < 3; ++k)
-            {
-              d[k] = s[3 + k] - s[k];
-              w[k] = p[k] - s[k];
-            }
-            const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            double t = dd > 0 ? (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / dd : 0.0;
-            t = std::min(1.0, std::max(0.0, t));
-            double e2 = 0.0;
-            for (int k = 0; k < 3; ++k)
-            {
-              const double e = w[k] - t * d[k];
-              e2 += e * e;
-            }
-            if (e2 <= 1e-18 * scale * scale)
+            if (this->OnSegment(p, this->Segments[r]))
             {
               found = true;
               break;
             }
           }
         }
-    onRimMemo[id] = found;
+    this->Memo[id] = found;
     return found;
-  };
-  // Last step of each trajectory, keyed by its pre-image.
-  std::map<std::array<double, 3>, double> lastOf;
-  for (vtkIdType i = 0; i < ug->GetNumberOfPoints(); ++i)
+  }
+};
+
+/**
+ * The last step of each trajectory of ug, trajectories told apart by their
+ * pre-image (SeedPoint): IsLast says whether a point is the last, flagged
+ * point of its trajectory (where it stopped).
+ */
+struct TrajectoryEnds
+{
+  std::map<std::array<double, 3>, double> LastOf; ///< by pre-image
+  vtkDataArray* Step = nullptr;                   ///< StepIndex
+  vtkDataArray* Seed = nullptr;                   ///< SeedPoint
+  vtkDataArray* State = nullptr;                  ///< VertexState
+
+  /// The last steps of the points of ug with these arrays.
+  TrajectoryEnds(vtkUnstructuredGrid* ug, vtkDataArray* step, vtkDataArray* seed,
+    vtkDataArray* state)
+    : Step(step)
+    , Seed(seed)
+    , State(state)
+  {
+    for (vtkIdType i = 0; i < ug->GetNumberOfPoints(); ++i)
+    {
+      std::array<double, 3> key;
+      seed->GetTuple(i, key.data());
+      double& m = this->LastOf.emplace(key, -1.0).first->second;
+      m = std::max(m, step->GetComponent(i, 0));
+    }
+  }
+
+  /// Whether point id is the last of its trajectory and flagged.
+  bool IsLast(vtkIdType id)
   {
     std::array<double, 3> key;
-    seed->GetTuple(i, key.data());
-    double& m = lastOf.emplace(key, -1.0).first->second;
-    m = std::max(m, step->GetComponent(i, 0));
+    this->Seed->GetTuple(id, key.data());
+    return this->Step->GetComponent(id, 0) == this->LastOf[key] &&
+      this->State->GetComponent(id, 0) != 0;
   }
-  auto isLast = [&](vtkIdType id) {
-    std::array<double, 3> key;
-    seed->GetTuple(id, key.data());
-    return step->GetComponent(id, 0) == lastOf[key] && state->GetComponent(id, 0) != 0;
-  };
+};
+
+/**
+ * Conformity of a flow volume: every triangular face is shared by at most
+ * two tets, no tet repeats, every face of one tet lies on S0 (all points
+ * StepIndex 0), on S_N (all StepIndex N), on a side wall (all points have
+ * a SeedPoint on the boundary of S0) or where the front stopped (each point
+ * on S_N or the last, flagged point of its trajectory). With requirePositive, every tet has a
+ * positive volume. Returns an empty string when all holds, else what failed.
+ * Needs the point arrays StepIndex, SeedPoint and VertexState.
+ */
+inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool requirePositive)
+{
+  vtkDataArray* step = ug->GetPointData()->GetArray("StepIndex");
+  vtkDataArray* seed = ug->GetPointData()->GetArray("SeedPoint");
+  vtkDataArray* state = ug->GetPointData()->GetArray("VertexState");
+  if (!step || !seed || !state)
+  {
+    return "StepIndex, SeedPoint or VertexState missing";
+  }
+  if (ug->GetNumberOfCells() == 0)
+  {
+    return "no cells";
+  }
+  std::map<TetFace, int> faces;
+  int nonPositive = 0;
+  const std::string tetError = CountTetFaces(ug, faces, nonPositive);
+  if (!tetError.empty())
+  {
+    return tetError;
+  }
+  if (requirePositive && nonPositive)
+  {
+    return std::to_string(nonPositive) + " tets with non-positive volume";
+  }
+  SeedRim rim;
+  const std::string rimError = rim.Build(faces, step, seed);
+  if (!rimError.empty())
+  {
+    return rimError;
+  }
+  TrajectoryEnds ends(ug, step, seed, state);
   int bad = 0;
   for (const auto& kv : faces)
   {
@@ -272,7 +357,7 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
     {
       continue;
     }
-    const Face& f = kv.first;
+    const TetFace& f = kv.first;
     const double s[3] = { step->GetComponent(f[0], 0), step->GetComponent(f[1], 0),
       step->GetComponent(f[2], 0) };
     if ((s[0] == 0 && s[1] == 0 && s[2] == 0) ||
@@ -280,7 +365,7 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
     {
       continue;
     }
-    if (onRim(f[0]) && onRim(f[1]) && onRim(f[2]))
+    if (rim.Contains(f[0]) && rim.Contains(f[1]) && rim.Contains(f[2]))
     {
       continue;
     }
@@ -289,7 +374,7 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
     bool terminal = true;
     for (int k = 0; k < 3; ++k)
     {
-      terminal = terminal && (s[k] == lastStep || isLast(f[k]));
+      terminal = terminal && (s[k] == lastStep || ends.IsLast(f[k]));
     }
     if (terminal)
     {
