@@ -26,7 +26,7 @@ void ClearOutput(BuilderOutput& out)
   out.Connectivity32.clear();
   out.CellStep.clear();
   out.Volume.clear();
-  out.Density.clear();
+  out.DensityScale.clear();
   out.Seed = SeedSurface();
   out.Counters = BuilderCounters();
 }
@@ -110,7 +110,7 @@ public:
     , Out(out)
     , Progress(progress)
     , Integrator(IntegratorOptionsOf(options))
-    , Pool(field, this->Integrator, options.ComputeDensity, out.Counters.Integration)
+    , Pool(field, this->Integrator, options.ComputeDensityScale, out.Counters.Integration)
     , Surface(this->Pool, options.Refinement, out.Counters)
     , Layers(this->Pool, options, out)
   {
@@ -184,7 +184,7 @@ void Build::AdvectSurface(int n, double tNext)
   this->Pool.SetProgressRange(static_cast<double>(n) / nSteps, (n + 0.9) / nSteps);
   this->Pool.Advect(active, tNext);
   this->Pool.SetProgressRange((n + 0.9) / nSteps, (n + 1.0) / nSteps);
-  if (n == 0 && this->Options.ComputeDensity)
+  if (n == 0 && this->Options.ComputeDensityScale)
   {
     this->Pool.StoreAllImages();
   }
@@ -204,7 +204,7 @@ std::vector<int> Build::RefineSurface(int step)
   splits = this->Surface.ChooseSplits(step);
   this->Surface.Split(splits);
   this->Layers.Bisect(this->Surface, splits, step);
-  if (this->Options.ComputeDensity)
+  if (this->Options.ComputeDensityScale)
   {
     std::vector<int> fresh;
     for (int v = this->Surface.GetFirstNewVertex(); v < this->Surface.GetNumberOfVertices(); ++v)
@@ -231,7 +231,7 @@ void Build::RenewMidpoints(double tNext, bool dead, const std::vector<int>& spli
   this->Surface.BuildEdges(tNext, exact ? &readvect : nullptr);
   if (exact && !readvect.empty())
   {
-    if (this->Options.ComputeDensity)
+    if (this->Options.ComputeDensityScale)
     {
       this->Pool.Advect(readvect, this->Options.TimeStep);
       this->Pool.StoreImages(readvect);

@@ -74,7 +74,7 @@ struct BuilderOptions
   int NumberOfSteps = 10;            ///< layers (surfaces after S0), >= 1
   IntegratorOptions Integrator;
   RefinementOptions Refinement;
-  bool ComputeDensity = true;     ///< pre-image volumes and the density scale
+  bool ComputeDensityScale = true; ///< pre-image volumes and the cell array DensityScale
   bool ComputeVolume = true;      ///< store the per-tet volume array
   bool ComputeSeedPoints = false; ///< store each point's pre-image on S0
   /// Tets with |6 V| <= this times (longest edge)^3 are dropped as degenerate.
@@ -117,7 +117,7 @@ struct BuilderOutput
   Buffer<std::int32_t> Connectivity32; ///< 4 point ids per tet (Use32BitIds)
   Buffer<int> CellStep;                ///< layer index n
   Buffer<double> Volume;               ///< |volume| (ComputeVolume)
-  Buffer<double> Density;              ///< pre-image volume / volume (ComputeDensity)
+  Buffer<double> DensityScale;         ///< pre-image volume / volume (ComputeDensityScale)
   /// The surface S0 the flow volume grew from: the seed's usable triangles
   /// (checked, each turned along the flow) after the refinement of S0. Its
   /// points are the flow volume's first points, in their order (point i of

@@ -39,7 +39,7 @@ Layer::Id Layer::EmitPoint(int particle, int step)
       s[k] = this->Pool.Seed(particle)[k];
     }
   }
-  if (this->Options.ComputeDensity)
+  if (this->Options.ComputeDensityScale)
   {
     this->PointParticle.push_back(particle);
   }
@@ -85,9 +85,9 @@ void Layer::Reserve(const Front& front, int numberOfSteps)
   {
     this->Out.Volume.reserve(tets);
   }
-  if (this->Options.ComputeDensity)
+  if (this->Options.ComputeDensityScale)
   {
-    this->Out.Density.reserve(tets);
+    this->Out.DensityScale.reserve(tets);
     this->PointParticle.reserve(pts);
   }
   if (this->Options.ComputeSeedPoints)
@@ -236,7 +236,7 @@ void Layer::MeasureTets(int step)
   const double* pts = this->Out.Points.data();
   const std::size_t n = this->Tets.size();
   this->TetVolume6.resize(n);
-  this->TetDensity.resize(this->Options.ComputeDensity ? n : 0);
+  this->TetDensityScale.resize(this->Options.ComputeDensityScale ? n : 0);
   this->TetFlag.resize(n);
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
@@ -271,7 +271,7 @@ void Layer::MeasureTets(int step)
       }
       this->TetFlag[i] = v6 < 0.0 ? 3 : 2;
       this->TetVolume6[i] = v6;
-      if (this->Options.ComputeDensity)
+      if (this->Options.ComputeDensityScale)
       {
         // Pre-image in the first layer: bottom points map to their seed on
         // S0, top points to the image of that seed at t = dt.
@@ -283,7 +283,7 @@ void Layer::MeasureTets(int step)
                                                      : this->Pool.Seed(part);
         }
         const double d = std::abs(Volume6(q[0], q[1], q[2], q[3]) / v6);
-        this->TetDensity[i] = std::isfinite(d) ? d : 0.0;
+        this->TetDensityScale[i] = std::isfinite(d) ? d : 0.0;
       }
     }
   });
@@ -311,7 +311,7 @@ void Layer::Finish(int step)
   std::int32_t* c32 = use32 ? this->Out.Connectivity32.grow(4 * kept) : nullptr;
   int* cs = this->Out.CellStep.grow(kept);
   double* vol = this->Options.ComputeVolume ? this->Out.Volume.grow(kept) : nullptr;
-  double* den = this->Options.ComputeDensity ? this->Out.Density.grow(kept) : nullptr;
+  double* den = this->Options.ComputeDensityScale ? this->Out.DensityScale.grow(kept) : nullptr;
   for (std::size_t i = 0; i < n; ++i)
   {
     if (this->TetFlag[i] < 2)
@@ -342,7 +342,7 @@ void Layer::Finish(int step)
     }
     if (den)
     {
-      *den++ = this->TetDensity[i];
+      *den++ = this->TetDensityScale[i];
     }
   }
 }

@@ -85,7 +85,7 @@ private:
 
   // Per-layer scratch of Finish.
   std::vector<double> TetVolume6;
-  std::vector<double> TetDensity;
+  std::vector<double> TetDensityScale;
   std::vector<unsigned char> TetFlag;
 };
 

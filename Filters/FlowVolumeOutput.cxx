@@ -112,9 +112,9 @@ void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructu
   {
     cd->AddArray(Adopt<vtkDoubleArray>(out.Volume, "Volume", 1));
   }
-  if (opt.ComputeDensity)
+  if (opt.ComputeDensityScale)
   {
-    cd->AddArray(Adopt<vtkDoubleArray>(out.Density, "DensityScale", 1));
+    cd->AddArray(Adopt<vtkDoubleArray>(out.DensityScale, "DensityScale", 1));
     cd->SetActiveScalars("DensityScale");
   }
 }
@@ -181,9 +181,9 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
     {
       out.Volume[d] = out.Volume[t];
     }
-    if (out.Density.size() > 0)
+    if (out.DensityScale.size() > 0)
     {
-      out.Density[d] = out.Density[t];
+      out.DensityScale[d] = out.DensityScale[t];
     }
   }
   const std::size_t n = static_cast<std::size_t>(last - first);
@@ -191,7 +191,7 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
   out.Connectivity.truncate(use32 ? 0 : 4 * n);
   out.CellStep.truncate(n);
   out.Volume.truncate(out.Volume.size() > 0 ? n : 0);
-  out.Density.truncate(out.Density.size() > 0 ? n : 0);
+  out.DensityScale.truncate(out.DensityScale.size() > 0 ? n : 0);
 }
 
 //------------------------------------------------------------------------------

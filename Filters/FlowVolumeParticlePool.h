@@ -42,7 +42,7 @@ class ParticlePool
 {
 public:
   /// field, options (TimeStep is dt) and counters must outlive the pool.
-  /// keepImages: store the images at t = dt (ComputeDensity).
+  /// keepImages: store the images at t = dt (ComputeDensityScale).
   ParticlePool(const Field& field, const IntegratorOptions& options, bool keepImages,
     IntegratorCounters& counters);
 

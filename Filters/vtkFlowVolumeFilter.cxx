@@ -513,7 +513,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
                                                   : fv::RefinementOptions::Estimate;
   ro.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
-  opt.ComputeDensity = this->ComputeDensityScale != 0;
+  opt.ComputeDensityScale = this->ComputeDensityScale != 0;
   opt.ComputeVolume = this->ComputeVolume != 0;
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
   // Points: the seed's, then at most the vertex cap per surface; 32-bit

@@ -37,7 +37,7 @@
       <IntVectorProperty name="Compressible" command="SetCompressible"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Multiply tau by the cell array DensityScale (the filter's compressible-flow density).</Documentation>
+        <Documentation>Multiply tau by the cell array DensityScale (the filter's density scale: pre-image volume over volume, for compressible flow).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Puffs" command="SetPuffs" number_of_elements="1"
         default_values="0" label="Smoke Puffs">

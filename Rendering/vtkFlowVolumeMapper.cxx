@@ -42,7 +42,7 @@ struct vtkFlowVolumeMapper::Internals
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
   std::string GeometryKey; // what the buffers hold (mode, cell arrays, limits)
-  double TauScale = 1.0;   // the largest density scale (the buffer holds the scales over it)
+  double MaximumDensityScale = 1.0; // the buffer holds the density scales over it
   double WarnedTau = 0.0;  // the effective tau last warned about as clamped
   bool Valid = false;
   std::string LastError;
@@ -151,7 +151,7 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
     return false;
   }
   std::copy(mesh.GetShift(), mesh.GetShift() + 3, in.Shift);
-  in.TauScale = mesh.GetTauScale();
+  in.MaximumDensityScale = mesh.GetMaximumDensityScale();
 
   // Drawable tets, oriented. Exact mode keeps only their faces (paired by
   // sorting); the other modes keep their vertex ids.
@@ -347,7 +347,7 @@ double vtkFlowVolumeMapper::EffectiveTau()
   // tau times the largest density scale (the shaders see the scales over
   // it), clamped to the largest float: fully opaque wherever there is smoke.
   Internals& in = *this->Internal;
-  const double tau = this->Tau * in.TauScale;
+  const double tau = this->Tau * in.MaximumDensityScale;
   if (tau <= static_cast<double>(FLT_MAX))
   {
     return tau;
@@ -356,7 +356,7 @@ double vtkFlowVolumeMapper::EffectiveTau()
   {
     in.WarnedTau = tau;
     vtkWarningMacro(<< "Tau (" << this->Tau << ")"
-                    << (in.TauScale != 1.0 ? " times the largest density scale" : "")
+                    << (in.MaximumDensityScale != 1.0 ? " times the largest density scale" : "")
                     << " exceeds the largest float, " << FLT_MAX
                     << ": clamped to it (the smoke is opaque wherever it is thicker than about "
                     << 100.0 / FLT_MAX << " units).");

@@ -20,7 +20,7 @@
  * upload meets the same problem. No scalars are needed:
  * the smoke colour (SmokeColor) and the differential opacity Tau, per unit
  * length, are the mapper's own properties (the vtkVolumeProperty is not
- * used). Optional cell arrays: a tau scale (DensityArrayName, used when
+ * used). Optional cell arrays: the density scale (DensityArrayName, used when
  * Compressible is on) and the layer index (StepArrayName, used by Puffs).
  *
  * Rendering: the geometry is uploaded once (and again only when the data

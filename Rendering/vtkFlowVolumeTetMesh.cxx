@@ -267,7 +267,7 @@ std::string vtkFlowVolumeTetMesh::CenterPoints()
 }
 
 //------------------------------------------------------------------------------
-double vtkFlowVolumeTetMesh::GetTauScale() const
+double vtkFlowVolumeTetMesh::GetMaximumDensityScale() const
 {
   return this->Density && this->Checked.DensityMax > 0.0 ? this->Checked.DensityMax : 1.0;
 }
@@ -467,12 +467,12 @@ void vtkFlowVolumeTetMesh::CellValues(std::vector<float>& cd)
 {
   // Per tet: the density scale over the largest (tau is scaled by that
   // instead, so nothing in the shaders exceeds 1) and the layer index.
-  const double tauScale = this->GetTauScale();
+  const double maximumScale = this->GetMaximumDensityScale();
   this->Budget.Reserve(cd, 2 * static_cast<vtkIdType>(this->CellOf.size()));
   for (unsigned int c : this->CellOf)
   {
     cd.push_back(
-      this->Density ? static_cast<float>(this->Density->GetComponent(c, 0) / tauScale) : 1.0f);
+      this->Density ? static_cast<float>(this->Density->GetComponent(c, 0) / maximumScale) : 1.0f);
     cd.push_back(this->Step ? static_cast<float>(this->Step->GetComponent(c, 0)) : 0.0f);
   }
 }

@@ -70,7 +70,7 @@ public:
   };
 
   /**
-   * A mesh of `input`; `density` (a tau scale per cell) and `step` (a layer
+   * A mesh of `input`; `density` (the density scale per cell) and `step` (a layer
    * index per cell) may be null, and must have a value per cell otherwise.
    * `hostLimit`: the budget's limit in bytes (0: none). Allocates nothing.
    */
@@ -104,7 +104,7 @@ public:
    * The largest density scale (1 without density or when every scale is 0):
    * CellValues() holds the scales over it, and tau is multiplied by it.
    */
-  double GetTauScale() const;
+  double GetMaximumDensityScale() const;
 
   /**
    * Step 2: the drawable tets, oriented. `faces`: keep their 4 outward faces
@@ -135,7 +135,7 @@ public:
   vtkIdType JumpFaces(bool everyFace, std::vector<float>& vertices, std::vector<float>& tets);
 
   /**
-   * Per tet (after Orient() with cells) its density scale over GetTauScale()
+   * Per tet (after Orient() with cells) its density scale over GetMaximumDensityScale()
    * (1 without density) and its layer index (0 without step).
    */
   void CellValues(std::vector<float>& values);

@@ -92,7 +92,7 @@ struct Result
 inline Result Run(vtkDataObject* field, const std::function<void(vtkFlowVolumeFilter*)>& setup = nullptr)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   obs->Watch(fv->GetExecutive());
   fv->SetInputData(field);

@@ -2,7 +2,7 @@
 /**
  * @file FlowVolumeTestUtilities.h
  * @brief Shared checks of the FlowVolumes tests: mesh conformity, volumes,
- * error capture (Observer: fvtest::Messages of FlowVolumeTestMessages.h).
+ * error capture (fvtest::Messages of FlowVolumeTestMessages.h).
  */
 #ifndef FlowVolumeTestUtilities_h
 #define FlowVolumeTestUtilities_h
@@ -43,9 +43,6 @@ namespace fvtest
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (0)
-
-/// The tests' name for the shared error and warning observer.
-using Observer = Messages;
 
 inline double Count(vtkUnstructuredGrid* ug, const char* name)
 {

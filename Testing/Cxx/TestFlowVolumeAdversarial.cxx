@@ -107,7 +107,7 @@ double Seconds(const std::function<void()>& f)
 }
 
 /// A filter on field with a small seed at c, observed.
-vtkSmartPointer<vtkFlowVolumeFilter> Filter(vtkImageData* field, fvtest::Observer* obs,
+vtkSmartPointer<vtkFlowVolumeFilter> Filter(vtkImageData* field, fvtest::Messages* obs,
   double cx = 0.5, double cy = 0.5, double cz = 0.5)
 {
   auto f = vtkSmartPointer<vtkFlowVolumeFilter>::New();
@@ -131,7 +131,7 @@ int JumpCase()
     v[1] = 0.1;
     v[2] = 0.0;
   });
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.35, 0.5, 0.5);
   f->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
   f->SetNumberOfSubSteps(4);
@@ -161,7 +161,7 @@ int ProgressCase()
 {
   auto field = Image(9, false, Rotation);
   // Slow particles (2000 RK4 sub-steps per layer): progress inside a layer.
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.6, 0.5, 0.5);
   f->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
   f->SetNumberOfSubSteps(2000);
@@ -177,7 +177,7 @@ int ProgressCase()
   FV_CHECK(f->GetOutput()->GetNumberOfCells() > 0 && obs->Errors == 0, "progress run");
   FV_CHECK(events > 2 * 4, "progress: %d events, expected several per layer", events);
   // Abort at the first report inside the first layer: nothing more is done.
-  vtkNew<fvtest::Observer> obs2;
+  vtkNew<fvtest::Messages> obs2;
   auto g = Filter(field, obs2, 0.6, 0.5, 0.5);
   g->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
   g->SetNumberOfSubSteps(2000);
@@ -220,7 +220,7 @@ int HugeTimeStepCase()
   auto field = Image(9, false, Rotation);
   for (int method : { vtkFlowVolumeFilter::RUNGE_KUTTA_4, vtkFlowVolumeFilter::DORMAND_PRINCE_5 })
   {
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs, 0.7, 0.5, 0.5);
     f->SetIntegrator(method);
     f->SetTimeStep(1e20);
@@ -247,7 +247,7 @@ int ExtremeSpeedCase()
       v[1] = 2.0 * s / 3.0;
       v[2] = 2.0 * s / 3.0;
     });
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs);
     f->SetNumberOfSteps(1);
     f->SetTimeStep(0.01 / s);
@@ -267,7 +267,7 @@ int ExtremeSpeedCase()
     FV_CHECK(f->GetOutput()->GetNumberOfCells() > 0, "|v| %g: no flow volume", s);
   }
   auto field = Image(5, false, Rotation);
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.7, 0.5, 0.5);
   f->AlignSeedWithFlowOff();
   f->SetSeedNormal(1e200, 1e200, 0);
@@ -286,7 +286,7 @@ int ExpectRefused(vtkImageData* field, const std::vector<PropertyCase>& cases)
 {
   for (const auto& c : cases)
   {
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs, 0.7, 0.5, 0.5);
     c.second(f);
     f->Update();
@@ -325,7 +325,7 @@ int HiddenPointCase()
   ghost->Fill(0);
   ghost->SetValue(3, vtkDataSetAttributes::HIDDENPOINT);
   field->GetPointData()->AddArray(ghost);
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.7, 0.5, 0.5);
   f->Update();
   FV_CHECK(obs->Errors == 0 && obs->All.find("HIDDENPOINT") != std::string::npos,
@@ -355,7 +355,7 @@ int NaNSeedPointCase()
   polys->InsertNextCell(3, c);
   seed->SetPoints(pts);
   seed->SetPolys(polys);
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs);
   f->SetSourceData(seed);
   f->SetSeedTypeToSource();
@@ -431,7 +431,7 @@ int SeedSizeCase()
   // A seed source with more points than the vertex cap: refused, naming both.
   {
     auto field = Image(5, false, up);
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs);
     f->SetSourceData(GridSeed(20, 0.4, 0.4, 0.2, 0.2)); // 441 points
     f->SetSeedTypeToSource();
@@ -447,7 +447,7 @@ int SeedSizeCase()
   {
     auto field = Image(5, false, up);
     field->SetSpacing(1e89, 1e89, 1e89);
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs);
     f->SetSourceData(GridSeed(2, 1.5e89, 1.5e89, 1e89, 1e89));
     f->SetSeedTypeToSource();
@@ -463,7 +463,7 @@ int SeedSizeCase()
   for (double r : { 1e-2, 1e-7 })
   {
     auto field = Image(9, false, Rotation);
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs, 0.7, 0.5, 0.5);
     f->SetSeedRadius(r);
     f->SetNumberOfSteps(3);
@@ -475,7 +475,7 @@ int SeedSizeCase()
   // the message says why and what helps.
   {
     auto field = Image(5, false, up);
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs);
     f->SetSeedRadius(1e-10);
     f->SetTimeStep(0.1);
@@ -492,7 +492,7 @@ int SeedSizeCase()
 int MissingArrayCase()
 {
   auto field = Image(5, false, Rotation);
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.7, 0.5, 0.5);
   f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Momentum");
   f->Update();
@@ -525,7 +525,7 @@ int HugeSeedCase()
     struct rlimit rl = { limit, limit };
     setrlimit(RLIMIT_AS, &rl);
     auto field = Image(5, false, Rotation);
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs, 0.7, 0.5, 0.5);
     f->SetNumberOfSides(10000000);
     f->SetMaximumNumberOfVertices(100000000);

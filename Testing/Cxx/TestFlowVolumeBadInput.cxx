@@ -61,7 +61,7 @@ int Expect(const char* name, vtkImageData* field, const std::function<void(vtkFl
   bool error, bool emptyOutput)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->GetExecutive(); // so the executive's errors reach the observer too
   obs->Watch(fv->GetExecutive());
@@ -110,7 +110,7 @@ int Expect(const char* name, vtkImageData* field, const std::function<void(vtkFl
 int TestCleanRun(vtkImageData* good)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputData(good);
   fv->SetSeedCenter(0.5, 0.5, 0.5);
@@ -202,7 +202,7 @@ int TestPartialNaN()
     }
   }
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputData(partial);
   fv->SetSeedCenter(0.3, 0.5, 0.5);
@@ -240,7 +240,7 @@ int TestPartialNaN()
 int TestClampedSeed(vtkImageData* good)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputData(good);
   fv->SetSeedCenter(0.5, 0.5, 5.0);
@@ -273,7 +273,7 @@ int TestZeroVelocityAtCentre()
   rot->SetModelBounds(-1, 1, -1, 1, -1, 1);
   rot->SetDimensions(5, 5, 5);
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputConnection(rot->GetOutputPort());
   fv->SetSeedCenter(0, 0, 0);
@@ -298,7 +298,7 @@ int TestVertexCap()
   vtkNew<vtkAnalyticFlowSource> tornado;
   tornado->SetDimensions(32, 32, 32);
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputConnection(tornado->GetOutputPort());
   fv->SetSeedCenter(0.45, 0.6, 0.05);

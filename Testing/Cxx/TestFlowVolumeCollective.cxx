@@ -168,7 +168,7 @@ bool Same(const fv::BuilderOutput& a, const fv::BuilderOutput& b)
   const auto& n = a.Counters.Integration;
   const auto& m = b.Counters.Integration;
   return eq(a.Points, b.Points) && eq(a.Connectivity, b.Connectivity) &&
-    eq(a.PointState, b.PointState) && eq(a.Density, b.Density) && n.Evaluations == m.Evaluations &&
+    eq(a.PointState, b.PointState) && eq(a.DensityScale, b.DensityScale) && n.Evaluations == m.Evaluations &&
     n.Steps == m.Steps && n.Rejected == m.Rejected && n.BoundaryRetries == m.BoundaryRetries &&
     a.Counters.Splits == b.Counters.Splits &&
     a.Counters.FrozenVertices() == b.Counters.FrozenVertices();
@@ -258,7 +258,7 @@ int TestFlowVolumeCollective(int, char*[])
   opt.Integrator.RelativeTolerance = 1e-7;
   opt.Refinement.MaximumEdgeLength = 0.02;
   opt.Refinement.MaximumAngle = 10.0;
-  opt.ComputeDensity = true;
+  opt.ComputeDensityScale = true;
   const double c[3] = { 0.4, 0.6, 0.45 };
   const fv::SeedSurface seed = Seed(c, 0.04);
 

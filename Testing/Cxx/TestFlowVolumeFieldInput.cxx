@@ -370,7 +370,7 @@ int TestSource()
   for (const Case& c : cases)
   {
     vtkNew<vtkAnalyticFlowSource> src;
-    vtkNew<fvtest::Observer> obs;
+    vtkNew<fvtest::Messages> obs;
     obs->Watch(src);
     obs->Watch(src->GetExecutive());
     c.Set(src);

@@ -197,7 +197,7 @@ Result RunCase(std::uint64_t seed, bool verbose)
       _exit(3);
     }
   }
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   const auto t0 = std::chrono::steady_clock::now();
   fv->Update();

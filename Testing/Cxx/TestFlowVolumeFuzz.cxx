@@ -94,7 +94,7 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
     opt.Refinement.MaximumAngle = 30.0 * (u(rng) + 1.0);
     opt.Refinement.Midpoints = rng() % 2 ? fv::RefinementOptions::Readvect : fv::RefinementOptions::Estimate;
     opt.Refinement.MaximumNumberOfVertices = 20 + static_cast<int>(rng() % 3000);
-    opt.ComputeDensity = rng() % 2;
+    opt.ComputeDensityScale = rng() % 2;
     opt.ComputeSeedPoints = rng() % 2;
     opt.Use32BitIds = rng() % 2;
 
@@ -126,9 +126,9 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
       FV_CHECK(id >= 0 && id < npts, "case %d: id %lld of %lld points", c,
         static_cast<long long>(id), static_cast<long long>(npts));
     }
-    for (std::size_t i = 0; i < out.Density.size(); ++i)
+    for (std::size_t i = 0; i < out.DensityScale.size(); ++i)
     {
-      FV_CHECK(std::isfinite(out.Density[i]) && out.Density[i] >= 0.0, "case %d: density", c);
+      FV_CHECK(std::isfinite(out.DensityScale[i]) && out.DensityScale[i] >= 0.0, "case %d: density", c);
     }
     for (std::size_t i = 0; i < out.Volume.size(); ++i)
     {

@@ -30,7 +30,7 @@ int Check(const char* name, vtkDataObject* field, const char* array, const doubl
   double radius, double dt, int steps)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputData(field);
   fv->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array);

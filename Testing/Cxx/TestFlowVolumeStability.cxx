@@ -73,7 +73,7 @@ bool Run(const char* name, vtkDataObject* field, const std::function<void(vtkFlo
   Result& r, bool conforming = true)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
-  vtkNew<fvtest::Observer> obs;
+  vtkNew<fvtest::Messages> obs;
   obs->Watch(fv);
   fv->SetInputData(field);
   fv->ComputeSeedPointsOn();

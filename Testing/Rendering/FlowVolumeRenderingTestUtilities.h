@@ -143,9 +143,6 @@ inline bool CompareWithExact(vtkRenderWindow* rw, vtkRenderer* ren, vtkFlowVolum
   s = Compare(Pixels(rw), image, depth, ray->GetHitCounts(), size[0], size[1]);
   return true;
 }
-/// The error and warning observer shared with the C++ tests.
-using Messages = fvtest::Messages;
-
 /// Whether the window's image is all zero (nothing drawn on black).
 inline bool Blank(vtkRenderWindow* rw)
 {

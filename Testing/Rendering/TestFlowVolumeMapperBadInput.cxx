@@ -26,7 +26,7 @@ int TestFlowVolumeMapperBadInput(int, char*[])
 {
   auto good = fvrtest::TornadoVolume(10);
   vtkNew<vtkFlowVolumeMapper> mapper;
-  vtkNew<fvrtest::Messages> counter;
+  vtkNew<fvtest::Messages> counter;
   counter->Watch(mapper);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

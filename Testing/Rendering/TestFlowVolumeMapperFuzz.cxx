@@ -353,7 +353,7 @@ vtkSmartPointer<vtkUnstructuredGrid> OneTet()
 /// error when none is left, nothing drawn), and the image equals that of
 /// the grid without them. Returns false with `why` on a failure; `why` is
 /// "skipped" when there were cells to skip and all is as documented.
-bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvrtest::Messages* counter,
+bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvtest::Messages* counter,
   vtkRenderWindow* rw, bool blank, bool texelLimit, std::string& why)
 {
   auto* ug = vtkUnstructuredGrid::SafeDownCast(input);
@@ -437,7 +437,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
   vtkNew<vtkFlowVolumeMapper> mapper;
-  vtkNew<fvrtest::Messages> counter;
+  vtkNew<fvtest::Messages> counter;
   mapper->AddObserver(vtkCommand::ErrorEvent, counter);
   mapper->AddObserver(vtkCommand::WarningEvent, counter);
   vtkNew<vtkVolume> volume;
@@ -492,7 +492,7 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
       // A flow volume of a random filter case (or its empty output).
       std::string fdesc;
       auto fv = fvfuzz::MakeCase(seed, fdesc);
-      vtkNew<fvrtest::Messages> fc;
+      vtkNew<fvtest::Messages> fc;
       fv->AddObserver(vtkCommand::ErrorEvent, fc);
       fv->AddObserver(vtkCommand::WarningEvent, fc);
       std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (the filter on: %s)",

@@ -50,7 +50,7 @@ struct Scene
   vtkNew<vtkRenderer> Ren;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkFlowVolumeRayIntegrator> Ray;
-  vtkNew<fvrtest::Messages> Messages;
+  vtkNew<fvtest::Messages> Messages;
   double Color[3] = { 1.0, 0.6, 0.2 };
   double Bg[3] = { 0.0, 0.0, 0.0 };
 

@@ -82,7 +82,7 @@ int TestFlowVolumeTetMesh(int, char*[])
     Check(mesh.CenterPoints().empty(), "points within the float range");
     Check(mesh.GetShift()[0] == 0.5 && mesh.GetShift()[1] == 0.5 && mesh.GetShift()[2] == 0.5,
       "shift at the bounds' centre");
-    Check(mesh.GetTauScale() == 2.0, "tau scale: the largest density scale");
+    Check(mesh.GetMaximumDensityScale() == 2.0, "the largest density scale");
     Check(mesh.Orient(true, true) == 1, "one degenerate tet dropped");
     Check(mesh.GetNumberOfTets() == 2, "two tets kept");
     std::vector<float> vertices, tets;
