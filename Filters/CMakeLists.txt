@@ -33,6 +33,7 @@ set(private_headers
   FlowVolumeAnalyticFlows.h
   FlowVolumeBuffer.h
   FlowVolumeBuilder.h
+  FlowVolumeBuilderOptions.h
   FlowVolumeCellChecks.h
   FlowVolumeCellSolver.h
   FlowVolumeCellTypeRules.h

@@ -42,8 +42,9 @@ IntegratorOptions IntegratorOptionsOf(const BuilderOptions& options)
 /// The warnings of a successful run (one per line): what the counters say
 /// the user should know.
 std::string WarningReport(
-  const BuilderCounters& counters, const RefinementOptions& refinement, std::int64_t nTets)
+  const BuilderCounters& counters, const BuilderOptions& options, std::int64_t nTets)
 {
+  const RefinementOptions& refinement = options.Refinement;
   std::ostringstream w;
   if (counters.CapReachedAtStep >= 0)
   {
@@ -87,7 +88,8 @@ std::string WarningReport(
     if (counters.DroppedTets > 0)
     {
       w << " (" << counters.DroppedTets
-        << " were dropped as flat: |6 V| below 1e-12 of their longest edge cubed; a seed "
+        << " were dropped as flat: |6 V| below " << options.DegenerateVolumeTolerance
+        << " of their longest edge cubed; a seed "
            "that lies along the flow, or one much smaller than the distance the flow moves it in "
            "one TimeStep (needles), makes only such tets: turn the seed across the flow, or use "
            "a larger seed or a smaller TimeStep)";
@@ -282,7 +284,7 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
   // Why vertices stopped; what to tell the user.
   this->Surface.CountStoppedVertices(this->Out.Counters);
   message =
-    WarningReport(this->Out.Counters, this->Options.Refinement, this->Out.GetNumberOfTets());
+    WarningReport(this->Out.Counters, this->Options, this->Out.GetNumberOfTets());
   return Builder::Success;
 }
 

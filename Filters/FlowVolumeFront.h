@@ -16,7 +16,7 @@
 #ifndef FlowVolumeFront_h
 #define FlowVolumeFront_h
 
-#include "FlowVolumeBuilder.h"
+#include "FlowVolumeBuilderOptions.h"
 #include "FlowVolumeParticlePool.h"
 #include "FlowVolumeSeed.h"
 
@@ -62,6 +62,7 @@ public:
 
   /// Whether the front is refined at all.
   bool Refines() const { return this->Refine; }
+  /// The vertices of the current surface.
   int GetNumberOfVertices() const { return static_cast<int>(this->VertexParticles.size()); }
   /// The particle of vertex v.
   int VertexParticle(int v) const { return this->VertexParticles[v]; }
@@ -69,7 +70,9 @@ public:
   const double* X(int v) const { return this->Pool.X(this->VertexParticles[v]); }
   /// The first vertex made by the last Split.
   int GetFirstNewVertex() const { return this->FirstNewVertex; }
+  /// The triangles of the current surface (vertex ids).
   const std::vector<Triangle>& GetTriangles() const { return this->Triangles; }
+  /// Its edges, each with its midpoint particle and adjacent triangles.
   const std::vector<FrontEdge>& GetEdges() const { return this->Edges; }
   /// The surface as a seed: the vertices' positions and the triangles.
   void GetSurface(SeedSurface& surface) const;

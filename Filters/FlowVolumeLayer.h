@@ -9,7 +9,7 @@
 #ifndef FlowVolumeLayer_h
 #define FlowVolumeLayer_h
 
-#include "FlowVolumeBuilder.h"
+#include "FlowVolumeBuilderOptions.h"
 #include "FlowVolumeFront.h"
 #include "FlowVolumeParticlePool.h"
 

@@ -22,7 +22,7 @@
 #ifndef FlowVolumeOutput_h
 #define FlowVolumeOutput_h
 
-#include "FlowVolumeBuilder.h" // for BuilderOutput, BuilderOptions, BuilderCounters
+#include "FlowVolumeBuilderOptions.h" // for BuilderOutput, BuilderOptions, BuilderCounters
 
 #include <cstdint>
 

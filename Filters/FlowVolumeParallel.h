@@ -24,7 +24,7 @@
 #ifndef FlowVolumeParallel_h
 #define FlowVolumeParallel_h
 
-#include "FlowVolumeBuilder.h" // for SeedSurface
+#include "FlowVolumeSeed.h" // for SeedSurface
 #include "FlowVolumeCollectiveField.h" // for Communicator
 #include "FlowVolumeDataSetField.h" // for DataSetFieldInfo
 

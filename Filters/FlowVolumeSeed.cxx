@@ -12,6 +12,24 @@ namespace flowvolumes
 {
 namespace
 {
+
+/// The points the seed's triangles use (valid ids, counted once).
+std::int64_t UsedPoints(const SeedSurface& seed)
+{
+  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
+  std::vector<char> used(static_cast<std::size_t>(np), 0);
+  std::int64_t n = 0;
+  for (std::int64_t id : seed.Triangles)
+  {
+    if (id >= 0 && id < np && !used[id])
+    {
+      used[id] = 1;
+      ++n;
+    }
+  }
+  return n;
+}
+
 /// The usable triangles of seed, their points renumbered as vertices in
 /// point-id order.
 struct UsableSeed
@@ -281,8 +299,9 @@ std::string MakeDiskSeed(const Field& field, const DiskSeedOptions& options, Dis
       std::ostringstream w;
       w << "Cannot align the seed with the flow: the velocity at the seed centre (" << c[0]
         << ", " << c[1] << ", " << c[2] << ") is "
-        << (s == SampleStatus::Outside ? "outside the field"
-                                       : (s == SampleStatus::Invalid ? "not finite" : "zero"))
+        << (s == SampleStatus::Outside
+               ? "outside the field"
+               : (s == SampleStatus::Invalid || !std::isfinite(speed) ? "not finite" : "zero"))
         << "; SeedNormal is used.";
       disk.Warnings.push_back(w.str());
     }
@@ -356,6 +375,24 @@ double LongestEdge(const SeedSurface& seed)
     }
   }
   return std::sqrt(l2);
+}
+
+//------------------------------------------------------------------------------
+std::string CheckSeedSource(const SeedSurface& seed, std::int64_t maximumVertices)
+{
+  if (seed.Triangles.empty())
+  {
+    return "The seed source has no polygons.";
+  }
+  const std::int64_t used = UsedPoints(seed);
+  if (used > maximumVertices)
+  {
+    return "The seed source has " + std::to_string(used) +
+      " points in its polygons, more than MaximumNumberOfVertices (" +
+      std::to_string(maximumVertices) +
+      ", the cap on the vertices of every surface): use a coarser seed or raise the cap.";
+  }
+  return std::string();
 }
 
 } // namespace flowvolumes

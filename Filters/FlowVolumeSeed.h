@@ -7,7 +7,7 @@
  *
  * A seed comes either from the filter's built-in polygon (MakeDiskSeed, a
  * disk triangulated in rings: Disk) or from the user's polydata
- * (triangulated by the filter). The builder then keeps the triangles with
+ * (triangulated by ReadSeed, FlowVolumeSeedPolyData.h). The builder then keeps the triangles with
  * three distinct finite points that are not degenerate, makes a particle of
  * each point they use (in point-id order: the global vertex order of the
  * builder) and turns each triangle so that its normal points along the flow
@@ -40,7 +40,8 @@ struct SeedSurface
 /// A triangle of the front: three vertex ids.
 using Triangle = std::array<int, 3>;
 
-/// The settings of the built-in disk seed (the filter's Seed* properties).
+/// The settings of the built-in disk seed (the filter's Seed* properties,
+/// with the filter's defaults).
 struct DiskSeedOptions
 {
   double Center[3] = { 0, 0, 0 };
@@ -48,10 +49,10 @@ struct DiskSeedOptions
   /// where that is finite and non-zero.
   double Normal[3] = { 0, 0, 1 };
   double Radius = 0.1;
-  int NumberOfSides = 12;
+  int NumberOfSides = 24;
   bool AlignWithFlow = true;
   /// The vertex cap of the builder: the disk gets fewer rings to stay below it.
-  std::int64_t MaximumNumberOfVertices = 1000000;
+  std::int64_t MaximumNumberOfVertices = 20000;
 };
 
 /// The built-in disk seed as made.
@@ -80,6 +81,15 @@ FLOWVOLUMESFILTERS_EXPORT void Disk(const double c[3], const double u[3], const 
 /// why no disk can be made (a zero or non-finite normal); warnings either way.
 FLOWVOLUMESFILTERS_EXPORT std::string MakeDiskSeed(
   const Field& field, const DiskSeedOptions& options, DiskSeed& disk);
+
+/**
+ * Whether the whole seed read from the seed source (gathered on every rank)
+ * can be used: "The seed source has no polygons." when it has no
+ * triangles; an error naming both counts when its triangles use more than
+ * maximumVertices points (MaximumNumberOfVertices, the cap on every
+ * surface); "" else.
+ */
+FLOWVOLUMESFILTERS_EXPORT std::string CheckSeedSource(const SeedSurface& seed, std::int64_t maximumVertices);
 
 /// The longest edge of the seed's triangles (those with valid ids; finite
 /// lengths only); 0 without any.

@@ -45,23 +45,6 @@ bool BadPointId(vtkPolyData* pd, vtkIdType points, vtkIdType& cell, vtkIdType& i
   return false;
 }
 
-/// The points the seed's triangles use (valid ids, counted once).
-std::int64_t UsedPoints(const SeedSurface& seed)
-{
-  const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
-  std::vector<char> used(static_cast<std::size_t>(np), 0);
-  std::int64_t n = 0;
-  for (std::int64_t id : seed.Triangles)
-  {
-    if (id >= 0 && id < np && !used[id])
-    {
-      used[id] = 1;
-      ++n;
-    }
-  }
-  return n;
-}
-
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -179,24 +162,6 @@ void WriteSeed(const SeedSurface& seed, vtkPolyData* seedOutput)
   }
   seedOutput->SetPoints(sp);
   seedOutput->SetPolys(tris);
-}
-
-//------------------------------------------------------------------------------
-std::string CheckSeedSource(const SeedSurface& seed, std::int64_t maximumVertices)
-{
-  if (seed.Triangles.empty())
-  {
-    return "The seed source has no polygons.";
-  }
-  const std::int64_t used = UsedPoints(seed);
-  if (used > maximumVertices)
-  {
-    return "The seed source has " + std::to_string(used) +
-      " points in its polygons, more than MaximumNumberOfVertices (" +
-      std::to_string(maximumVertices) +
-      ", the cap on the vertices of every surface): use a coarser seed or raise the cap.";
-  }
-  return std::string();
 }
 
 } // namespace flowvolumes

@@ -9,13 +9,13 @@
  * and triangles as plain arrays. Reading triangulates every polygon (a simple
  * planar polygon with vtkPolygon, any other as a fan, so that every point is
  * kept) and every triangle strip; writing keeps the triangles the builder
- * can use. Between the two, the source's own checks (CheckSeedSource). Not
- * wrapped.
+ * can use. Between the two, the whole seed is checked (CheckSeedSource, in
+ * FlowVolumeSeed.h). Not wrapped.
  */
 #ifndef FlowVolumeSeedPolyData_h
 #define FlowVolumeSeedPolyData_h
 
-#include "FlowVolumeBuilder.h" // for SeedSurface
+#include "FlowVolumeSeed.h" // for SeedSurface
 
 #include <cstdint>
 #include <string>
@@ -35,15 +35,6 @@ namespace flowvolumes
  * else.
  */
 std::string ReadSeed(vtkPolyData* pd, SeedSurface& seed, std::int64_t& skipped);
-
-/**
- * Whether the whole seed read from the seed source (gathered on every rank)
- * can be used: "The seed source has no polygons." when it has no
- * triangles; an error naming both counts when its triangles use more than
- * maximumVertices points (MaximumNumberOfVertices, the cap on every
- * surface); "" else.
- */
-std::string CheckSeedSource(const SeedSurface& seed, std::int64_t maximumVertices);
 
 /**
  * The seed as polydata (points in double precision): its triangles with

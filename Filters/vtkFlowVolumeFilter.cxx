@@ -3,7 +3,6 @@
 
 #include "FlowVolumeBuilder.h"
 #include "FlowVolumeCollectiveField.h"
-#include "FlowVolumeGeometry.h"
 #include "FlowVolumeOutput.h"
 #include "FlowVolumeParallel.h"
 #include "FlowVolumePreparedField.h"
@@ -25,7 +24,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
-#include <vector>
 
 vtkStandardNewMacro(vtkFlowVolumeFilter);
 
@@ -63,7 +61,8 @@ vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
 
 //------------------------------------------------------------------------------
 vtkFlowVolumeFilter::vtkFlowVolumeFilter()
-  : InputField(new fv::PreparedField)
+  : TimeStep(fv::DefaultTimeStep)
+  , InputField(new fv::PreparedField)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -140,14 +139,14 @@ struct vtkFlowVolumeFilter::RunContext
   int Ranks = 1;           ///< the shares: the ranks in a collective run; 1 else
   bool Speak = true;       ///< warnings about the whole run: once (rank 0)
   std::string Phase;       ///< what is being done (for an out-of-memory error)
-  fv::SeedSurface Seed;
-  std::int64_t SkippedCells = 0;
-  double NormalUsed[3] = { 0, 0, 0 };
-  fv::Field* Field = nullptr;
-  std::unique_ptr<fv::CollectiveField> CollectiveField;
-  fv::DataSetFieldInfo Info;
-  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
-  double Diagonal = 0.0;
+  fv::SeedSurface Seed;          ///< the seed as read or made (the builder checks it)
+  std::int64_t SkippedCells = 0; ///< seed-source cells with fewer than 3 points
+  double NormalUsed[3] = { 0, 0, 0 }; ///< the disk's normal (field data "SeedNormal")
+  fv::Field* Field = nullptr;    ///< the field the builder samples (local or collective)
+  std::unique_ptr<fv::CollectiveField> CollectiveField; ///< in a collective run
+  fv::DataSetFieldInfo Info;     ///< what the field adapter found (whole field when collective)
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< the field's bounds (whole field)
+  double Diagonal = 0.0;         ///< their diagonal, the length scale of the checks
 
   /// In a collective run, the first rank's error on every rank (the ranks
   /// must not part before a collective step); else error as it is.

@@ -30,8 +30,10 @@
  * Output 1 is the seed actually used, S0 as the builder took it (a
  * vtkPolyData of triangles: the built-in polygon or the triangulated source,
  * less its degenerate triangles, each triangle turned so that its normal
- * points along the flow, refined to MaximumEdgeLength); its points are the
- * first points of output 0, in their order.
+ * points along the flow, refined to MaximumEdgeLength). In a serial run its
+ * points are the first points of output 0, in their order (a collective run
+ * compacts each rank's share of output 0, and an empty flow volume keeps the
+ * seed alone).
  *
  * Output 0 (vtkUnstructuredGrid of VTK_TETRA):
  *  - point arrays: "Time" (the point's time, n TimeStep unless it stopped
@@ -40,11 +42,14 @@
  *    (the point's pre-image on S0);
  *  - cell arrays: "StepIndex" (layer n), optionally "Volume" and
  *    "DensityScale" = (volume of the tetrahedron's pre-image in the first
- *    layer) / (its volume), the compressible-flow opacity scale;
- *  - field data: counts of velocity evaluations, accepted, rejected and
- *    forced sub-steps, boundary retries, splits (and splits refused by the
- *    vertex cap), stopped vertices by cause, dropped and inverted tetrahedra,
- *    degenerate seed triangles, and the seed normal used ("SeedNormal").
+ *    layer) / (its volume), the density scale of compressible smoke;
+ *  - field data: counts of velocity evaluations ("VelocityEvaluations"),
+ *    accepted, rejected, forced and stability-limited sub-steps, boundary
+ *    retries, splits (and splits refused by the vertex cap), stopped
+ *    vertices by cause, dropped and inverted tetrahedra, degenerate seed
+ *    triangles, seed vertices outside the field, in a collective run the
+ *    exchanges, reductions and points sent, and the seed normal used
+ *    ("SeedNormal").
  *
  * Threads: the vertices of each layer are integrated in parallel with
  * vtkSMPTools. VTK's Sequential backend (the default of many builds) does not
@@ -120,7 +125,7 @@ public:
   };
 
   /**
-   * Connect the seed surface (a vtkPolyData with polygons) to input 1. Used
+   * Connect the seed source (a vtkPolyData with polygons) to input 1. Used
    * when SeedType is SOURCE.
    */
   void SetSourceConnection(vtkAlgorithmOutput* algOutput);
@@ -164,8 +169,8 @@ public:
 
   ///@{
   /**
-   * Number of sides of the built-in polygon (>= 3); it is triangulated as a
-   * fan about its centre. Default: 24.
+   * Number of sides of the built-in polygon (>= 3); it is triangulated in
+   * concentric rings of near-equilateral triangles. Default: 24.
    */
   vtkSetMacro(NumberOfSides, int);
   vtkGetMacro(NumberOfSides, int);
@@ -401,7 +406,7 @@ protected:
   int NumberOfSides = 24;
   vtkTypeBool AlignSeedWithFlow = 1;
   vtkTypeBool ClampSeedToBounds = 0;
-  double TimeStep = 0.05;
+  double TimeStep; // flowvolumes::DefaultTimeStep, set by the constructor
   int NumberOfSteps = 20;
   int Integrator = DORMAND_PRINCE_5;
   int NumberOfSubSteps = 4;

@@ -44,7 +44,7 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="1"/>
         </Hints>
-        <Documentation>The seed surface when Seed Type is Source: a plane (a quadrilateral grid with Origin, Point1, Point2 and resolution) whose polygons are triangulated, as Stream Tracer offers point and line seeds.</Documentation>
+        <Documentation>The seed source when Seed Type is Source: a plane (a quadrilateral grid with Origin, Point1, Point2 and resolution) whose polygons are triangulated, as Stream Tracer offers point and line seeds.</Documentation>
       </InputProperty>
       <IntVectorProperty name="SeedType" command="SetSeedType" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -74,7 +74,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="24" label="Number Of Sides">
         <IntRangeDomain name="range" min="3" max="512"/>
-        <Documentation>Number of sides of the seed polygon, triangulated as a fan about its centre.</Documentation>
+        <Documentation>Number of sides of the seed polygon, triangulated in concentric rings of near-equilateral triangles.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ClampSeedToBounds" command="SetClampSeedToBounds" number_of_elements="1" default_values="1" label="Clamp Seed To Bounds" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
