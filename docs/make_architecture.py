@@ -42,12 +42,17 @@ BOXES = {  # name: (x, row, width, lines)
     "buffers": (4.8, 6, 2.2, ["MeshBuffers", "GPU geometry"]),
     "tetmesh": (7.2, 6, 2.2, ["TetMesh", "GL-free: check, orient"]),
     "mapper": (9.6, 6, 2.2, ["vtkFlowVolumeMapper", "Render: short steps"]),
+    "ray": (0.2, 5, 3.4, ["vtkFlowVolumeRayIntegrator", "exact CPU reference of the smoke"]),
 }
 ARROWS = [  # the data's way
     ("xml", "filter"), ("filter", "prepared"), ("prepared", "dsfield"), ("dsfield", "field"),
     ("seedpd", "seed"), ("field", "integ"), ("integ", "pool"), ("pool", "front"), ("seed", "front"),
     ("front", "layer"), ("layer", "output"), ("output", "rep"), ("rep", "mapper"),
     ("mapper", "tetmesh"), ("tetmesh", "buffers"), ("buffers", "program"), ("program", "comp"),
+]
+CALLS = [  # who drives whom (dashed)
+    ("filter", "parallel"), ("filter", "builder"), ("filter", "seed"), ("builder", "pool"),
+    ("builder", "front"), ("builder", "layer"),
 ]
 
 
@@ -84,12 +89,17 @@ def main():
             ax.text(x + w / 2, y + H - 0.27 - 0.24 * k, line, ha="center", va="center",
                     fontsize=10 if k == 0 else 8.5, weight="bold" if k == 0 else "normal",
                     family="monospace" if k == 0 else "sans-serif")
+    for a, b in CALLS:
+        p, q = edge_point(a, centre(b)), edge_point(b, centre(a))
+        ax.annotate("", xy=q, xytext=p, arrowprops=dict(arrowstyle="-|>", color="#777777", lw=1.0,
+                                                        ls="--", shrinkA=2, shrinkB=2))
     for a, b in ARROWS:
         p, q = edge_point(a, centre(b)), edge_point(b, centre(a))
         ax.annotate("", xy=q, xytext=p, arrowprops=dict(arrowstyle="-|>", color="#c0392b", lw=1.6,
                                                         shrinkA=2, shrinkB=2))
-    ax.text(6.0, 0.05, "red: the data's way: field -> sampler -> integrator -> front -> layer -> "
-            "output -> mapper -> pixels", ha="center", fontsize=9, color="#c0392b")
+    ax.text(6.0, 0.05, "red: the data's way: input -> Field (the sampler) -> Integrator -> particles "
+            "-> Front -> Layer -> Output -> mapper -> pixels;  grey dashed: calls", ha="center",
+            fontsize=9, color="#c0392b")
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "images", "architecture.png")
     fig.savefig(out, dpi=90, bbox_inches="tight")
     print(out)
