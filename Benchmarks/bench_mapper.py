@@ -36,9 +36,7 @@ def tets_of(target):
 
 
 def pixels(rw):
-    px = vtkUnsignedCharArray()
-    rw.GetPixelData(0, 0, W - 1, H - 1, 0, px, 0)
-    return px
+    return fvbench.pixel_data(rw, W, H)
 
 
 def error(px, ref, depth):

@@ -213,3 +213,12 @@ def frame_time(rw, ren, read_back, frames):
         times.append(time.perf_counter() - t)
     cam.Azimuth(-float(frames))
     return statistics.median(times)
+
+
+def pixel_data(rw, w, h):
+    """The RGB pixels of the window's w x h front buffer (rows from the
+    bottom) as a vtkUnsignedCharArray."""
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    px = vtkUnsignedCharArray()
+    rw.GetPixelData(0, 0, w - 1, h - 1, 0, px, 0)
+    return px

@@ -14,10 +14,7 @@ import fvbench
 
 def pixels(rw, w, h):
     """The window's RGB pixels, an (h, w, 3) int array."""
-    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
-    px = vtkUnsignedCharArray()
-    rw.GetPixelData(0, 0, w - 1, h - 1, 0, px, 0)
-    return vtk_to_numpy(px).reshape(h, w, 3).astype(int)
+    return vtk_to_numpy(fvbench.pixel_data(rw, w, h)).reshape(h, w, 3).astype(int)
 
 
 def reference_image(grid, ren, tau, color, w, h):
