@@ -11,7 +11,6 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkRenderer.h>
-#include <vtkSMPTools.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -56,6 +55,244 @@ bool Owns(const double n[4])
   }
   return false;
 }
+
+/// True when every cell of grid is a VTK_TETRA.
+bool AllTetrahedra(vtkUnstructuredGrid* grid)
+{
+  const vtkIdType n = grid->GetNumberOfCells();
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// World point p of the normalized device coordinates (nx, ny, nz), through
+/// the inverse of the camera's composite projection.
+void Unproject(vtkMatrix4x4* inverse, double nx, double ny, double nz, double p[3])
+{
+  const double in[4] = { nx, ny, nz, 1.0 };
+  double o[4];
+  inverse->MultiplyPoint(in, o);
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = o[k] / o[3];
+  }
+}
+
+/// Normalized device coordinates of world point x through the camera's
+/// composite projection; false when x is not in front of the eye.
+bool Project(vtkMatrix4x4* projection, const double x[3], double ndc[3])
+{
+  const double in[4] = { x[0], x[1], x[2], 1.0 };
+  double o[4];
+  projection->MultiplyPoint(in, o);
+  for (int k = 0; k < 3; ++k)
+  {
+    ndc[k] = o[k] / o[3];
+  }
+  return o[3] > 0.0;
+}
+
+/// The ray of each pixel centre of a Width x Height viewport: origin on the
+/// near plane and unit direction, three values per pixel, row by row from
+/// the bottom.
+struct PixelRays
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<double> Origins;
+  std::vector<double> Directions;
+};
+
+/// Fills rays for a width x height viewport from the inverse projection.
+void ComputePixelRays(vtkMatrix4x4* inverse, int width, int height, PixelRays& rays)
+{
+  const int w = width, h = height;
+  rays.Width = w;
+  rays.Height = h;
+  rays.Origins.assign(3 * static_cast<std::size_t>(w) * h, 0.0);
+  rays.Directions.assign(rays.Origins.size(), 0.0);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double nx = (i + 0.5) / w * 2.0 - 1.0, ny = (j + 0.5) / h * 2.0 - 1.0;
+      double a[3], b[3];
+      Unproject(inverse, nx, ny, -1.0, a);
+      Unproject(inverse, nx, ny, 1.0, b);
+      const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
+      for (int k = 0; k < 3; ++k)
+      {
+        rays.Origins[q + k] = a[k];
+        rays.Directions[q + k] = d[k] / len;
+      }
+    }
+  }
+}
+
+/// One tetrahedron as the pixel rays meet it.
+struct Tetrahedron
+{
+  /// The four corners in world coordinates.
+  double Corners[4][3];
+  /// The corners in normalized device coordinates.
+  double ScreenCorners[4][3];
+  /// Whether all four corners are in front of the eye.
+  bool InFront = true;
+  /// Outward face planes (n . x <= d inside): unit normal, then d.
+  double Planes[4][4];
+  /// Distances below this (1e-12 of the tet's size) are "on a face plane".
+  double OnPlane = 0.0;
+};
+
+/// Corners of cell c of grid, in the world and on the screen.
+void ProjectCorners(vtkUnstructuredGrid* grid, vtkIdType c, vtkIdList* ids,
+  vtkMatrix4x4* projection, Tetrahedron& tet)
+{
+  grid->GetCellPoints(c, ids);
+  tet.InFront = true;
+  for (int k = 0; k < 4; ++k)
+  {
+    grid->GetPoint(ids->GetId(k), tet.Corners[k]);
+    tet.InFront = Project(projection, tet.Corners[k], tet.ScreenCorners[k]) && tet.InFront;
+  }
+}
+
+/// The outward face planes of tet; false when a face is degenerate (zero
+/// normal), in which case the tet is not drawn.
+bool ComputeFacePlanes(Tetrahedron& tet)
+{
+  static const int F[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  const double(*v)[3] = tet.Corners;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double* a = v[F[k][0]];
+    const double u[3] = { v[F[k][1]][0] - a[0], v[F[k][1]][1] - a[1], v[F[k][1]][2] - a[2] };
+    const double t[3] = { v[F[k][2]][0] - a[0], v[F[k][2]][1] - a[1], v[F[k][2]][2] - a[2] };
+    double nn[3] = { u[1] * t[2] - u[2] * t[1], u[2] * t[0] - u[0] * t[2],
+      u[0] * t[1] - u[1] * t[0] };
+    const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    if (!(len > 0.0))
+    {
+      return false;
+    }
+    const double side = nn[0] * (v[k][0] - a[0]) + nn[1] * (v[k][1] - a[1]) + nn[2] * (v[k][2] - a[2]);
+    const double sgn = side > 0.0 ? -1.0 : 1.0;
+    double* plane = tet.Planes[k];
+    for (int d = 0; d < 3; ++d)
+    {
+      plane[d] = sgn * nn[d] / len;
+    }
+    plane[3] = plane[0] * a[0] + plane[1] * a[1] + plane[2] * a[2];
+  }
+  return true;
+}
+
+/// 1e-12 of the tet's size: the largest distance from corner 0 to another.
+double OnPlaneDistance(const Tetrahedron& tet)
+{
+  const double(*v)[3] = tet.Corners;
+  double extent2 = 0.0;
+  for (int k = 1; k < 4; ++k)
+  {
+    extent2 = std::max(extent2,
+      (v[k][0] - v[0][0]) * (v[k][0] - v[0][0]) + (v[k][1] - v[0][1]) * (v[k][1] - v[0][1]) +
+        (v[k][2] - v[0][2]) * (v[k][2] - v[0][2]));
+  }
+  return 1e-12 * std::sqrt(extent2);
+}
+
+/// Pixels a tet may cover, inclusive: its screen box, or the whole viewport
+/// when it reaches behind the eye.
+struct PixelBox
+{
+  int I0, I1, J0, J1;
+};
+
+PixelBox ScreenBox(const Tetrahedron& tet, int w, int h)
+{
+  int i0 = 0, i1 = w - 1, j0 = 0, j1 = h - 1;
+  if (tet.InFront)
+  {
+    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int d = 0; d < 2; ++d)
+      {
+        lo[d] = std::min(lo[d], tet.ScreenCorners[k][d]);
+        hi[d] = std::max(hi[d], tet.ScreenCorners[k][d]);
+      }
+    }
+    i0 = std::max(0, static_cast<int>(std::floor((lo[0] + 1.0) * 0.5 * w - 0.5)));
+    i1 = std::min(w - 1, static_cast<int>(std::ceil((hi[0] + 1.0) * 0.5 * w - 0.5)));
+    j0 = std::max(0, static_cast<int>(std::floor((lo[1] + 1.0) * 0.5 * h - 0.5)));
+    j1 = std::min(h - 1, static_cast<int>(std::ceil((hi[1] + 1.0) * 0.5 * h - 0.5)));
+  }
+  return { i0, i1, j0, j1 };
+}
+
+/// Clips the ray o + t d (t >= 0) against the face planes of tet: true, with
+/// the entry and exit parameters, when the ray crosses it. A ray in a shared
+/// face's plane belongs to one of the two tets (see Owns).
+bool ClipRay(const Tetrahedron& tet, const double* o, const double* d, double& tin, double& tout)
+{
+  tin = 0.0;
+  tout = 1e300;
+  bool miss = false;
+  for (int k = 0; k < 4 && !miss; ++k)
+  {
+    const double* plane = tet.Planes[k];
+    const double den = plane[0] * d[0] + plane[1] * d[1] + plane[2] * d[2];
+    const double num = plane[3] - (plane[0] * o[0] + plane[1] * o[1] + plane[2] * o[2]);
+    if (std::abs(den) <= 1e-12)
+    {
+      // Parallel to the face (within round-off): outside it, or in its
+      // plane, where the two tets sharing the face would both claim
+      // the ray: the one whose outward normal is lexicographically
+      // positive does.
+      if (num < -tet.OnPlane || (num <= tet.OnPlane && !Owns(plane)))
+      {
+        miss = true;
+      }
+    }
+    else if (den > 0.0)
+    {
+      tout = std::min(tout, num / den);
+    }
+    else
+    {
+      tin = std::max(tin, num / den);
+    }
+  }
+  return !miss && tout > tin;
+}
+
+/// Adds tau times the chord length of tet to the depth of every pixel of box
+/// whose ray crosses it, and counts the hit.
+void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& rays,
+  const PixelBox& box, double* depth, int* hits)
+{
+  const int w = rays.Width;
+  for (int j = box.J0; j <= box.J1; ++j)
+  {
+    for (int i = box.I0; i <= box.I1; ++i)
+    {
+      const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
+      double tin, tout;
+      if (ClipRay(tet, &rays.Origins[q], &rays.Directions[q], tin, tout))
+      {
+        depth[static_cast<std::size_t>(j) * w + i] += tau * (tout - tin);
+        ++hits[static_cast<std::size_t>(j) * w + i];
+      }
+    }
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -67,180 +304,40 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
   out->SetNumberOfComponents(1);
   out->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   out->Fill(0.0);
-  vtkIntArray* hits = this->GetHitCounts();
-  hits->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-  hits->Fill(0);
-  int* H = hits->GetPointer(0);
-  const vtkIdType n = grid->GetNumberOfCells();
-  for (vtkIdType c = 0; c < n; ++c)
+  vtkIntArray* hitCounts = this->GetHitCounts();
+  hitCounts->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  hitCounts->Fill(0);
+  if (!AllTetrahedra(grid))
   {
-    if (grid->GetCellType(c) != VTK_TETRA)
-    {
-      return false;
-    }
+    return false;
   }
   // World <- normalized device coordinates, from the camera.
   vtkCamera* cam = ren->GetActiveCamera();
   const double aspect = static_cast<double>(w) / h;
-  vtkNew<vtkMatrix4x4> m;
-  m->DeepCopy(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
-  vtkNew<vtkMatrix4x4> inv;
-  vtkMatrix4x4::Invert(m, inv);
-  auto unproject = [&](double nx, double ny, double nz, double p[3]) {
-    const double in[4] = { nx, ny, nz, 1.0 };
-    double o[4];
-    inv->MultiplyPoint(in, o);
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = o[k] / o[3];
-    }
-  };
-  auto project = [&](const double x[3], double ndc[3]) {
-    const double in[4] = { x[0], x[1], x[2], 1.0 };
-    double o[4];
-    m->MultiplyPoint(in, o);
-    for (int k = 0; k < 3; ++k)
-    {
-      ndc[k] = o[k] / o[3];
-    }
-    return o[3] > 0.0;
-  };
-  // Ray of each pixel centre: origin on the near plane, unit direction.
-  std::vector<double> ro(3 * static_cast<std::size_t>(w) * h), rd(ro.size());
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      const double nx = (i + 0.5) / w * 2.0 - 1.0, ny = (j + 0.5) / h * 2.0 - 1.0;
-      double a[3], b[3];
-      unproject(nx, ny, -1.0, a);
-      unproject(nx, ny, 1.0, b);
-      const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
-      for (int k = 0; k < 3; ++k)
-      {
-        ro[q + k] = a[k];
-        rd[q + k] = d[k] / len;
-      }
-    }
-  }
+  vtkNew<vtkMatrix4x4> projection;
+  projection->DeepCopy(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(projection, inverse);
+  PixelRays rays;
+  ComputePixelRays(inverse, w, h, rays);
   vtkDataArray* scale =
     this->ScaleArrayName ? grid->GetCellData()->GetArray(this->ScaleArrayName) : nullptr;
-  double* D = out->GetPointer(0);
+  double* depth = out->GetPointer(0);
+  int* hits = hitCounts->GetPointer(0);
   // Serial over tets (pixels are shared): exact, and fast enough for tests.
   vtkNew<vtkIdList> ids;
+  const vtkIdType n = grid->GetNumberOfCells();
   for (vtkIdType c = 0; c < n; ++c)
   {
-    grid->GetCellPoints(c, ids);
-    double v[4][3], ndc[4][3];
-    bool front = true;
-    for (int k = 0; k < 4; ++k)
-    {
-      grid->GetPoint(ids->GetId(k), v[k]);
-      front = project(v[k], ndc[k]) && front;
-    }
+    Tetrahedron tet;
+    ProjectCorners(grid, c, ids, projection, tet);
     const double tau = this->Tau * (scale ? scale->GetComponent(c, 0) : 1.0);
-    if (!(tau > 0.0))
+    if (!(tau > 0.0) || !ComputeFacePlanes(tet))
     {
       continue;
     }
-    // Outward face planes (n . x <= d inside).
-    static const int F[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-    double P[4][4];
-    bool ok = true;
-    for (int k = 0; k < 4; ++k)
-    {
-      const double* a = v[F[k][0]];
-      const double u[3] = { v[F[k][1]][0] - a[0], v[F[k][1]][1] - a[1], v[F[k][1]][2] - a[2] };
-      const double t[3] = { v[F[k][2]][0] - a[0], v[F[k][2]][1] - a[1], v[F[k][2]][2] - a[2] };
-      double nn[3] = { u[1] * t[2] - u[2] * t[1], u[2] * t[0] - u[0] * t[2],
-        u[0] * t[1] - u[1] * t[0] };
-      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-      if (!(len > 0.0))
-      {
-        ok = false;
-        break;
-      }
-      const double side = nn[0] * (v[k][0] - a[0]) + nn[1] * (v[k][1] - a[1]) + nn[2] * (v[k][2] - a[2]);
-      const double sgn = side > 0.0 ? -1.0 : 1.0;
-      for (int d = 0; d < 3; ++d)
-      {
-        P[k][d] = sgn * nn[d] / len;
-      }
-      P[k][3] = P[k][0] * a[0] + P[k][1] * a[1] + P[k][2] * a[2];
-    }
-    if (!ok)
-    {
-      continue;
-    }
-    // Distances below this (1e-12 of the tet's size) are "on a face plane".
-    double extent2 = 0.0;
-    for (int k = 1; k < 4; ++k)
-    {
-      extent2 = std::max(extent2,
-        (v[k][0] - v[0][0]) * (v[k][0] - v[0][0]) + (v[k][1] - v[0][1]) * (v[k][1] - v[0][1]) +
-          (v[k][2] - v[0][2]) * (v[k][2] - v[0][2]));
-    }
-    const double onPlane = 1e-12 * std::sqrt(extent2);
-    // Pixels to test: the screen box (all of it if the tet reaches behind the eye).
-    int i0 = 0, i1 = w - 1, j0 = 0, j1 = h - 1;
-    if (front)
-    {
-      double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-      for (int k = 0; k < 4; ++k)
-      {
-        for (int d = 0; d < 2; ++d)
-        {
-          lo[d] = std::min(lo[d], ndc[k][d]);
-          hi[d] = std::max(hi[d], ndc[k][d]);
-        }
-      }
-      i0 = std::max(0, static_cast<int>(std::floor((lo[0] + 1.0) * 0.5 * w - 0.5)));
-      i1 = std::min(w - 1, static_cast<int>(std::ceil((hi[0] + 1.0) * 0.5 * w - 0.5)));
-      j0 = std::max(0, static_cast<int>(std::floor((lo[1] + 1.0) * 0.5 * h - 0.5)));
-      j1 = std::min(h - 1, static_cast<int>(std::ceil((hi[1] + 1.0) * 0.5 * h - 0.5)));
-    }
-    for (int j = j0; j <= j1; ++j)
-    {
-      for (int i = i0; i <= i1; ++i)
-      {
-        const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
-        const double* o = &ro[q];
-        const double* d = &rd[q];
-        double tin = 0.0, tout = 1e300;
-        bool miss = false;
-        for (int k = 0; k < 4 && !miss; ++k)
-        {
-          const double den = P[k][0] * d[0] + P[k][1] * d[1] + P[k][2] * d[2];
-          const double num = P[k][3] - (P[k][0] * o[0] + P[k][1] * o[1] + P[k][2] * o[2]);
-          if (std::abs(den) <= 1e-12)
-          {
-            // Parallel to the face (within round-off): outside it, or in its
-            // plane, where the two tets sharing the face would both claim
-            // the ray: the one whose outward normal is lexicographically
-            // positive does.
-            if (num < -onPlane || (num <= onPlane && !Owns(P[k])))
-            {
-              miss = true;
-            }
-          }
-          else if (den > 0.0)
-          {
-            tout = std::min(tout, num / den);
-          }
-          else
-          {
-            tin = std::max(tin, num / den);
-          }
-        }
-        if (!miss && tout > tin)
-        {
-          D[static_cast<std::size_t>(j) * w + i] += tau * (tout - tin);
-          ++H[static_cast<std::size_t>(j) * w + i];
-        }
-      }
-    }
+    tet.OnPlane = OnPlaneDistance(tet);
+    AccumulateTetrahedron(tet, tau, rays, ScreenBox(tet, w, h), depth, hits);
   }
   return true;
 }
