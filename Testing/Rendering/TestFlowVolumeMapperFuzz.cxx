@@ -408,187 +408,263 @@ bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvtest::Messages
   why = "skipped";
   return true;
 }
-}
 
-int TestFlowVolumeMapperFuzz(int argc, char* argv[])
+/// The command line: [cases] [first seed] [--skip=s1,s2,...] [--report-only]
+/// [--verbose].
+struct Options
 {
-  const int cases = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 200;
-  const std::uint64_t first = argc > 2 && argv[2][0] != '-' ? std::strtoull(argv[2], nullptr, 10) : 1;
-  bool reportOnly = false, verbose = false;
-  std::set<std::uint64_t> skip;
+  int Cases = 200;
+  std::uint64_t First = 1;
+  bool ReportOnly = false;
+  bool Verbose = false;
+  std::set<std::uint64_t> Skip;
+};
+
+Options ParseArguments(int argc, char* argv[])
+{
+  Options o;
+  o.Cases = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 200;
+  o.First = argc > 2 && argv[2][0] != '-' ? std::strtoull(argv[2], nullptr, 10) : 1;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    reportOnly = reportOnly || a == "--report-only";
-    verbose = verbose || a == "--verbose";
+    o.ReportOnly = o.ReportOnly || a == "--report-only";
+    o.Verbose = o.Verbose || a == "--verbose";
     if (a.rfind("--skip=", 0) == 0)
     {
       const char* p = a.c_str() + 7;
       while (*p)
       {
         char* end;
-        skip.insert(std::strtoull(p, &end, 10));
+        o.Skip.insert(std::strtoull(p, &end, 10));
         p = *end ? end + 1 : end;
       }
     }
   }
+  return o;
+}
+
+/// The mapper, watched by a message counter, in a 96 x 72 window that culls
+/// nothing.
+struct Scene
+{
+  vtkNew<vtkFlowVolumeMapper> Mapper;
+  vtkNew<fvtest::Messages> Counter;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  Scene()
+  {
+    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Counter);
+    this->Mapper->AddObserver(vtkCommand::WarningEvent, this->Counter);
+    this->Volume->SetMapper(this->Mapper);
+    this->Renderer->SetBackground(0, 0, 0);
+    // Every input reaches the mapper: VTK's frustum culler drops a volume of
+    // tiny extent (1e-29) that fills the view, and the mapper would never be
+    // asked to validate it.
+    this->Renderer->GetCullers()->RemoveAllItems();
+    this->Renderer->AddVolume(this->Volume);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetSize(96, 72);
+    this->Window->AddRenderer(this->Renderer);
+  }
+};
+
+/// The counts and times of the run, for the summary line.
+struct Tally
+{
+  int Failures = 0, RefusedOk = 0, Drawn = 0, FilterCases = 0, RawCases = 0;
+  double Slowest = 0.0, FilterSeconds = 0.0;
+  std::uint64_t SlowestSeed = 0;
+  std::string Failing;
+
+  void Fail(std::uint64_t seed, const std::string& why, const std::string& desc)
+  {
+    std::printf("MAPPER FUZZ FAILURE seed %llu: %s\n  input: %s\n",
+      static_cast<unsigned long long>(seed), why.c_str(), desc.c_str());
+    std::fflush(stdout);
+    this->Failing += " " + std::to_string(seed);
+    ++this->Failures;
+  }
+};
+
+/// The random input of a case: a flow volume of a random filter case (4 in
+/// 10; mustRender when the filter built it without error), a random grid (5
+/// in 10) or an empty grid, an image or a poly data.
+vtkSmartPointer<vtkDataObject> MakeInput(
+  fvfuzz::Rng& r, std::uint64_t seed, Tally& tally, bool& mustRender)
+{
+  vtkSmartPointer<vtkDataObject> input;
+  const int kind = r.I(10);
+  if (kind < 4)
+  {
+    // A flow volume of a random filter case (or its empty output).
+    std::string fdesc;
+    auto fv = fvfuzz::MakeCase(seed, fdesc);
+    vtkNew<fvtest::Messages> fc;
+    fv->AddObserver(vtkCommand::ErrorEvent, fc);
+    fv->AddObserver(vtkCommand::WarningEvent, fc);
+    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (the filter on: %s)",
+      static_cast<unsigned long long>(seed), fdesc.c_str());
+    const auto f0 = std::chrono::steady_clock::now();
+    fv->Update();
+    tally.FilterSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+    auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    out->ShallowCopy(fv->GetOutput());
+    input = out;
+    mustRender = fc->Errors == 0 && out->GetNumberOfCells() > 0;
+    r.Say("flow-volume " + std::to_string(out->GetNumberOfCells()) + "tets of [" + fdesc + "]");
+    ++tally.FilterCases;
+  }
+  else if (kind < 9)
+  {
+    input = RandomGrid(r);
+    ++tally.RawCases;
+  }
+  else
+  {
+    const int k = r.I(3);
+    if (k == 0)
+    {
+      input = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      r.Say("empty-grid");
+    }
+    else if (k == 1)
+    {
+      input = fvfuzz::MakeImage(r);
+    }
+    else
+    {
+      input = fvfuzz::MakePolyDataField(r);
+    }
+  }
+  return input;
+}
+
+/// Random settings and view for input, then one render (counter cleared
+/// first). Returns whether the image is blank.
+bool RenderCase(fvfuzz::Rng& r, std::uint64_t seed, vtkDataObject* input, Scene& scene,
+  bool& texelLimit)
+{
+  vtkFlowVolumeMapper* mapper = scene.Mapper;
+  fvtest::Messages* counter = scene.Counter;
+  vtkRenderer* ren = scene.Renderer;
+  vtkRenderWindow* rw = scene.Window;
+  texelLimit = false;
+  Configure(r, mapper, texelLimit);
+  std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu: %s",
+    static_cast<unsigned long long>(seed), r.Desc.c_str());
+  counter->Errors = counter->Warnings = 0;
+  counter->All.clear();
+  mapper->SetInputDataObject(input);
+  const int view = r.I(6);
+  StandardView(ren, view == 1);
+  if (view == 2)
+  {
+    CameraInside(ren, input);
+  }
+  rw->SetDesiredUpdateRate(r.P(0.1) ? 30.0 : 0.0001);
+  rw->Render();
+  return fvrtest::Blank(rw);
+}
+
+/// Good input still draws after a case.
+void CheckGoodStillDraws(Scene& scene, vtkUnstructuredGrid* good, std::uint64_t seed,
+  const fvfuzz::Rng& r, Tally& tally)
+{
+  vtkFlowVolumeMapper* mapper = scene.Mapper;
+  fvtest::Messages* counter = scene.Counter;
+  vtkRenderWindow* rw = scene.Window;
+  counter->Errors = 0;
+  mapper->SetInputData(good);
+  mapper->SetTau(5.0);
+  mapper->SetSmokeColor(1, 1, 1);
+  mapper->SetPuffs(0);
+  mapper->SetCompressible(0);
+  mapper->SetMaximumTextureBufferTexels(0);
+  mapper->SetSuspendWhileInteracting(0);
+  StandardView(scene.Renderer, false);
+  rw->Render();
+  if (fvrtest::Blank(rw) || counter->Errors)
+  {
+    tally.Fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->All + ")", r.Desc);
+  }
+}
+
+/// Case c (seed first + c): make the input, render it with random settings
+/// (at most 60 s), check what was skipped and, every tenth case and after
+/// the last, that good input still draws.
+void RunCase(int c, const Options& options, Scene& scene, vtkUnstructuredGrid* good, Tally& tally)
+{
+  const std::uint64_t seed = options.First + static_cast<std::uint64_t>(c);
+  std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (making the input)",
+    static_cast<unsigned long long>(seed));
+  const auto c0 = std::chrono::steady_clock::now();
+  alarm(60);
+  fvfuzz::Rng r(seed);
+  bool mustRender = false;
+  vtkSmartPointer<vtkDataObject> input = MakeInput(r, seed, tally, mustRender);
+  bool texelLimit = false;
+  const bool blank = RenderCase(r, seed, input, scene, texelLimit);
+  fvtest::Messages* counter = scene.Counter;
+  std::string why;
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+  alarm(0);
+  if (sec > tally.Slowest)
+  {
+    tally.Slowest = sec;
+    tally.SlowestSeed = seed;
+  }
+  if (options.Verbose)
+  {
+    std::printf("seed %llu %.3fs errors %d warnings %d %s | %s | %s\n",
+      static_cast<unsigned long long>(seed), sec, counter->Errors, counter->Warnings,
+      blank ? "blank" : "drawn", r.Desc.c_str(), counter->All.c_str());
+  }
+  tally.Drawn += blank ? 0 : 1;
+  if (!CheckSkipped(input, scene.Mapper, counter, scene.Window, blank, texelLimit, why))
+  {
+    tally.Fail(seed, why, r.Desc);
+  }
+  else if (!why.empty())
+  {
+    ++tally.RefusedOk;
+  }
+  if (mustRender && !texelLimit && counter->Errors)
+  {
+    tally.Fail(seed, "a flow volume the filter built: mapper error: " + counter->All, r.Desc);
+  }
+  if (c % 10 == 9 || c == options.Cases - 1)
+  {
+    CheckGoodStillDraws(scene, good, seed, r, tally);
+  }
+}
+}
+
+int TestFlowVolumeMapperFuzz(int argc, char* argv[])
+{
+  const Options options = ParseArguments(argc, argv);
   vtkNew<QuietOutput> quiet;
   vtkOutputWindow::SetInstance(quiet);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
-  vtkNew<vtkFlowVolumeMapper> mapper;
-  vtkNew<fvtest::Messages> counter;
-  mapper->AddObserver(vtkCommand::ErrorEvent, counter);
-  mapper->AddObserver(vtkCommand::WarningEvent, counter);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(0, 0, 0);
-  // Every input reaches the mapper: VTK's frustum culler drops a volume of
-  // tiny extent (1e-29) that fills the view, and the mapper would never be
-  // asked to validate it.
-  ren->GetCullers()->RemoveAllItems();
-  ren->AddVolume(volume);
-  vtkNew<vtkRenderWindow> rw;
-  rw->SetMultiSamples(0);
-  rw->SetSize(96, 72);
-  rw->AddRenderer(ren);
-  if (!vtkFlowVolumeMapper::IsSupported(rw))
+  Scene scene;
+  if (!vtkFlowVolumeMapper::IsSupported(scene.Window))
   {
     std::printf("SKIP: the OpenGL context lacks what vtkFlowVolumeMapper needs\n");
     return 125;
   }
   fvfuzz::InstallCrashReport("MAPPER FUZZ");
   auto good = OneTet();
-  int failures = 0, refusedOk = 0, drawn = 0, filterCases = 0, rawCases = 0;
-  double slowest = 0.0, filterSeconds = 0.0;
-  std::uint64_t slowestSeed = first;
-  std::string failing;
-  auto fail = [&](std::uint64_t seed, const std::string& why, const std::string& desc) {
-    std::printf("MAPPER FUZZ FAILURE seed %llu: %s\n  input: %s\n",
-      static_cast<unsigned long long>(seed), why.c_str(), desc.c_str());
-    std::fflush(stdout);
-    failing += " " + std::to_string(seed);
-    ++failures;
-  };
+  Tally tally;
+  tally.SlowestSeed = options.First;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int c = 0; c < cases; ++c)
+  for (int c = 0; c < options.Cases; ++c)
   {
-    const std::uint64_t seed = first + static_cast<std::uint64_t>(c);
-    if (skip.count(seed))
+    if (!options.Skip.count(options.First + static_cast<std::uint64_t>(c)))
     {
-      continue;
-    }
-    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (making the input)",
-      static_cast<unsigned long long>(seed));
-    const auto c0 = std::chrono::steady_clock::now();
-    alarm(60);
-    fvfuzz::Rng r(seed);
-    bool mustRender = false;
-    vtkSmartPointer<vtkDataObject> input;
-    const int kind = r.I(10);
-    if (kind < 4)
-    {
-      // A flow volume of a random filter case (or its empty output).
-      std::string fdesc;
-      auto fv = fvfuzz::MakeCase(seed, fdesc);
-      vtkNew<fvtest::Messages> fc;
-      fv->AddObserver(vtkCommand::ErrorEvent, fc);
-      fv->AddObserver(vtkCommand::WarningEvent, fc);
-      std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (the filter on: %s)",
-        static_cast<unsigned long long>(seed), fdesc.c_str());
-      const auto f0 = std::chrono::steady_clock::now();
-      fv->Update();
-      filterSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
-      auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
-      out->ShallowCopy(fv->GetOutput());
-      input = out;
-      mustRender = fc->Errors == 0 && out->GetNumberOfCells() > 0;
-      r.Say("flow-volume " + std::to_string(out->GetNumberOfCells()) + "tets of [" + fdesc + "]");
-      ++filterCases;
-    }
-    else if (kind < 9)
-    {
-      input = RandomGrid(r);
-      ++rawCases;
-    }
-    else
-    {
-      const int k = r.I(3);
-      if (k == 0)
-      {
-        input = vtkSmartPointer<vtkUnstructuredGrid>::New();
-        r.Say("empty-grid");
-      }
-      else if (k == 1)
-      {
-        input = fvfuzz::MakeImage(r);
-      }
-      else
-      {
-        input = fvfuzz::MakePolyDataField(r);
-      }
-    }
-    bool texelLimit = false;
-    Configure(r, mapper, texelLimit);
-    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu: %s",
-      static_cast<unsigned long long>(seed), r.Desc.c_str());
-    counter->Errors = counter->Warnings = 0;
-    counter->All.clear();
-    std::string why;
-    mapper->SetInputDataObject(input);
-    const int view = r.I(6);
-    StandardView(ren, view == 1);
-    if (view == 2)
-    {
-      CameraInside(ren, input);
-    }
-    rw->SetDesiredUpdateRate(r.P(0.1) ? 30.0 : 0.0001);
-    rw->Render();
-    const bool blank = fvrtest::Blank(rw);
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    alarm(0);
-    if (sec > slowest)
-    {
-      slowest = sec;
-      slowestSeed = seed;
-    }
-    if (verbose)
-    {
-      std::printf("seed %llu %.3fs errors %d warnings %d %s | %s | %s\n",
-        static_cast<unsigned long long>(seed), sec, counter->Errors, counter->Warnings,
-        blank ? "blank" : "drawn", r.Desc.c_str(), counter->All.c_str());
-    }
-    drawn += blank ? 0 : 1;
-    if (!CheckSkipped(input, mapper, counter, rw, blank, texelLimit, why))
-    {
-      fail(seed, why, r.Desc);
-    }
-    else if (!why.empty())
-    {
-      ++refusedOk;
-    }
-    if (mustRender && !texelLimit && counter->Errors)
-    {
-      fail(seed, "a flow volume the filter built: mapper error: " + counter->All, r.Desc);
-    }
-    if (c % 10 == 9 || c == cases - 1)
-    {
-      // Good input still draws.
-      counter->Errors = 0;
-      mapper->SetInputData(good);
-      mapper->SetTau(5.0);
-      mapper->SetSmokeColor(1, 1, 1);
-      mapper->SetPuffs(0);
-      mapper->SetCompressible(0);
-      mapper->SetMaximumTextureBufferTexels(0);
-      mapper->SetSuspendWhileInteracting(0);
-      StandardView(ren, false);
-      rw->Render();
-      if (fvrtest::Blank(rw) || counter->Errors)
-      {
-        fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->All + ")", r.Desc);
-      }
+      RunCase(c, options, scene, good, tally);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -596,11 +672,12 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
               "%d flow volumes, %d "
               "random grids, %d drawn, %d inputs with cells skipped as documented, %d failures; slowest seed %llu "
               "%.3f s\n",
-    cases, static_cast<unsigned long long>(first), skip.size(), wall, filterSeconds, filterCases, rawCases, drawn,
-    refusedOk, failures, static_cast<unsigned long long>(slowestSeed), slowest);
-  if (failures)
+    options.Cases, static_cast<unsigned long long>(options.First), options.Skip.size(), wall,
+    tally.FilterSeconds, tally.FilterCases, tally.RawCases, tally.Drawn, tally.RefusedOk,
+    tally.Failures, static_cast<unsigned long long>(tally.SlowestSeed), tally.Slowest);
+  if (tally.Failures)
   {
-    std::printf("  failing seeds:%s\n", failing.c_str());
+    std::printf("  failing seeds:%s\n", tally.Failing.c_str());
   }
-  return failures && !reportOnly ? EXIT_FAILURE : EXIT_SUCCESS;
+  return tally.Failures && !options.ReportOnly ? EXIT_FAILURE : EXIT_SUCCESS;
 }
