@@ -32,12 +32,14 @@ endforeach ()
 # the GPU side.
 set(sources
   vtkFlowVolumeCompositor.cxx
+  vtkFlowVolumeInputChecks.cxx
   vtkFlowVolumeMeshBuffers.cxx
   vtkFlowVolumeSmokeProgram.cxx
   vtkFlowVolumeTetMesh.cxx)
 set(private_headers
   vtkFlowVolumeCompositor.h
   vtkFlowVolumeHostBudget.h
+  vtkFlowVolumeInputChecks.h
   vtkFlowVolumeMeshBuffers.h
   vtkFlowVolumeSmokeProgram.h
   vtkFlowVolumeTetMesh.h)

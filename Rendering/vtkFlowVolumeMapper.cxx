@@ -2,6 +2,7 @@
 #include "vtkFlowVolumeMapper.h"
 
 #include "vtkFlowVolumeCompositor.h"
+#include "vtkFlowVolumeInputChecks.h"
 #include "vtkFlowVolumeMeshBuffers.h"
 #include "vtkFlowVolumeSmokeProgram.h"
 #include "vtkFlowVolumeTetMesh.h"
@@ -201,19 +202,11 @@ vtkDataArray* vtkFlowVolumeMapper::CellArray(
   {
     return nullptr;
   }
-  vtkDataArray* a = name ? input->GetCellData()->GetArray(name) : nullptr;
-  const std::string what = std::string(property) + ": the cell array '" + (name ? name : "") + "'";
-  if (!a)
+  std::string problem;
+  vtkDataArray* a = vtkFlowVolumeInputChecks::CellArray(input, name, property, fallback, problem);
+  if (!problem.empty())
   {
-    this->Report(what + " is missing; " + fallback + ".", false);
-    return nullptr;
-  }
-  if (a->GetNumberOfTuples() < input->GetNumberOfCells())
-  {
-    this->Report(what + " has " + std::to_string(a->GetNumberOfTuples()) + " values for " +
-        std::to_string(input->GetNumberOfCells()) + " cells: ignored; " + fallback + ".",
-      false);
-    return nullptr;
+    this->Report(problem, false);
   }
   return a;
 }
@@ -227,37 +220,23 @@ bool vtkFlowVolumeMapper::FitsLimits(vtkUnstructuredGridBase* input)
   {
     return false; // nothing to draw, nothing to say
   }
-  auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
-  if (grid && (!grid->GetCellTypesArray() || grid->GetCellTypesArray()->GetNumberOfValues() < nCells))
+  std::string problem = vtkFlowVolumeInputChecks::IndexProblem(input);
+  if (problem.empty())
   {
-    this->Report("the grid's cell types array is shorter than its " + std::to_string(nCells) +
-        " cells; nothing is drawn.",
-      true);
-    return false;
+    // Buffer limits: the context's, lowered by MaximumTextureBufferTexels.
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    vtkIdType limit = static_cast<vtkIdType>(maxTexels);
+    if (this->MaximumTextureBufferTexels > 0)
+    {
+      limit = limit > 0 ? std::min(limit, this->MaximumTextureBufferTexels)
+                        : this->MaximumTextureBufferTexels;
+    }
+    problem = vtkFlowVolumeInputChecks::TexelProblem(nCells, limit);
   }
-  if (nPts > 0xffffffffLL)
+  if (!problem.empty())
   {
-    this->Report(std::to_string(nPts) + " points are too many for 32-bit indices; nothing is drawn.", true);
-    return false;
-  }
-  // Buffer limits: 4 plane texels per tet, up to 4 jump faces per tet, 4
-  // faces per tet numbered in 31 bits.
-  GLint maxTexels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  vtkIdType limit = static_cast<vtkIdType>(maxTexels);
-  if (this->MaximumTextureBufferTexels > 0)
-  {
-    limit = limit > 0 ? std::min(limit, this->MaximumTextureBufferTexels)
-                      : this->MaximumTextureBufferTexels;
-  }
-  const vtkIdType need = 4 * nCells;
-  if ((limit > 0 && need > limit) || need > 0x7fffffffLL)
-  {
-    this->Report(std::to_string(nCells) + " tetrahedra need " + std::to_string(need) +
-        " texels of texture buffer, more than the limit of " + std::to_string(limit) +
-        " (GL_MAX_TEXTURE_BUFFER_SIZE, or MaximumTextureBufferTexels); nothing is drawn. "
-        "Split the flow volume (fewer steps per piece) or run it in parallel.",
-      true);
+    this->Report(problem, true);
     return false;
   }
   return true;
@@ -284,16 +263,8 @@ bool vtkFlowVolumeMapper::PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUns
     const vtkIdType nCells = input->GetNumberOfCells();
     const vtkIdType estimate = EstimateHostBytes(input->GetNumberOfPoints(), nCells,
       this->CompositeMode, this->Compressible || this->Puffs);
-    const vtkFlowVolumeHostBudget& budget = mesh.GetBudget();
-    this->Report(std::string("out of host memory preparing ") + std::to_string(nCells) +
-        " cells for the GPU (" + e.what() + "): an allocation of " +
-        std::to_string(budget.Request) + " bytes failed with " + std::to_string(budget.Used) +
-        " held; the upload needs up to " + std::to_string(estimate) + " bytes (" +
-        std::to_string(estimate / nCells) + " per cell) besides the input" +
-        (this->MaximumHostBytes > 0
-            ? ", more than MaximumHostBytes (" + std::to_string(this->MaximumHostBytes) + ")"
-            : std::string()) +
-        "; nothing is drawn.",
+    this->Report(vtkFlowVolumeInputChecks::OutOfHostMemory(
+                   nCells, e.what(), mesh.GetBudget(), estimate, this->MaximumHostBytes),
       true);
     return false;
   }
