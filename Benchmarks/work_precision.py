@@ -3,12 +3,13 @@ refinement, field sampling and rendering, VTK's own tools measured beside it
 in the same run, scaling to 10^7 tets, and the defaults it recommends.
 
     PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 \\
-        Benchmarks/work_precision.py [--smoke] [--output DIR]
+        Benchmarks/work_precision.py [--smoke] [--no-render] [--output DIR]
 
 (`bash Scripts/run-benchmarks.sh` does the set-up and runs it.) Writes
 DIR/work-precision.md and its plots DIR/images/wp-*.png (DIR: docs). --smoke
 runs a tiny configuration of every section (the test suite does, so the
-script keeps working; it asserts exact answers, never times).
+script keeps working; it asserts exact answers, never times); --no-render
+leaves the rendering section out.
 
 The sections are one file each: wp_advection.py, wp_refinement.py (with
 wp_refinement_real_data.py), wp_sampling.py, wp_rendering.py, wp_scaling.py

@@ -9,8 +9,8 @@
  * scene's depth into a texture of the same depth format, which the smoke
  * shaders read to clip the smoke per pixel. In Exact mode the smoke is drawn
  * between BeginAccumulation() and EndAccumulation() into a 32-bit float
- * target (the optical depth, summed additively), and Resolve() composites
- * C (1 - exp(-tau D)) over the scene once. The targets are reallocated only
+ * target (g, the optical depth over tau, summed additively), and Resolve()
+ * composites C (1 - exp(-tau g)) over the scene once. The targets are reallocated only
  * when the viewport's size (or the depth format) changes.
  */
 #ifndef vtkFlowVolumeCompositor_h
@@ -59,8 +59,8 @@ public:
   void EndAccumulation(vtkOpenGLRenderWindow* renWin);
 
   /**
-   * Composites smokeColor (1 - exp(-tau D)) of the accumulated optical depth
-   * D over the viewport (x0, y0, w, h). False (nothing changed) when the
+   * Composites smokeColor (1 - exp(-tau g)) of the accumulated g (the
+   * optical depth over tau) over the viewport (x0, y0, w, h). False (nothing changed) when the
    * resolve shader cannot be compiled.
    */
   bool Resolve(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h,

@@ -43,9 +43,11 @@
  *  - EXP_TEXTURE: the paper's method: alpha = 1 - exp(-tau l) per pixel from
  *    a 1D texture, composited in 8 bits (round-off accumulates with many
  *    thin layers).
- *  - EXACT (default): the optical depth sum(tau l) is accumulated additively
- *    in a 32-bit float target and resolved once as C (1 - exp(-D)) over the
- *    scene: exact up to float precision and one final 8-bit rounding.
+ *  - EXACT (default): g = sum(s l), the lengths l of the ray in the tets
+ *    times their density scales s (at most 1), is accumulated additively in
+ *    a 32-bit float target (g is the optical depth over tau, so it cannot
+ *    overflow whatever tau is) and resolved once as C (1 - exp(-tau g)) over
+ *    the scene: exact up to float precision and one final 8-bit rounding.
  *
  * Depth: the smoke is drawn after opaque geometry, never writes depth, and
  * is clipped per pixel where an opaque surface lies inside a tet.

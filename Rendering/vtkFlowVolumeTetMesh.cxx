@@ -84,7 +84,7 @@ vtkIdType* CellProblem(CellReader& r, vtkIdType c, vtkDataArray* density, vtkDat
     {
       return &v.BadDensity;
     }
-    v.DensityMax = std::max(v.DensityMax, s);
+    v.MaximumDensityScale = std::max(v.MaximumDensityScale, s);
   }
   if (step && !std::isfinite(step->GetComponent(c, 0)))
   {
@@ -269,7 +269,7 @@ std::string vtkFlowVolumeTetMesh::CenterPoints()
 //------------------------------------------------------------------------------
 double vtkFlowVolumeTetMesh::GetMaximumDensityScale() const
 {
-  return this->Density && this->Checked.DensityMax > 0.0 ? this->Checked.DensityMax : 1.0;
+  return this->Density && this->Checked.MaximumDensityScale > 0.0 ? this->Checked.MaximumDensityScale : 1.0;
 }
 
 //------------------------------------------------------------------------------

@@ -60,7 +60,7 @@ public:
     double Bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
       VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
     /// The largest density scale of the valid cells (0 without density).
-    double DensityMax = 0.0;
+    double MaximumDensityScale = 0.0;
     /// The number of cells not drawn.
     vtkIdType Invalid() const
     {
