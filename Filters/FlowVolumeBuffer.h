@@ -9,8 +9,8 @@
 #ifndef FlowVolumeBuffer_h
 #define FlowVolumeBuffer_h
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
 #include <type_traits>
@@ -83,7 +83,7 @@ public:
   T* release()
   {
     T* p = this->Data;
-    if (p && this->Size < this->Capacity && this->Size > 0)
+    if (p && this->Size<this->Capacity&& this->Size> 0)
     {
       void* q = std::realloc(p, this->Size * sizeof(T));
       if (q)

@@ -87,8 +87,8 @@ std::string WarningReport(
     w << "the flow volume is empty: no tetrahedron has a positive volume";
     if (counters.DroppedTets > 0)
     {
-      w << " (" << counters.DroppedTets
-        << " were dropped as flat: |6 V| below " << options.DegenerateVolumeTolerance
+      w << " (" << counters.DroppedTets << " were dropped as flat: |6 V| below "
+        << options.DegenerateVolumeTolerance
         << " of their longest edge cubed; a seed "
            "that lies along the flow, or one much smaller than the distance the flow moves it in "
            "one TimeStep (needles), makes only such tets: turn the seed across the flow, or use "
@@ -283,8 +283,7 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
   }
   // Why vertices stopped; what to tell the user.
   this->Surface.CountStoppedVertices(this->Out.Counters);
-  message =
-    WarningReport(this->Out.Counters, this->Options, this->Out.GetNumberOfTets());
+  message = WarningReport(this->Out.Counters, this->Options, this->Out.GetNumberOfTets());
   return Builder::Success;
 }
 
@@ -301,8 +300,7 @@ std::string CheckBuilderOptions(const BuilderOptions& options)
   }
   if (options.NumberOfSteps < 1)
   {
-    return "NumberOfSteps must be at least 1 (it is " + std::to_string(options.NumberOfSteps) +
-      ")";
+    return "NumberOfSteps must be at least 1 (it is " + std::to_string(options.NumberOfSteps) + ")";
   }
   return std::string();
 }

@@ -46,8 +46,8 @@ struct BuilderOptions
   IntegratorOptions Integrator;
   RefinementOptions Refinement;
   bool ComputeDensityScale = true; ///< pre-image volumes and the cell array DensityScale
-  bool ComputeVolume = true;      ///< store the per-tet volume array
-  bool ComputeSeedPoints = false; ///< store each point's pre-image on S0
+  bool ComputeVolume = true;       ///< store the per-tet volume array
+  bool ComputeSeedPoints = false;  ///< store each point's pre-image on S0
   /// Tets with |6 V| <= this times (longest edge)^3 are dropped as degenerate.
   double DegenerateVolumeTolerance = 1e-12;
   /// Write the connectivity as 32-bit ids (Connectivity32) instead of 64-bit.
@@ -59,17 +59,17 @@ struct BuilderOptions
 /// Counts of everything that happened (all failure modes included).
 struct BuilderCounters
 {
-  IntegratorCounters Integration;          ///< evaluations and sub-steps of every particle
-  std::int64_t Splits = 0;                 ///< edges split by refinement
-  std::int64_t SplitsRefusedByCap = 0;     ///< splits left out at the vertex cap
-  int CapReachedAtStep = -1;               ///< first surface at the cap; -1: never
-  std::int64_t VerticesLeftDomain = 0;     ///< vertices stopped at the field's boundary
+  IntegratorCounters Integration;           ///< evaluations and sub-steps of every particle
+  std::int64_t Splits = 0;                  ///< edges split by refinement
+  std::int64_t SplitsRefusedByCap = 0;      ///< splits left out at the vertex cap
+  int CapReachedAtStep = -1;                ///< first surface at the cap; -1: never
+  std::int64_t VerticesLeftDomain = 0;      ///< vertices stopped at the field's boundary
   std::int64_t VerticesInvalidVelocity = 0; ///< stopped at a non-finite velocity
-  std::int64_t VerticesStalled = 0;        ///< stopped at the sub-step cap
-  std::int64_t DroppedTets = 0;            ///< flat or degenerate tets not written
-  std::int64_t InvertedTets = 0;           ///< tets written with negative orientation
+  std::int64_t VerticesStalled = 0;         ///< stopped at the sub-step cap
+  std::int64_t DroppedTets = 0;             ///< flat or degenerate tets not written
+  std::int64_t InvertedTets = 0;            ///< tets written with negative orientation
   std::int64_t DegenerateSeedTriangles = 0; ///< seed triangles the builder cannot use
-  std::int64_t SeedVerticesOutside = 0;    ///< seed vertices outside the field
+  std::int64_t SeedVerticesOutside = 0;     ///< seed vertices outside the field
   /// All stopped vertices.
   std::int64_t FrozenVertices() const
   {
@@ -97,7 +97,10 @@ struct BuilderOutput
   SeedSurface Seed;
   BuilderCounters Counters;
 
-  std::int64_t GetNumberOfPoints() const { return static_cast<std::int64_t>(this->PointTime.size()); }
+  std::int64_t GetNumberOfPoints() const
+  {
+    return static_cast<std::int64_t>(this->PointTime.size());
+  }
   std::int64_t GetNumberOfTets() const { return static_cast<std::int64_t>(this->CellStep.size()); }
 };
 

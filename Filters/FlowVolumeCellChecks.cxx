@@ -57,7 +57,8 @@ bool CellOk(const CellSpan<T>& s, vtkIdType c, vtkIdType first, int type, vtkIdT
   const vtkIdType e = static_cast<vtkIdType>(s.Offsets[c + 1]);
   if (!(b >= 0 && b <= e && e <= s.Size))
   {
-    return TypeRules::Say(why, "has offsets [" + std::to_string(b) + ", " + std::to_string(e) +
+    return TypeRules::Say(why,
+      "has offsets [" + std::to_string(b) + ", " + std::to_string(e) +
         ") outside the connectivity of " + std::to_string(s.Size) + " ids");
   }
   const vtkIdType np = rules.GetNumberOfPoints();
@@ -66,15 +67,15 @@ bool CellOk(const CellSpan<T>& s, vtkIdType c, vtkIdType first, int type, vtkIdT
     const vtkIdType id = static_cast<vtkIdType>(s.Conn[k]);
     if (id < 0 || id >= np)
     {
-      return TypeRules::Say(why, "has point id " + std::to_string(id) + ", out of range [0, " +
-          std::to_string(np) + ")");
+      return TypeRules::Say(why,
+        "has point id " + std::to_string(id) + ", out of range [0, " + std::to_string(np) + ")");
     }
   }
   if (type < 0)
   {
     return e - b >= least ||
-      TypeRules::Say(why, "has " + std::to_string(e - b) + " points; it needs at least " +
-          std::to_string(least));
+      TypeRules::Say(why,
+        "has " + std::to_string(e - b) + " points; it needs at least " + std::to_string(least));
   }
   return rules.Fits(first + c, type, e - b, why);
 }
@@ -87,33 +88,36 @@ vtkIdType FirstBadCell(const CellSpan<T>& s, vtkIdType n, vtkIdType first,
   const unsigned char* types, vtkIdType least, const TypeRules& rules)
 {
   std::atomic<vtkIdType> bad(n);
-  vtkSMPTools::For(0, n, 4096, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end && c < bad.load(std::memory_order_relaxed); ++c)
+  vtkSMPTools::For(0, n, 4096,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int type = types ? types[first + c] : -1;
-      if (!CellOk(s, c, first, type, least, rules, nullptr))
+      for (vtkIdType c = begin; c < end && c < bad.load(std::memory_order_relaxed); ++c)
       {
-        vtkIdType seen = bad.load();
-        while (c < seen && !bad.compare_exchange_weak(seen, c))
+        const int type = types ? types[first + c] : -1;
+        if (!CellOk(s, c, first, type, least, rules, nullptr))
         {
+          vtkIdType seen = bad.load();
+          while (c < seen && !bad.compare_exchange_weak(seen, c))
+          {
+          }
+          return;
         }
-        return;
       }
-    }
-  });
+    });
   return bad.load() < n ? bad.load() : -1;
 }
 
 /// The cells of ca (numbered from first) are well formed; else why.
-bool CheckCellArray(vtkCellArray* ca, vtkIdType first, const unsigned char* types,
-  vtkIdType least, const char* what, const TypeRules& rules, std::string& why)
+bool CheckCellArray(vtkCellArray* ca, vtkIdType first, const unsigned char* types, vtkIdType least,
+  const char* what, const TypeRules& rules, std::string& why)
 {
   const vtkIdType n = ca ? ca->GetNumberOfCells() : 0;
   if (n == 0)
   {
     return true;
   }
-  auto check = [&](auto span) {
+  auto check = [&](auto span)
+  {
     const vtkIdType c = FirstBadCell(span, n, first, types, least, rules);
     if (c < 0)
     {
@@ -280,15 +284,15 @@ bool CheckStructuredPoints(vtkStructuredGrid* sg, std::string& why)
 {
   int dims[3];
   sg->GetDimensions(dims);
-  const long long nodes = static_cast<long long>(std::max(dims[0], 0)) * std::max(dims[1], 0) *
-    std::max(dims[2], 0);
+  const long long nodes =
+    static_cast<long long>(std::max(dims[0], 0)) * std::max(dims[1], 0) * std::max(dims[2], 0);
   const long long have = sg->GetPoints() ? sg->GetPoints()->GetNumberOfPoints() : -1;
   if (nodes > 0 && have != nodes)
   {
     why = "structured grid of dimensions " + std::to_string(dims[0]) + " x " +
       std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " has " +
-      (have < 0 ? std::string("no points array") : std::to_string(have) + " points") +
-      " for " + std::to_string(nodes) + " nodes";
+      (have < 0 ? std::string("no points array") : std::to_string(have) + " points") + " for " +
+      std::to_string(nodes) + " nodes";
     return false;
   }
   return true;

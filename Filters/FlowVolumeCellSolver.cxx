@@ -128,15 +128,14 @@ bool CellSolver::Locate(Scratch& scratch, vtkCell* cell, vtkIdType id, const dou
   return true;
 }
 
-double CellSolver::Inside(Scratch& scratch, vtkCell* cell, vtkIdType id, const double x[3],
-  double pc[3], double* w) const
+double CellSolver::Inside(
+  Scratch& scratch, vtkCell* cell, vtkIdType id, const double x[3], double pc[3], double* w) const
 {
   const Family family = NonLinear(cell);
   if (family == Family::Other)
   {
-    return cell->GetCellType() == VTK_CONVEX_POINT_SET
-      ? ConvexWeight(w, cell->GetNumberOfPoints())
-      : MinWeight(w, cell->GetNumberOfPoints());
+    return cell->GetCellType() == VTK_CONVEX_POINT_SET ? ConvexWeight(w, cell->GetNumberOfPoints())
+                                                       : MinWeight(w, cell->GetNumberOfPoints());
   }
   this->Solve(scratch, cell, id, x, pc, w);
   return Distance(family, pc);
@@ -280,8 +279,8 @@ bool CellSolver::Jacobian(
   return true;
 }
 
-bool CellSolver::Solve(Scratch& scratch, vtkCell* cell, vtkIdType id, const double x[3],
-  double pc[3], double* w) const
+bool CellSolver::Solve(
+  Scratch& scratch, vtkCell* cell, vtkIdType id, const double x[3], double pc[3], double* w) const
 {
   constexpr int MaxMaps = 12;
   const vtkIdType n = cell->GetNumberOfPoints();

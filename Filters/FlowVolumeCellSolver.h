@@ -171,8 +171,8 @@ private:
   /// interpolation functions (VTK's InterpolateDerivs has no common layout
   /// across the higher-order types, and is wrong for some of them); xq =
   /// x(q), tmp: the cell's point count of doubles. False where singular.
-  bool Jacobian(vtkCell* cell, const double q[3], const double xq[3], double* tmp,
-    double inv[3][3]) const;
+  bool Jacobian(
+    vtkCell* cell, const double q[3], const double xq[3], double* tmp, double inv[3][3]) const;
 
   double SquaredTolerance = 0.0;
   std::map<vtkIdType, Bernstein> Tables; ///< Bezier tetrahedra by point count

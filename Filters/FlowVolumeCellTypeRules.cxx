@@ -27,10 +27,13 @@ const char* TypeName(int type)
     { VTK_VOXEL, "VTK_VOXEL" }, { VTK_HEXAHEDRON, "VTK_HEXAHEDRON" }, { VTK_WEDGE, "VTK_WEDGE" },
     { VTK_PYRAMID, "VTK_PYRAMID" }, { VTK_PENTAGONAL_PRISM, "VTK_PENTAGONAL_PRISM" },
     { VTK_HEXAGONAL_PRISM, "VTK_HEXAGONAL_PRISM" }, { VTK_QUADRATIC_EDGE, "VTK_QUADRATIC_EDGE" },
-    { VTK_QUADRATIC_TRIANGLE, "VTK_QUADRATIC_TRIANGLE" }, { VTK_QUADRATIC_QUAD, "VTK_QUADRATIC_QUAD" },
-    { VTK_QUADRATIC_POLYGON, "VTK_QUADRATIC_POLYGON" }, { VTK_QUADRATIC_TETRA, "VTK_QUADRATIC_TETRA" },
+    { VTK_QUADRATIC_TRIANGLE, "VTK_QUADRATIC_TRIANGLE" },
+    { VTK_QUADRATIC_QUAD, "VTK_QUADRATIC_QUAD" },
+    { VTK_QUADRATIC_POLYGON, "VTK_QUADRATIC_POLYGON" },
+    { VTK_QUADRATIC_TETRA, "VTK_QUADRATIC_TETRA" },
     { VTK_QUADRATIC_HEXAHEDRON, "VTK_QUADRATIC_HEXAHEDRON" },
-    { VTK_QUADRATIC_WEDGE, "VTK_QUADRATIC_WEDGE" }, { VTK_QUADRATIC_PYRAMID, "VTK_QUADRATIC_PYRAMID" },
+    { VTK_QUADRATIC_WEDGE, "VTK_QUADRATIC_WEDGE" },
+    { VTK_QUADRATIC_PYRAMID, "VTK_QUADRATIC_PYRAMID" },
     { VTK_BIQUADRATIC_QUAD, "VTK_BIQUADRATIC_QUAD" },
     { VTK_TRIQUADRATIC_HEXAHEDRON, "VTK_TRIQUADRATIC_HEXAHEDRON" },
     { VTK_TRIQUADRATIC_PYRAMID, "VTK_TRIQUADRATIC_PYRAMID" },
@@ -40,12 +43,13 @@ const char* TypeName(int type)
     { VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, "VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON" },
     { VTK_BIQUADRATIC_TRIANGLE, "VTK_BIQUADRATIC_TRIANGLE" }, { VTK_CUBIC_LINE, "VTK_CUBIC_LINE" },
     { VTK_CONVEX_POINT_SET, "VTK_CONVEX_POINT_SET" }, { VTK_POLYHEDRON, "VTK_POLYHEDRON" },
-    { VTK_LAGRANGE_CURVE, "VTK_LAGRANGE_CURVE" }, { VTK_LAGRANGE_TRIANGLE, "VTK_LAGRANGE_TRIANGLE" },
+    { VTK_LAGRANGE_CURVE, "VTK_LAGRANGE_CURVE" },
+    { VTK_LAGRANGE_TRIANGLE, "VTK_LAGRANGE_TRIANGLE" },
     { VTK_LAGRANGE_QUADRILATERAL, "VTK_LAGRANGE_QUADRILATERAL" },
     { VTK_LAGRANGE_TETRAHEDRON, "VTK_LAGRANGE_TETRAHEDRON" },
-    { VTK_LAGRANGE_HEXAHEDRON, "VTK_LAGRANGE_HEXAHEDRON" }, { VTK_LAGRANGE_WEDGE, "VTK_LAGRANGE_WEDGE" },
-    { VTK_LAGRANGE_PYRAMID, "VTK_LAGRANGE_PYRAMID" }, { VTK_BEZIER_CURVE, "VTK_BEZIER_CURVE" },
-    { VTK_BEZIER_TRIANGLE, "VTK_BEZIER_TRIANGLE" },
+    { VTK_LAGRANGE_HEXAHEDRON, "VTK_LAGRANGE_HEXAHEDRON" },
+    { VTK_LAGRANGE_WEDGE, "VTK_LAGRANGE_WEDGE" }, { VTK_LAGRANGE_PYRAMID, "VTK_LAGRANGE_PYRAMID" },
+    { VTK_BEZIER_CURVE, "VTK_BEZIER_CURVE" }, { VTK_BEZIER_TRIANGLE, "VTK_BEZIER_TRIANGLE" },
     { VTK_BEZIER_QUADRILATERAL, "VTK_BEZIER_QUADRILATERAL" },
     { VTK_BEZIER_TETRAHEDRON, "VTK_BEZIER_TETRAHEDRON" },
     { VTK_BEZIER_HEXAHEDRON, "VTK_BEZIER_HEXAHEDRON" }, { VTK_BEZIER_WEDGE, "VTK_BEZIER_WEDGE" },
@@ -70,7 +74,8 @@ const char* TypeName(int type)
 
 std::string CellName(vtkIdType c, int type)
 {
-  return "cell " + std::to_string(c) + " (type " + std::to_string(type) + ", " + TypeName(type) + ")";
+  return "cell " + std::to_string(c) + " (type " + std::to_string(type) + ", " + TypeName(type) +
+    ")";
 }
 
 namespace
@@ -250,8 +255,8 @@ TypeRules::TypeRules(vtkDataSet* ds)
   {
     this->DegreesProblem = "the cell data's HigherOrderDegrees array has " +
       std::to_string(this->Degrees->GetNumberOfComponents()) + " components and " +
-      std::to_string(this->Degrees->GetNumberOfTuples()) + " tuples for " +
-      std::to_string(cells) + " cells (3 components, a tuple per cell are needed)";
+      std::to_string(this->Degrees->GetNumberOfTuples()) + " tuples for " + std::to_string(cells) +
+      " cells (3 components, a tuple per cell are needed)";
   }
   vtkDataArray* w = ds->GetPointData()->GetRationalWeights();
   if (w && (w->GetNumberOfComponents() != 1 || w->GetNumberOfTuples() < this->NumberOfPoints))
@@ -259,8 +264,7 @@ TypeRules::TypeRules(vtkDataSet* ds)
     this->WeightsProblem = "the point data's RationalWeights array has " +
       std::to_string(w->GetNumberOfComponents()) + " components and " +
       std::to_string(w->GetNumberOfTuples()) + " tuples for " +
-      std::to_string(this->NumberOfPoints) +
-      " points (1 component, a tuple per point are needed)";
+      std::to_string(this->NumberOfPoints) + " points (1 component, a tuple per point are needed)";
   }
 }
 
@@ -282,7 +286,8 @@ bool TypeRules::Fits(vtkIdType c, int type, vtkIdType n, std::string* why) const
   }
   if (n < LeastCount(type))
   {
-    return Say(why, "has " + std::to_string(n) + " points; its type needs at least " +
+    return Say(why,
+      "has " + std::to_string(n) + " points; its type needs at least " +
         std::to_string(LeastCount(type)));
   }
   if (type == VTK_QUADRATIC_POLYGON && n % 2 != 0)
@@ -307,9 +312,9 @@ bool TypeRules::Fits(vtkIdType c, int type, vtkIdType n, std::string* why) const
     {
       if (!(d >= 1.0 && d <= static_cast<double>(n) && d == std::floor(d)))
       {
-        return Say(why, "has HigherOrderDegrees (" + std::to_string(deg[0]) + ", " +
-            std::to_string(deg[1]) + ", " + std::to_string(deg[2]) +
-            "); the degrees must be whole numbers from 1");
+        return Say(why,
+          "has HigherOrderDegrees (" + std::to_string(deg[0]) + ", " + std::to_string(deg[1]) +
+            ", " + std::to_string(deg[2]) + "); the degrees must be whole numbers from 1");
       }
     }
   }
@@ -318,11 +323,13 @@ bool TypeRules::Fits(vtkIdType c, int type, vtkIdType n, std::string* why) const
   {
     // VTK 9.2 asserts (or reads out of bounds) evaluating the triangle
     // faces of such a wedge: vtkHigherOrderTriangle::Index needs order >= 1.
-    return Say(why, "is a wedge of triangle order 1 (" + std::to_string(n) +
+    return Say(why,
+      "is a wedge of triangle order 1 (" + std::to_string(n) +
         " points), which VTK cannot evaluate; use VTK_WEDGE");
   }
   return HigherOrderFits(type, n, degrees ? deg : nullptr) ||
-    Say(why, "has " + std::to_string(n) + " points, a count no order of its type has" +
+    Say(why,
+      "has " + std::to_string(n) + " points, a count no order of its type has" +
         (degrees ? " with its HigherOrderDegrees" : ""));
 }
 

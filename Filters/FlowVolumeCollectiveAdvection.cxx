@@ -106,22 +106,24 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
   vtkSMPThreadLocal<IntegratorCounters> localCounts;
   while (!active.empty())
   {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()), [&](vtkIdType b, vtkIdType e) {
-      ReplayCache cache;
-      IntegratorCounters& c = localCounts.Local();
-      for (vtkIdType a = b; a < e; ++a)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
+      [&](vtkIdType b, vtkIdType e)
       {
-        ReplaySlot& s = slots[active[a]];
-        cache.Slot = &s;
-        // The stored answers are replayed: only the newest is new work.
-        const std::int64_t replayed =
-          s.Statuses.empty() ? 0 : static_cast<std::int64_t>(s.Statuses.size()) - 1;
-        s.Resuming = !s.Statuses.empty();
-        s.Waiting = false;
-        AdvanceResumable(replay, cache, options, s.Work, tEnd, c, s.State);
-        c.Evaluations -= replayed + (s.Waiting ? 1 : 0);
-      }
-    });
+        ReplayCache cache;
+        IntegratorCounters& c = localCounts.Local();
+        for (vtkIdType a = b; a < e; ++a)
+        {
+          ReplaySlot& s = slots[active[a]];
+          cache.Slot = &s;
+          // The stored answers are replayed: only the newest is new work.
+          const std::int64_t replayed =
+            s.Statuses.empty() ? 0 : static_cast<std::int64_t>(s.Statuses.size()) - 1;
+          s.Resuming = !s.Statuses.empty();
+          s.Waiting = false;
+          AdvanceResumable(replay, cache, options, s.Work, tEnd, c, s.State);
+          c.Evaluations -= replayed + (s.Waiting ? 1 : 0);
+        }
+      });
     // The particles still waiting, and their sample points (in slot order,
     // the same on every rank).
     std::size_t w = 0;

@@ -43,7 +43,8 @@ void CollectiveField::SampleLocal(const std::vector<std::size_t>& ids, const dou
   {
     return;
   }
-  auto range = [&](std::size_t b, std::size_t e, FieldCache& c) {
+  auto range = [&](std::size_t b, std::size_t e, FieldCache& c)
+  {
     for (std::size_t k = b; k < e; ++k)
     {
       const std::size_t i = ids[k];
@@ -66,18 +67,20 @@ void CollectiveField::SampleLocal(const std::vector<std::size_t>& ids, const dou
     return;
   }
   vtkSMPThreadLocal<std::shared_ptr<FieldCache>> caches;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
-    auto& c = caches.Local();
-    if (!c)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&](vtkIdType b, vtkIdType e)
     {
-      c = std::shared_ptr<FieldCache>(this->Local->NewCache());
-    }
-    range(static_cast<std::size_t>(b), static_cast<std::size_t>(e), *c);
-  });
+      auto& c = caches.Local();
+      if (!c)
+      {
+        c = std::shared_ptr<FieldCache>(this->Local->NewCache());
+      }
+      range(static_cast<std::size_t>(b), static_cast<std::size_t>(e), *c);
+    });
 }
 
-void CollectiveField::SampleMany(std::size_t n, const double* x, double* v,
-  SampleStatus* status, FieldCache& cache, long long* hints, int* pieces) const
+void CollectiveField::SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
+  FieldCache& cache, long long* hints, int* pieces) const
 {
   const int rank = this->Comm.GetRank();
   std::vector<std::size_t> ids;

@@ -121,8 +121,8 @@ vtkDataArray* SelectVectors(
 /// The field of one leaf; nullptr with error empty: skipped (no points or
 /// cells; flat, in a composite: counted in info.FlatBlocks). where names
 /// the leaf in errors about its cells.
-std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error, bool inComposite, const std::string& where)
+std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select, DataSetFieldInfo& info,
+  std::string& error, bool inComposite, const std::string& where)
 {
   std::string why;
   auto* sg = vtkStructuredGrid::SafeDownCast(ds);
@@ -175,8 +175,8 @@ std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
       ++info.NonFiniteVectors;
     }
   }
-  std::unique_ptr<Leaf> leaf = a->GetDataType() == VTK_FLOAT ? MakeLeafT<float>(ds, a, cell)
-                                                             : MakeLeafT<double>(ds, a, cell);
+  std::unique_ptr<Leaf> leaf =
+    a->GetDataType() == VTK_FLOAT ? MakeLeafT<float>(ds, a, cell) : MakeLeafT<double>(ds, a, cell);
   if (inComposite)
   {
     leaf->SetFlags(CellFlags(ds));
@@ -184,8 +184,8 @@ std::unique_ptr<Leaf> MakeLeaf(vtkDataSet* ds, const ArraySelector& select,
   return leaf;
 }
 
-std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error)
+std::unique_ptr<Field> MakeCompositeField(
+  vtkCompositeDataSet* cd, const ArraySelector& select, DataSetFieldInfo& info, std::string& error)
 {
   std::vector<Block> blocks;
   vtkSmartPointer<vtkCompositeDataIterator> it;
@@ -223,10 +223,9 @@ std::unique_ptr<Field> MakeCompositeField(vtkCompositeDataSet* cd, const ArraySe
   }
   if (blocks.empty())
   {
-    error = info.FlatBlocks > 0
-      ? "every block of the field has no thickness (" + info.FlatReason +
+    error = info.FlatBlocks > 0 ? "every block of the field has no thickness (" + info.FlatReason +
         "); a flow volume needs a 3D field"
-      : "the field is empty: no block has points and cells";
+                                : "the field is empty: no block has points and cells";
     return nullptr;
   }
   if (blocks.size() == 1)
@@ -294,8 +293,8 @@ bool ReadAnalyticMarker(vtkImageData* image, double params[16], std::string& err
   return true;
 }
 
-std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error)
+std::unique_ptr<Field> MakeDataSetField(
+  vtkDataObject* input, const ArraySelector& select, DataSetFieldInfo& info, std::string& error)
 {
   info = DataSetFieldInfo();
   error.clear();

@@ -47,8 +47,8 @@ using ArraySelector = std::function<vtkDataArray*(vtkDataSet*, int& association)
 
 struct DataSetFieldInfo
 {
-  long long Blocks = 0;          ///< leaf datasets used
-  long long Vectors = 0;         ///< vector tuples in all blocks
+  long long Blocks = 0;           ///< leaf datasets used
+  long long Vectors = 0;          ///< vector tuples in all blocks
   long long NonFiniteVectors = 0; ///< of which NaN or Inf
   bool CellVectors = false;
   std::string ArrayName;
@@ -80,8 +80,8 @@ struct DataSetFieldInfo
 /// the finest AMR level, a finite vector, the cell the whole field would
 /// choose (FieldCache::Claim) and the first block in traversal order:
 /// independent of the hint and the thread.
-FLOWVOLUMESFILTERS_EXPORT std::unique_ptr<Field> MakeDataSetField(vtkDataObject* input, const ArraySelector& select,
-  DataSetFieldInfo& info, std::string& error);
+FLOWVOLUMESFILTERS_EXPORT std::unique_ptr<Field> MakeDataSetField(
+  vtkDataObject* input, const ArraySelector& select, DataSetFieldInfo& info, std::string& error);
 
 /// One pass over the cells of ds (in parallel, vtkSMPTools): true when VTK
 /// can read and sample every cell; else false and why, naming the first bad

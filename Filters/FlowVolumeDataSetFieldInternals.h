@@ -120,8 +120,8 @@ inline bool Axis(double local, int n, int& i0, double& f)
 /// Trilinear interpolation of point vectors in the lattice cell i with
 /// fractions f, or the vector of cell i (cell true).
 template <typename T>
-inline void Interpolate(const VectorArray<T>& vectors, bool cell, const int dims[3],
-  const int i[3], const double f[3], double v[3])
+inline void Interpolate(const VectorArray<T>& vectors, bool cell, const int dims[3], const int i[3],
+  const double f[3], double v[3])
 {
   if (cell)
   {

@@ -15,8 +15,7 @@ Front::Front(ParticlePool& pool, const RefinementOptions& options, BuilderCounte
   , Options(options)
   , Counters(counters)
 {
-  this->Refine =
-    options.Enabled && (options.MaximumEdgeLength > 0.0 || options.MaximumAngle > 0.0);
+  this->Refine = options.Enabled && (options.MaximumEdgeLength > 0.0 || options.MaximumAngle > 0.0);
   this->CosMaximumAngle = options.MaximumAngle > 0.0
     ? std::cos(std::min(180.0, options.MaximumAngle) * 3.14159265358979323846 / 180.0)
     : -2.0;
@@ -268,15 +267,19 @@ std::vector<int> Front::ChooseSplits(int step)
   {
     len[e] = Dist2(this->X(this->Edges[e].A), this->X(this->Edges[e].B));
   }
-  std::sort(splits.begin(), splits.end(), [&](int i, int j) {
-    if (len[i] != len[j])
+  std::sort(splits.begin(), splits.end(),
+    [&](int i, int j)
     {
-      return len[i] > len[j];
-    }
-    return EdgeKey(this->Edges[i].A, this->Edges[i].B) < EdgeKey(this->Edges[j].A, this->Edges[j].B);
-  });
+      if (len[i] != len[j])
+      {
+        return len[i] > len[j];
+      }
+      return EdgeKey(this->Edges[i].A, this->Edges[i].B) <
+        EdgeKey(this->Edges[j].A, this->Edges[j].B);
+    });
   const std::int64_t room = std::max<std::int64_t>(0,
-    this->Options.MaximumNumberOfVertices - static_cast<std::int64_t>(this->VertexParticles.size()));
+    this->Options.MaximumNumberOfVertices -
+      static_cast<std::int64_t>(this->VertexParticles.size()));
   if (static_cast<std::int64_t>(splits.size()) > room)
   {
     this->Counters.SplitsRefusedByCap += static_cast<std::int64_t>(splits.size()) - room;

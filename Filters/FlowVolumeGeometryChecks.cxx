@@ -60,8 +60,7 @@ bool CheckRectilinear(vtkRectilinearGrid* grid, std::string& why, bool& flat)
           break; // two equal coordinates: flat, said below
         }
         why = std::string("the rectilinear grid's ") + AxisName(r) +
-          " coordinates do not increase strictly (index " + std::to_string(k) +
-          "); they must";
+          " coordinates do not increase strictly (index " + std::to_string(k) + "); they must";
         return false;
       }
     }

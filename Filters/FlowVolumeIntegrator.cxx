@@ -20,7 +20,7 @@ struct StepResult
 {
   SampleStatus Status = SampleStatus::Ok;
   double X[3];
-  double V[3]; // velocity at X (for the next step)
+  double V[3];        // velocity at X (for the next step)
   double Error = 0.0; // DOPRI5 scaled error norm
 };
 
@@ -74,8 +74,8 @@ public:
     static constexpr double a21 = 1.0 / 5.0;
     static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
-    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0,
-                            a53 = 64448.0 / 6561.0, a54 = -212.0 / 729.0;
+    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                            a54 = -212.0 / 729.0;
     static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
                             a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
     static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
@@ -135,7 +135,8 @@ public:
 /// is below round-off in time (tiny) and, with a length scale, moves the
 /// particle less than 1e-9 of it (or less than round-off in position); or
 /// time itself cannot resolve a shorter step.
-inline bool CrossingFound(const IntegratorOptions& opt, const Particle& p, double failAt, double tiny)
+inline bool CrossingFound(
+  const IntegratorOptions& opt, const Particle& p, double failAt, double tiny)
 {
   if (!(failAt > 2.2e-16 * std::abs(p.T)) || !(failAt > 1e-300))
   {
@@ -266,8 +267,8 @@ bool LimitForStability(const IntegratorOptions& opt, const Particle& p, const St
 
 /// DOPRI5's error control: returns true when the step h (landing on tEnd
 /// or not) is rejected; proposes the next step size in st either way.
-bool ControlError(const StepResult& r, double h, bool landing, AdvanceState& st,
-  IntegratorCounters& counters)
+bool ControlError(
+  const StepResult& r, double h, bool landing, AdvanceState& st, IntegratorCounters& counters)
 {
   const double err = r.Error;
   const double fac = err > 0.0 ? 0.9 * std::pow(err, -0.2) : 10.0;
@@ -298,8 +299,8 @@ void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Pa
   AdvanceResumable(f, cache, opt, p, tEnd, counters, state);
 }
 
-bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions& opt,
-  Particle& p, double tEnd, IntegratorCounters& counters, AdvanceState& st)
+bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
+  double tEnd, IntegratorCounters& counters, AdvanceState& st)
 {
   if (p.State != ParticleState::Active)
   {

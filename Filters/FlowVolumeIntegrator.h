@@ -81,13 +81,13 @@ struct IntegratorOptions
     DOPRI5 = 1
   };
   MethodType Method = DOPRI5;
-  int SubSteps = 4;                       ///< RK4: steps per layer of length dt
-  double AbsoluteTolerance = 1e-6;        ///< DOPRI5, length units
-  double RelativeTolerance = 1e-6;        ///< DOPRI5, times |x - Center|
-  double Center[3] = { 0, 0, 0 };         ///< reference point of the relative tolerance
-  double MinimumStep = 0.0;               ///< DOPRI5, time units; <= 0: 1e-10 dt
-  double MaximumStep = 0.0;               ///< DOPRI5, time units; <= 0: dt
-  int MaximumSubStepsPerLayer = 100000;   ///< cap on sub-steps per layer of length dt
+  int SubSteps = 4;                     ///< RK4: steps per layer of length dt
+  double AbsoluteTolerance = 1e-6;      ///< DOPRI5, length units
+  double RelativeTolerance = 1e-6;      ///< DOPRI5, times |x - Center|
+  double Center[3] = { 0, 0, 0 };       ///< reference point of the relative tolerance
+  double MinimumStep = 0.0;             ///< DOPRI5, time units; <= 0: 1e-10 dt
+  double MaximumStep = 0.0;             ///< DOPRI5, time units; <= 0: dt
+  int MaximumSubStepsPerLayer = 100000; ///< cap on sub-steps per layer of length dt
   /// dt of one layer (the builder sets it to BuilderOptions::TimeStep); the
   /// sub-step options above count per layer of this length. <= 0: one layer
   /// is the whole advance.
@@ -122,8 +122,8 @@ struct IntegratorCounters
 
 /// Advance p from p.T to exactly tEnd (>= p.T) in field f. A particle that is
 /// not Active is left alone.
-FLOWVOLUMESFILTERS_EXPORT void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
-  double tEnd, IntegratorCounters& counters);
+FLOWVOLUMESFILTERS_EXPORT void Advance(const Field& f, FieldCache& cache,
+  const IntegratorOptions& opt, Particle& p, double tEnd, IntegratorCounters& counters);
 
 /// The loop state of an advance in progress (see AdvanceResumable).
 struct AdvanceState

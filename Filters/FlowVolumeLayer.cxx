@@ -135,50 +135,53 @@ void Layer::BuildPrisms(const Front& front)
   // Three slots per prism, chained 3t -> 3t+1 -> 3t+2; bisection appends.
   this->Tets.resize(3 * static_cast<std::size_t>(nt));
   this->NextTet.resize(3 * static_cast<std::size_t>(nt));
-  vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType ti = begin; ti < end; ++ti)
+  vtkSMPTools::For(0, nt,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int t = static_cast<int>(ti);
-      const Triangle& tri = triangles[t];
-      Tet* tets = &this->Tets[3 * t];
-      int* next = &this->NextTet[3 * t];
-      this->FirstTet[t] = 3 * t;
-      next[0] = 3 * t + 1;
-      next[1] = 3 * t + 2;
-      next[2] = -1;
-      if (bottom[tri[0]] == this->VertexPoint[tri[0]] &&
-        bottom[tri[1]] == this->VertexPoint[tri[1]] && bottom[tri[2]] == this->VertexPoint[tri[2]])
+      for (vtkIdType ti = begin; ti < end; ++ti)
       {
-        // All three stopped before this layer: nothing moves any more.
-        this->DeadPrism[t] = 1;
-        this->FirstTet[t] = -1;
-        for (int k = 0; k < 3; ++k)
+        const int t = static_cast<int>(ti);
+        const Triangle& tri = triangles[t];
+        Tet* tets = &this->Tets[3 * t];
+        int* next = &this->NextTet[3 * t];
+        this->FirstTet[t] = 3 * t;
+        next[0] = 3 * t + 1;
+        next[1] = 3 * t + 2;
+        next[2] = -1;
+        if (bottom[tri[0]] == this->VertexPoint[tri[0]] &&
+          bottom[tri[1]] == this->VertexPoint[tri[1]] &&
+          bottom[tri[2]] == this->VertexPoint[tri[2]])
         {
-          tets[k] = { -1, -1, -1, -1 };
+          // All three stopped before this layer: nothing moves any more.
+          this->DeadPrism[t] = 1;
+          this->FirstTet[t] = -1;
+          for (int k = 0; k < 3; ++k)
+          {
+            tets[k] = { -1, -1, -1, -1 };
+          }
+          continue;
         }
-        continue;
-      }
-      this->DeadPrism[t] = 0;
-      // Sort by vertex id: p < q < r; even permutations keep the orientation.
-      int s[3] = { tri[0], tri[1], tri[2] };
-      std::sort(s, s + 3);
-      const bool even = (s[0] == tri[0] && s[1] == tri[1]) ||
-        (s[0] == tri[1] && s[1] == tri[2]) || (s[0] == tri[2] && s[1] == tri[0]);
-      const Id bp = bottom[s[0]], bq = bottom[s[1]], br = bottom[s[2]];
-      const Id tp = this->VertexPoint[s[0]], tq = this->VertexPoint[s[1]],
-               tr = this->VertexPoint[s[2]];
-      tets[0] = { bp, bq, br, tp };
-      tets[1] = { bq, br, tp, tq };
-      tets[2] = { br, tp, tq, tr };
-      if (!even)
-      {
-        for (int k = 0; k < 3; ++k)
+        this->DeadPrism[t] = 0;
+        // Sort by vertex id: p < q < r; even permutations keep the orientation.
+        int s[3] = { tri[0], tri[1], tri[2] };
+        std::sort(s, s + 3);
+        const bool even = (s[0] == tri[0] && s[1] == tri[1]) ||
+          (s[0] == tri[1] && s[1] == tri[2]) || (s[0] == tri[2] && s[1] == tri[0]);
+        const Id bp = bottom[s[0]], bq = bottom[s[1]], br = bottom[s[2]];
+        const Id tp = this->VertexPoint[s[0]], tq = this->VertexPoint[s[1]],
+                 tr = this->VertexPoint[s[2]];
+        tets[0] = { bp, bq, br, tp };
+        tets[1] = { bq, br, tp, tq };
+        tets[2] = { br, tp, tq, tr };
+        if (!even)
         {
-          std::swap(tets[k][0], tets[k][1]);
+          for (int k = 0; k < 3; ++k)
+          {
+            std::swap(tets[k][0], tets[k][1]);
+          }
         }
       }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -238,55 +241,57 @@ void Layer::MeasureTets(int step)
   this->TetVolume6.resize(n);
   this->TetDensityScale.resize(this->Options.ComputeDensityScale ? n : 0);
   this->TetFlag.resize(n);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const Tet& tet = this->Tets[i];
-      if (tet[0] < 0)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        this->TetFlag[i] = 0; // slot of a dead prism
-        continue;
-      }
-      if (tet[0] == tet[1] || tet[0] == tet[2] || tet[0] == tet[3] || tet[1] == tet[2] ||
-        tet[1] == tet[3] || tet[2] == tet[3])
-      {
-        this->TetFlag[i] = 1; // collapsed on a stopped vertex
-        continue;
-      }
-      const double* p[4] = { pts + 3 * tet[0], pts + 3 * tet[1], pts + 3 * tet[2],
-        pts + 3 * tet[3] };
-      double l2 = 0.0;
-      for (int a = 0; a < 4; ++a)
-      {
-        for (int b = a + 1; b < 4; ++b)
+        const Tet& tet = this->Tets[i];
+        if (tet[0] < 0)
         {
-          l2 = std::max(l2, Dist2(p[a], p[b]));
+          this->TetFlag[i] = 0; // slot of a dead prism
+          continue;
+        }
+        if (tet[0] == tet[1] || tet[0] == tet[2] || tet[0] == tet[3] || tet[1] == tet[2] ||
+          tet[1] == tet[3] || tet[2] == tet[3])
+        {
+          this->TetFlag[i] = 1; // collapsed on a stopped vertex
+          continue;
+        }
+        const double* p[4] = { pts + 3 * tet[0], pts + 3 * tet[1], pts + 3 * tet[2],
+          pts + 3 * tet[3] };
+        double l2 = 0.0;
+        for (int a = 0; a < 4; ++a)
+        {
+          for (int b = a + 1; b < 4; ++b)
+          {
+            l2 = std::max(l2, Dist2(p[a], p[b]));
+          }
+        }
+        const double v6 = Volume6(p[0], p[1], p[2], p[3]);
+        if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)) || l2 < this->CollapsedLength2)
+        {
+          this->TetFlag[i] = 1;
+          continue;
+        }
+        this->TetFlag[i] = v6 < 0.0 ? 3 : 2;
+        this->TetVolume6[i] = v6;
+        if (this->Options.ComputeDensityScale)
+        {
+          // Pre-image in the first layer: bottom points map to their seed on
+          // S0, top points to the image of that seed at t = dt.
+          const double* q[4];
+          for (int k = 0; k < 4; ++k)
+          {
+            const int part = this->PointParticle[tet[k]];
+            q[k] =
+              this->Out.PointStep[tet[k]] > step ? this->Pool.Image(part) : this->Pool.Seed(part);
+          }
+          const double d = std::abs(Volume6(q[0], q[1], q[2], q[3]) / v6);
+          this->TetDensityScale[i] = std::isfinite(d) ? d : 0.0;
         }
       }
-      const double v6 = Volume6(p[0], p[1], p[2], p[3]);
-      if (!(std::abs(v6) > tol * l2 * std::sqrt(l2)) || l2 < this->CollapsedLength2)
-      {
-        this->TetFlag[i] = 1;
-        continue;
-      }
-      this->TetFlag[i] = v6 < 0.0 ? 3 : 2;
-      this->TetVolume6[i] = v6;
-      if (this->Options.ComputeDensityScale)
-      {
-        // Pre-image in the first layer: bottom points map to their seed on
-        // S0, top points to the image of that seed at t = dt.
-        const double* q[4];
-        for (int k = 0; k < 4; ++k)
-        {
-          const int part = this->PointParticle[tet[k]];
-          q[k] = this->Out.PointStep[tet[k]] > step ? this->Pool.Image(part)
-                                                     : this->Pool.Seed(part);
-        }
-        const double d = std::abs(Volume6(q[0], q[1], q[2], q[3]) / v6);
-        this->TetDensityScale[i] = std::isfinite(d) ? d : 0.0;
-      }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -136,8 +136,8 @@ public:
       // Also the higher-order wedges: VTK's Lagrange and Bezier wedge shape
       // functions evaluate through one function-static triangle shared by
       // all threads (a crash when two threads sample wedges at once).
-      this->AnyPolyhedron |= type == VTK_POLYHEDRON || type == VTK_BEZIER_WEDGE ||
-        type == VTK_LAGRANGE_WEDGE;
+      this->AnyPolyhedron |=
+        type == VTK_POLYHEDRON || type == VTK_BEZIER_WEDGE || type == VTK_LAGRANGE_WEDGE;
     }
     // Length scale for the locator tolerance.
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
@@ -407,8 +407,8 @@ private:
   CellSolver Solver;     ///< locates x in one cell; holds the tolerance of being inside
   double Diagonal = 1.0; ///< of the bounds: the scale of the search box near faces
   double Bounds[6];
-  int MaxCellSize;            ///< points of the largest cell (at least 8)
-  bool AnyNonLinear = false;  ///< a cell that Locate() finds by Newton's method
+  int MaxCellSize;           ///< points of the largest cell (at least 8)
+  bool AnyNonLinear = false; ///< a cell that Locate() finds by Newton's method
   /// A polyhedron or higher-order wedge: sampled under PolyhedronMutex().
   bool AnyPolyhedron = false;
 };

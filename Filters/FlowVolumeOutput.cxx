@@ -41,8 +41,8 @@ vtkSmartPointer<ArrayT> Adopt(Buffer<T>& buf, const char* name, int components)
   T* p = buf.release();
   if (p)
   {
-    a->SetArray(reinterpret_cast<typename ArrayT::ValueType*>(p), n, 0,
-      ArrayT::VTK_DATA_ARRAY_FREE);
+    a->SetArray(
+      reinterpret_cast<typename ArrayT::ValueType*>(p), n, 0, ArrayT::VTK_DATA_ARRAY_FREE);
   }
   return a;
 }
@@ -65,12 +65,14 @@ vtkSmartPointer<ArrayT> TetOffsets(vtkIdType nTets)
   offsets->SetNumberOfValues(nTets + 1);
   auto* o = offsets->GetPointer(0);
   using T = typename ArrayT::ValueType;
-  vtkSMPTools::For(0, nTets + 1, [o](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, nTets + 1,
+    [o](vtkIdType b, vtkIdType e)
     {
-      o[i] = static_cast<T>(4 * i);
-    }
-  });
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        o[i] = static_cast<T>(4 * i);
+      }
+    });
   return offsets;
 }
 
@@ -97,8 +99,8 @@ void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructu
   vtkNew<vtkCellArray> cells;
   if (opt.Use32BitIds)
   {
-    cells->SetData(TetOffsets<vtkTypeInt32Array>(nTets),
-      Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1));
+    cells->SetData(
+      TetOffsets<vtkTypeInt32Array>(nTets), Adopt<vtkTypeInt32Array>(out.Connectivity32, "", 1));
   }
   else
   {
@@ -126,9 +128,8 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
   const std::int64_t nt = out.GetNumberOfTets();
   first = std::max<std::int64_t>(0, std::min(first, nt));
   last = std::max(first, std::min(last, nt));
-  auto conn = [&](std::int64_t i) -> std::int64_t {
-    return use32 ? out.Connectivity32[i] : out.Connectivity[i];
-  };
+  auto conn = [&](std::int64_t i) -> std::int64_t
+  { return use32 ? out.Connectivity32[i] : out.Connectivity[i]; };
   std::vector<std::int64_t> map(np, -1);
   for (std::int64_t i = 4 * first; i < 4 * last; ++i)
   {
@@ -169,7 +170,8 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
     {
       if (use32)
       {
-        out.Connectivity32[4 * d + k] = static_cast<std::int32_t>(map[out.Connectivity32[4 * t + k]]);
+        out.Connectivity32[4 * d + k] =
+          static_cast<std::int32_t>(map[out.Connectivity32[4 * t + k]]);
       }
       else
       {

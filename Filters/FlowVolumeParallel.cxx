@@ -63,7 +63,8 @@ namespace
 std::uint64_t Hash(const SeedSurface& seed)
 {
   std::uint64_t h = 1469598103934665603ULL;
-  auto add = [&h](const void* data, std::size_t bytes) {
+  auto add = [&h](const void* data, std::size_t bytes)
+  {
     const unsigned char* p = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < bytes; ++i)
     {
@@ -300,10 +301,9 @@ bool ParallelContext::MakeSeedWhole(SeedSurface& seed) const
   std::vector<long long> myTris(seed.Triangles.begin(), seed.Triangles.end());
   myTris.push_back(0);
   seed.Points.push_back(0.0);
-  ctrl->AllGatherV(seed.Points.data(), points.data(), counts[0], pointLengths.data(),
-    pointOffsets.data());
   ctrl->AllGatherV(
-    myTris.data(), tris.data(), counts[1], triLengths.data(), triOffsets.data());
+    seed.Points.data(), points.data(), counts[0], pointLengths.data(), pointOffsets.data());
+  ctrl->AllGatherV(myTris.data(), tris.data(), counts[1], triLengths.data(), triOffsets.data());
   seed.Points.assign(points.begin(), points.begin() + np);
   seed.Triangles.resize(static_cast<std::size_t>(nt));
   for (int r = 0; r < size; ++r)

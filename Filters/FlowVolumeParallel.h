@@ -24,9 +24,9 @@
 #ifndef FlowVolumeParallel_h
 #define FlowVolumeParallel_h
 
-#include "FlowVolumeSeed.h" // for SeedSurface
 #include "FlowVolumeCollectiveField.h" // for Communicator
-#include "FlowVolumeDataSetField.h" // for DataSetFieldInfo
+#include "FlowVolumeDataSetField.h"    // for DataSetFieldInfo
+#include "FlowVolumeSeed.h"            // for SeedSurface
 
 #include <memory>
 #include <string>

@@ -41,8 +41,8 @@ std::unique_ptr<Field> MakeAnalyticField(
   info.Blocks = 1;
   info.Vectors = 1;
   info.ArrayName = "AnalyticFlow";
-  return std::make_unique<FunctionField>(
-    [params](const double x[3], double v[3]) { flows::Evaluate(params.data(), x, v); },
+  return std::make_unique<FunctionField>([params](const double x[3], double v[3])
+    { flows::Evaluate(params.data(), x, v); },
     image->GetBounds());
 }
 
@@ -74,9 +74,9 @@ void ForEachDataSet(vtkDataObject* input, F&& f)
 bool HasCells(vtkDataObject* input)
 {
   bool any = false;
-  ForEachDataSet(input, [&any](vtkDataSet* ds) {
-    any = any || (ds->GetNumberOfPoints() > 0 && ds->GetNumberOfCells() > 0);
-  });
+  ForEachDataSet(input,
+    [&any](vtkDataSet* ds)
+    { any = any || (ds->GetNumberOfPoints() > 0 && ds->GetNumberOfCells() > 0); });
   return any;
 }
 
@@ -84,13 +84,15 @@ bool HasCells(vtkDataObject* input)
 vtkIdType CountGhosts(vtkDataObject* input, bool cells, unsigned char flag)
 {
   vtkIdType n = 0;
-  ForEachDataSet(input, [&](vtkDataSet* ds) {
-    vtkUnsignedCharArray* ghost = cells ? ds->GetCellGhostArray() : ds->GetPointGhostArray();
-    for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfValues(); ++i)
+  ForEachDataSet(input,
+    [&](vtkDataSet* ds)
     {
-      n += (ghost->GetValue(i) & flag) != 0;
-    }
-  });
+      vtkUnsignedCharArray* ghost = cells ? ds->GetCellGhostArray() : ds->GetPointGhostArray();
+      for (vtkIdType i = 0; ghost && i < ghost->GetNumberOfValues(); ++i)
+      {
+        n += (ghost->GetValue(i) & flag) != 0;
+      }
+    });
   return n;
 }
 
@@ -106,9 +108,9 @@ std::string RequestedArray(vtkInformation* info)
     ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
     : -1;
   const char* where = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point "
-    : association == vtkDataObject::FIELD_ASSOCIATION_CELLS                 ? "cell "
-    : association == vtkDataObject::FIELD_ASSOCIATION_NONE                  ? "field-data "
-                                                                            : "";
+    : association == vtkDataObject::FIELD_ASSOCIATION_CELLS                  ? "cell "
+    : association == vtkDataObject::FIELD_ASSOCIATION_NONE                   ? "field-data "
+                                                                             : "";
   return std::string(" (the filter was asked for the ") + where + "array '" +
     info->Get(vtkDataObject::FIELD_NAME()) + "')";
 }
@@ -166,15 +168,14 @@ std::string PreparedField::Prepare(vtkDataObject* input, const ArraySelector& se
   // are not counted. Elsewhere blanked cells' vectors are used as they are.
   const bool skipsBlanked = vtkCompositeDataSet::SafeDownCast(input) ||
     vtkStructuredGrid::SafeDownCast(input) || vtkExplicitStructuredGrid::SafeDownCast(input);
-  this->HiddenCells =
-    skipsBlanked ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
+  this->HiddenCells = skipsBlanked ? 0 : CountGhosts(input, true, vtkDataSetAttributes::HIDDENCELL);
   this->HiddenPoints = CountGhosts(input, false, vtkDataSetAttributes::HIDDENPOINT);
   return std::string();
 }
 
 //------------------------------------------------------------------------------
-void PreparedField::WarnAboutInput(vtkObject* filter, vtkInformation* inInfo,
-  vtkDataObject* input, const DataSetFieldInfo& info, bool speak)
+void PreparedField::WarnAboutInput(vtkObject* filter, vtkInformation* inInfo, vtkDataObject* input,
+  const DataSetFieldInfo& info, bool speak)
 {
   // A time-varying input: the field at the requested time is taken as
   // steady (said once per input and number of time steps).
@@ -203,29 +204,29 @@ void PreparedField::WarnAboutInput(vtkObject* filter, vtkInformation* inInfo,
   }
   if (info.DisagreeingBlockPairs > 0 && speak)
   {
-    vtkWarningWithObjectMacro(filter,
-      << info.DisagreeingBlockPairs
-      << " pairs of overlapping blocks of the input have different vectors where "
-         "they overlap; there a point is answered by the first block in order.");
+    vtkWarningWithObjectMacro(
+      filter, << info.DisagreeingBlockPairs
+              << " pairs of overlapping blocks of the input have different vectors where "
+                 "they overlap; there a point is answered by the first block in order.");
   }
   const vtkIdType hiddenCells = this->HiddenCells;
   if (hiddenCells > 0)
   {
-    vtkWarningWithObjectMacro(filter,
-      << hiddenCells
-      << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
-         "the flow volume does not skip them: their vectors are interpolated "
-         "like any other. Remove them first (for example with Extract Ghost "
-         "Cells / Threshold) if their vectors are not valid.");
+    vtkWarningWithObjectMacro(
+      filter, << hiddenCells
+              << " cells of the input are blanked (vtkGhostType HIDDENCELL); "
+                 "the flow volume does not skip them: their vectors are interpolated "
+                 "like any other. Remove them first (for example with Extract Ghost "
+                 "Cells / Threshold) if their vectors are not valid.");
   }
   if (const vtkIdType hidden = this->HiddenPoints)
   {
-    vtkWarningWithObjectMacro(filter,
-      << hidden
-      << " points of the input are blanked (vtkGhostType HIDDENPOINT); "
-         "the flow volume does not skip them: their vectors are interpolated "
-         "like any other. Remove the cells that use them first if their "
-         "vectors are not valid.");
+    vtkWarningWithObjectMacro(
+      filter, << hidden
+              << " points of the input are blanked (vtkGhostType HIDDENPOINT); "
+                 "the flow volume does not skip them: their vectors are interpolated "
+                 "like any other. Remove the cells that use them first if their "
+                 "vectors are not valid.");
   }
 }
 

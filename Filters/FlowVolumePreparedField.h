@@ -76,11 +76,11 @@ public:
 private:
   std::unique_ptr<Field> Sampler;
   DataSetFieldInfo Info;
-  vtkDataObject* Input = nullptr;  ///< the input Sampler was made of
-  vtkMTimeType InputTime = 0;      ///< its modification time then
-  vtkMTimeType SelectionTime = 0;  ///< the array selection's (the filter's input array information)
-  bool Analytic = false;           ///< made of the closed form
-  int WarnedTimes = 0;             ///< time steps last warned about
+  vtkDataObject* Input = nullptr; ///< the input Sampler was made of
+  vtkMTimeType InputTime = 0;     ///< its modification time then
+  vtkMTimeType SelectionTime = 0; ///< the array selection's (the filter's input array information)
+  bool Analytic = false;          ///< made of the closed form
+  int WarnedTimes = 0;            ///< time steps last warned about
   vtkDataObject* WarnedInput = nullptr; ///< the input last warned about
   /// Blanked cells whose vectors are used (HIDDENCELL where blanked cells
   /// are not skipped) and blanked points: counted once per field.

@@ -109,8 +109,8 @@ std::string CheckSeed(const SeedSurface& seed, UsableSeed& usable, SeedReport& r
 /// Turn each triangle so that its normal points along the flow: the
 /// velocity at its centroid (all sampled at once), or where that fails the
 /// sum of its vertices' velocities.
-void OrientAlongFlow(ParticlePool& pool, const std::vector<int>& vertexParticles,
-  std::vector<Triangle>& triangles)
+void OrientAlongFlow(
+  ParticlePool& pool, const std::vector<int>& vertexParticles, std::vector<Triangle>& triangles)
 {
   auto position = [&](int v) { return pool.X(vertexParticles[v]); };
   const std::size_t ntri = triangles.size();
@@ -297,8 +297,8 @@ std::string MakeDiskSeed(const Field& field, const DiskSeedOptions& options, Dis
     else
     {
       std::ostringstream w;
-      w << "Cannot align the seed with the flow: the velocity at the seed centre (" << c[0]
-        << ", " << c[1] << ", " << c[2] << ") is "
+      w << "Cannot align the seed with the flow: the velocity at the seed centre (" << c[0] << ", "
+        << c[1] << ", " << c[2] << ") is "
         << (s == SampleStatus::Outside
                ? "outside the field"
                : (s == SampleStatus::Invalid || !std::isfinite(speed) ? "not finite" : "zero"))
@@ -321,8 +321,7 @@ std::string MakeDiskSeed(const Field& field, const DiskSeedOptions& options, Dis
     : (std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2);
   double e[3] = { 0, 0, 0 };
   e[least] = 1.0;
-  double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
-    n[0] * e[1] - n[1] * e[0] };
+  double u[3] = { n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0] };
   const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   for (double& x : u)
   {
@@ -334,15 +333,14 @@ std::string MakeDiskSeed(const Field& field, const DiskSeedOptions& options, Dis
   // would exceed the vertex cap (its triangles are then elongated radially).
   const int ns = options.NumberOfSides;
   int rings = std::max(1, static_cast<int>(std::lround(ns / (2.0 * 3.14159265358979323846))));
-  const double capRings =
-    2.0 * static_cast<double>(options.MaximumNumberOfVertices - 1) / ns - 1.0;
+  const double capRings = 2.0 * static_cast<double>(options.MaximumNumberOfVertices - 1) / ns - 1.0;
   if (rings > capRings)
   {
     const int fewer = std::max(1, static_cast<int>(capRings));
     std::ostringstream m;
     m << "A seed of " << ns << " sides in " << rings << " rings would exceed "
-      << "MaximumNumberOfVertices (" << options.MaximumNumberOfVertices
-      << "): triangulated in " << fewer << " rings instead.";
+      << "MaximumNumberOfVertices (" << options.MaximumNumberOfVertices << "): triangulated in "
+      << fewer << " rings instead.";
     disk.Warnings.push_back(m.str());
     rings = fewer;
   }

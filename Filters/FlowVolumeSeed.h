@@ -89,7 +89,8 @@ FLOWVOLUMESFILTERS_EXPORT std::string MakeDiskSeed(
  * maximumVertices points (MaximumNumberOfVertices, the cap on every
  * surface); "" else.
  */
-FLOWVOLUMESFILTERS_EXPORT std::string CheckSeedSource(const SeedSurface& seed, std::int64_t maximumVertices);
+FLOWVOLUMESFILTERS_EXPORT std::string CheckSeedSource(
+  const SeedSurface& seed, std::int64_t maximumVertices);
 
 /// The longest edge of the seed's triangles (those with valid ids; finite
 /// lengths only); 0 without any.

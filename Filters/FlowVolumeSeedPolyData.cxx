@@ -124,11 +124,13 @@ std::string ReadSeed(vtkPolyData* pd, SeedSurface& seed, std::int64_t& skipped)
 void WriteSeed(const SeedSurface& seed, vtkPolyData* seedOutput)
 {
   const std::int64_t np = static_cast<std::int64_t>(seed.Points.size() / 3);
-  auto usable = [&](std::int64_t id) {
+  auto usable = [&](std::int64_t id)
+  {
     return id >= 0 && id < np && std::isfinite(seed.Points[3 * id]) &&
       std::isfinite(seed.Points[3 * id + 1]) && std::isfinite(seed.Points[3 * id + 2]);
   };
-  auto keep = [&](const std::int64_t* ids) {
+  auto keep = [&](const std::int64_t* ids)
+  {
     return usable(ids[0]) && usable(ids[1]) && usable(ids[2]) && ids[0] != ids[1] &&
       ids[1] != ids[2] && ids[2] != ids[0];
   };

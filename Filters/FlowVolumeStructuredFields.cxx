@@ -127,7 +127,7 @@ public:
     {
       const double xi = (this->AxisAligned ? this->Inverse[4 * r] * d[r]
                                            : this->Inverse[3 * r] * d[0] +
-                             this->Inverse[3 * r + 1] * d[1] + this->Inverse[3 * r + 2] * d[2]) -
+                              this->Inverse[3 * r + 1] * d[1] + this->Inverse[3 * r + 2] * d[2]) -
         this->ExtentMin[r];
       if (!Axis(xi, this->Dimensions[r], i[r], f[r]))
       {
@@ -166,8 +166,8 @@ public:
 
 private:
   VectorArray<T> Vectors;
-  bool CellVectors;    ///< the vectors are cell data (piecewise constant)
-  int Dimensions[3];   ///< points per axis
+  bool CellVectors;  ///< the vectors are cell data (piecewise constant)
+  int Dimensions[3]; ///< points per axis
   double Origin[3];
   double ExtentMin[3]; ///< the first index of the extent per axis
   double Inverse[9];   ///< (D diag(spacing))^-1, row-major

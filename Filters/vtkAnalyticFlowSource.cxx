@@ -94,8 +94,8 @@ bool vtkAnalyticFlowSource::CheckProperties(std::string& why) const
   if (!(points <= limit))
   {
     why = "Dimensions " + std::to_string(this->Dimensions[0]) + " x " +
-      std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
-      " give " + std::to_string(points) + " points, more than can be addressed";
+      std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) + " give " +
+      std::to_string(points) + " points, more than can be addressed";
     return false;
   }
   return true;
@@ -191,8 +191,7 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
     img->Initialize();
     vtkErrorMacro("Cannot allocate " << n << " points (" << (4.0 * sizeof(double) * n / 1e9)
                                      << " GB) for Dimensions " << this->Dimensions[0] << " x "
-                                     << this->Dimensions[1] << " x " << this->Dimensions[2]
-                                     << ".");
+                                     << this->Dimensions[1] << " x " << this->Dimensions[2] << ".");
     return;
   }
   vtkNew<vtkDoubleArray> vel;
@@ -200,7 +199,8 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   vel->SetNumberOfComponents(3);
   if (count)
   {
-    vel->SetArray(vbuf, static_cast<vtkIdType>(3 * count), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    vel->SetArray(
+      vbuf, static_cast<vtkIdType>(3 * count), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     speed->SetArray(sbuf, n, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   }
   vel->SetName("Velocity");
@@ -210,19 +210,21 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   this->GetParameters(params);
   double* v = vbuf;
   double* s = sbuf;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType id = begin; id < end; ++id)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int ijk[3] = { ext[0] + static_cast<int>(id % nx),
-        ext[2] + static_cast<int>((id / nx) % ny),
-        ext[4] + static_cast<int>(id / (static_cast<vtkIdType>(nx) * ny)) };
-      double x[3];
-      img->TransformIndexToPhysicalPoint(ijk, x);
-      flowvolumes::flows::Evaluate(params, x, v + 3 * id);
-      s[id] = std::sqrt(v[3 * id] * v[3 * id] + v[3 * id + 1] * v[3 * id + 1] +
-        v[3 * id + 2] * v[3 * id + 2]);
-    }
-  });
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const int ijk[3] = { ext[0] + static_cast<int>(id % nx),
+          ext[2] + static_cast<int>((id / nx) % ny),
+          ext[4] + static_cast<int>(id / (static_cast<vtkIdType>(nx) * ny)) };
+        double x[3];
+        img->TransformIndexToPhysicalPoint(ijk, x);
+        flowvolumes::flows::Evaluate(params, x, v + 3 * id);
+        s[id] = std::sqrt(
+          v[3 * id] * v[3 * id] + v[3 * id + 1] * v[3 * id + 1] + v[3 * id + 2] * v[3 * id + 2]);
+      }
+    });
   img->GetPointData()->SetVectors(vel);
   img->GetPointData()->AddArray(speed);
   // The closed form travels with the samples (vtkFlowVolumeFilter's
@@ -263,6 +265,7 @@ void vtkAnalyticFlowSource::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << " " << m;
   }
-  os << "\n" << indent << "UniformVector: " << this->UniformVector[0] << " "
-     << this->UniformVector[1] << " " << this->UniformVector[2] << "\n";
+  os << "\n"
+     << indent << "UniformVector: " << this->UniformVector[0] << " " << this->UniformVector[1]
+     << " " << this->UniformVector[2] << "\n";
 }

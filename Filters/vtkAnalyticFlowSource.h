@@ -107,8 +107,8 @@ public:
    */
   vtkSetVectorMacro(Matrix, double, 9);
   vtkGetVectorMacro(Matrix, double, 9);
-  void SetMatrix(double a00, double a01, double a02, double a10, double a11, double a12,
-    double a20, double a21, double a22)
+  void SetMatrix(double a00, double a01, double a02, double a10, double a11, double a12, double a20,
+    double a21, double a22)
   {
     const double m[9] = { a00, a01, a02, a10, a11, a12, a20, a21, a22 };
     this->SetMatrix(m);

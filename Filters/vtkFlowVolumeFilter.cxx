@@ -66,8 +66,8 @@ vtkFlowVolumeFilter::vtkFlowVolumeFilter()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
-    vtkDataSetAttributes::VECTORS);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, vtkDataSetAttributes::VECTORS);
 }
 
 //------------------------------------------------------------------------------
@@ -139,14 +139,14 @@ struct vtkFlowVolumeFilter::RunContext
   int Ranks = 1;           ///< the shares: the ranks in a collective run; 1 else
   bool Speak = true;       ///< warnings about the whole run: once (rank 0)
   std::string Phase;       ///< what is being done (for an out-of-memory error)
-  fv::SeedSurface Seed;          ///< the seed as read or made (the builder checks it)
-  std::int64_t SkippedCells = 0; ///< seed-source cells with fewer than 3 points
+  fv::SeedSurface Seed;    ///< the seed as read or made (the builder checks it)
+  std::int64_t SkippedCells = 0;      ///< seed-source cells with fewer than 3 points
   double NormalUsed[3] = { 0, 0, 0 }; ///< the disk's normal (field data "SeedNormal")
-  fv::Field* Field = nullptr;    ///< the field the builder samples (local or collective)
+  fv::Field* Field = nullptr;         ///< the field the builder samples (local or collective)
   std::unique_ptr<fv::CollectiveField> CollectiveField; ///< in a collective run
-  fv::DataSetFieldInfo Info;     ///< what the field adapter found (whole field when collective)
+  fv::DataSetFieldInfo Info; ///< what the field adapter found (whole field when collective)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< the field's bounds (whole field)
-  double Diagonal = 0.0;         ///< their diagonal, the length scale of the checks
+  double Diagonal = 0.0;                   ///< their diagonal, the length scale of the checks
 
   /// In a collective run, the first rank's error on every rank (the ranks
   /// must not part before a collective step); else error as it is.
@@ -215,11 +215,12 @@ int vtkFlowVolumeFilter::RequestData(
 std::string vtkFlowVolumeFilter::CheckParameters() const
 {
   std::ostringstream e;
-  auto finite = [&e](const char* name, double v, double low, bool lowOpen) {
+  auto finite = [&e](const char* name, double v, double low, bool lowOpen)
+  {
     if (!std::isfinite(v) || v < low || (lowOpen && v == low))
     {
-      e << name << " must be finite and " << (lowOpen ? "above " : "at least ") << low
-        << " (it is " << v << ")";
+      e << name << " must be finite and " << (lowOpen ? "above " : "at least ") << low << " (it is "
+        << v << ")";
       return false;
     }
     return true;
@@ -286,8 +287,7 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
     }
     if (this->NumberOfSides < 3)
     {
-      return "NumberOfSides must be at least 3 (it is " + std::to_string(this->NumberOfSides) +
-        ")";
+      return "NumberOfSides must be at least 3 (it is " + std::to_string(this->NumberOfSides) + ")";
     }
     if (this->NumberOfSides > this->MaximumNumberOfVertices - 1)
     {
@@ -302,9 +302,8 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
 //------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPiece)
 {
-  auto select = [this](vtkDataSet* ds, int& association) {
-    return this->GetInputArrayToProcess(0, ds, association);
-  };
+  auto select = [this](vtkDataSet* ds, int& association)
+  { return this->GetInputArrayToProcess(0, ds, association); };
   return this->InputField->Prepare(
     input, select, this->GetInputArrayInformation(0), this->UseAnalyticField != 0, hasPiece);
 }
@@ -429,8 +428,8 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
     this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
   ctx.Field->GetBounds(ctx.Bounds);
   const double* b = ctx.Bounds;
-  ctx.Diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  ctx.Diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   return std::string();
 }
 
@@ -469,8 +468,8 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   opt.TimeStep = this->TimeStep;
   opt.NumberOfSteps = this->NumberOfSteps;
   fv::IntegratorOptions& io = opt.Integrator;
-  io.Method = this->Integrator == RUNGE_KUTTA_4 ? fv::IntegratorOptions::RK4
-                                                : fv::IntegratorOptions::DOPRI5;
+  io.Method =
+    this->Integrator == RUNGE_KUTTA_4 ? fv::IntegratorOptions::RK4 : fv::IntegratorOptions::DOPRI5;
   io.SubSteps = this->NumberOfSubSteps;
   const double scale = ctx.Diagonal > 0.0 && std::isfinite(ctx.Diagonal) ? ctx.Diagonal : 1.0;
   io.AbsoluteTolerance = this->AbsoluteTolerance * scale;
@@ -485,16 +484,15 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   // integration noise (inverted tets): say so.
   const double seedEdge = fv::LongestEdge(ctx.Seed);
   const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
-  if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge &&
-    ctx.Speak)
+  if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge && ctx.Speak)
   {
     vtkWarningMacro("The seed (edge " << seedEdge << ") is tiny against the field (diagonal "
-                                       << scale << "): the DOPRI5 tolerance there (" << atSeed
-                                       << ") is over 1% of the seed's edge, so the flow volume "
-                                          "may be integration noise (inverted tetrahedra). "
-                                          "Lower AbsoluteTolerance and RelativeTolerance, use "
-                                          "RK4 (its errors are alike for neighbouring vertices), "
-                                          "or use a larger seed.");
+                                      << scale << "): the DOPRI5 tolerance there (" << atSeed
+                                      << ") is over 1% of the seed's edge, so the flow volume "
+                                         "may be integration noise (inverted tetrahedra). "
+                                         "Lower AbsoluteTolerance and RelativeTolerance, use "
+                                         "RK4 (its errors are alike for neighbouring vertices), "
+                                         "or use a larger seed.");
   }
   for (int k = 0; k < 3; ++k)
   {
@@ -538,7 +536,8 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   fv::Builder::Result result = fv::Builder::Failure;
   const fv::ParallelContext& ranks = ctx.Parallel;
   const bool collective = ctx.Collective;
-  auto progress = [&](double f) {
+  auto progress = [&](double f)
+  {
     this->UpdateProgress(f);
     const bool abort = this->CheckAbort();
     return !(collective ? ranks.Any(abort) : abort); // every rank stops together
@@ -599,8 +598,9 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClampSeedToBounds: " << (this->ClampSeedToBounds ? "On" : "Off") << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
-  os << indent << "Integrator: "
-     << (this->Integrator == RUNGE_KUTTA_4 ? "RungeKutta4" : "DormandPrince5") << "\n";
+  os << indent
+     << "Integrator: " << (this->Integrator == RUNGE_KUTTA_4 ? "RungeKutta4" : "DormandPrince5")
+     << "\n";
   os << indent << "NumberOfSubSteps: " << this->NumberOfSubSteps << "\n";
   os << indent << "AbsoluteTolerance: " << this->AbsoluteTolerance << "\n";
   os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";

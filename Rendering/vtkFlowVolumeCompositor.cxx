@@ -51,10 +51,10 @@ bool vtkFlowVolumeCompositor::CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, i
     GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
   glGetFramebufferAttachmentParameteriv(
     GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
-  const int format = type == GL_FLOAT ? vtkTextureObject::Float32
-                                      : (bits >= 32 ? vtkTextureObject::Fixed32
-                                                    : (bits >= 24 ? vtkTextureObject::Fixed24
-                                                                  : vtkTextureObject::Fixed16));
+  const int format = type == GL_FLOAT
+    ? vtkTextureObject::Float32
+    : (bits >= 32 ? vtkTextureObject::Fixed32
+                  : (bits >= 24 ? vtkTextureObject::Fixed24 : vtkTextureObject::Fixed16));
   this->Depth->SetContext(renWin);
   if (this->DepthSize[0] != w || this->DepthSize[1] != h || this->DepthFormat != format)
   {

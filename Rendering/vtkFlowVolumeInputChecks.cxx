@@ -14,7 +14,8 @@ std::string vtkFlowVolumeInputChecks::IndexProblem(vtkUnstructuredGridBase* inpu
   const vtkIdType nCells = input->GetNumberOfCells();
   const vtkIdType nPts = input->GetNumberOfPoints();
   auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
-  if (grid && (!grid->GetCellTypesArray() || grid->GetCellTypesArray()->GetNumberOfValues() < nCells))
+  if (grid &&
+    (!grid->GetCellTypesArray() || grid->GetCellTypesArray()->GetNumberOfValues() < nCells))
   {
     return "the grid's cell types array is shorter than its " + std::to_string(nCells) +
       " cells; nothing is drawn.";
@@ -41,8 +42,8 @@ std::string vtkFlowVolumeInputChecks::TexelProblem(vtkIdType cells, vtkIdType li
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkFlowVolumeInputChecks::CellArray(vtkUnstructuredGridBase* input,
-  const char* name, const char* property, const char* fallback, std::string& problem)
+vtkDataArray* vtkFlowVolumeInputChecks::CellArray(vtkUnstructuredGridBase* input, const char* name,
+  const char* property, const char* fallback, std::string& problem)
 {
   vtkDataArray* a = name ? input->GetCellData()->GetArray(name) : nullptr;
   const std::string what = std::string(property) + ": the cell array '" + (name ? name : "") + "'";

@@ -42,9 +42,9 @@ struct vtkFlowVolumeMapper::Internals
   bool WarnedTranslucent = false;
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
-  std::string GeometryKey; // what the buffers hold (mode, cell arrays, limits)
+  std::string GeometryKey;          // what the buffers hold (mode, cell arrays, limits)
   double MaximumDensityScale = 1.0; // the buffer holds the density scales over it
-  double WarnedTau = 0.0;  // the effective tau last warned about as clamped
+  double WarnedTau = 0.0;           // the effective tau last warned about as clamped
   bool Valid = false;
   std::string LastError;
   double Shift[3] = { 0, 0, 0 };
@@ -142,9 +142,9 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
   mesh.Validate();
   const auto t1 = std::chrono::steady_clock::now();
   this->LastValidationSeconds = std::chrono::duration<double>(t1 - t0).count();
-  const std::string invalid = mesh.InvalidCellsMessage(
-    this->DensityArrayName ? this->DensityArrayName : "",
-    this->StepArrayName ? this->StepArrayName : "");
+  const std::string invalid =
+    mesh.InvalidCellsMessage(this->DensityArrayName ? this->DensityArrayName : "",
+      this->StepArrayName ? this->StepArrayName : "");
   const std::string span = mesh.CenterPoints();
   if (!span.empty())
   {
@@ -164,9 +164,10 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
     std::string msg = "nothing to draw: ";
     if (!invalid.empty())
     {
-      msg += invalid + (degenerate ? " The other " + std::to_string(degenerate) +
-                             " tetrahedra are degenerate (zero volume)."
-                                   : std::string());
+      msg += invalid +
+        (degenerate ? " The other " + std::to_string(degenerate) +
+              " tetrahedra are degenerate (zero volume)."
+                    : std::string());
     }
     else
     {
@@ -181,8 +182,9 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
   }
   ++this->NumberOfUploads;
   std::string error;
-  const bool ok = exact ? in.Buffers.UploadJumpFaces(renWin, mesh, needCellData, error)
-                        : in.Buffers.UploadTets(renWin, mesh, this->CompositeMode != LINEAR_ALPHA, error);
+  const bool ok = exact
+    ? in.Buffers.UploadJumpFaces(renWin, mesh, needCellData, error)
+    : in.Buffers.UploadTets(renWin, mesh, this->CompositeMode != LINEAR_ALPHA, error);
   if (!ok || (needCellData && !in.Buffers.UploadCellValues(renWin, mesh, error)))
   {
     this->Report(error, true);
@@ -195,8 +197,8 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkFlowVolumeMapper::CellArray(
-  vtkUnstructuredGridBase* input, bool used, const char* name, const char* property, const char* fallback)
+vtkDataArray* vtkFlowVolumeMapper::CellArray(vtkUnstructuredGridBase* input, bool used,
+  const char* name, const char* property, const char* fallback)
 {
   if (!used)
   {
@@ -243,16 +245,17 @@ bool vtkFlowVolumeMapper::FitsLimits(vtkUnstructuredGridBase* input)
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMapper::PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input)
+bool vtkFlowVolumeMapper::PrepareAndUpload(
+  vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input)
 {
   if (!this->FitsLimits(input))
   {
     return false;
   }
-  vtkDataArray* density = this->CellArray(input, this->Compressible, this->DensityArrayName,
-    "Compressible", "a scale of 1 is used");
-  vtkDataArray* step = this->CellArray(
-    input, this->Puffs, this->StepArrayName, "Puffs", "every tet is in layer 0");
+  vtkDataArray* density = this->CellArray(
+    input, this->Compressible, this->DensityArrayName, "Compressible", "a scale of 1 is used");
+  vtkDataArray* step =
+    this->CellArray(input, this->Puffs, this->StepArrayName, "Puffs", "every tet is in layer 0");
   vtkFlowVolumeTetMesh mesh(input, density, step, this->MaximumHostBytes);
   try
   {
@@ -261,8 +264,8 @@ bool vtkFlowVolumeMapper::PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUns
   catch (const std::exception& e) // std::bad_alloc, std::length_error
   {
     const vtkIdType nCells = input->GetNumberOfCells();
-    const vtkIdType estimate = EstimateHostBytes(input->GetNumberOfPoints(), nCells,
-      this->CompositeMode, this->Compressible || this->Puffs);
+    const vtkIdType estimate = EstimateHostBytes(
+      input->GetNumberOfPoints(), nCells, this->CompositeMode, this->Compressible || this->Puffs);
     this->Report(vtkFlowVolumeInputChecks::OutOfHostMemory(
                    nCells, e.what(), mesh.GetBudget(), estimate, this->MaximumHostBytes),
       true);
@@ -388,7 +391,8 @@ bool vtkFlowVolumeMapper::CheckDrawSettings()
 {
   if (!(this->Tau >= 0.0)) // SetTau refuses NaN and negative values; a subclass may not
   {
-    this->Report("Tau must be >= 0 (it is " + std::to_string(this->Tau) + "); nothing is drawn.", false);
+    this->Report(
+      "Tau must be >= 0 (it is " + std::to_string(this->Tau) + "); nothing is drawn.", false);
     return false;
   }
   if (this->Puffs && !(this->PuffPeriod > 0.0))
@@ -511,13 +515,14 @@ double* vtkFlowVolumeMapper::GetBounds()
 {
   double* b = this->Superclass::GetBounds();
   vtkUnstructuredGridBase* input = this->GetInput();
-  if (!b || !input || (std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]) &&
-                        std::isfinite(b[3]) && std::isfinite(b[4]) && std::isfinite(b[5])))
+  if (!b || !input ||
+    (std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]) && std::isfinite(b[3]) &&
+      std::isfinite(b[4]) && std::isfinite(b[5])))
   {
     return b;
   }
-  double r[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double r[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
     double x[3];
@@ -662,13 +667,15 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->SmokeColor[2] << "\n";
   os << indent << "Tau: " << this->Tau << "\n";
   os << indent << "Compressible: " << (this->Compressible ? "On" : "Off") << "\n";
-  os << indent << "DensityArrayName: " << (this->DensityArrayName ? this->DensityArrayName : "(none)")
+  os << indent
+     << "DensityArrayName: " << (this->DensityArrayName ? this->DensityArrayName : "(none)")
      << "\n";
   os << indent << "Puffs: " << (this->Puffs ? "On" : "Off") << "\n";
   os << indent << "PuffPeriod: " << this->PuffPeriod << "\n";
   os << indent << "PuffDutyCycle: " << this->PuffDutyCycle << "\n";
   os << indent << "PuffPhase: " << this->PuffPhase << "\n";
-  os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)") << "\n";
+  os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)")
+     << "\n";
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
   os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";
   os << indent << "MaximumTextureBufferTexels: " << this->MaximumTextureBufferTexels << "\n";

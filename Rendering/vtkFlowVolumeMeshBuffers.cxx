@@ -68,14 +68,14 @@ void vtkFlowVolumeMeshBuffers::ForgetPrograms()
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMeshBuffers::Upload(vtkOpenGLBufferObject* buffer, const void* data,
-  std::size_t bytes, int type, std::string& error)
+bool vtkFlowVolumeMeshBuffers::Upload(
+  vtkOpenGLBufferObject* buffer, const void* data, std::size_t bytes, int type, std::string& error)
 {
   while (glGetError() != GL_NO_ERROR)
   {
   }
-  const bool ok = buffer->Upload(static_cast<const char*>(data), bytes,
-    static_cast<vtkOpenGLBufferObject::ObjectType>(type));
+  const bool ok = buffer->Upload(
+    static_cast<const char*>(data), bytes, static_cast<vtkOpenGLBufferObject::ObjectType>(type));
   if (!ok || glGetError() == GL_OUT_OF_MEMORY)
   {
     error = "the GPU could not take a buffer of " + std::to_string(bytes) + " bytes for " +
@@ -86,8 +86,8 @@ bool vtkFlowVolumeMeshBuffers::Upload(vtkOpenGLBufferObject* buffer, const void*
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMeshBuffers::UploadTets(vtkOpenGLRenderWindow* renWin,
-  vtkFlowVolumeTetMesh& mesh, bool facesAndPlanes, std::string& error)
+bool vtkFlowVolumeMeshBuffers::UploadTets(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh,
+  bool facesAndPlanes, std::string& error)
 {
   this->Tets = mesh.GetNumberOfTets();
   vtkFlowVolumeHostBudget& budget = mesh.GetBudget();

@@ -182,7 +182,8 @@ bool ComputeFacePlanes(Tetrahedron& tet)
     {
       return false;
     }
-    const double side = nn[0] * (v[k][0] - a[0]) + nn[1] * (v[k][1] - a[1]) + nn[2] * (v[k][2] - a[2]);
+    const double side =
+      nn[0] * (v[k][0] - a[0]) + nn[1] * (v[k][1] - a[1]) + nn[2] * (v[k][2] - a[2]);
     const double sgn = side > 0.0 ? -1.0 : 1.0;
     double* plane = tet.Planes[k];
     for (int d = 0; d < 3; ++d)
@@ -343,8 +344,8 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
 }
 
 //------------------------------------------------------------------------------
-void vtkFlowVolumeRayIntegrator::Composite(vtkDoubleArray* depth, const double c[3],
-  const double background[3], vtkUnsignedCharArray* rgb)
+void vtkFlowVolumeRayIntegrator::Composite(
+  vtkDoubleArray* depth, const double c[3], const double background[3], vtkUnsignedCharArray* rgb)
 {
   const vtkIdType n = depth->GetNumberOfTuples();
   rgb->SetNumberOfComponents(3);
@@ -355,7 +356,8 @@ void vtkFlowVolumeRayIntegrator::Composite(vtkDoubleArray* depth, const double c
     for (int k = 0; k < 3; ++k)
     {
       const double v = c[k] * (1.0 - t) + background[k] * t;
-      rgb->SetValue(3 * i + k, static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, v)))));
+      rgb->SetValue(3 * i + k,
+        static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, v)))));
     }
   }
 }

@@ -160,8 +160,8 @@ void vtkFlowVolumeSmokeProgram::SetModelUniforms(vtkFlowVolumeMapper* mapper, vt
   const double e4[4] = { eye[0], eye[1], eye[2], 1.0 };
   double emc[4];
   worldToModel->MultiplyPoint(e4, emc);
-  const float eyeMC[3] = { static_cast<float>(emc[0] / emc[3]),
-    static_cast<float>(emc[1] / emc[3]), static_cast<float>(emc[2] / emc[3]) };
+  const float eyeMC[3] = { static_cast<float>(emc[0] / emc[3]), static_cast<float>(emc[1] / emc[3]),
+    static_cast<float>(emc[2] / emc[3]) };
   const double* dop = cam->GetDirectionOfProjection();
   const double d4[4] = { dop[0], dop[1], dop[2], 0.0 };
   double dmc[4];

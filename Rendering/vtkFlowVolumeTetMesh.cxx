@@ -31,7 +31,10 @@ struct CellReader
     , Grid(vtkUnstructuredGrid::SafeDownCast(input))
   {
   }
-  int Type(vtkIdType c) { return this->Grid ? this->Grid->GetCellType(c) : this->Input->GetCellType(c); }
+  int Type(vtkIdType c)
+  {
+    return this->Grid ? this->Grid->GetCellType(c) : this->Input->GetCellType(c);
+  }
   void Points(vtkIdType c, vtkIdType& n, const vtkIdType*& ids)
   {
     if (this->Grid)
@@ -46,8 +49,8 @@ struct CellReader
 };
 
 // Why cell c cannot be drawn (a Validation counter), or nullptr.
-vtkIdType* CellProblem(CellReader& r, vtkIdType c, vtkDataArray* density, vtkDataArray* step,
-  Validation& v)
+vtkIdType* CellProblem(
+  CellReader& r, vtkIdType c, vtkDataArray* density, vtkDataArray* step, Validation& v)
 {
   if (r.Type(c) != VTK_TETRA)
   {
@@ -230,7 +233,8 @@ std::string vtkFlowVolumeTetMesh::InvalidCellsMessage(
     return std::string();
   }
   std::string causes;
-  auto add = [&](vtkIdType n, const std::string& what) {
+  auto add = [&](vtkIdType n, const std::string& what)
+  {
     if (n)
     {
       causes += (causes.empty() ? "" : ", ") + std::to_string(n) + " " + what;
@@ -239,8 +243,9 @@ std::string vtkFlowVolumeTetMesh::InvalidCellsMessage(
   add(v.NotTet, "not VTK_TETRA (only tetrahedra are drawn)");
   add(v.BadSize, "VTK_TETRA without exactly 4 point ids");
   add(v.BadId, "with a point id outside [0, " + std::to_string(v.Points) + ")");
-  add(v.BadPoint, "using a point that is not finite (NaN or Inf; " +
-      std::to_string(v.NonFinitePoints) + " such points)");
+  add(v.BadPoint,
+    "using a point that is not finite (NaN or Inf; " + std::to_string(v.NonFinitePoints) +
+      " such points)");
   add(v.BadDensity, std::string("with a negative or non-finite '") + densityName + "'");
   add(v.BadStep, std::string("with a non-finite '") + stepName + "'");
   return std::to_string(v.Invalid()) + " of " + std::to_string(v.Cells) +
@@ -269,7 +274,9 @@ std::string vtkFlowVolumeTetMesh::CenterPoints()
 //------------------------------------------------------------------------------
 double vtkFlowVolumeTetMesh::GetMaximumDensityScale() const
 {
-  return this->Density && this->Checked.MaximumDensityScale > 0.0 ? this->Checked.MaximumDensityScale : 1.0;
+  return this->Density && this->Checked.MaximumDensityScale > 0.0
+    ? this->Checked.MaximumDensityScale
+    : 1.0;
 }
 
 //------------------------------------------------------------------------------
@@ -286,8 +293,8 @@ vtkIdType vtkFlowVolumeTetMesh::Orient(bool faces, bool cells)
   if (faces)
   {
     this->Budget.Reserve(this->Faces, 4 * candidates);
-    degenerate = OrientedTets(this->Input, val, this->Shift, cellOf,
-      [&](const unsigned int v[4]) { this->AddFaces(v); });
+    degenerate = OrientedTets(
+      this->Input, val, this->Shift, cellOf, [&](const unsigned int v[4]) { this->AddFaces(v); });
     this->Tets = static_cast<vtkIdType>(this->Faces.size() / 4);
   }
   else
@@ -311,7 +318,8 @@ void vtkFlowVolumeTetMesh::AddFaces(const unsigned int v[4])
     r.Key = { v[FaceOf[f][0]], v[FaceOf[f][1]], v[FaceOf[f][2]] };
     // Sorting three values: an odd number of swaps is an odd permutation.
     bool odd = false;
-    auto order = [&](unsigned int& a, unsigned int& b) {
+    auto order = [&](unsigned int& a, unsigned int& b)
+    {
       if (b < a)
       {
         std::swap(a, b);
@@ -391,7 +399,8 @@ void vtkFlowVolumeTetMesh::FacePlanes(std::vector<float>& planes)
         m[d] /= len;
         planes.push_back(static_cast<float>(m[d]));
       }
-      planes.push_back(static_cast<float>(m[0] * p[f[0]][0] + m[1] * p[f[0]][1] + m[2] * p[f[0]][2]));
+      planes.push_back(
+        static_cast<float>(m[0] * p[f[0]][0] + m[1] * p[f[0]][1] + m[2] * p[f[0]][2]));
     }
   }
 }
@@ -404,15 +413,16 @@ vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
   // Faces of the tet mesh, paired by sorting: a face of one tet is on the
   // boundary, a face of two is interior. With uniform tau only the boundary
   // (and folds) can change the optical depth (see vtkFlowVolumeJumpVS.glsl).
-  std::sort(refs.begin(), refs.end(), [](const FaceRef& a, const FaceRef& b) {
-    return a.Key != b.Key ? a.Key < b.Key
-                          : (a.TetFace & 0x7fffffffU) < (b.TetFace & 0x7fffffffU);
-  });
+  std::sort(refs.begin(), refs.end(),
+    [](const FaceRef& a, const FaceRef& b) {
+      return a.Key != b.Key ? a.Key < b.Key : (a.TetFace & 0x7fffffffU) < (b.TetFace & 0x7fffffffU);
+    });
   // Is the second tet across the face (the usual case) or on the same side
   // (a fold: an inverted tet)? Decided combinatorially: the two tets'
   // outward windings have the same parity. (A geometric side test is
   // ill-conditioned on slivers, and a wrong answer costs 2 tau t.)
-  auto forEachJump = [&](auto&& use) {
+  auto forEachJump = [&](auto&& use)
+  {
     for (std::size_t i = 0; i < refs.size();)
     {
       std::size_t j = i + 1;
@@ -433,26 +443,28 @@ vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
   forEachJump([&](const FaceRef&, const FaceRef*, bool) { ++jumps; });
   this->Budget.Reserve(jv, 9 * std::max<vtkIdType>(jumps, 1));
   this->Budget.Reserve(jt, 2 * std::max<vtkIdType>(jumps, 1));
-  forEachJump([&](const FaceRef& r, const FaceRef* r1, bool fold) {
-    // The face wound outward from its first tet: the sorted key, swapped
-    // back when the winding was an odd permutation of it.
-    unsigned int w[3] = { r.Key[0], r.Key[1], r.Key[2] };
-    if (r.Odd())
+  forEachJump(
+    [&](const FaceRef& r, const FaceRef* r1, bool fold)
     {
-      std::swap(w[1], w[2]);
-    }
-    for (unsigned int id : w)
-    {
-      double q[3];
-      this->Input->GetPoint(id, q);
-      for (int d = 0; d < 3; ++d)
+      // The face wound outward from its first tet: the sorted key, swapped
+      // back when the winding was an odd permutation of it.
+      unsigned int w[3] = { r.Key[0], r.Key[1], r.Key[2] };
+      if (r.Odd())
       {
-        jv.push_back(static_cast<float>(q[d] - this->Shift[d]));
+        std::swap(w[1], w[2]);
       }
-    }
-    jt.push_back(static_cast<float>(r.Tet()));
-    jt.push_back(r1 ? static_cast<float>(r1->Tet() + 1) * (fold ? -1.0f : 1.0f) : 0.0f);
-  });
+      for (unsigned int id : w)
+      {
+        double q[3];
+        this->Input->GetPoint(id, q);
+        for (int d = 0; d < 3; ++d)
+        {
+          jv.push_back(static_cast<float>(q[d] - this->Shift[d]));
+        }
+      }
+      jt.push_back(static_cast<float>(r.Tet()));
+      jt.push_back(r1 ? static_cast<float>(r1->Tet() + 1) * (fold ? -1.0f : 1.0f) : 0.0f);
+    });
   this->Budget.Free(refs);
   if (jumps == 0)
   {

@@ -140,10 +140,7 @@ public:
    */
   void CellValues(std::vector<float>& values);
   /// The number of tets CellValues() gives values for.
-  vtkIdType GetNumberOfCellValues() const
-  {
-    return static_cast<vtkIdType>(this->CellOf.size());
-  }
+  vtkIdType GetNumberOfCellValues() const { return static_cast<vtkIdType>(this->CellOf.size()); }
 
   /**
    * Upper bound of the host bytes held at once while uploading `tets` cells
@@ -178,7 +175,7 @@ private:
   Validation Checked;
   double Shift[3] = { 0.0, 0.0, 0.0 };
   vtkIdType Tets = 0;
-  std::vector<FaceRef> Faces;          // Orient() with faces: 4 per tet
+  std::vector<FaceRef> Faces;         // Orient() with faces: 4 per tet
   std::vector<unsigned int> Vertices; // Orient() without faces: 4 per tet
   std::vector<unsigned int> CellOf;   // Orient() with cells: the input cell of each tet
 };

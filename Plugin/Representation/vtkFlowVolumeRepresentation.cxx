@@ -120,9 +120,9 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
     }
     else if (!this->PhaseOverflowWarned)
     {
-      vtkWarningMacro("PuffPhase + PuffSpeed x time (" << this->PuffPhase << " + "
-                                                      << this->PuffSpeed << " x " << t
-                                                      << ") is not finite: the puffs stand still.");
+      vtkWarningMacro("PuffPhase + PuffSpeed x time ("
+        << this->PuffPhase << " + " << this->PuffSpeed << " x " << t
+        << ") is not finite: the puffs stand still.");
       this->PhaseOverflowWarned = true;
     }
   }

@@ -50,7 +50,8 @@ inline void LinearAt(const double x[3], double u[3])
 }
 
 /// Point vectors "Velocity" = flow(x) on ds (the active vectors).
-inline void AddLinear(vtkDataSet* ds, const std::function<void(const double*, double*)>& flow = LinearAt)
+inline void AddLinear(
+  vtkDataSet* ds, const std::function<void(const double*, double*)>& flow = LinearAt)
 {
   vtkNew<vtkDoubleArray> v;
   v->SetName("Velocity");
@@ -89,7 +90,8 @@ struct Result
 
 /// The filter on field with the tests' seed and settings (setup may change
 /// them), its messages observed.
-inline Result Run(vtkDataObject* field, const std::function<void(vtkFlowVolumeFilter*)>& setup = nullptr)
+inline Result Run(
+  vtkDataObject* field, const std::function<void(vtkFlowVolumeFilter*)>& setup = nullptr)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
   vtkNew<fvtest::Messages> obs;
@@ -151,13 +153,15 @@ inline vtkSmartPointer<vtkPoints> CubePoints(int n)
   {
     // The 8 corners first, then points along the diagonal.
     const double t = i < 8 ? 0.0 : (i - 7.0) / (n - 6.0);
-    pts->InsertNextPoint(i < 8 ? (i & 1) : t, i < 8 ? ((i >> 1) & 1) : t * t, i < 8 ? ((i >> 2) & 1) : 1.0 - t);
+    pts->InsertNextPoint(
+      i < 8 ? (i & 1) : t, i < 8 ? ((i >> 1) & 1) : t * t, i < 8 ? ((i >> 2) & 1) : 1.0 - t);
   }
   return pts;
 }
 
 /// A grid of n points with point vectors and, per cell, a type and its ids.
-inline vtkSmartPointer<vtkUnstructuredGrid> Grid(int n, const std::vector<std::pair<int, std::vector<vtkIdType>>>& cells)
+inline vtkSmartPointer<vtkUnstructuredGrid> Grid(
+  int n, const std::vector<std::pair<int, std::vector<vtkIdType>>>& cells)
 {
   auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
   ug->SetPoints(CubePoints(n));
@@ -187,7 +191,8 @@ inline std::string FieldError(vtkDataObject* ds)
   std::string error;
   auto f = flowvolumes::MakeDataSetField(
     ds,
-    [](vtkDataSet* d, int& association) {
+    [](vtkDataSet* d, int& association)
+    {
       association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
       return d->GetPointData()->GetVectors();
     },
@@ -198,7 +203,8 @@ inline std::string FieldError(vtkDataObject* ds)
 /// A unit cube as a polyhedron (8 points, 6 faces).
 inline vtkSmartPointer<vtkUnstructuredGrid> CubePolyhedron()
 {
-  const vtkIdType faces[] = { 0, 2, 6, 4, 1, 3, 7, 5, 0, 1, 5, 4, 2, 3, 7, 6, 0, 1, 3, 2, 4, 5, 7, 6 };
+  const vtkIdType faces[] = { 0, 2, 6, 4, 1, 3, 7, 5, 0, 1, 5, 4, 2, 3, 7, 6, 0, 1, 3, 2, 4, 5, 7,
+    6 };
   std::vector<vtkIdType> stream = { 6 };
   for (int f = 0; f < 6; ++f)
   {

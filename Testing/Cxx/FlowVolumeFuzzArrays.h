@@ -70,8 +70,8 @@ inline vtkSmartPointer<vtkDataArray> VectorArray(
       break;
     default:
     {
-      static const int types[] = { VTK_INT, VTK_SHORT, VTK_CHAR, VTK_SIGNED_CHAR,
-        VTK_UNSIGNED_CHAR, VTK_LONG_LONG, VTK_UNSIGNED_LONG_LONG };
+      static const int types[] = { VTK_INT, VTK_SHORT, VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR,
+        VTK_LONG_LONG, VTK_UNSIGNED_LONG_LONG };
       static const char* names[] = { "int", "short", "char", "schar", "uchar", "int64", "uint64" };
       const int t = r.I(7);
       a.TakeReference(vtkDataArray::CreateDataArray(types[t]));
@@ -82,8 +82,8 @@ inline vtkSmartPointer<vtkDataArray> VectorArray(
   a->SetName(name);
   a->SetNumberOfComponents(nc);
   a->SetNumberOfTuples(n);
-  const bool unsignedType = a->GetDataType() == VTK_UNSIGNED_CHAR ||
-    a->GetDataType() == VTK_UNSIGNED_LONG_LONG;
+  const bool unsignedType =
+    a->GetDataType() == VTK_UNSIGNED_CHAR || a->GetDataType() == VTK_UNSIGNED_LONG_LONG;
   const double lo = a->GetDataTypeMin(), hi = a->GetDataTypeMax();
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -204,8 +204,9 @@ inline void AddArrays(Rng& r, vtkDataSet* ds, const FieldFunction& f)
     for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
     {
       g->SetValue(i,
-        r.P(frac) ? (r.P(0.5) ? vtkDataSetAttributes::HIDDENPOINT : vtkDataSetAttributes::DUPLICATEPOINT)
-                  : 0);
+        r.P(frac)
+          ? (r.P(0.5) ? vtkDataSetAttributes::HIDDENPOINT : vtkDataSetAttributes::DUPLICATEPOINT)
+          : 0);
     }
     ds->GetPointData()->AddArray(g);
     r.Say("point-ghosts" + Num(frac));

@@ -217,8 +217,8 @@ inline int RandomCellType(Rng& r, int& order)
     VTK_QUADRATIC_POLYGON, VTK_QUADRATIC_TETRA, VTK_QUADRATIC_HEXAHEDRON, VTK_QUADRATIC_WEDGE,
     VTK_QUADRATIC_PYRAMID, VTK_BIQUADRATIC_QUAD, VTK_TRIQUADRATIC_HEXAHEDRON,
     VTK_TRIQUADRATIC_PYRAMID, VTK_QUADRATIC_LINEAR_QUAD, VTK_QUADRATIC_LINEAR_WEDGE,
-    VTK_BIQUADRATIC_QUADRATIC_WEDGE, VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON,
-    VTK_BIQUADRATIC_TRIANGLE, VTK_CUBIC_LINE };
+    VTK_BIQUADRATIC_QUADRATIC_WEDGE, VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, VTK_BIQUADRATIC_TRIANGLE,
+    VTK_CUBIC_LINE };
   static const int higher[] = { VTK_LAGRANGE_CURVE, VTK_LAGRANGE_TRIANGLE,
     VTK_LAGRANGE_QUADRILATERAL, VTK_LAGRANGE_TETRAHEDRON, VTK_LAGRANGE_HEXAHEDRON,
     VTK_LAGRANGE_WEDGE, VTK_BEZIER_CURVE, VTK_BEZIER_TRIANGLE, VTK_BEZIER_QUADRILATERAL,
@@ -352,8 +352,8 @@ inline vtkSmartPointer<vtkPolyData> MakePolyDataField(Rng& r)
     for (int i = 0; i < n; ++i)
     {
       const double a = 2 * M_PI * i / n;
-      ids[i] = pts->InsertNextPoint(0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a),
-        r.P(0.2) ? r.U(0, 0.1) : 0.0);
+      ids[i] = pts->InsertNextPoint(
+        0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a), r.P(0.2) ? r.U(0, 0.1) : 0.0);
     }
     polys->InsertNextCell(n, ids.data());
     d = "polydata polygon" + std::to_string(n);
@@ -368,8 +368,8 @@ inline vtkSmartPointer<vtkPolyData> MakePolyDataField(Rng& r)
       for (int i = 0; i < n; ++i)
       {
         const double t = static_cast<double>(i) / n;
-        ids[i] = pts->InsertNextPoint(
-          0.5 + 0.4 * std::cos(6 * t + l), 0.5 + 0.4 * std::sin(6 * t + l), t);
+        ids[i] =
+          pts->InsertNextPoint(0.5 + 0.4 * std::cos(6 * t + l), 0.5 + 0.4 * std::sin(6 * t + l), t);
       }
       lines->InsertNextCell(n, ids.data());
     }

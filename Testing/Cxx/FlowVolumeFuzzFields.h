@@ -46,8 +46,7 @@ inline vtkSmartPointer<vtkDataObject> MakeAnalytic(Rng& r)
   const int d = r.Range(2, 12);
   src->SetDimensions(d, d, r.P(0.2) ? 1 : d);
   src->SetFlowType(r.I(6));
-  std::string desc = "analytic type" + std::to_string(src->GetFlowType()) + " " +
-    std::to_string(d);
+  std::string desc = "analytic type" + std::to_string(src->GetFlowType()) + " " + std::to_string(d);
   if (r.P(0.1))
   {
     src->SetModelBounds(r.U(-1, 1), r.U(-1, 1), r.U(-1, 1), r.U(-1, 1), r.U(-1, 1), r.U(-1, 1));

@@ -220,8 +220,9 @@ inline void MaybeShortenCoordinates(Rng& r, vtkRectilinearGrid* g)
     return;
   }
   const int axis = r.I(3);
-  vtkDataArray* a =
-    axis == 0 ? g->GetXCoordinates() : axis == 1 ? g->GetYCoordinates() : g->GetZCoordinates();
+  vtkDataArray* a = axis == 0 ? g->GetXCoordinates()
+    : axis == 1               ? g->GetYCoordinates()
+                              : g->GetZCoordinates();
   if (a->GetNumberOfTuples() > 1)
   {
     const int m = r.Range(1, static_cast<int>(a->GetNumberOfTuples()) - 1);

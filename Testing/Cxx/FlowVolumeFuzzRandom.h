@@ -34,7 +34,10 @@ struct Rng
   int I(int n) { return n <= 0 ? 0 : static_cast<int>(this->Engine() % static_cast<unsigned>(n)); }
   int Range(int lo, int hi) { return lo + this->I(hi - lo + 1); }
   bool P(double p) { return this->U() < p; }
-  double LogU(double lo, double hi) { return std::pow(10.0, this->U(std::log10(lo), std::log10(hi))); }
+  double LogU(double lo, double hi)
+  {
+    return std::pow(10.0, this->U(std::log10(lo), std::log10(hi)));
+  }
   /// A value that breaks arithmetic: NaN, +-Inf, +-1e300, denormal, 0, -0, 1e154, 1e-162.
   double Special()
   {

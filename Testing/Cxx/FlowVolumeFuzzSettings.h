@@ -36,7 +36,8 @@ namespace fvfuzz
 inline void Bounds(vtkDataObject* o, double b[6])
 {
   double out[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-  auto add = [&out](vtkDataSet* ds) {
+  auto add = [&out](vtkDataSet* ds)
+  {
     if (!ds || ds->GetNumberOfPoints() == 0)
     {
       return;
@@ -107,8 +108,8 @@ inline vtkSmartPointer<vtkPolyData> MakeSeedSource(Rng& r, const double b[6])
   const int np = r.Range(0, 40);
   for (int i = 0; i < np; ++i)
   {
-    pts->InsertNextPoint(c[0] + rad * r.U(-1, 1), c[1] + rad * r.U(-1, 1),
-      c[2] + (r.P(0.5) ? 0.0 : rad * r.U(-1, 1)));
+    pts->InsertNextPoint(
+      c[0] + rad * r.U(-1, 1), c[1] + rad * r.U(-1, 1), c[2] + (r.P(0.5) ? 0.0 : rad * r.U(-1, 1)));
   }
   std::string d = "seed-source " + std::to_string(np) + "pts";
   if (np > 0 && r.P(0.08))
@@ -117,7 +118,8 @@ inline vtkSmartPointer<vtkPolyData> MakeSeedSource(Rng& r, const double b[6])
     d += " special-pt";
   }
   const bool outOfRange = r.P(0.05);
-  auto id = [&]() -> vtkIdType {
+  auto id = [&]() -> vtkIdType
+  {
     if (outOfRange && r.P(0.2))
     {
       return r.P(0.5) ? -1 : np + r.I(1000);
@@ -134,8 +136,10 @@ inline vtkSmartPointer<vtkPolyData> MakeSeedSource(Rng& r, const double b[6])
     {
       x = id();
     }
-    vtkCellArray* ca = kind < 2 ? polys.Get() : kind == 2 ? strips.Get() : kind == 3 ? lines.Get()
-                                                                                       : verts.Get();
+    vtkCellArray* ca = kind < 2 ? polys.Get()
+      : kind == 2               ? strips.Get()
+      : kind == 3               ? lines.Get()
+                                : verts.Get();
     if (kind == 5 && np >= 3)
     {
       // A proper convex polygon of the first points, on a circle.
@@ -153,8 +157,8 @@ inline vtkSmartPointer<vtkPolyData> MakeSeedSource(Rng& r, const double b[6])
   }
   d += " " + std::to_string(polys->GetNumberOfCells()) + "polys " +
     std::to_string(strips->GetNumberOfCells()) + "strips " +
-    std::to_string(lines->GetNumberOfCells()) + "lines " + std::to_string(verts->GetNumberOfCells()) +
-    "verts" + (outOfRange ? " ids-out-of-range" : "");
+    std::to_string(lines->GetNumberOfCells()) + "lines " +
+    std::to_string(verts->GetNumberOfCells()) + "verts" + (outOfRange ? " ids-out-of-range" : "");
   pd->SetPoints(pts);
   pd->SetPolys(polys);
   pd->SetStrips(strips);
@@ -250,7 +254,9 @@ inline void ConfigureRefinement(Rng& r, vtkFlowVolumeFilter* fv, double diag, st
   if (fv->GetRefinement())
   {
     const int em = r.I(5);
-    fv->SetMaximumEdgeLength(em == 0 ? 0.0 : em == 1 ? -1.0 : Pick(r, d, diag * r.LogU(1e-3, 1), 0.1, "edge"));
+    fv->SetMaximumEdgeLength(em == 0 ? 0.0
+        : em == 1                    ? -1.0
+                                     : Pick(r, d, diag * r.LogU(1e-3, 1), 0.1, "edge"));
     fv->SetMaximumAngle(Pick(r, d, r.U(0, 60), 0.04, "angle"));
     fv->SetMidpointMethod(r.I(2));
     d += fv->GetMidpointMethod() ? " refine-readvect" : " refine";

@@ -186,8 +186,9 @@ struct SeedRim
       double a[3], b[3];
       seed->GetTuple(kv.first[0], a);
       seed->GetTuple(kv.first[1], b);
-      scale = std::max(scale, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-                                (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+      scale = std::max(scale,
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2])));
       if (kv.second == 1)
       {
         this->Segments.push_back({ a[0], a[1], a[2], b[0], b[1], b[2] });
@@ -282,8 +283,8 @@ struct TrajectoryEnds
   vtkDataArray* State = nullptr;                  ///< VertexState
 
   /// The last steps of the points of ug with these arrays.
-  TrajectoryEnds(vtkUnstructuredGrid* ug, vtkDataArray* step, vtkDataArray* seed,
-    vtkDataArray* state)
+  TrajectoryEnds(
+    vtkUnstructuredGrid* ug, vtkDataArray* step, vtkDataArray* seed, vtkDataArray* state)
     : Step(step)
     , Seed(seed)
     , State(state)

@@ -107,8 +107,8 @@ double Seconds(const std::function<void()>& f)
 }
 
 /// A filter on field with a small seed at c, observed.
-vtkSmartPointer<vtkFlowVolumeFilter> Filter(vtkImageData* field, fvtest::Messages* obs,
-  double cx = 0.5, double cy = 0.5, double cz = 0.5)
+vtkSmartPointer<vtkFlowVolumeFilter> Filter(
+  vtkImageData* field, fvtest::Messages* obs, double cx = 0.5, double cy = 0.5, double cz = 0.5)
 {
   auto f = vtkSmartPointer<vtkFlowVolumeFilter>::New();
   obs->Watch(f);
@@ -126,11 +126,13 @@ int JumpCase()
 {
   // Cell vectors: (1, 0.1, 0) left of x = 0.5, (-3, 0.1, 0) right of it. A
   // particle reaching the face meets a jump of 4 |v|: not stiffness.
-  auto field = Image(3, true, [](const double* x, double* v) {
-    v[0] = x[0] < 0.5 ? 1.0 : -3.0;
-    v[1] = 0.1;
-    v[2] = 0.0;
-  });
+  auto field = Image(3, true,
+    [](const double* x, double* v)
+    {
+      v[0] = x[0] < 0.5 ? 1.0 : -3.0;
+      v[1] = 0.1;
+      v[2] = 0.0;
+    });
   vtkNew<fvtest::Messages> obs;
   auto f = Filter(field, obs, 0.35, 0.5, 0.5);
   f->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
@@ -144,16 +146,16 @@ int JumpCase()
   const double accepted = fvtest::Count(out, "AcceptedSubSteps");
   const double stalled = fvtest::Count(out, "VerticesStalled");
   // The seed's vertices (the seed output).
-  const double vertices = static_cast<double>(
-    vtkPolyData::SafeDownCast(f->GetOutputDataObject(1))->GetNumberOfPoints());
-  std::printf("jump: %.3f s, %g accepted sub-steps, %g stalled, %g limited\n", s, accepted,
-    stalled, fvtest::Count(out, "StabilityLimitedSubSteps"));
+  const double vertices =
+    static_cast<double>(vtkPolyData::SafeDownCast(f->GetOutputDataObject(1))->GetNumberOfPoints());
+  std::printf("jump: %.3f s, %g accepted sub-steps, %g stalled, %g limited\n", s, accepted, stalled,
+    fvtest::Count(out, "StabilityLimitedSubSteps"));
   FV_CHECK(obs->Errors == 0, "jump: %s", obs->All.c_str());
   FV_CHECK(stalled == 0, "jump: %g vertices ran to the sub-step cap", stalled);
   // At most the nominal 4 sub-steps per layer and vertex, plus a few
   // shortened ones at the face.
-  FV_CHECK(accepted <= 2.0 * 4 * 5 * vertices, "jump: %g sub-steps for %g vertices", accepted,
-    vertices);
+  FV_CHECK(
+    accepted <= 2.0 * 4 * 5 * vertices, "jump: %g sub-steps for %g vertices", accepted, vertices);
   return EXIT_SUCCESS;
 }
 
@@ -190,20 +192,22 @@ int ProgressCase()
   } state;
   auto abort = vtkSmartPointer<vtkCallbackCommand>::New();
   abort->SetClientData(&state);
-  abort->SetCallback([](vtkObject* o, unsigned long, void* cd, void*) {
-    auto* alg = static_cast<vtkFlowVolumeFilter*>(o);
-    auto* st = static_cast<AbortState*>(cd);
-    const double p = alg->GetProgress();
-    if (st->Requested && p < 1.0)
+  abort->SetCallback(
+    [](vtkObject* o, unsigned long, void* cd, void*)
     {
-      ++st->After;
-    }
-    if (!st->Requested && p > 0.0 && p < 0.45)
-    {
-      alg->SetAbortExecute(1);
-      st->Requested = true;
-    }
-  });
+      auto* alg = static_cast<vtkFlowVolumeFilter*>(o);
+      auto* st = static_cast<AbortState*>(cd);
+      const double p = alg->GetProgress();
+      if (st->Requested && p < 1.0)
+      {
+        ++st->After;
+      }
+      if (!st->Requested && p > 0.0 && p < 0.45)
+      {
+        alg->SetAbortExecute(1);
+        st->Requested = true;
+      }
+    });
   g->AddObserver(vtkCommand::ProgressEvent, abort);
   g->Update();
   std::printf("abort: requested %d, %d reports after it, %lld cells\n", state.Requested,
@@ -242,11 +246,13 @@ int ExtremeSpeedCase()
 {
   for (double s : { 1e160, 1e-165, 1e300, 1e-300 })
   {
-    auto field = Image(5, false, [s](const double*, double* v) {
-      v[0] = s / 3.0;
-      v[1] = 2.0 * s / 3.0;
-      v[2] = 2.0 * s / 3.0;
-    });
+    auto field = Image(5, false,
+      [s](const double*, double* v)
+      {
+        v[0] = s / 3.0;
+        v[1] = 2.0 * s / 3.0;
+        v[2] = 2.0 * s / 3.0;
+      });
     vtkNew<fvtest::Messages> obs;
     auto f = Filter(field, obs);
     f->SetNumberOfSteps(1);
@@ -385,7 +391,8 @@ int IntegerPropertiesCase()
   const std::vector<PropertyCase> cases = {
     { "MaximumNumberOfVertices", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfVertices(0); } },
     { "NumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetNumberOfSubSteps(0); } },
-    { "MaximumNumberOfSubSteps", [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfSubSteps(-5); } },
+    { "MaximumNumberOfSubSteps",
+      [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfSubSteps(-5); } },
     { "NumberOfThreads", [](vtkFlowVolumeFilter* f) { f->SetNumberOfThreads(-1); } },
     { "MaximumAngle", [](vtkFlowVolumeFilter* f) { f->SetMaximumAngle(200.0); } },
     { "AbsoluteTolerance", [](vtkFlowVolumeFilter* f) { f->SetAbsoluteTolerance(-1e-6); } },
@@ -423,7 +430,8 @@ vtkSmartPointer<vtkPolyData> GridSeed(int n, double x0, double y0, double z0, do
 
 int SeedSizeCase()
 {
-  auto up = [](const double*, double* v) {
+  auto up = [](const double*, double* v)
+  {
     v[0] = 0.1;
     v[1] = 0.2;
     v[2] = 1.0;
@@ -481,8 +489,8 @@ int SeedSizeCase()
     f->SetTimeStep(0.1);
     f->SetIntegrator(vtkFlowVolumeFilter::RUNGE_KUTTA_4);
     f->Update();
-    FV_CHECK(f->GetOutput()->GetNumberOfCells() == 0 &&
-        obs->All.find("needles") != std::string::npos,
+    FV_CHECK(
+      f->GetOutput()->GetNumberOfCells() == 0 && obs->All.find("needles") != std::string::npos,
       "needles: %lld tets: %s", static_cast<long long>(f->GetOutput()->GetNumberOfCells()),
       obs->All.c_str());
   }
@@ -539,8 +547,8 @@ int HugeSeedCase()
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  FV_CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
-    "huge seed: the child %s %d", WIFEXITED(status) ? "exited with" : "died of signal",
+  FV_CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0, "huge seed: the child %s %d",
+    WIFEXITED(status) ? "exited with" : "died of signal",
     WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
   return EXIT_SUCCESS;
 #endif

@@ -60,7 +60,8 @@ std::function<vtkSmartPointer<vtkDataObject>()> GridCase(int n, Cells cells)
 std::function<vtkSmartPointer<vtkDataObject>()> DegreesCase(
   int n, int type, double d0, double d1, double d2, int tuples)
 {
-  return [=]() -> vtkSmartPointer<vtkDataObject> {
+  return [=]() -> vtkSmartPointer<vtkDataObject>
+  {
     auto g = Grid(n, { { type, Iota(n) } });
     vtkNew<vtkDoubleArray> deg;
     deg->SetName("HigherOrderDegrees");
@@ -78,7 +79,8 @@ std::function<vtkSmartPointer<vtkDataObject>()> DegreesCase(
 std::function<vtkSmartPointer<vtkDataObject>()> PolyhedronCase(
   std::function<void(vtkUnstructuredGrid*)> spoil)
 {
-    return [spoil]() -> vtkSmartPointer<vtkDataObject> {
+  return [spoil]() -> vtkSmartPointer<vtkDataObject>
+  {
     auto g = CubePolyhedron();
     spoil(g);
     return g;
@@ -91,7 +93,8 @@ std::vector<BadCase> ConnectivityCases()
   return {
     { "tetra with id 1000000", GridCase(4, { { VTK_TETRA, { 0, 1, 2, 1000000 } } }),
       "the field's cell 0 (type 10, VTK_TETRA) has point id 1000000, out of range [0, 4)" },
-    { "second tetra with id -1", GridCase(5, { { VTK_TETRA, { 0, 1, 2, 4 } }, { VTK_TETRA, { 0, 1, -1, 4 } } }),
+    { "second tetra with id -1",
+      GridCase(5, { { VTK_TETRA, { 0, 1, 2, 4 } }, { VTK_TETRA, { 0, 1, -1, 4 } } }),
       "the field's cell 1 (type 10, VTK_TETRA) has point id -1, out of range [0, 5)" },
     { "tetra of 3 ids", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_TETRA, { 0, 1, 2 } } }),
       "cell 1 (type 10, VTK_TETRA) has 3 points; its type needs 4" },
@@ -108,16 +111,19 @@ std::vector<BadCase> HigherOrderCases()
   return {
     { "Lagrange quadrilateral of 5 points (not a square)",
       GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_QUADRILATERAL, Iota(5) } }),
-      "cell 1 (type 70, VTK_LAGRANGE_QUADRILATERAL) has 5 points, a count no order of its type has" },
+      "cell 1 (type 70, VTK_LAGRANGE_QUADRILATERAL) has 5 points, a count no order of its type "
+      "has" },
     { "Lagrange hexahedron of 26 points", GridCase(26, { { VTK_LAGRANGE_HEXAHEDRON, Iota(26) } }),
       "(type 72, VTK_LAGRANGE_HEXAHEDRON) has 26 points, a count no order of its type has" },
     { "Lagrange tetrahedron of 11 points", GridCase(11, { { VTK_LAGRANGE_TETRAHEDRON, Iota(11) } }),
       "(type 71, VTK_LAGRANGE_TETRAHEDRON) has 11 points, a count no order of its type has" },
     { "Lagrange wedge of 19 points", GridCase(19, { { VTK_LAGRANGE_WEDGE, Iota(19) } }),
       "(type 73, VTK_LAGRANGE_WEDGE) has 19 points, a count no order of its type has" },
-    { "Bezier triangle of 8 points", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_BEZIER_TRIANGLE, Iota(8) } }),
+    { "Bezier triangle of 8 points",
+      GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_BEZIER_TRIANGLE, Iota(8) } }),
       "(type 76, VTK_BEZIER_TRIANGLE) has 8 points, a count no order of its type has" },
-    { "Lagrange curve of 1 point", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_CURVE, { 0 } } }),
+    { "Lagrange curve of 1 point",
+      GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_CURVE, { 0 } } }),
       "(type 68, VTK_LAGRANGE_CURVE) has 1 points; its type needs at least 2" },
     { "Lagrange hexahedron of 12 points, degrees (2, 2, 2)",
       DegreesCase(12, VTK_LAGRANGE_HEXAHEDRON, 2, 2, 2, 3),
@@ -128,7 +134,8 @@ std::vector<BadCase> HigherOrderCases()
     { "Lagrange hexahedron, degree 0", DegreesCase(12, VTK_LAGRANGE_HEXAHEDRON, 0, 5, 1, 3),
       "the degrees must be whole numbers from 1" },
     { "Bezier hexahedron, short RationalWeights",
-      [] {
+      []
+      {
         auto g = Grid(8, { { VTK_BEZIER_HEXAHEDRON, Iota(8) } });
         vtkNew<vtkDoubleArray> w;
         w->SetNumberOfTuples(3);
@@ -146,19 +153,23 @@ std::vector<BadCase> HigherOrderCases()
 std::vector<BadCase> TypeAndOffsetCases()
 {
   return {
-    { "quadratic polygon of 7 ids", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_QUADRATIC_POLYGON, Iota(7) } }),
+    { "quadratic polygon of 7 ids",
+      GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_QUADRATIC_POLYGON, Iota(7) } }),
       "has 7 points; a quadratic polygon needs an even count" },
-    { "convex point set of 3 ids", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_CONVEX_POINT_SET, { 0, 1, 2 } } }),
+    { "convex point set of 3 ids",
+      GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_CONVEX_POINT_SET, { 0, 1, 2 } } }),
       "(type 41, VTK_CONVEX_POINT_SET) has 3 points; its type needs at least 4" },
     // An empty cell (a blanked cell of an explicit structured grid) holds no
     // point: accepted beside the hexahedron.
     { "empty cell", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_EMPTY_CELL, {} } }), "" },
-    { "parametric cell type", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_PARAMETRIC_HEX_REGION, Iota(8) } }),
+    { "parametric cell type",
+      GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_PARAMETRIC_HEX_REGION, Iota(8) } }),
       "(type 56, a parametric cell) has a type the field cannot sample" },
     { "unknown cell type 200", GridCase(8, { { VTK_HEXAHEDRON, Iota(8) }, { 200, Iota(8) } }),
       "cell 1 (type 200, unknown) has a type the field cannot sample" },
     { "offsets past the connectivity",
-      [] {
+      []
+      {
         auto g = Grid(8, { { VTK_HEXAHEDRON, Iota(8) } });
         vtkNew<vtkIdTypeArray> off, conn;
         off->InsertNextValue(0);
@@ -187,15 +198,19 @@ std::vector<BadCase> PolyhedronCases()
     { "polyhedron without a face stream",
       PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaceLocations()->SetValue(0, -1); }),
       "cell 0 (type 42, VTK_POLYHEDRON) has no face stream" },
-    { "polyhedron of 3 faces", PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(0, 3); }),
+    { "polyhedron of 3 faces",
+      PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(0, 3); }),
       "cell 0 (type 42, VTK_POLYHEDRON) has 3 faces; a polyhedron needs at least 4" },
-    { "polyhedron face of 2 ids", PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(1, 2); }),
+    { "polyhedron face of 2 ids",
+      PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(1, 2); }),
       "cell 0 (type 42, VTK_POLYHEDRON) has face 0 of 2 ids (3 are needed)" },
-    { "polyhedron face past the end", PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(26, 100); }),
+    { "polyhedron face past the end",
+      PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(26, 100); }),
       "cell 0 (type 42, VTK_POLYHEDRON) has face 5 of 100 ids past the end of the faces array" },
     { "polyhedron face naming another point",
       PolyhedronCase([](vtkUnstructuredGrid* g) { g->GetFaces()->SetValue(3, 1000000); }),
-      "cell 0 (type 42, VTK_POLYHEDRON) has face 0 with point id 1000000, not one of the cell's points" },
+      "cell 0 (type 42, VTK_POLYHEDRON) has face 0 with point id 1000000, not one of the cell's "
+      "points" },
   };
 }
 
@@ -204,7 +219,8 @@ std::vector<BadCase> PolyDataAndStructuredCases()
 {
   return {
     { "polydata polygon with id 99 (block 1 of a multiblock)",
-      [] {
+      []
+      {
         vtkNew<vtkPolyData> pd;
         pd->SetPoints(CubePoints(8));
         vtkNew<vtkCellArray> polys;
@@ -225,7 +241,8 @@ std::vector<BadCase> PolyDataAndStructuredCases()
       },
       "field block 1 'surface': cell 2 (a polygon) has point id 99, out of range [0, 8)" },
     { "polydata line of 1 id",
-      [] {
+      []
+      {
         vtkNew<vtkPolyData> pd;
         pd->SetPoints(CubePoints(8));
         vtkNew<vtkCellArray> lines;
@@ -237,7 +254,8 @@ std::vector<BadCase> PolyDataAndStructuredCases()
       },
       "the field's cell 0 (a line) has 1 points; it needs at least 2" },
     { "structured grid 3 x 3 x 3 of 20 points",
-      [] {
+      []
+      {
         vtkNew<vtkStructuredGrid> sg;
         sg->SetDimensions(3, 3, 3);
         sg->SetPoints(CubePoints(20));
@@ -246,7 +264,8 @@ std::vector<BadCase> PolyDataAndStructuredCases()
       },
       "the field's structured grid of dimensions 3 x 3 x 3 has 20 points for 27 nodes" },
     { "structured grid without points",
-      [] {
+      []
+      {
         vtkNew<vtkStructuredGrid> sg;
         sg->SetDimensions(3, 3, 3);
         return vtkSmartPointer<vtkDataObject>(sg);
@@ -259,14 +278,18 @@ std::vector<BadCase> PolyDataAndStructuredCases()
 std::vector<BadCase> AcceptedCases()
 {
   return {
-    { "Lagrange hexahedron of 27 points", GridCase(27, { { VTK_LAGRANGE_HEXAHEDRON, Iota(27) } }), "" },
+    { "Lagrange hexahedron of 27 points", GridCase(27, { { VTK_LAGRANGE_HEXAHEDRON, Iota(27) } }),
+      "" },
     { "Lagrange tetrahedra of 15 and 20 points",
-      GridCase(20, { { VTK_LAGRANGE_TETRAHEDRON, Iota(15) }, { VTK_LAGRANGE_TETRAHEDRON, Iota(20) } }), "" },
+      GridCase(
+        20, { { VTK_LAGRANGE_TETRAHEDRON, Iota(15) }, { VTK_LAGRANGE_TETRAHEDRON, Iota(20) } }),
+      "" },
     { "Lagrange wedges of 18 and 21 points",
       GridCase(21, { { VTK_LAGRANGE_WEDGE, Iota(18) }, { VTK_LAGRANGE_WEDGE, Iota(21) } }), "" },
     { "Lagrange triangles of 7 and 10 points, quadrilateral of 9",
-      GridCase(10, { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_TRIANGLE, Iota(7) },
-               { VTK_LAGRANGE_TRIANGLE, Iota(10) }, { VTK_LAGRANGE_QUADRILATERAL, Iota(9) } }),
+      GridCase(10,
+        { { VTK_HEXAHEDRON, Iota(8) }, { VTK_LAGRANGE_TRIANGLE, Iota(7) },
+          { VTK_LAGRANGE_TRIANGLE, Iota(10) }, { VTK_LAGRANGE_QUADRILATERAL, Iota(9) } }),
       "" },
     { "Lagrange hexahedron of 12 points, degrees (1, 2, 1)",
       DegreesCase(12, VTK_LAGRANGE_HEXAHEDRON, 1, 2, 1, 3), "" },
@@ -290,8 +313,8 @@ int TestBadCells()
     vtkSmartPointer<vtkDataObject> input = c.Make();
     const std::string error = FieldError(input);
     const bool ok = *c.Says ? error.find(c.Says) != std::string::npos : error.empty();
-    std::printf("bad cells, %s: %s%s\n", c.Name, ok ? "" : "UNEXPECTED: ",
-      error.empty() ? "accepted" : error.c_str());
+    std::printf("bad cells, %s: %s%s\n", c.Name,
+      ok ? "" : "UNEXPECTED: ", error.empty() ? "accepted" : error.c_str());
     failures += ok ? 0 : 1;
   }
   FV_CHECK(failures == 0, "%d bad-cell cases answered otherwise", failures);
@@ -338,8 +361,8 @@ int TimeCellCheck(int n)
       {
         const vtkIdType o = i + m * (j + static_cast<vtkIdType>(m) * k);
         const vtkIdType dy = m, dz = static_cast<vtkIdType>(m) * m;
-        const vtkIdType ids[8] = { o, o + 1, o + 1 + dy, o + dy, o + dz, o + 1 + dz, o + 1 + dy + dz,
-          o + dy + dz };
+        const vtkIdType ids[8] = { o, o + 1, o + 1 + dy, o + dy, o + dz, o + 1 + dz,
+          o + 1 + dy + dz, o + dy + dz };
         g->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
       }
     }

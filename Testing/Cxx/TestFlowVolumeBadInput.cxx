@@ -12,12 +12,12 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 #include <functional>
-#include <vector>
 #include <limits>
+#include <vector>
 
 namespace
 {
@@ -57,8 +57,8 @@ vtkSmartPointer<vtkImageData> Field(double value, bool withVectors = true, int c
 }
 
 /// Run a configured filter; expect errors (or only warnings) and the given cells.
-int Expect(const char* name, vtkImageData* field, const std::function<void(vtkFlowVolumeFilter*)>& setup,
-  bool error, bool emptyOutput)
+int Expect(const char* name, vtkImageData* field,
+  const std::function<void(vtkFlowVolumeFilter*)>& setup, bool error, bool emptyOutput)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
   vtkNew<fvtest::Messages> obs;
@@ -141,24 +141,22 @@ std::vector<BadCase> BadCases(vtkImageData* good)
   return {
     { "no vector array", Field(1.0, false), none, true, true },
     { "wrong vector array (1 component)", good,
-      [](vtkFlowVolumeFilter* f) {
-        f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure");
-      },
+      [](vtkFlowVolumeFilter* f)
+      { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure"); },
       true, true },
     { "wrong vector array (2 components)", Field(1.0, true, 2),
-      [](vtkFlowVolumeFilter* f) {
-        f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
-      },
+      [](vtkFlowVolumeFilter* f)
+      { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity"); },
       true, true },
     { "array name that does not exist", good,
-      [](vtkFlowVolumeFilter* f) {
-        f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope");
-      },
+      [](vtkFlowVolumeFilter* f)
+      { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope"); },
       true, true },
     { "seed outside the field", good, [](vtkFlowVolumeFilter* f) { f->SetSeedCenter(5, 5, 5); },
       true, true },
     { "empty seed source", good,
-      [](vtkFlowVolumeFilter* f) {
+      [](vtkFlowVolumeFilter* f)
+      {
         vtkNew<vtkPolyData> empty;
         f->SetSourceData(empty);
         f->SetSeedTypeToSource();
@@ -176,7 +174,8 @@ std::vector<BadCase> BadCases(vtkImageData* good)
     { "N = 0", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSteps(0); }, true, true },
     { "N < 0", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSteps(-3); }, true, true },
     { "zero normal, no alignment", good,
-      [](vtkFlowVolumeFilter* f) {
+      [](vtkFlowVolumeFilter* f)
+      {
         f->AlignSeedWithFlowOff();
         f->SetSeedNormal(0, 0, 0);
       },
@@ -341,14 +340,16 @@ int TestAbort()
   int calls = 0;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&calls);
-  cb->SetCallback([](vtkObject* caller, unsigned long, void* cd, void* data) {
-    int& n = *static_cast<int*>(cd);
-    if (++n == 10)
+  cb->SetCallback(
+    [](vtkObject* caller, unsigned long, void* cd, void* data)
     {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-    (void)data;
-  });
+      int& n = *static_cast<int*>(cd);
+      if (++n == 10)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+      (void)data;
+    });
   fv->AddObserver(vtkCommand::ProgressEvent, cb);
   fv->Update();
   std::printf("abort: %d progress events, %lld cells\n", calls,

@@ -69,8 +69,8 @@ public:
           r[i] = k == 0 ? b[i] : op(r[i], b[i]);
         }
       }
-      this->Result.assign(reinterpret_cast<const char*>(r.data()),
-        reinterpret_cast<const char*>(r.data() + n));
+      this->Result.assign(
+        reinterpret_cast<const char*>(r.data()), reinterpret_cast<const char*>(r.data() + n));
       this->Arrived = 0;
       this->Copied = 0;
       ++this->Generation;
@@ -137,7 +137,8 @@ std::unique_ptr<fv::Field> FieldOf(vtkDataObject* data)
 {
   fv::DataSetFieldInfo info;
   std::string error;
-  auto select = [](vtkDataSet* ds, int& association) {
+  auto select = [](vtkDataSet* ds, int& association)
+  {
     association = 0; // vtkDataObject::FIELD_ASSOCIATION_POINTS
     return ds->GetPointData()->GetArray("Velocity");
   };
@@ -161,16 +162,17 @@ fv::SeedSurface Seed(const double c[3], double r)
 
 bool Same(const fv::BuilderOutput& a, const fv::BuilderOutput& b)
 {
-  auto eq = [](const auto& x, const auto& y) {
+  auto eq = [](const auto& x, const auto& y)
+  {
     return x.size() == y.size() &&
       (x.size() == 0 || std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0);
   };
   const auto& n = a.Counters.Integration;
   const auto& m = b.Counters.Integration;
   return eq(a.Points, b.Points) && eq(a.Connectivity, b.Connectivity) &&
-    eq(a.PointState, b.PointState) && eq(a.DensityScale, b.DensityScale) && n.Evaluations == m.Evaluations &&
-    n.Steps == m.Steps && n.Rejected == m.Rejected && n.BoundaryRetries == m.BoundaryRetries &&
-    a.Counters.Splits == b.Counters.Splits &&
+    eq(a.PointState, b.PointState) && eq(a.DensityScale, b.DensityScale) &&
+    n.Evaluations == m.Evaluations && n.Steps == m.Steps && n.Rejected == m.Rejected &&
+    n.BoundaryRetries == m.BoundaryRetries && a.Counters.Splits == b.Counters.Splits &&
     a.Counters.FrozenVertices() == b.Counters.FrozenVertices();
 }
 
@@ -202,13 +204,15 @@ int Compare(const char* name, vtkDataObject* whole, const std::vector<vtkDataObj
   std::vector<std::thread> ranks;
   for (int r = 0; r < n; ++r)
   {
-    ranks.emplace_back([&, r] {
-      ThreadComm comm(reduction, r, n);
-      fv::CollectiveField field(local[r].get(), comm, bounds);
-      std::string m;
-      result[r] = fv::Builder::Run(field, seed, opt, out[r], m);
-      traffic[r] = field.GetCounters();
-    });
+    ranks.emplace_back(
+      [&, r]
+      {
+        ThreadComm comm(reduction, r, n);
+        fv::CollectiveField field(local[r].get(), comm, bounds);
+        std::string m;
+        result[r] = fv::Builder::Run(field, seed, opt, out[r], m);
+        traffic[r] = field.GetCounters();
+      });
   }
   for (auto& t : ranks)
   {

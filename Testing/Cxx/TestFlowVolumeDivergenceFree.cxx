@@ -92,9 +92,11 @@ int Check(const char* name, const fv::Field& field, const fv::SeedSurface& seed,
     static_cast<long long>(out.Counters.Splits), err, worst,
     static_cast<long long>(out.Counters.Integration.Evaluations));
   FV_CHECK(static_cast<int>(v.size()) == n, "layers %d", static_cast<int>(v.size()));
-  FV_CHECK(out.Counters.Splits >= minSplits, "splits %lld", static_cast<long long>(out.Counters.Splits));
+  FV_CHECK(
+    out.Counters.Splits >= minSplits, "splits %lld", static_cast<long long>(out.Counters.Splits));
   FV_CHECK(err <= bound, "volume error %g > %g", err, bound);
-  FV_CHECK(out.Counters.InvertedTets == 0, "inverted %lld", static_cast<long long>(out.Counters.InvertedTets));
+  FV_CHECK(out.Counters.InvertedTets == 0, "inverted %lld",
+    static_cast<long long>(out.Counters.InvertedTets));
   const std::string conf = fvtest::CheckConformity(ug, n, true);
   FV_CHECK(conf.empty(), "%s", conf.c_str());
   return EXIT_SUCCESS;

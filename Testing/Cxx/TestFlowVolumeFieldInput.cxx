@@ -58,8 +58,8 @@ namespace
 using namespace fvfield;
 
 /// A uniform grid with u_x = ux(x), 0, 0 at its points.
-vtkSmartPointer<vtkUniformGrid> Level(const int lo[3], const int hi[3], double h,
-  const std::function<double(double)>& ux)
+vtkSmartPointer<vtkUniformGrid> Level(
+  const int lo[3], const int hi[3], double h, const std::function<double(double)>& ux)
 {
   auto g = vtkSmartPointer<vtkUniformGrid>::New();
   g->SetOrigin(0, 0, 0);
@@ -94,7 +94,8 @@ int TestAMR(unsigned char flag)
   amr->SetGridDescription(VTK_XYZ_GRID);
   amr->SetSpacing(0, h0);
   amr->SetSpacing(1, h1);
-  const int lo0[3] = { 0, 0, 0 }, hi0[3] = { 7, 7, 7 }, lo1[3] = { 8, 0, 0 }, hi1[3] = { 15, 15, 15 };
+  const int lo0[3] = { 0, 0, 0 }, hi0[3] = { 7, 7, 7 }, lo1[3] = { 8, 0, 0 },
+            hi1[3] = { 15, 15, 15 };
   amr->SetAMRBox(0, 0, vtkAMRBox(lo0, hi0));
   amr->SetAMRBox(1, 0, vtkAMRBox(lo1, hi1));
   auto coarse = Level(lo0, hi0, 0.125, [](double) { return 1.0; });
@@ -112,15 +113,17 @@ int TestAMR(unsigned char flag)
   }
   amr->SetDataSet(0, 0, coarse);
   amr->SetDataSet(1, 0, fine);
-  Result r = Run(amr, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(0.3, 0.5, 0.5);
-    f->SetSeedRadius(0.1);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(6);
-    f->AlignSeedWithFlowOff();
-    f->SetSeedNormal(1, 0, 0);
-    f->SetMaximumEdgeLength(1.0);
-  });
+  Result r = Run(amr,
+    [](vtkFlowVolumeFilter* f)
+    {
+      f->SetSeedCenter(0.3, 0.5, 0.5);
+      f->SetSeedRadius(0.1);
+      f->SetTimeStep(0.1);
+      f->SetNumberOfSteps(6);
+      f->AlignSeedWithFlowOff();
+      f->SetSeedNormal(1, 0, 0);
+      f->SetMaximumEdgeLength(1.0);
+    });
   double worst = r.Out->GetNumberOfPoints() ? 0.0 : HUGE_VAL;
   vtkDataArray* time = r.Out->GetPointData()->GetArray("Time");
   for (vtkIdType i = 0; time && i < r.Out->GetNumberOfPoints(); ++i)
@@ -133,10 +136,9 @@ int TestAMR(unsigned char flag)
   }
   std::printf("AMR (coarse cells under the fine level flagged %d): %lld tets, worst x error %.3g "
               "(the coarse level alone would be %.3g off)\n",
-    flag, static_cast<long long>(r.Out->GetNumberOfCells()), worst,
-    0.9 - (1.5 - std::exp(-0.4)));
-  FV_CHECK(r.Errors == 0 && worst < 1e-6, "AMR flag %d: x error %g, %s", flag, worst,
-    r.Text.c_str());
+    flag, static_cast<long long>(r.Out->GetNumberOfCells()), worst, 0.9 - (1.5 - std::exp(-0.4)));
+  FV_CHECK(
+    r.Errors == 0 && worst < 1e-6, "AMR flag %d: x error %g, %s", flag, worst, r.Text.c_str());
   return EXIT_SUCCESS;
 }
 
@@ -147,10 +149,12 @@ vtkSmartPointer<vtkImageData> Slab(double x0, double ux)
   img->SetDimensions(5, 9, 9);
   img->SetOrigin(x0, 0, 0);
   img->SetSpacing(0.125, 0.125, 0.125);
-  AddLinear(img, [ux](const double*, double* v) {
-    v[0] = ux;
-    v[1] = v[2] = 0.0;
-  });
+  AddLinear(img,
+    [ux](const double*, double* v)
+    {
+      v[0] = ux;
+      v[1] = v[2] = 0.0;
+    });
   return img;
 }
 
@@ -158,7 +162,8 @@ vtkSmartPointer<vtkImageData> Slab(double x0, double ux)
 /// disagreeing overlaps are counted, agreeing and touching ones are not.
 int TestOverlaps()
 {
-  auto select = [](vtkDataSet* d, int& a) {
+  auto select = [](vtkDataSet* d, int& a)
+  {
     a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
     return d->GetPointData()->GetArray("Velocity");
   };
@@ -298,7 +303,8 @@ int TestRectilinear()
     const char* Name;
     std::vector<double> X;
     const char* Says;
-  } cases[] = { { "x coordinates shorter than the dimensions", { 0.0, 0.5, 1.0 }, "coordinates for" },
+  } cases[] = { { "x coordinates shorter than the dimensions", { 0.0, 0.5, 1.0 },
+                  "coordinates for" },
     { "x coordinates not increasing", { 0.0, 0.5, 0.4, 1.0 }, "increase" },
     { "a NaN x coordinate", { 0.0, std::numeric_limits<double>::quiet_NaN(), 0.7, 1.0 },
       "not finite" } };
@@ -324,13 +330,15 @@ int TestRectilinear()
     v->SetNumberOfTuples(64);
     v->Fill(0.5);
     rg->GetPointData()->SetVectors(v);
-    Result r = Run(rg, [](vtkFlowVolumeFilter* f) {
-      f->SetSeedCenter(0.5, 0.5, 0.5);
-      f->SetSeedRadius(0.1);
-    });
+    Result r = Run(rg,
+      [](vtkFlowVolumeFilter* f)
+      {
+        f->SetSeedCenter(0.5, 0.5, 0.5);
+        f->SetSeedRadius(0.1);
+      });
     std::printf("rectilinear, %s: %s", c.Name, r.Text.c_str());
-    FV_CHECK(r.Errors > 0 && r.Text.find(c.Says) != std::string::npos &&
-        r.Out->GetNumberOfCells() == 0,
+    FV_CHECK(
+      r.Errors > 0 && r.Text.find(c.Says) != std::string::npos && r.Out->GetNumberOfCells() == 0,
       "rectilinear, %s: %s", c.Name, r.Text.c_str());
   }
   return EXIT_SUCCESS;
@@ -347,12 +355,13 @@ int TestSource()
     std::function<void(vtkAnalyticFlowSource*)> Set;
     const char* Says;
   } cases[] = {
-    { "ModelBounds xmin >= xmax", [](vtkAnalyticFlowSource* s) { s->SetModelBounds(1, 0, 0, 1, 0, 1); },
-      "ModelBounds" },
+    { "ModelBounds xmin >= xmax",
+      [](vtkAnalyticFlowSource* s) { s->SetModelBounds(1, 0, 0, 1, 0, 1); }, "ModelBounds" },
     { "NaN Omega", [nan](vtkAnalyticFlowSource* s) { s->SetOmega(nan); }, "Omega" },
     { "NaN Matrix", [nan](vtkAnalyticFlowSource* s) { s->SetMatrix(1, 0, 0, 0, nan, 0, 0, 0, 1); },
       "Matrix" },
-    { "NaN TornadoTime", [nan](vtkAnalyticFlowSource* s) { s->SetTornadoTime(nan); }, "TornadoTime" },
+    { "NaN TornadoTime", [nan](vtkAnalyticFlowSource* s) { s->SetTornadoTime(nan); },
+      "TornadoTime" },
     { "NaN UniformVector", [nan](vtkAnalyticFlowSource* s) { s->SetUniformVector(nan, 0, 0); },
       "UniformVector" },
     { "NaN ModelBounds", [nan](vtkAnalyticFlowSource* s) { s->SetModelBounds(0, nan, 0, 1, 0, 1); },
@@ -394,13 +403,16 @@ int TestSource()
   {
     vtkAlgorithm* upstream = moved ? static_cast<vtkAlgorithm*>(move) : rot;
     upstream->Update();
-    Result r = Run(upstream->GetOutputDataObject(0), [](vtkFlowVolumeFilter* f) {
-      f->UseAnalyticFieldOn();
-      f->SetSeedCenter(0.5, 0.0, 0.0);
-      f->SetSeedRadius(0.1);
-    });
-    std::printf("UseAnalyticField, %s image: %d errors, %lld tets: %s", moved ? "moved" : "original",
-      r.Errors, static_cast<long long>(r.Out->GetNumberOfCells()), r.Text.c_str());
+    Result r = Run(upstream->GetOutputDataObject(0),
+      [](vtkFlowVolumeFilter* f)
+      {
+        f->UseAnalyticFieldOn();
+        f->SetSeedCenter(0.5, 0.0, 0.0);
+        f->SetSeedRadius(0.1);
+      });
+    std::printf("UseAnalyticField, %s image: %d errors, %lld tets: %s",
+      moved ? "moved" : "original", r.Errors, static_cast<long long>(r.Out->GetNumberOfCells()),
+      r.Text.c_str());
     if (moved)
     {
       FV_CHECK(r.Errors > 0 && r.Text.find("origin") != std::string::npos &&

@@ -37,7 +37,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-
 namespace
 {
 // Text of VTK errors and warnings not sent to an observer (the executive's
@@ -79,7 +78,8 @@ bool FiniteArray(vtkAbstractArray* aa)
   }
   for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
   {
-    if (!std::isfinite(a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents())))
+    if (!std::isfinite(
+          a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents())))
     {
       return false;
     }
@@ -92,7 +92,8 @@ std::string CheckAttributes(vtkFieldData* fd, const char* where, vtkIdType tuple
   for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* a = fd->GetAbstractArray(i);
-    const std::string name = std::string(where) + " array '" + (a->GetName() ? a->GetName() : "") + "'";
+    const std::string name =
+      std::string(where) + " array '" + (a->GetName() ? a->GetName() : "") + "'";
     if (!FiniteArray(a))
     {
       return name + " not finite";
@@ -319,7 +320,8 @@ Result ForkCase(std::uint64_t seed, bool verbose, int limit, std::string& desc)
 int TestFlowVolumeFilterFuzz(int argc, char* argv[])
 {
   int cases = argc > 2 && argv[2][0] != '-' ? std::atoi(argv[2]) : 300;
-  const std::uint64_t first = argc > 3 && argv[3][0] != '-' ? std::strtoull(argv[3], nullptr, 10) : 1;
+  const std::uint64_t first =
+    argc > 3 && argv[3][0] != '-' ? std::strtoull(argv[3], nullptr, 10) : 1;
   bool fork = false, reportOnly = false, verbose = false;
   int limit = 10;
   if (const char* env = std::getenv("FLOWVOLUMES_FUZZ_TIME_LIMIT"))
@@ -421,8 +423,8 @@ int TestFlowVolumeFilterFuzz(int argc, char* argv[])
   {
     std::printf("  %-15s %d\n", OutcomeName[k], counts[k]);
   }
-  std::printf("  slowest case: seed %llu, %.3f s\n", static_cast<unsigned long long>(slowestSeed),
-    slowest);
+  std::printf(
+    "  slowest case: seed %llu, %.3f s\n", static_cast<unsigned long long>(slowestSeed), slowest);
   std::printf("  refusals by message:\n");
   std::vector<std::pair<int, std::string>> sorted;
   for (const auto& kv : refusals)

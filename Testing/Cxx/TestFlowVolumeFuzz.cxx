@@ -78,11 +78,13 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
       for (int k = 0; k < 3; ++k)
       {
         // sometimes out of range, sometimes repeated
-        seed.Triangles.push_back(static_cast<std::int64_t>(rng() % (np + (rng() % 20 == 0 ? 3 : 0))));
+        seed.Triangles.push_back(
+          static_cast<std::int64_t>(rng() % (np + (rng() % 20 == 0 ? 3 : 0))));
       }
     }
     fv::BuilderOptions opt;
-    opt.TimeStep = std::pow(10.0, -3.0 + 3.0 * (u(rng) + 1.0) / 2.0) * (rng() % 15 == 0 ? -1.0 : 1.0);
+    opt.TimeStep =
+      std::pow(10.0, -3.0 + 3.0 * (u(rng) + 1.0) / 2.0) * (rng() % 15 == 0 ? -1.0 : 1.0);
     opt.NumberOfSteps = static_cast<int>(rng() % 12);
     opt.Integrator.Method = rng() % 2 ? fv::IntegratorOptions::RK4 : fv::IntegratorOptions::DOPRI5;
     opt.Integrator.SubSteps = 1 + static_cast<int>(rng() % 4);
@@ -92,7 +94,8 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
     opt.Refinement.Enabled = rng() % 3 != 0;
     opt.Refinement.MaximumEdgeLength = (rng() % 2) ? 0.05 + 0.5 * (u(rng) + 1.0) : 0.0;
     opt.Refinement.MaximumAngle = 30.0 * (u(rng) + 1.0);
-    opt.Refinement.Midpoints = rng() % 2 ? fv::RefinementOptions::Readvect : fv::RefinementOptions::Estimate;
+    opt.Refinement.Midpoints =
+      rng() % 2 ? fv::RefinementOptions::Readvect : fv::RefinementOptions::Estimate;
     opt.Refinement.MaximumNumberOfVertices = 20 + static_cast<int>(rng() % 3000);
     opt.ComputeDensityScale = rng() % 2;
     opt.ComputeSeedPoints = rng() % 2;
@@ -119,7 +122,8 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
       FV_CHECK(std::isfinite(out.PointTime[i]), "case %d: non-finite time", c);
     }
     const std::size_t nconn = opt.Use32BitIds ? out.Connectivity32.size() : out.Connectivity.size();
-    FV_CHECK(nconn == 4 * static_cast<std::size_t>(out.GetNumberOfTets()), "case %d: connectivity size", c);
+    FV_CHECK(nconn == 4 * static_cast<std::size_t>(out.GetNumberOfTets()),
+      "case %d: connectivity size", c);
     for (std::size_t i = 0; i < nconn; ++i)
     {
       const std::int64_t id = opt.Use32BitIds ? out.Connectivity32[i] : out.Connectivity[i];
@@ -128,7 +132,8 @@ int TestFlowVolumeFuzz(int argc, char* argv[])
     }
     for (std::size_t i = 0; i < out.DensityScale.size(); ++i)
     {
-      FV_CHECK(std::isfinite(out.DensityScale[i]) && out.DensityScale[i] >= 0.0, "case %d: density", c);
+      FV_CHECK(
+        std::isfinite(out.DensityScale[i]) && out.DensityScale[i] >= 0.0, "case %d: density", c);
     }
     for (std::size_t i = 0; i < out.Volume.size(); ++i)
     {

@@ -46,7 +46,8 @@ vtkSmartPointer<vtkUnstructuredGrid> QuadraticTets(vtkUnstructuredGrid* tets)
   vtkNew<vtkPoints> pts;
   pts->DeepCopy(tets->GetPoints());
   std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> mid;
-  auto midpoint = [&](vtkIdType a, vtkIdType b) {
+  auto midpoint = [&](vtkIdType a, vtkIdType b)
+  {
     const auto key = std::make_pair(std::min(a, b), std::max(a, b));
     auto it = mid.find(key);
     if (it != mid.end())
@@ -56,7 +57,8 @@ vtkSmartPointer<vtkUnstructuredGrid> QuadraticTets(vtkUnstructuredGrid* tets)
     double p[3], q[3];
     pts->GetPoint(a, p);
     pts->GetPoint(b, q);
-    const vtkIdType id = pts->InsertNextPoint(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]));
+    const vtkIdType id =
+      pts->InsertNextPoint(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]));
     mid[key] = id;
     return id;
   };
@@ -83,7 +85,6 @@ vtkSmartPointer<vtkUnstructuredGrid> QuadraticTets(vtkUnstructuredGrid* tets)
   return out;
 }
 
-
 using Flow = std::function<void(const double x[3], double v[3])>;
 
 /// Largest difference between the field of ds and flow at n random points
@@ -92,10 +93,19 @@ double ProbeError(vtkDataObject* ds, const Flow& flow = LinearAt, int n = 2000)
 {
   flowvolumes::DataSetFieldInfo info;
   std::string error;
-  auto f = flowvolumes::MakeDataSetField(ds, [](vtkDataSet* d, int& a) {
-    a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    return d->GetPointData()->GetArray("Velocity"); }, info, error);
-  if (!f) { std::printf("probe: %s\n", error.c_str()); return HUGE_VAL; }
+  auto f = flowvolumes::MakeDataSetField(
+    ds,
+    [](vtkDataSet* d, int& a)
+    {
+      a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+      return d->GetPointData()->GetArray("Velocity");
+    },
+    info, error);
+  if (!f)
+  {
+    std::printf("probe: %s\n", error.c_str());
+    return HUGE_VAL;
+  }
   auto cache = f->NewCache();
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1.9, 1.9);
@@ -103,7 +113,10 @@ double ProbeError(vtkDataObject* ds, const Flow& flow = LinearAt, int n = 2000)
   for (int i = 0; i < n; ++i)
   {
     double x[3] = { u(rng), u(rng), u(rng) }, v[3], e[3];
-    if (f->Sample(x, v, *cache) != flowvolumes::SampleStatus::Ok) { return HUGE_VAL; }
+    if (f->Sample(x, v, *cache) != flowvolumes::SampleStatus::Ok)
+    {
+      return HUGE_VAL;
+    }
     flow(x, e);
     worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(v, e)));
   }
@@ -124,8 +137,8 @@ int TestQuadraticTets(vtkUnstructuredGrid* reference)
   const double d = MaxDistance(quadratic.Out, reference);
   std::printf("quadratic tets: %lld tets, max distance to the image result %.3g; %.3f s "
               "(linear tets %.3f s, ratio %.2f)\n",
-    static_cast<long long>(quadratic.Out->GetNumberOfCells()), d, quadratic.Seconds,
-    linear.Seconds, quadratic.Seconds / linear.Seconds);
+    static_cast<long long>(quadratic.Out->GetNumberOfCells()), d, quadratic.Seconds, linear.Seconds,
+    quadratic.Seconds / linear.Seconds);
   FV_CHECK(quadratic.Errors == 0 && d < 1e-8, "quadratic tets: distance %g, %s", d,
     quadratic.Text.c_str());
   return EXIT_SUCCESS;
@@ -162,7 +175,8 @@ vtkSmartPointer<vtkUnstructuredGrid> LagrangeHexes(const Flow& flow)
 int TestLagrange(vtkUnstructuredGrid* reference)
 {
   // A cubic field: Lagrange interpolation of order 4 reproduces it.
-  const Flow cubic = [](const double x[3], double v[3]) {
+  const Flow cubic = [](const double x[3], double v[3])
+  {
     v[0] = x[1] * x[1] * x[2];
     v[1] = x[0] * x[0] * x[0] - x[2];
     v[2] = x[0] * x[1] + 0.5;
@@ -185,9 +199,14 @@ int TestLagrange(vtkUnstructuredGrid* reference)
 std::unique_ptr<flowvolumes::Field> PointField(vtkDataObject* ds, std::string& error)
 {
   flowvolumes::DataSetFieldInfo info;
-  return flowvolumes::MakeDataSetField(ds, [](vtkDataSet* d, int& a) {
-    a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    return d->GetPointData()->GetVectors(); }, info, error);
+  return flowvolumes::MakeDataSetField(
+    ds,
+    [](vtkDataSet* d, int& a)
+    {
+      a = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+      return d->GetPointData()->GetVectors();
+    },
+    info, error);
 }
 
 /// Largest difference between f and LinearAt at n points x(pc) of random
@@ -195,7 +214,8 @@ std::unique_ptr<flowvolumes::Field> PointField(vtkDataObject* ds, std::string& e
 /// true: of the unit cube, x = pc) mapped by x = 2 pc - 0.5; with within,
 /// only points within's own EvaluatePosition holds inside (more than n / 2
 /// of them, else HUGE_VAL).
-double CellProbe(const flowvolumes::Field& f, int n, bool cube, unsigned seed, vtkCell* within = nullptr)
+double CellProbe(
+  const flowvolumes::Field& f, int n, bool cube, unsigned seed, vtkCell* within = nullptr)
 {
   int used = 0;
   auto cache = f.NewCache();

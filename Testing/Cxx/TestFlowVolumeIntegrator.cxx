@@ -75,7 +75,8 @@ int TestFlowVolumeIntegrator(int, char*[])
   {
     const double box[6] = { 0, 1, 0, 1, 0, 1 };
     fv::FunctionField field(
-      [](const double*, double* v) {
+      [](const double*, double* v)
+      {
         v[0] = 1.0;
         v[1] = 0.25;
         v[2] = 0.0;
@@ -104,7 +105,8 @@ int TestFlowVolumeIntegrator(int, char*[])
   {
     const double box[6] = { 0, 1, 0, 1, 0, 1 };
     fv::FunctionField field(
-      [](const double* x, double* v) {
+      [](const double* x, double* v)
+      {
         v[0] = x[0] > 0.7 ? std::nan("") : 1.0;
         v[1] = v[2] = 0.0;
       },
@@ -125,7 +127,8 @@ int TestFlowVolumeIntegrator(int, char*[])
   {
     const double box[6] = { 0, 1, 0, 1, 0, 1 };
     fv::FunctionField field(
-      [](const double* x, double* v) {
+      [](const double* x, double* v)
+      {
         v[0] = 1.0;
         v[1] = x[0] >= 0.5 ? std::nan("") : 0.0;
         v[2] = 0.0;

@@ -63,8 +63,8 @@ int TestFlowVolumeLinear(int, char*[])
       maxVolumeArrayErr =
         std::max(maxVolumeArrayErr, std::abs(volume->GetComponent(c, 0) / v - 1.0));
     }
-    std::printf("  density error %.3g, Volume array error %.3g\n", maxDensityErr,
-      maxVolumeArrayErr);
+    std::printf(
+      "  density error %.3g, Volume array error %.3g\n", maxDensityErr, maxVolumeArrayErr);
     FV_CHECK(maxDensityErr < 1e-6, "density error %g", maxDensityErr);
     FV_CHECK(maxVolumeArrayErr < 1e-12, "volume array error %g", maxVolumeArrayErr);
     if (!refine)
@@ -79,8 +79,8 @@ int TestFlowVolumeLinear(int, char*[])
       std::printf("  layer volume vs exp(tr A t): max relative error %.3g\n", maxErr);
       FV_CHECK(maxErr < 1e-6, "volume growth error %g", maxErr);
     }
-    FV_CHECK(fvtest::Count(out, "InvertedTets") == 0, "inverted %g",
-      fvtest::Count(out, "InvertedTets"));
+    FV_CHECK(
+      fvtest::Count(out, "InvertedTets") == 0, "inverted %g", fvtest::Count(out, "InvertedTets"));
     const std::string conf = fvtest::CheckConformity(out, steps, true);
     FV_CHECK(conf.empty(), "%s", conf.c_str());
   }

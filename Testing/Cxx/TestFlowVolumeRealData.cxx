@@ -63,7 +63,8 @@ int Check(const char* name, vtkDataObject* field, const char* array, const doubl
   }
   for (int k = 0; k < 3; ++k)
   {
-    FV_CHECK(std::isfinite(b[2 * k]) && b[2 * k] >= fb[2 * k] - 1e-9 * (fb[2 * k + 1] - fb[2 * k]) &&
+    FV_CHECK(std::isfinite(b[2 * k]) &&
+        b[2 * k] >= fb[2 * k] - 1e-9 * (fb[2 * k + 1] - fb[2 * k]) &&
         b[2 * k + 1] <= fb[2 * k + 1] + 1e-9 * (fb[2 * k + 1] - fb[2 * k]),
       "%s: output leaves the field's bounds", name);
   }

@@ -62,8 +62,9 @@ int TestFlowVolumeRotation(int, char*[])
     maxTimeErr = std::max(maxTimeErr, std::abs(t - 0.1 * step->GetComponent(i, 0)));
     const double c = std::cos(omega * t), sn = std::sin(omega * t);
     const double e[3] = { c * s[0] - sn * s[1], sn * s[0] + c * s[1], s[2] };
-    maxErr = std::max(maxErr, std::sqrt((x[0] - e[0]) * (x[0] - e[0]) +
-                                (x[1] - e[1]) * (x[1] - e[1]) + (x[2] - e[2]) * (x[2] - e[2])));
+    maxErr = std::max(maxErr,
+      std::sqrt((x[0] - e[0]) * (x[0] - e[0]) + (x[1] - e[1]) * (x[1] - e[1]) +
+        (x[2] - e[2]) * (x[2] - e[2])));
   }
   std::printf("rotation: max vertex error %.3g (bound %.3g), %g evaluations\n", maxErr,
     1e-9 * radius, fvtest::Count(out, "VelocityEvaluations"));
@@ -118,11 +119,11 @@ int TestFlowVolumeRotation(int, char*[])
     const double c = std::cos(omega * t), sn = std::sin(omega * t);
     const double along = x[0] * c + x[1] * sn;
     const double across = -x[0] * sn + x[1] * c;
-    maxRadial = std::max({ maxRadial, std::abs(across), std::abs(x[2] + 0.2),
-      std::abs(along - s[0]) });
+    maxRadial =
+      std::max({ maxRadial, std::abs(across), std::abs(x[2] + 0.2), std::abs(along - s[0]) });
   }
-  std::printf("radial edge: %d points on it, max deviation from the rotated edge %.3g\n", onEdge,
-    maxRadial);
+  std::printf(
+    "radial edge: %d points on it, max deviation from the rotated edge %.3g\n", onEdge, maxRadial);
   FV_CHECK(onEdge >= 9 * 41, "points on the radial edge: %d", onEdge);
   FV_CHECK(maxRadial <= 1e-9 * radius, "radial deviation %g", maxRadial);
   conf = fvtest::CheckConformity(out, 40, true);

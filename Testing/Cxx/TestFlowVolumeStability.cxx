@@ -24,8 +24,8 @@
 namespace
 {
 /// An Analytic Flow (closed form through UseAnalyticField).
-vtkSmartPointer<vtkImageData> Analytic(const std::function<void(vtkAnalyticFlowSource*)>& setup,
-  double lo = -1.0, double hi = 1.0)
+vtkSmartPointer<vtkImageData> Analytic(
+  const std::function<void(vtkAnalyticFlowSource*)>& setup, double lo = -1.0, double hi = 1.0)
 {
   vtkNew<vtkAnalyticFlowSource> src;
   src->SetModelBounds(lo, hi, lo, hi, lo, hi);
@@ -36,8 +36,8 @@ vtkSmartPointer<vtkImageData> Analytic(const std::function<void(vtkAnalyticFlowS
 }
 
 /// An image field v(x) sampled at its points.
-vtkSmartPointer<vtkImageData> Sampled(const std::function<void(const double*, double*)>& f,
-  int n, double origin, double spacing)
+vtkSmartPointer<vtkImageData> Sampled(
+  const std::function<void(const double*, double*)>& f, int n, double origin, double spacing)
 {
   auto img = vtkSmartPointer<vtkImageData>::New();
   img->SetDimensions(n, n, n);
@@ -69,8 +69,8 @@ struct Result
 
 /// Run the filter on a field with the common invariants checked: no
 /// non-finite value in any output array or point; conforming when asked.
-bool Run(const char* name, vtkDataObject* field, const std::function<void(vtkFlowVolumeFilter*)>& setup,
-  Result& r, bool conforming = true)
+bool Run(const char* name, vtkDataObject* field,
+  const std::function<void(vtkFlowVolumeFilter*)>& setup, Result& r, bool conforming = true)
 {
   vtkNew<vtkFlowVolumeFilter> fv;
   vtkNew<fvtest::Messages> obs;
@@ -86,8 +86,8 @@ bool Run(const char* name, vtkDataObject* field, const std::function<void(vtkFlo
   r.Text = obs->All;
   vtkUnstructuredGrid* out = r.Out;
   std::printf("%s: %lld tets, %lld points, %d errors, %d warnings %s\n", name,
-    static_cast<long long>(out->GetNumberOfCells()), static_cast<long long>(out->GetNumberOfPoints()),
-    r.Errors, r.Warnings, r.Text.c_str());
+    static_cast<long long>(out->GetNumberOfCells()),
+    static_cast<long long>(out->GetNumberOfPoints()), r.Errors, r.Warnings, r.Text.c_str());
   for (vtkFieldData* fd : { static_cast<vtkFieldData*>(out->GetPointData()),
          static_cast<vtkFieldData*>(out->GetCellData()) })
   {
@@ -96,8 +96,8 @@ bool Run(const char* name, vtkDataObject* field, const std::function<void(vtkFlo
       vtkDataArray* arr = fd->GetArray(a);
       for (vtkIdType i = 0; arr && i < arr->GetNumberOfValues(); ++i)
       {
-        if (!std::isfinite(arr->GetComponent(
-              i / arr->GetNumberOfComponents(), static_cast<int>(i % arr->GetNumberOfComponents()))))
+        if (!std::isfinite(arr->GetComponent(i / arr->GetNumberOfComponents(),
+              static_cast<int>(i % arr->GetNumberOfComponents()))))
         {
           std::printf("FAILED %s: non-finite value in %s\n", name, arr->GetName());
           return false;
@@ -146,8 +146,9 @@ double MaxError(vtkUnstructuredGrid* out,
     seed->GetTuple(i, x0);
     out->GetPoint(i, x);
     phi(x0, time->GetComponent(i, 0), e);
-    worst = std::max(worst, std::sqrt((x[0] - e[0]) * (x[0] - e[0]) + (x[1] - e[1]) * (x[1] - e[1]) +
-                              (x[2] - e[2]) * (x[2] - e[2])));
+    worst = std::max(worst,
+      std::sqrt((x[0] - e[0]) * (x[0] - e[0]) + (x[1] - e[1]) * (x[1] - e[1]) +
+        (x[2] - e[2]) * (x[2] - e[2])));
   }
   return worst;
 }
@@ -175,25 +176,32 @@ int TestStiffSink()
 {
   for (double lambda : { 1e3, 1e4, 1e6 })
   {
-    auto field = Analytic([&](vtkAnalyticFlowSource* s) {
-      s->SetFlowTypeToLinear();
-      s->SetMatrix(-lambda, 0, 0, 0, -lambda, 0, 0, 0, -lambda);
-    });
+    auto field = Analytic(
+      [&](vtkAnalyticFlowSource* s)
+      {
+        s->SetFlowTypeToLinear();
+        s->SetMatrix(-lambda, 0, 0, 0, -lambda, 0, 0, 0, -lambda);
+      });
     for (int integrator : { 0, 1 })
     {
       Result r;
       char name[64];
       std::snprintf(name, sizeof(name), "sink %g %s", lambda, integrator ? "DOPRI5" : "RK4");
-      FV_CHECK(Run(name, field, [&](vtkFlowVolumeFilter* f) {
-        f->SetUseAnalyticField(1);
-        f->SetSeedCenter(0.5, 0.2, 0.1);
-        f->SetSeedRadius(0.1);
-        f->SetNumberOfSides(6);
-        f->SetTimeStep(1.0);
-        f->SetNumberOfSteps(2);
-        f->SetIntegrator(integrator);
-        f->SetMaximumNumberOfSubSteps(20000); // lambda 1e6 reaches it: counted, warned
-      }, r, false), "%s", name);
+      FV_CHECK(Run(
+                 name, field,
+                 [&](vtkFlowVolumeFilter* f)
+                 {
+                   f->SetUseAnalyticField(1);
+                   f->SetSeedCenter(0.5, 0.2, 0.1);
+                   f->SetSeedRadius(0.1);
+                   f->SetNumberOfSides(6);
+                   f->SetTimeStep(1.0);
+                   f->SetNumberOfSteps(2);
+                   f->SetIntegrator(integrator);
+                   f->SetMaximumNumberOfSubSteps(20000); // lambda 1e6 reaches it: counted, warned
+                 },
+                 r, false),
+        "%s", name);
       FV_CHECK(r.Errors == 0 && r.Out->GetNumberOfCells() > 0, "%s: no flow volume", name);
       FV_CHECK(r.Count("VerticesLeftDomain") == 0, "%s: %g vertices said to leave the field", name,
         r.Count("VerticesLeftDomain"));
@@ -218,22 +226,32 @@ int TestStiffSink()
 /// A uniform field: exact positions x0 + v t, equal layer volumes.
 int TestUniformField()
 {
-  auto field = Analytic([](vtkAnalyticFlowSource* s) {
-    s->SetFlowTypeToUniform();
-    s->SetUniformVector(0.3, -0.2, 0.1);
-  }, -2.0, 2.0);
+  auto field = Analytic(
+    [](vtkAnalyticFlowSource* s)
+    {
+      s->SetFlowTypeToUniform();
+      s->SetUniformVector(0.3, -0.2, 0.1);
+    },
+    -2.0, 2.0);
   Result r;
-  FV_CHECK(Run("uniform", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(0.1, 0.2, -0.1);
-    f->SetSeedRadius(0.3);
-    f->SetTimeStep(0.5);
-    f->SetNumberOfSteps(6);
-  }, r), "uniform");
-  const double e = MaxError(r.Out, [](const double* x0, double t, double* x) {
-    x[0] = x0[0] + 0.3 * t;
-    x[1] = x0[1] - 0.2 * t;
-    x[2] = x0[2] + 0.1 * t;
-  });
+  FV_CHECK(Run(
+             "uniform", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(0.1, 0.2, -0.1);
+               f->SetSeedRadius(0.3);
+               f->SetTimeStep(0.5);
+               f->SetNumberOfSteps(6);
+             },
+             r),
+    "uniform");
+  const double e = MaxError(r.Out,
+    [](const double* x0, double t, double* x)
+    {
+      x[0] = x0[0] + 0.3 * t;
+      x[1] = x0[1] - 0.2 * t;
+      x[2] = x0[2] + 0.1 * t;
+    });
   FV_CHECK(e < 1e-13, "uniform: vertex error %g", e);
   const std::vector<double> layers = fvtest::LayerVolumes(r.Out);
   for (double v : layers)
@@ -247,12 +265,15 @@ int TestUniformField()
 /// A field that is zero everywhere: a warning, an empty output, the counts.
 int TestZeroField()
 {
-  auto field = Analytic([](vtkAnalyticFlowSource* s) {
-    s->SetFlowTypeToUniform();
-    s->SetUniformVector(0, 0, 0);
-  });
+  auto field = Analytic(
+    [](vtkAnalyticFlowSource* s)
+    {
+      s->SetFlowTypeToUniform();
+      s->SetUniformVector(0, 0, 0);
+    });
   Result r;
-  FV_CHECK(Run("zero field", field, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.2); }, r),
+  FV_CHECK(Run(
+             "zero field", field, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.2); }, r),
     "zero field");
   FV_CHECK(r.Errors == 0 && r.Warnings > 0 && r.Text.find("empty") != std::string::npos,
     "zero field: no warning that the volume is empty");
@@ -267,25 +288,34 @@ int TestZeroField()
 /// (x, y, z + x t), nothing inverted.
 int TestStagnationLine()
 {
-  auto field = Analytic([](vtkAnalyticFlowSource* s) {
-    s->SetFlowTypeToLinear();
-    s->SetMatrix(0, 0, 0, 0, 0, 0, 1, 0, 0);
-  });
+  auto field = Analytic(
+    [](vtkAnalyticFlowSource* s)
+    {
+      s->SetFlowTypeToLinear();
+      s->SetMatrix(0, 0, 0, 0, 0, 0, 1, 0, 0);
+    });
   Result r;
-  FV_CHECK(Run("stagnation line", field, [](vtkFlowVolumeFilter* f) {
-    f->SetUseAnalyticField(1);
-    f->SetAlignSeedWithFlow(0);
-    f->SetSeedCenter(0, 0, 0);
-    f->SetSeedNormal(0, 0, 1);
-    f->SetSeedRadius(0.4);
-    f->SetTimeStep(0.2);
-    f->SetNumberOfSteps(5);
-  }, r, false), "stagnation line"); // two lobes meeting at the line: new boundary there
-  const double e = MaxError(r.Out, [](const double* x0, double t, double* x) {
-    x[0] = x0[0];
-    x[1] = x0[1];
-    x[2] = x0[2] + x0[0] * t;
-  });
+  FV_CHECK(Run(
+             "stagnation line", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetUseAnalyticField(1);
+               f->SetAlignSeedWithFlow(0);
+               f->SetSeedCenter(0, 0, 0);
+               f->SetSeedNormal(0, 0, 1);
+               f->SetSeedRadius(0.4);
+               f->SetTimeStep(0.2);
+               f->SetNumberOfSteps(5);
+             },
+             r, false),
+    "stagnation line"); // two lobes meeting at the line: new boundary there
+  const double e = MaxError(r.Out,
+    [](const double* x0, double t, double* x)
+    {
+      x[0] = x0[0];
+      x[1] = x0[1];
+      x[2] = x0[2] + x0[0] * t;
+    });
   FV_CHECK(e < 1e-9, "stagnation line: vertex error %g", e);
   // Seed triangles are oriented along the flow at their centroids, so the
   // half that moves down is not inverted.
@@ -299,26 +329,34 @@ int TestStagnationLine()
 /// core cells stop there (flagged), the others circle at their radius.
 int TestVortexCore()
 {
-  auto field = Sampled([](const double* x, double* v) {
-    const double r2 = x[0] * x[0] + x[1] * x[1];
-    v[0] = -x[1] / r2;
-    v[1] = x[0] / r2;
-    v[2] = 0.2;
-    if (!(r2 > 0.0))
+  auto field = Sampled(
+    [](const double* x, double* v)
     {
-      v[0] = v[1] = std::numeric_limits<double>::infinity();
-    }
-  }, 33, -1.0, 1.0 / 16.0);
+      const double r2 = x[0] * x[0] + x[1] * x[1];
+      v[0] = -x[1] / r2;
+      v[1] = x[0] / r2;
+      v[2] = 0.2;
+      if (!(r2 > 0.0))
+      {
+        v[0] = v[1] = std::numeric_limits<double>::infinity();
+      }
+    },
+    33, -1.0, 1.0 / 16.0);
   Result r;
-  FV_CHECK(Run("vortex core", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(0.0, 0.0, -0.5);
-    f->SetAlignSeedWithFlow(0);
-    f->SetSeedNormal(0, 0, 1);
-    f->SetSeedRadius(0.5);
-    f->SetTimeStep(0.05);
-    f->SetNumberOfSteps(10);
-    f->SetMaximumNumberOfVertices(4000);
-  }, r), "vortex core");
+  FV_CHECK(Run(
+             "vortex core", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(0.0, 0.0, -0.5);
+               f->SetAlignSeedWithFlow(0);
+               f->SetSeedNormal(0, 0, 1);
+               f->SetSeedRadius(0.5);
+               f->SetTimeStep(0.05);
+               f->SetNumberOfSteps(10);
+               f->SetMaximumNumberOfVertices(4000);
+             },
+             r),
+    "vortex core");
   FV_CHECK(r.Count("VerticesInvalidVelocity") > 0, "vortex core: nothing stopped at the core");
   FV_CHECK(r.Out->GetNumberOfCells() > 0, "vortex core: empty");
   // Active vertices well away from the core keep their radius (a sampled
@@ -345,20 +383,28 @@ int TestVortexCore()
 /// vertex stops on the face at its exact crossing time.
 int TestGrazingExit()
 {
-  auto thin = Sampled([](const double*, double* v) {
-    v[0] = 1.0;
-    v[1] = 0.0;
-    v[2] = 0.01;
-  }, 5, 0.0, 0.25);
+  auto thin = Sampled(
+    [](const double*, double* v)
+    {
+      v[0] = 1.0;
+      v[1] = 0.0;
+      v[2] = 0.01;
+    },
+    5, 0.0, 0.25);
   // z in [0, 1]; the seed just below the top, so its upper vertices cross
   // the face z = 1 at a 0.01 rad grazing angle within the run.
   Result g;
-  FV_CHECK(Run("grazing exit (thin)", thin, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(0.05, 0.5, 0.985);
-    f->SetSeedRadius(0.01);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(9);
-  }, g), "grazing exit (thin)");
+  FV_CHECK(Run(
+             "grazing exit (thin)", thin,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(0.05, 0.5, 0.985);
+               f->SetSeedRadius(0.01);
+               f->SetTimeStep(0.1);
+               f->SetNumberOfSteps(9);
+             },
+             g),
+    "grazing exit (thin)");
   vtkDataArray* st = g.Out->GetPointData()->GetArray("VertexState");
   vtkDataArray* seed = g.Out->GetPointData()->GetArray("SeedPoint");
   vtkDataArray* time = g.Out->GetPointData()->GetArray("Time");
@@ -386,26 +432,38 @@ int TestGrazingExit()
 /// Seed partly outside the field and a seed on the boundary face.
 int TestSeedOutsideOrOnBoundary()
 {
-  auto field = Analytic([](vtkAnalyticFlowSource* s) {
-    s->SetFlowTypeToUniform();
-    s->SetUniformVector(1.0, 0.0, 0.0);
-  });
+  auto field = Analytic(
+    [](vtkAnalyticFlowSource* s)
+    {
+      s->SetFlowTypeToUniform();
+      s->SetUniformVector(1.0, 0.0, 0.0);
+    });
   Result r;
-  FV_CHECK(Run("seed partly outside", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(0.0, 0.9, 0.0);
-    f->SetSeedRadius(0.3);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(4);
-  }, r), "seed partly outside");
+  FV_CHECK(Run(
+             "seed partly outside", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(0.0, 0.9, 0.0);
+               f->SetSeedRadius(0.3);
+               f->SetTimeStep(0.1);
+               f->SetNumberOfSteps(4);
+             },
+             r),
+    "seed partly outside");
   FV_CHECK(r.Count("SeedVerticesOutside") > 0 && r.Warnings > 0 && r.Out->GetNumberOfCells() > 0,
     "seed partly outside: not reported");
   Result b;
-  FV_CHECK(Run("seed on the boundary", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(-1.0, 0.0, 0.0);
-    f->SetSeedRadius(0.3);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(4);
-  }, b), "seed on the boundary");
+  FV_CHECK(Run(
+             "seed on the boundary", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(-1.0, 0.0, 0.0);
+               f->SetSeedRadius(0.3);
+               f->SetTimeStep(0.1);
+               f->SetNumberOfSteps(4);
+             },
+             b),
+    "seed on the boundary");
   FV_CHECK(b.Errors == 0 && b.Out->GetNumberOfCells() > 0 && b.Count("FrozenVertices") == 0,
     "seed on the boundary: %g frozen", b.Count("FrozenVertices"));
   return EXIT_SUCCESS;
@@ -419,14 +477,19 @@ int TestChaoticStretching()
   Result r;
   const vtkIdType cap = 2000;
   const int steps = 40;
-  FV_CHECK(Run("ABC to the vertex cap", field, [&](vtkFlowVolumeFilter* f) {
-    f->SetUseAnalyticField(1);
-    f->SetSeedCenter(0.1, 0.2, 0.3);
-    f->SetSeedRadius(0.3);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(steps);
-    f->SetMaximumNumberOfVertices(cap);
-  }, r), "ABC");
+  FV_CHECK(Run(
+             "ABC to the vertex cap", field,
+             [&](vtkFlowVolumeFilter* f)
+             {
+               f->SetUseAnalyticField(1);
+               f->SetSeedCenter(0.1, 0.2, 0.3);
+               f->SetSeedRadius(0.3);
+               f->SetTimeStep(0.1);
+               f->SetNumberOfSteps(steps);
+               f->SetMaximumNumberOfVertices(cap);
+             },
+             r),
+    "ABC");
   FV_CHECK(r.Count("SplitsRefusedByCap") > 0 && r.Text.find("vertex cap") != std::string::npos,
     "ABC: the cap was not reached or not reported");
   FV_CHECK(r.Out->GetNumberOfPoints() <= static_cast<vtkIdType>(cap) * (steps + 1) &&
@@ -441,11 +504,14 @@ int TestChaoticStretching()
 /// non-planar quad; and a huge NumberOfSides.
 int TestDegenerateSeeds()
 {
-  auto field = Analytic([](vtkAnalyticFlowSource* s) {
-    s->SetFlowTypeToUniform();
-    s->SetUniformVector(0.0, 0.0, 1.0);
-  });
-  auto polygon = [](std::initializer_list<std::array<double, 3>> pts) {
+  auto field = Analytic(
+    [](vtkAnalyticFlowSource* s)
+    {
+      s->SetFlowTypeToUniform();
+      s->SetUniformVector(0.0, 0.0, 1.0);
+    });
+  auto polygon = [](std::initializer_list<std::array<double, 3>> pts)
+  {
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkPoints> p;
     vtkNew<vtkCellArray> c;
@@ -458,8 +524,10 @@ int TestDegenerateSeeds()
     pd->SetPolys(c);
     return pd;
   };
-  auto withSource = [&](vtkPolyData* pd) {
-    return [pd](vtkFlowVolumeFilter* f) {
+  auto withSource = [&](vtkPolyData* pd)
+  {
+    return [pd](vtkFlowVolumeFilter* f)
+    {
       f->SetSeedTypeToSource();
       f->SetSourceData(pd);
       f->SetTimeStep(0.1);
@@ -470,7 +538,8 @@ int TestDegenerateSeeds()
   auto collinear = polygon({ { -0.2, 0, 0 }, { 0, 0, 0 }, { 0.2, 0, 0 }, { 0.4, 0, 0 } });
   Run("collinear seed", field, withSource(collinear), r);
   FV_CHECK(r.Errors > 0 && r.Out->GetNumberOfCells() == 0, "collinear seed: no error");
-  auto repeated = polygon({ { 0, 0, 0 }, { 0, 0, 0 }, { 0.2, 0, 0 }, { 0.2, 0, 0 }, { 0, 0.2, 0 } });
+  auto repeated =
+    polygon({ { 0, 0, 0 }, { 0, 0, 0 }, { 0.2, 0, 0 }, { 0.2, 0, 0 }, { 0, 0.2, 0 } });
   Run("repeated points", field, withSource(repeated), r);
   FV_CHECK(r.Errors == 0 && r.Out->GetNumberOfCells() > 0, "repeated points: no flow volume");
   auto skew = polygon({ { 0, 0, 0 }, { 0.3, 0, 0.05 }, { 0.3, 0.3, 0 }, { 0, 0.3, 0.05 } });
@@ -478,17 +547,22 @@ int TestDegenerateSeeds()
   FV_CHECK(r.Errors == 0 && r.Out->GetNumberOfCells() > 0 && r.Count("InvertedTets") == 0,
     "non-planar quad");
   Result h;
-  FV_CHECK(Run("huge NumberOfSides", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedRadius(0.3);
-    f->SetNumberOfSides(15000);
-    f->SetNumberOfSteps(2);
-  }, h), "huge n");
-  FV_CHECK(h.Warnings > 0 && h.Out->GetNumberOfCells() > 0 &&
-      h.Out->GetNumberOfPoints() <= 3 * 20000,
+  FV_CHECK(Run(
+             "huge NumberOfSides", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedRadius(0.3);
+               f->SetNumberOfSides(15000);
+               f->SetNumberOfSteps(2);
+             },
+             h),
+    "huge n");
+  FV_CHECK(
+    h.Warnings > 0 && h.Out->GetNumberOfCells() > 0 && h.Out->GetNumberOfPoints() <= 3 * 20000,
     "huge n: %lld points", static_cast<long long>(h.Out->GetNumberOfPoints()));
-  Run("NumberOfSides above the vertex cap", field, [](vtkFlowVolumeFilter* f) {
-    f->SetNumberOfSides(50000);
-  }, h);
+  Run(
+    "NumberOfSides above the vertex cap", field,
+    [](vtkFlowVolumeFilter* f) { f->SetNumberOfSides(50000); }, h);
   FV_CHECK(h.Errors > 0 && h.Out->GetNumberOfCells() == 0, "n above the cap: no error");
   return EXIT_SUCCESS;
 }
@@ -505,27 +579,37 @@ int TestHugeAndTinyScales()
   {
     const double o = offsets[c], s = scales[c];
     // Rotation about (o, o, *): linear, so trilinear sampling is exact.
-    auto field = Sampled([o](const double* x, double* v) {
-      v[0] = -(x[1] - o);
-      v[1] = x[0] - o;
-      v[2] = 0.0;
-    }, 9, o - 2.0 * s, 0.5 * s);
+    auto field = Sampled(
+      [o](const double* x, double* v)
+      {
+        v[0] = -(x[1] - o);
+        v[1] = x[0] - o;
+        v[2] = 0.0;
+      },
+      9, o - 2.0 * s, 0.5 * s);
     Result r;
     char name[64];
     std::snprintf(name, sizeof(name), "rotation offset %g scale %g", o, s);
-    FV_CHECK(Run(name, field, [&](vtkFlowVolumeFilter* f) {
-      f->SetSeedCenter(o + 1.0 * s, o, o);
-      f->SetSeedRadius(0.3 * s);
-      f->SetTimeStep(0.2);
-      f->SetNumberOfSteps(10);
-      f->SetRefinement(0);
-    }, r), "%s", name);
-    const double e = MaxError(r.Out, [o](const double* x0, double t, double* x) {
-      const double ct = std::cos(t), st = std::sin(t);
-      x[0] = o + ct * (x0[0] - o) - st * (x0[1] - o);
-      x[1] = o + st * (x0[0] - o) + ct * (x0[1] - o);
-      x[2] = x0[2];
-    });
+    FV_CHECK(Run(
+               name, field,
+               [&](vtkFlowVolumeFilter* f)
+               {
+                 f->SetSeedCenter(o + 1.0 * s, o, o);
+                 f->SetSeedRadius(0.3 * s);
+                 f->SetTimeStep(0.2);
+                 f->SetNumberOfSteps(10);
+                 f->SetRefinement(0);
+               },
+               r),
+      "%s", name);
+    const double e = MaxError(r.Out,
+      [o](const double* x0, double t, double* x)
+      {
+        const double ct = std::cos(t), st = std::sin(t);
+        x[0] = o + ct * (x0[0] - o) - st * (x0[1] - o);
+        x[1] = o + st * (x0[0] - o) + ct * (x0[1] - o);
+        x[2] = x0[2];
+      });
     rel[c] = e / (0.3 * s);
     std::printf("  relative vertex error %.3g\n", rel[c]);
   }
@@ -541,15 +625,20 @@ int TestSmallSeedLooseTolerance()
 {
   auto field = Analytic([](vtkAnalyticFlowSource* s) { s->SetFlowTypeToRotation(); }, -2.0, 2.0);
   Result r;
-  FV_CHECK(Run("small seed, loose tolerance", field, [](vtkFlowVolumeFilter* f) {
-    f->SetSeedCenter(1.0, 0.0, 0.0);
-    f->SetSeedRadius(0.01);
-    f->SetNumberOfSides(64);
-    f->SetTimeStep(0.1);
-    f->SetNumberOfSteps(10);
-    f->SetAbsoluteTolerance(1e-2);
-    f->SetRelativeTolerance(1e-2);
-  }, r), "small seed");
+  FV_CHECK(Run(
+             "small seed, loose tolerance", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedCenter(1.0, 0.0, 0.0);
+               f->SetSeedRadius(0.01);
+               f->SetNumberOfSides(64);
+               f->SetTimeStep(0.1);
+               f->SetNumberOfSteps(10);
+               f->SetAbsoluteTolerance(1e-2);
+               f->SetRelativeTolerance(1e-2);
+             },
+             r),
+    "small seed");
   FV_CHECK(r.Out->GetNumberOfCells() > 0 && r.Count("DroppedTets") == 0,
     "small seed, loose tolerance: %g tets dropped", r.Count("DroppedTets"));
   return EXIT_SUCCESS;

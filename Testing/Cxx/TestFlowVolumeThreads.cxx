@@ -53,12 +53,14 @@ int TestFlowVolumeThreads(int, char*[])
     "connectivity");
   for (const char* name : { "Time", "StepIndex", "VertexState", "SeedPoint" })
   {
-    FV_CHECK(SameArray(out[0]->GetPointData()->GetArray(name), out[1]->GetPointData()->GetArray(name)),
+    FV_CHECK(
+      SameArray(out[0]->GetPointData()->GetArray(name), out[1]->GetPointData()->GetArray(name)),
       "point array %s", name);
   }
   for (const char* name : { "StepIndex", "Volume", "DensityScale" })
   {
-    FV_CHECK(SameArray(out[0]->GetCellData()->GetArray(name), out[1]->GetCellData()->GetArray(name)),
+    FV_CHECK(
+      SameArray(out[0]->GetCellData()->GetArray(name), out[1]->GetCellData()->GetArray(name)),
       "cell array %s", name);
   }
   for (const char* name : { "VelocityEvaluations", "Splits", "RejectedSubSteps", "InvertedTets" })

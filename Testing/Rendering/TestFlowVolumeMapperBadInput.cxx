@@ -23,7 +23,6 @@
 #include <string>
 #include <vector>
 
-
 namespace
 {
 /// The window, the mapper watched by a message counter, and the good input
@@ -85,8 +84,8 @@ struct Scene
     {
       diff += img->GetValue(i) != reference->GetValue(i);
     }
-    std::printf("%s: %d errors, %d warnings (\"%s\"), %ld values differ from the reference\n",
-      name, counter->Errors, counter->Warnings, counter->Text.c_str(), diff);
+    std::printf("%s: %d errors, %d warnings (\"%s\"), %ld values differ from the reference\n", name,
+      counter->Errors, counter->Warnings, counter->Text.c_str(), diff);
     if (diff || counter->Errors || counter->Warnings != 1 || fvrtest::Blank(rw))
     {
       std::printf("FAILED: %s\n", name);
@@ -115,10 +114,12 @@ struct Scene
 void EmptyGrid(Scene& s)
 {
   vtkFlowVolumeMapper* mapper = s.Mapper;
-  s.Expect("empty grid", [&] { mapper->SetInputData(s.Empty); }, false, false);
+  s.Expect(
+    "empty grid", [&] { mapper->SetInputData(s.Empty); }, false, false);
   // Nothing stale: good input drawn, then an empty grid draws nothing.
   s.DrawGood();
-  s.Expect("empty grid after a good one", [&] { mapper->SetInputData(s.Empty); }, false, false);
+  s.Expect(
+    "empty grid after a good one", [&] { mapper->SetInputData(s.Empty); }, false, false);
 }
 
 /// One hexahedron.
@@ -142,12 +143,14 @@ void NonTetrahedralCells(Scene& s)
   vtkFlowVolumeMapper* mapper = s.Mapper;
   vtkUnstructuredGrid* hexes = s.Keep(OneHexahedron());
   s.DrawGood();
-  s.Expect("only non-tetrahedral cells", [&] { mapper->SetInputData(hexes); }, true, false);
+  s.Expect(
+    "only non-tetrahedral cells", [&] { mapper->SetInputData(hexes); }, true, false);
   // An empty input leaves nothing behind: the same bad input after it (same
   // message) is refused again with its error, not silenced as a repeat.
-  s.Expect("empty grid after bad input", [&] { mapper->SetInputData(s.Empty); }, false, false);
-  s.Expect("the same non-tetrahedral cells again", [&] { mapper->SetInputData(hexes); }, true,
-    false);
+  s.Expect(
+    "empty grid after bad input", [&] { mapper->SetInputData(s.Empty); }, false, false);
+  s.Expect(
+    "the same non-tetrahedral cells again", [&] { mapper->SetInputData(hexes); }, true, false);
 }
 
 /// One tet whose point id is 1e9 in a 4-point grid: an error, nothing drawn.
@@ -165,7 +168,8 @@ void FarPointId(Scene& s)
     const vtkIdType ids[4] = { 0, 1, 2, 1000000000 };
     farId->InsertNextCell(VTK_TETRA, 4, ids);
   }
-  s.Expect("point id 1e9 in a 4-point grid", [&] { mapper->SetInputData(farId); }, true, false);
+  s.Expect(
+    "point id 1e9 in a 4-point grid", [&] { mapper->SetInputData(farId); }, true, false);
 }
 
 /// All tets degenerate (coplanar points): says so, not "out of GPU memory".
@@ -184,7 +188,8 @@ void AllDegenerate(Scene& s)
     flat->InsertNextCell(VTK_TETRA, 4, a);
     flat->InsertNextCell(VTK_TETRA, 4, b);
   }
-  s.Expect("all tets degenerate", [&] { mapper->SetInputData(flat); }, false, true);
+  s.Expect(
+    "all tets degenerate", [&] { mapper->SetInputData(flat); }, false, true);
   if (s.Counter->Text.find("all 2 tetrahedra are degenerate") == std::string::npos ||
     s.Counter->Text.find("GPU") != std::string::npos)
   {
@@ -201,24 +206,30 @@ void BadCellsAmongGood(Scene& s)
   s.DrawGood();
   auto goodImage = fvrtest::Pixels(s.Window);
   const vtkIdType n = s.Good->GetNumberOfPoints();
-  auto outOfRange = s.WithExtra([&](vtkUnstructuredGrid* g) {
-    const vtkIdType a[4] = { 0, 1, 2, 1000000000 }, b[4] = { 0, 1, 2, -5 }, c[4] = { 0, 1, 2, n };
-    g->InsertNextCell(VTK_TETRA, 4, a);
-    g->InsertNextCell(VTK_TETRA, 4, b);
-    g->InsertNextCell(VTK_TETRA, 4, c);
-  });
+  auto outOfRange = s.WithExtra(
+    [&](vtkUnstructuredGrid* g)
+    {
+      const vtkIdType a[4] = { 0, 1, 2, 1000000000 }, b[4] = { 0, 1, 2, -5 }, c[4] = { 0, 1, 2, n };
+      g->InsertNextCell(VTK_TETRA, 4, a);
+      g->InsertNextCell(VTK_TETRA, 4, b);
+      g->InsertNextCell(VTK_TETRA, 4, c);
+    });
   s.SameAs("point ids out of range", outOfRange, goodImage);
-  auto threeIds = s.WithExtra([&](vtkUnstructuredGrid* g) {
-    const vtkIdType a[3] = { 0, 1, 2 };
-    g->InsertNextCell(VTK_TETRA, 3, a);
-  });
+  auto threeIds = s.WithExtra(
+    [&](vtkUnstructuredGrid* g)
+    {
+      const vtkIdType a[3] = { 0, 1, 2 };
+      g->InsertNextCell(VTK_TETRA, 3, a);
+    });
   s.SameAs("a VTK_TETRA with 3 point ids", threeIds, goodImage);
-  auto mixed = s.WithExtra([&](vtkUnstructuredGrid* g) {
-    const vtkIdType hex[8] = { 0, 1, 2, 3, 4, 5, 6, 7 }, tri[3] = { 0, 1, 2 }, v[1] = { 0 };
-    g->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
-    g->InsertNextCell(VTK_TRIANGLE, 3, tri);
-    g->InsertNextCell(VTK_VERTEX, 1, v);
-  });
+  auto mixed = s.WithExtra(
+    [&](vtkUnstructuredGrid* g)
+    {
+      const vtkIdType hex[8] = { 0, 1, 2, 3, 4, 5, 6, 7 }, tri[3] = { 0, 1, 2 }, v[1] = { 0 };
+      g->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+      g->InsertNextCell(VTK_TRIANGLE, 3, tri);
+      g->InsertNextCell(VTK_VERTEX, 1, v);
+    });
   s.SameAs("mixed cell types", mixed, goodImage);
   if (s.Counter->Text.find("3 not VTK_TETRA") == std::string::npos)
   {
@@ -290,8 +301,7 @@ void TauAboveFloatRange(Scene& s)
     std::printf("Tau %g: %d warnings (\"%s\"), %ld lit values, %ld not opaque, %ld differ from "
                 "Tau 1e6\n",
       tau, counter->Warnings, counter->Text.c_str(), lit, notOpaque, diff);
-    if (counter->Warnings != 1 || counter->Errors || lit == 0 || notOpaque ||
-      diff > lit / 100)
+    if (counter->Warnings != 1 || counter->Errors || lit == 0 || notOpaque || diff > lit / 100)
     {
       std::printf("FAILED: Tau %g should give opaque smoke with one warning\n", tau);
       s.Fail();
@@ -310,8 +320,10 @@ void OutOfHostMemory(Scene& s)
   vtkUnstructuredGrid* small = s.Keep(fvrtest::TornadoVolume(2));
   const vtkIdType limit = vtkFlowVolumeMapper::EstimateHostBytes(
     small->GetNumberOfPoints(), small->GetNumberOfCells(), vtkFlowVolumeMapper::EXACT, false);
-  s.Expect("out of host memory",
-    [&] {
+  s.Expect(
+    "out of host memory",
+    [&]
+    {
       mapper->SetInputData(s.Good);
       mapper->SetMaximumHostBytes(limit);
     },
@@ -343,7 +355,8 @@ void RefusedProperties(Scene& s)
 {
   vtkFlowVolumeMapper* mapper = s.Mapper;
   fvtest::Messages* counter = s.Counter;
-  auto refused = [&](const char* name, const std::function<void()>& set, bool error) {
+  auto refused = [&](const char* name, const std::function<void()>& set, bool error)
+  {
     counter->Errors = counter->Warnings = 0;
     counter->Text.clear();
     set();
@@ -357,20 +370,31 @@ void RefusedProperties(Scene& s)
   };
   const double nanValue = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  refused("Tau", [&] { mapper->SetTau(nanValue); }, true);
-  refused("SmokeColor", [&] { mapper->SetSmokeColor(nanValue, 1, 1); }, true);
-  refused("SmokeColor", [&] { mapper->SetSmokeColor(2, 1, 1); }, false);
-  refused("PuffPeriod", [&] { mapper->SetPuffPeriod(0.0); }, true);
-  refused("PuffPeriod", [&] { mapper->SetPuffPeriod(nanValue); }, true);
-  refused("PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(nanValue); }, true);
-  refused("PuffPhase", [&] { mapper->SetPuffPhase(inf); }, true);
+  refused(
+    "Tau", [&] { mapper->SetTau(nanValue); }, true);
+  refused(
+    "SmokeColor", [&] { mapper->SetSmokeColor(nanValue, 1, 1); }, true);
+  refused(
+    "SmokeColor", [&] { mapper->SetSmokeColor(2, 1, 1); }, false);
+  refused(
+    "PuffPeriod", [&] { mapper->SetPuffPeriod(0.0); }, true);
+  refused(
+    "PuffPeriod", [&] { mapper->SetPuffPeriod(nanValue); }, true);
+  refused(
+    "PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(nanValue); }, true);
+  refused(
+    "PuffPhase", [&] { mapper->SetPuffPhase(inf); }, true);
   // A period that is 0 as a float, a mode that does not exist.
-  refused("PuffPeriod", [&] { mapper->SetPuffPeriod(1e-300); }, true);
-  refused("CompositeMode", [&] { mapper->SetCompositeMode(3); }, true);
-  refused("CompositeMode", [&] { mapper->SetCompositeMode(-1); }, true);
+  refused(
+    "PuffPeriod", [&] { mapper->SetPuffPeriod(1e-300); }, true);
+  refused(
+    "CompositeMode", [&] { mapper->SetCompositeMode(3); }, true);
+  refused(
+    "CompositeMode", [&] { mapper->SetCompositeMode(-1); }, true);
   const int mode = mapper->GetCompositeMode();
   // Out of [0, 1]: clamped with a warning (then set back).
-  refused("PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(2.0); }, false);
+  refused(
+    "PuffDutyCycle", [&] { mapper->SetPuffDutyCycle(2.0); }, false);
   const bool clamped = mapper->GetPuffDutyCycle() == 1.0;
   mapper->SetPuffDutyCycle(0.5);
   if (mapper->GetTau() != 20.0 || mapper->GetSmokeColor()[0] != 1.0 ||
@@ -387,8 +411,10 @@ void RefusedProperties(Scene& s)
 void NegativeAndZeroTau(Scene& s)
 {
   vtkFlowVolumeMapper* mapper = s.Mapper;
-  s.Expect("tau < 0 (clamped to 0)",
-    [&] {
+  s.Expect(
+    "tau < 0 (clamped to 0)",
+    [&]
+    {
       mapper->SetInputData(s.Good);
       mapper->SetTau(-1.0);
     },
@@ -398,7 +424,8 @@ void NegativeAndZeroTau(Scene& s)
     std::printf("FAILED: tau < 0 should be clamped to 0\n");
     s.Fail();
   }
-  s.Expect("tau = 0", [&] { mapper->SetTau(0.0); }, false, false);
+  s.Expect(
+    "tau = 0", [&] { mapper->SetTau(0.0); }, false, false);
 }
 
 /// Back to good input: drawn again.
@@ -440,9 +467,9 @@ int TestFlowVolumeMapperBadInput(int, char*[])
     return EXIT_FAILURE;
   }
 
-  for (auto test : { EmptyGrid, NonTetrahedralCells, FarPointId, AllDegenerate,
-         BadCellsAmongGood, NonFinitePoints, TauAboveFloatRange, OutOfHostMemory,
-         RefusedProperties, NegativeAndZeroTau, GoodAgain })
+  for (auto test :
+    { EmptyGrid, NonTetrahedralCells, FarPointId, AllDegenerate, BadCellsAmongGood, NonFinitePoints,
+      TauAboveFloatRange, OutOfHostMemory, RefusedProperties, NegativeAndZeroTau, GoodAgain })
   {
     test(s);
   }

@@ -36,9 +36,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <set>
-#include <vector>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace
 {
@@ -59,8 +59,10 @@ vtkSmartPointer<vtkDataArray> CellArray(fvfuzz::Rng& r, const char* name, vtkIdT
 {
   vtkSmartPointer<vtkDataArray> a;
   const int t = r.I(4);
-  a.TakeReference(vtkDataArray::CreateDataArray(t == 0 ? VTK_FLOAT : t == 1 ? VTK_DOUBLE
-                                                  : t == 2 ? VTK_INT : VTK_UNSIGNED_CHAR));
+  a.TakeReference(vtkDataArray::CreateDataArray(t == 0 ? VTK_FLOAT
+      : t == 1                                         ? VTK_DOUBLE
+      : t == 2                                         ? VTK_INT
+                                                       : VTK_UNSIGNED_CHAR));
   a->SetName(name);
   a->SetNumberOfComponents(r.P(0.9) ? 1 : 3);
   const vtkIdType m = r.P(0.9) ? n : std::max<vtkIdType>(0, n + r.Range(-3, 3));
@@ -200,8 +202,8 @@ std::vector<bool> MustSkip(vtkUnstructuredGrid* ug, vtkFlowVolumeMapper* m, vtkI
       }
     }
     const double d = density ? density->GetComponent(c, 0) : 1.0;
-    bad = bad || !(d >= 0.0 && std::isfinite(d)) ||
-      (step && !std::isfinite(step->GetComponent(c, 0)));
+    bad =
+      bad || !(d >= 0.0 && std::isfinite(d)) || (step && !std::isfinite(step->GetComponent(c, 0)));
     skip[static_cast<std::size_t>(c)] = bad;
     count += bad ? 1 : 0;
   }
@@ -273,7 +275,8 @@ void Configure(fvfuzz::Rng& r, vtkFlowVolumeMapper* m, bool& texelLimit)
   m->SetDensityArrayName(densityNames[r.I(4)]);
   if (m->GetCompressible())
   {
-    d += std::string(" compressible:") + (m->GetDensityArrayName() ? m->GetDensityArrayName() : "null");
+    d += std::string(" compressible:") +
+      (m->GetDensityArrayName() ? m->GetDensityArrayName() : "null");
   }
   m->SetPuffs(r.P(0.3));
   m->SetPuffPeriod(r.P(0.9) ? r.U(0.5, 20) : r.Special());
@@ -363,8 +366,8 @@ bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvtest::Messages
     return true; // nothing validated, or refused as a whole before validation
   }
   const auto skip = MustSkip(ug, m, k);
-  const std::string said = std::to_string(k) + " of " + std::to_string(ug->GetNumberOfCells()) +
-    " cells are not drawn";
+  const std::string said =
+    std::to_string(k) + " of " + std::to_string(ug->GetNumberOfCells()) + " cells are not drawn";
   const bool named = counter->All.find(said) != std::string::npos;
   const bool spanError = counter->All.find("float range") != std::string::npos;
   if (k == 0)
@@ -386,7 +389,9 @@ bool CheckSkipped(vtkDataObject* input, vtkFlowVolumeMapper* m, fvtest::Messages
   }
   if (k == ug->GetNumberOfCells())
   {
-    why = counter->Errors == 0 || !blank ? "nothing left to draw, yet no error or drawn: " + counter->All : "skipped";
+    why = counter->Errors == 0 || !blank
+      ? "nothing left to draw, yet no error or drawn: " + counter->All
+      : "skipped";
     return why == "skipped";
   }
   // The image of the grid without the skipped cells, same settings and view.
@@ -505,11 +510,12 @@ vtkSmartPointer<vtkDataObject> MakeInput(
     vtkNew<fvtest::Messages> fc;
     fv->AddObserver(vtkCommand::ErrorEvent, fc);
     fv->AddObserver(vtkCommand::WarningEvent, fc);
-    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case), "seed %llu (the filter on: %s)",
-      static_cast<unsigned long long>(seed), fdesc.c_str());
+    std::snprintf(fvfuzz::Crash().Case, sizeof(fvfuzz::Crash().Case),
+      "seed %llu (the filter on: %s)", static_cast<unsigned long long>(seed), fdesc.c_str());
     const auto f0 = std::chrono::steady_clock::now();
     fv->Update();
-    tally.FilterSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+    tally.FilterSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
     auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
     out->ShallowCopy(fv->GetOutput());
     input = out;
@@ -544,8 +550,8 @@ vtkSmartPointer<vtkDataObject> MakeInput(
 
 /// Random settings and view for input, then one render (counter cleared
 /// first). Returns whether the image is blank.
-bool RenderCase(fvfuzz::Rng& r, std::uint64_t seed, vtkDataObject* input, Scene& scene,
-  bool& texelLimit)
+bool RenderCase(
+  fvfuzz::Rng& r, std::uint64_t seed, vtkDataObject* input, Scene& scene, bool& texelLimit)
 {
   vtkFlowVolumeMapper* mapper = scene.Mapper;
   fvtest::Messages* counter = scene.Counter;
@@ -570,8 +576,8 @@ bool RenderCase(fvfuzz::Rng& r, std::uint64_t seed, vtkDataObject* input, Scene&
 }
 
 /// Good input still draws after a case.
-void CheckGoodStillDraws(Scene& scene, vtkUnstructuredGrid* good, std::uint64_t seed,
-  const fvfuzz::Rng& r, Tally& tally)
+void CheckGoodStillDraws(
+  Scene& scene, vtkUnstructuredGrid* good, std::uint64_t seed, const fvfuzz::Rng& r, Tally& tally)
 {
   vtkFlowVolumeMapper* mapper = scene.Mapper;
   fvtest::Messages* counter = scene.Counter;
@@ -588,7 +594,10 @@ void CheckGoodStillDraws(Scene& scene, vtkUnstructuredGrid* good, std::uint64_t 
   rw->Render();
   if (fvrtest::Blank(rw) || counter->Errors)
   {
-    tally.Fail(seed, "good input not drawn after this case (" + std::to_string(counter->Errors) + " errors: " + counter->All + ")", r.Desc);
+    tally.Fail(seed,
+      "good input not drawn after this case (" + std::to_string(counter->Errors) +
+        " errors: " + counter->All + ")",
+      r.Desc);
   }
 }
 
@@ -670,7 +679,8 @@ int TestFlowVolumeMapperFuzz(int argc, char* argv[])
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("mapper fuzz: %d cases from seed %llu (%zu skipped), %.1f s (%.1f s in the filter): "
               "%d flow volumes, %d "
-              "random grids, %d drawn, %d inputs with cells skipped as documented, %d failures; slowest seed %llu "
+              "random grids, %d drawn, %d inputs with cells skipped as documented, %d failures; "
+              "slowest seed %llu "
               "%.3f s\n",
     options.Cases, static_cast<unsigned long long>(options.First), options.Skip.size(), wall,
     tally.FilterSeconds, tally.FilterCases, tally.RawCases, tally.Drawn, tally.RefusedOk,

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Host memory and validation cost of vtkFlowVolumeMapper's upload.
 //
-//   FlowVolumesRenderingTests TestFlowVolumeMapperMemory [cubes per axis] [repeats] [mode] [compressible]
+//   FlowVolumesRenderingTests TestFlowVolumeMapperMemory [cubes per axis] [repeats] [mode]
+//   [compressible]
 //
 // A block of cubes split into 6 tets each (Kuhn: conforming) is drawn once
 // per repeat (the grid modified in between, so each render uploads). Printed:
@@ -39,8 +40,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Block(int n)
     {
       for (int i = 0; i < m; ++i)
       {
-        pts->SetPoint((static_cast<vtkIdType>(k) * m + j) * m + i, double(i) / n, double(j) / n,
-          double(k) / n);
+        pts->SetPoint(
+          (static_cast<vtkIdType>(k) * m + j) * m + i, double(i) / n, double(j) / n, double(k) / n);
       }
     }
   }
@@ -58,8 +59,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Block(int n)
         vtkIdType c[8];
         for (int b = 0; b < 8; ++b)
         {
-          c[b] = (static_cast<vtkIdType>(k + ((b >> 2) & 1)) * m + j + ((b >> 1) & 1)) * m + i +
-            (b & 1);
+          c[b] =
+            (static_cast<vtkIdType>(k + ((b >> 2) & 1)) * m + j + ((b >> 1) & 1)) * m + i + (b & 1);
         }
         for (const auto& t : T)
         {
@@ -155,7 +156,8 @@ int TestFlowVolumeMapperMemory(int argc, char* argv[])
     prep.push_back(mapper->GetLastPreparationSeconds());
     ratio.push_back(val.back() / std::max(1e-12, prep.back()));
   }
-  auto mm = [](const std::vector<double>& v, double& lo, double& hi) {
+  auto mm = [](const std::vector<double>& v, double& lo, double& hi)
+  {
     lo = *std::min_element(v.begin(), v.end());
     hi = *std::max_element(v.begin(), v.end());
   };
@@ -164,7 +166,8 @@ int TestFlowVolumeMapperMemory(int argc, char* argv[])
   mm(prep, plo, phi);
   mm(ratio, rlo, rhi);
   std::printf("validation (s) min/median/max: %.4g %.4g %.4g\n", vlo, Median(val), vhi);
-  std::printf("preparation and upload (s) min/median/max: %.4g %.4g %.4g\n", plo, Median(prep), phi);
+  std::printf(
+    "preparation and upload (s) min/median/max: %.4g %.4g %.4g\n", plo, Median(prep), phi);
   std::printf("validation / preparation min/median/max: %.3f %.3f %.3f (%d repeats)\n", rlo,
     Median(ratio), rhi, repeats);
 

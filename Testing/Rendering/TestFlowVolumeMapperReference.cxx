@@ -102,8 +102,8 @@ bool ModesAgainstExact(Scene& s)
   // fragment), checked pixel by pixel.
   if (st[1].MaxPerHit > 1.0)
   {
-    std::printf("FAILED: ExpTexture error above 1 + (tets crossed) levels (%.3f per tet)\n",
-      st[1].MaxPerHit);
+    std::printf(
+      "FAILED: ExpTexture error above 1 + (tets crossed) levels (%.3f per tet)\n", st[1].MaxPerHit);
     s.Fail();
   }
   return true;
@@ -181,8 +181,8 @@ bool CompressiblePerspective(Scene& s)
   {
     return false;
   }
-  std::printf("Exact, compressible, perspective: max error %d/255, mean %.3f/255\n", sc.Max,
-    sc.Mean);
+  std::printf(
+    "Exact, compressible, perspective: max error %d/255, mean %.3f/255\n", sc.Max, sc.Mean);
   if (sc.Max > 1)
   {
     std::printf("FAILED: compressible Exact differs by %d/255\n", sc.Max);

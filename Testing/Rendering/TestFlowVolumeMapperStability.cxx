@@ -19,13 +19,14 @@ namespace
 {
 /// A flow volume of a uniform flow along +x: a slab of `steps` layers of
 /// total length `length`, seed radius r around (0, 0, 0) normal to x.
-vtkSmartPointer<vtkUnstructuredGrid> Slab(double r, double length, int steps, int sides = 8,
-  double offset = 0.0)
+vtkSmartPointer<vtkUnstructuredGrid> Slab(
+  double r, double length, int steps, int sides = 8, double offset = 0.0)
 {
   vtkNew<vtkAnalyticFlowSource> src;
   src->SetFlowTypeToUniform();
   src->SetUniformVector(1, 0, 0);
-  src->SetModelBounds(offset - 1, offset + length + 1, offset - 1, offset + 1, offset - 1, offset + 1);
+  src->SetModelBounds(
+    offset - 1, offset + length + 1, offset - 1, offset + 1, offset - 1, offset + 1);
   src->SetDimensions(3, 3, 3);
   vtkNew<vtkFlowVolumeFilter> fv;
   fv->SetInputConnection(src->GetOutputPort());
@@ -90,7 +91,8 @@ struct Scene
     cam->SetParallelScale(scale);
     this->Ren->ResetCameraClippingRange();
     this->Window->Render();
-    if (!fvrtest::CompareWithExact(this->Window, this->Ren, this->Ray, grid, this->Color, this->Bg, s))
+    if (!fvrtest::CompareWithExact(
+          this->Window, this->Ren, this->Ray, grid, this->Color, this->Bg, s))
     {
       return -1;
     }
@@ -199,8 +201,8 @@ void TauRange(Scene& sc)
   const double opaque = (255.0 * (sc.Color[0] + sc.Color[1] + sc.Color[2])) / 3.0;
   if (std::abs(last - opaque) > 1.0)
   {
-    std::printf("FAILED: tau 1e6 does not saturate to the smoke colour (%.2f vs %.2f)\n", last,
-      opaque);
+    std::printf(
+      "FAILED: tau 1e6 does not saturate to the smoke colour (%.2f vs %.2f)\n", last, opaque);
     sc.Fail();
   }
 }
@@ -213,8 +215,8 @@ void ThousandLayers(Scene& sc)
   auto g = Slab(0.5, 1.0, 1000);
   const double f[3] = { 0.5, 0.0, 0.0 };
   const int e = sc.Check(g, 0.5, f, Front, 0.3, s);
-  std::printf("1000 layers: max error %d/255, mean %.3f, up to %d tets per ray\n", e, s.Mean,
-    s.MaxHits);
+  std::printf(
+    "1000 layers: max error %d/255, mean %.3f, up to %d tets per ray\n", e, s.Mean, s.MaxHits);
   if (e < 0 || e > 1)
   {
     std::printf("FAILED: 1000 layers\n");

@@ -140,8 +140,8 @@ int TestFlowVolumeTetMesh(int, char*[])
          vtkFlowVolumeMapper::EXACT })
   {
     Check(vtkFlowVolumeMapper::EstimateHostBytes(1000, 5000, mode, true) ==
-        vtkFlowVolumeTetMesh::EstimateHostBytes(1000, 5000,
-          mode == vtkFlowVolumeMapper::EXACT, mode == vtkFlowVolumeMapper::EXP_TEXTURE, true),
+        vtkFlowVolumeTetMesh::EstimateHostBytes(1000, 5000, mode == vtkFlowVolumeMapper::EXACT,
+          mode == vtkFlowVolumeMapper::EXP_TEXTURE, true),
       "estimate of mode " + std::to_string(mode));
   }
   std::printf("%d failures\n", Failures);
