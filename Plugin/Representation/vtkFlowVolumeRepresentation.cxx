@@ -5,12 +5,18 @@
 
 #include "vtkFlowVolumeMapper.h"
 
+#include <vtkCommand.h>
 #include <vtkDataSet.h>
+#include <vtkExecutive.h>
 #include <vtkInformation.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVLODVolume.h>
 #include <vtkPVRenderView.h>
 #include <vtkPVView.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkVolumeRepresentationPreprocessor.h>
 
 vtkStandardNewMacro(vtkFlowVolumeRepresentation);
 
@@ -52,6 +58,33 @@ void vtkFlowVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
   this->Actor->SetMapper(this->FlowMapper);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::Update()
+{
+  const int port = this->GetNumberOfOutputPorts() > 0 ? 0 : -1;
+  const int ok = this->GetExecutive()->Update(port);
+  if (!ok)
+  {
+    // RequestData did not run: what was prepared is the last good data.
+    this->ShowNothing();
+    // The executive says "updated" (UpdateDataEvent) only after RequestData.
+    // The representation proxy waits for it before it forwards the next
+    // MarkModified: without it no later change would update this
+    // representation again.
+    this->InvokeEvent(vtkCommand::UpdateDataEvent);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::ShowNothing()
+{
+  vtkMath::UninitializeBounds(this->DataBounds);
+  this->Preprocessor->RemoveAllInputs();
+  vtkNew<vtkUnstructuredGrid> empty;
+  this->Preprocessor->SetInputData(0, empty);
+  this->Preprocessor->Update();
 }
 
 #define FV_FORWARD(name, type)                                                                     \

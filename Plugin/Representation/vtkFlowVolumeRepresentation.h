@@ -11,6 +11,16 @@
  * phase = PuffPhase + PuffSpeed x time, set at each render without
  * re-executing any filter.
  *
+ * A failed update draws nothing. When the pipeline upstream fails (a filter's
+ * RequestData returns 0), VTK's executive does not run this representation's
+ * RequestData, and vtkPVDataRepresentation still clears its NeedsUpdate flag:
+ * the volume representation would keep delivering the last good data, so the
+ * old smoke would stay on screen (true of ParaView's own representations
+ * too). Update() therefore checks the executive's answer and, on a failure,
+ * replaces the prepared data by an empty grid, on every rank that failed (a
+ * parallel filter fails on all ranks alike). The error stays in the output
+ * messages; the next successful update draws the new smoke.
+ *
  * @sa vtkFlowVolumeMapper vtkUnstructuredGridVolumeRepresentation
  */
 #ifndef vtkFlowVolumeRepresentation_h
@@ -60,7 +70,17 @@ public:
   vtkGetMacro(PuffSpeed, double);
   ///@}
 
+  /// The mapper that draws the smoke (owned by this representation).
   vtkFlowVolumeMapper* GetFlowVolumeMapper();
+
+  using Superclass::Update;
+  /**
+   * Updates the pipeline as vtkAlgorithm::Update() does; when that fails
+   * (the input's pipeline, or this representation, returned failure), the
+   * data to render becomes an empty grid, so a failed run draws nothing
+   * instead of the last good result.
+   */
+  void Update() override;
 
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
@@ -70,6 +90,9 @@ protected:
   ~vtkFlowVolumeRepresentation() override;
 
   void UpdateMapperParameters() override;
+
+  /// The prepared data becomes an empty grid with uninitialized bounds.
+  void ShowNothing();
 
   vtkFlowVolumeMapper* FlowMapper;
   double PuffPhase = 0.0;
