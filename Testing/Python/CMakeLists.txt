@@ -50,6 +50,9 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.MainJob "FlowVolumes;Python;ParaView"
     "${PROJECT_SOURCE_DIR}/Examples/tornado.py" --plugin "$<TARGET_FILE:FlowVolumes>"
     --output "${CMAKE_CURRENT_BINARY_DIR}/main-job" --small)
+  # A failed run draws nothing; the next good run draws its own smoke.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.FailedRun "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFailedRun.py" "$<TARGET_FILE:FlowVolumes>")
   # The shipped state file loads.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
