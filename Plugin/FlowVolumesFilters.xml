@@ -39,7 +39,7 @@
           <Group name="sources"/>
         </ProxyGroupDomain>
         <ProxyListDomain name="proxy_list">
-          <Proxy group="sources" name="PlaneSource"/>
+          <Proxy group="flowvolumes_seed_sources" name="SeedPlane"/>
         </ProxyListDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="1"/>
@@ -70,18 +70,30 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </BoundsDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
         <Documentation>Circumradius of the seed polygon (defaults to 5% of the field's largest extent).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="24" label="Number Of Sides">
         <IntRangeDomain name="range" min="3" max="512"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
         <Documentation>Number of sides of the seed polygon, triangulated in concentric rings of near-equilateral triangles.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ClampSeedToBounds" command="SetClampSeedToBounds" number_of_elements="1" default_values="1" label="Clamp Seed To Bounds" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
         <Documentation>Keep the seed centre inside the field's bounding box (moved to the nearest point of it), as the paper's cursor is constrained to the domain.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AlignSeedWithFlow" command="SetAlignSeedWithFlow" number_of_elements="1" default_values="1" label="Align Seed With Flow">
         <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
         <Documentation>Turn the seed polygon normal to the flow at its centre, as the paper's cursor does.</Documentation>
       </IntVectorProperty>
 
@@ -91,7 +103,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSteps" command="SetNumberOfSteps" number_of_elements="1" default_values="20" label="Number Of Steps">
         <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step.</Documentation>
+        <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step. The slider covers 1 to 1000; the text field accepts any number from 1 (a larger number costs time and memory in proportion).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Integrator" command="SetIntegrator" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
@@ -102,27 +114,42 @@
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfSubSteps" command="SetNumberOfSubSteps" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="0"/>
+        </Hints>
         <Documentation>Runge-Kutta 4: sub-steps per time step.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="AbsoluteTolerance" command="SetAbsoluteTolerance" number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1"/>
+        </Hints>
         <Documentation>Dormand-Prince: absolute position tolerance, as a fraction of the field's bounding-box diagonal.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RelativeTolerance" command="SetRelativeTolerance" number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1"/>
+        </Hints>
         <Documentation>Dormand-Prince: relative tolerance, times the distance from the field's centre.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumStepSize" command="SetMinimumStepSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1"/>
+        </Hints>
         <Documentation>Dormand-Prince: smallest sub-step in time units (0: 1e-10 Time Step); smaller ones are accepted above the tolerance and counted.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumStepSize" command="SetMaximumStepSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1"/>
+        </Hints>
         <Documentation>Dormand-Prince: largest sub-step in time units (0: Time Step).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaximumNumberOfSubSteps" command="SetMaximumNumberOfSubSteps" number_of_elements="1" default_values="100000" panel_visibility="advanced">
+      <IntVectorProperty name="MaximumNumberOfSubSteps" command="SetMaximumNumberOfSubSteps" number_of_elements="1" default_values="100000" label="Maximum Sub-Steps" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>
-        <Documentation>Cap on the sub-steps of one vertex in one time step; a vertex past it stops and is counted.</Documentation>
+        <Documentation>Cap on the sub-steps of one vertex in one time step (either integrator); a vertex past it stops and is counted.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="Refinement" command="SetRefinement" number_of_elements="1" default_values="1">
@@ -143,7 +170,7 @@
         </EnumerationDomain>
         <Documentation>Midpoints of new edges: Estimate (the paper: parabola along split edges, linear across triangles) or Re-advect (integrate from the seed: exact, costlier).</Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="MaximumNumberOfVertices" command="SetMaximumNumberOfVertices" number_of_elements="1" default_values="20000" panel_visibility="advanced">
+      <IdTypeVectorProperty name="MaximumNumberOfVertices" command="SetMaximumNumberOfVertices" number_of_elements="1" default_values="20000" label="Maximum Vertices" panel_visibility="advanced">
         <Documentation>Cap on the vertices of one surface S_n; refinement stops there with a warning.</Documentation>
       </IdTypeVectorProperty>
 
@@ -215,6 +242,55 @@
         <ShowInMenu category="Flow Volumes"/>
         <RepresentationType view="RenderView" type="Flow Volume" port="0"/>
         <RepresentationType view="RenderView" type="Wireframe" port="1"/>
+        <!-- As Stream Tracer: the field stays visible after Apply. -->
+        <Visibility replace_input="0"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="flowvolumes_seed_sources">
+    <!-- The Seed Source list's plane: vtkPlaneSource placed in the field.
+         DummyInput is linked to the filter's Input, so the plane defaults to
+         the quarter of the field's mid-height cross-section that starts at
+         the field's centre. -->
+    <SourceProxy name="SeedPlane" class="vtkPlaneSource" label="Plane">
+      <InputProperty name="DummyInput" is_internal="1"/>
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="-0.5 -0.5 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid,mid,mid">
+          <RequiredProperties>
+            <Property name="DummyInput" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>A corner of the plane (defaults to the centre of the field).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Point1" command="SetPoint1" number_of_elements="3" default_values="0.5 -0.5 0">
+        <BoundsDomain name="range" mode="normal" default_mode="max,mid,mid">
+          <RequiredProperties>
+            <Property name="DummyInput" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>The end of the plane's first axis (defaults to the field's x maximum).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Point2" command="SetPoint2" number_of_elements="3" default_values="-0.5 0.5 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid,max,mid">
+          <RequiredProperties>
+            <Property name="DummyInput" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>The end of the plane's second axis (defaults to the field's y maximum).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="XResolution" command="SetXResolution" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Cells along the first axis.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="YResolution" command="SetYResolution" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Cells along the second axis.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ProxyList>
+          <Link name="DummyInput" with_property="Input"/>
+        </ProxyList>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -47,19 +47,35 @@
       <DoubleVectorProperty name="PuffPeriod" command="SetPuffPeriod"
         number_of_elements="1" default_values="10">
         <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Puffs" value="1"/>
+        </Hints>
         <Documentation>Layers from one puff to the next.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PuffDutyCycle" command="SetPuffDutyCycle"
         number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Puffs" value="1"/>
+        </Hints>
         <Documentation>Fraction of each period with smoke.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PuffPhase" command="SetPuffPhase"
         number_of_elements="1" default_values="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Puffs" value="1"/>
+        </Hints>
         <Documentation>Phase of the puffs at time 0, in layers.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PuffSpeed" command="SetPuffSpeed"
         number_of_elements="1" default_values="10">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Puffs" value="1"/>
+        </Hints>
         <Documentation>Layers the puffs advance per unit of animation time (0: still). The default moves them one period (10 layers) over ParaView's default animation (time 0 to 1), with Play, without re-executing the filter.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SuspendWhileInteracting" command="SetSuspendWhileInteracting"
@@ -80,16 +96,22 @@
           <Exception name="Visibility"/>
         </ShareProperties>
         <ExposedProperties>
-          <Property name="SmokeColor"/>
-          <Property name="Tau"/>
-          <Property name="CompositeMode"/>
-          <Property name="Compressible"/>
-          <Property name="Puffs"/>
-          <Property name="PuffPeriod"/>
-          <Property name="PuffDutyCycle"/>
-          <Property name="PuffPhase"/>
-          <Property name="PuffSpeed"/>
-          <Property name="SuspendWhileInteracting"/>
+          <PropertyGroup label="Smoke">
+            <Property name="SmokeColor"/>
+            <Property name="Tau"/>
+            <Property name="CompositeMode"/>
+            <Property name="Compressible"/>
+            <Property name="Puffs"/>
+            <Property name="PuffPeriod"/>
+            <Property name="PuffDutyCycle"/>
+            <Property name="PuffPhase"/>
+            <Property name="PuffSpeed"/>
+            <Property name="SuspendWhileInteracting"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="Representation" value="Flow Volume"/>
+            </Hints>
+          </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
     </Extension>
