@@ -21,6 +21,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -169,6 +170,12 @@ int vtkFlowVolumeFilter::RequestData(
     seedOutput->Initialize();
   }
   RunContext ctx(vtkMultiProcessController::GetGlobalController());
+  const std::string settings = this->WarningSettings(input);
+  if (settings != this->WarnedSettings)
+  {
+    this->SaidWarnings.clear();
+    this->WarnedSettings = settings;
+  }
 
   // 1. Local checks: the parameters, this rank's piece of the field, the
   // seed source. 2. Agreed on by every rank before any goes on.
@@ -420,9 +427,9 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
   }
   if (ctx.Info.NonFiniteVectors > 0 && ctx.Speak)
   {
-    vtkWarningMacro(<< ctx.Info.NonFiniteVectors << " of " << ctx.Info.Vectors << " vectors of '"
-                    << ctx.Info.ArrayName
-                    << "' are NaN or infinite; vertices that reach them stop there.");
+    this->Warn(std::to_string(ctx.Info.NonFiniteVectors) + " of " +
+      std::to_string(ctx.Info.Vectors) + " vectors of '" + ctx.Info.ArrayName +
+      "' are NaN or infinite; vertices that reach them stop there.");
   }
   this->InputField->WarnAboutInput(
     this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
@@ -454,7 +461,7 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
   {
     if (ctx.Speak)
     {
-      vtkWarningMacro(<< warning);
+      this->Warn(warning);
     }
   }
   ctx.Seed = std::move(disk.Surface);
@@ -486,13 +493,13 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
   if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge && ctx.Speak)
   {
-    vtkWarningMacro("The seed (edge " << seedEdge << ") is tiny against the field (diagonal "
-                                      << scale << "): the DOPRI5 tolerance there (" << atSeed
-                                      << ") is over 1% of the seed's edge, so the flow volume "
-                                         "may be integration noise (inverted tetrahedra). "
-                                         "Lower AbsoluteTolerance and RelativeTolerance, use "
-                                         "RK4 (its errors are alike for neighbouring vertices), "
-                                         "or use a larger seed.");
+    std::ostringstream text;
+    text << "The seed (edge " << seedEdge << ") is tiny against the field (diagonal " << scale
+         << "): the DOPRI5 tolerance there (" << atSeed
+         << ") is over 1% of the seed's edge, so the flow volume may be integration noise "
+            "(inverted tetrahedra). Lower AbsoluteTolerance and RelativeTolerance, use RK4 (its "
+            "errors are alike for neighbouring vertices), or use a larger seed.";
+    this->Warn(text.str());
   }
   for (int k = 0; k < 3; ++k)
   {
@@ -555,14 +562,15 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   }
   if (ctx.SkippedCells > 0 && ctx.Speak)
   {
-    vtkWarningMacro(<< ctx.SkippedCells << " seed cells with fewer than 3 points were skipped.");
+    this->Warn(
+      std::to_string(ctx.SkippedCells) + " seed cells with fewer than 3 points were skipped.");
   }
   std::istringstream lines(message);
   for (std::string line; ctx.Speak && std::getline(lines, line);)
   {
     if (!line.empty())
     {
-      vtkWarningMacro(<< "Flow volume: " << line << ".");
+      this->Warn("Flow volume: " + line + ".");
     }
   }
   ctx.Phase = "writing the output";
@@ -581,6 +589,51 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr,
     this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
   return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::Warn(const std::string& text)
+{
+  std::string kind;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    const bool digit = std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+    if (!digit)
+    {
+      kind += text[i];
+    }
+    else if (i == 0 || !std::isdigit(static_cast<unsigned char>(text[i - 1])))
+    {
+      kind += '#';
+    }
+  }
+  if (this->SaidWarnings.insert(kind).second)
+  {
+    vtkWarningMacro(<< text);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << this->SeedType << ' ' << this->SeedRadius << ' ' << this->NumberOfSides << ' '
+    << this->AlignSeedWithFlow << ' ' << this->ClampSeedToBounds << ' ' << this->TimeStep << ' '
+    << this->NumberOfSteps << ' ' << this->Integrator << ' ' << this->NumberOfSubSteps << ' '
+    << this->AbsoluteTolerance << ' ' << this->RelativeTolerance << ' ' << this->MinimumStepSize
+    << ' ' << this->MaximumStepSize << ' ' << this->MaximumNumberOfSubSteps << ' '
+    << this->Refinement << ' ' << this->MaximumEdgeLength << ' ' << this->MaximumAngle << ' '
+    << this->MidpointMethod << ' ' << this->MaximumNumberOfVertices << ' '
+    << this->ComputeDensityScale << ' ' << this->ComputeVolume << ' ' << this->ComputeSeedPoints
+    << ' ' << this->NumberOfThreads << ' ' << this->UseAnalyticField << ' '
+    << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
+  vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
+  if (array && array->Has(vtkDataObject::FIELD_NAME()))
+  {
+    s << ' ' << array->Get(vtkDataObject::FIELD_NAME());
+  }
+  return s.str();
 }
 
 //------------------------------------------------------------------------------

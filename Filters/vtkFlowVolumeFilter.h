@@ -78,6 +78,13 @@
  * nothing. A rank whose piece has points but no cells takes part without a
  * piece.
  *
+ * Warnings are said once per setting: a warning already said is not said
+ * again, with other numbers in it, while only the seed's placement
+ * (SeedCenter, SeedNormal, the seed source) changes, as at every step of a
+ * widget drag; any other parameter, or a new or modified input, lets every
+ * warning be said again. Errors are always said. The counts stay in the
+ * output's field data either way.
+ *
  * Bad input never crashes or hangs: NaN in any floating property is refused
  * with a message naming it; running out of memory in any step is an error;
  * progress is reported, and abort honoured, several times per layer (the
@@ -92,6 +99,7 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <set>    // for std::set
 #include <string> // for std::string
 
 class vtkPolyData;
@@ -439,6 +447,15 @@ private:
   std::string MakeDiskSeed(RunContext& ctx);
   void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+
+  /// Says a warning unless one of its kind (its text without its numbers)
+  /// was said since the settings last changed (see the class description).
+  void Warn(const std::string& text);
+  /// The settings that re-arm the warnings: every parameter but the seed's
+  /// placement, the input and its modification time.
+  std::string WarningSettings(vtkDataObject* input) const;
+  std::set<std::string> SaidWarnings; ///< kinds said under WarnedSettings
+  std::string WarnedSettings;         ///< WarningSettings of the last run
 
   // The input as a field (its sampler: locator, array views) is kept between
   // runs and rebuilt only when the input or the selected array changes, so
