@@ -160,6 +160,14 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
     }
   }
   const int result = this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // Above the LOD threshold, while the camera moves, the superclass draws
+    // its LOD geometry (a decimated surface coloured by its scalars) instead
+    // of the volume: garbage in place of smoke. The smoke stays the smoke
+    // (vtkFlowVolumeMapper's SuspendWhileInteracting suspends it instead).
+    this->Actor->SetEnableLOD(0);
+  }
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     // The smoke writes no depth, so parallel compositing must blend, not

@@ -21,6 +21,10 @@
  * parallel filter fails on all ranks alike). The error stays in the output
  * messages; the next successful update draws the new smoke.
  *
+ * Interaction draws smoke: ParaView's LOD (a decimated surface above the
+ * LOD threshold while the camera moves) is never used; the mapper's
+ * SuspendWhileInteracting is the way to skip the smoke while interacting.
+ *
  * @sa vtkFlowVolumeMapper vtkUnstructuredGridVolumeRepresentation
  */
 #ifndef vtkFlowVolumeRepresentation_h

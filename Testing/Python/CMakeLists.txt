@@ -53,6 +53,10 @@ if (FLOWVOLUMES_PVPYTHON)
   # A failed run draws nothing; the next good run draws its own smoke.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.FailedRun "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFailedRun.py" "$<TARGET_FILE:FlowVolumes>")
+  # Defaults draw one-colour smoke (no legend); interaction above the LOD
+  # threshold draws the same smoke.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.Interaction "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVInteraction.py" "$<TARGET_FILE:FlowVolumes>")
   # The shipped state file loads.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
