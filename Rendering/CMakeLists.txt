@@ -12,6 +12,8 @@ set(shader_files
   glsl/vtkFlowVolumeTetGS.glsl
   glsl/vtkFlowVolumeTetFS.glsl
   glsl/vtkFlowVolumeResolveFS.glsl
+  glsl/vtkFlowVolumeFrontDepthFS.glsl
+  glsl/vtkFlowVolumeSplitFS.glsl
   glsl/vtkFlowVolumeTau.glsl
   glsl/vtkFlowVolumeRayInTet.glsl)
 set(shader_sources)
@@ -34,6 +36,7 @@ set(sources
   vtkFlowVolumeCompositor.cxx
   vtkFlowVolumeInputChecks.cxx
   vtkFlowVolumeMeshBuffers.cxx
+  vtkFlowVolumePeelingSplit.cxx
   vtkFlowVolumeSmokeProgram.cxx
   vtkFlowVolumeTetMesh.cxx)
 set(private_headers
@@ -41,6 +44,7 @@ set(private_headers
   vtkFlowVolumeHostBudget.h
   vtkFlowVolumeInputChecks.h
   vtkFlowVolumeMeshBuffers.h
+  vtkFlowVolumePeelingSplit.h
   vtkFlowVolumeSmokeProgram.h
   vtkFlowVolumeTetMesh.h)
 

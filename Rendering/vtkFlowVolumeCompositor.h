@@ -43,7 +43,11 @@ public:
    */
   bool CopyDepth(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
   /// The scene's depth copied by CopyDepth() (w x h, nearest filtering).
-  vtkTextureObject* GetDepth() { return this->Depth; }
+  vtkTextureObject* GetDepth() { return this->ClipDepth ? this->ClipDepth : this->Depth; }
+  /// The scene's depth copied by CopyDepth(), whatever SetClipDepth() says.
+  vtkTextureObject* GetSceneDepth() { return this->Depth; }
+  /// A depth texture GetDepth() returns instead of the scene's (nullptr: none, the default).
+  void SetClipDepth(vtkTextureObject* depth) { this->ClipDepth = depth; }
 
   /// ExpTexture's 1D table of 1 - exp(-x), created on first use.
   vtkTextureObject* ReadyExpTable(vtkOpenGLRenderWindow* renWin);
@@ -72,6 +76,7 @@ public:
 private:
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkOpenGLFramebufferObject> DepthFBO;
+  vtkTextureObject* ClipDepth = nullptr; // not owned
   int DepthFormat = -1;
   int DepthSize[2] = { 0, 0 };
   vtkNew<vtkTextureObject> ExpTable;

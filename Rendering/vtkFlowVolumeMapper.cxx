@@ -4,6 +4,7 @@
 #include "vtkFlowVolumeCompositor.h"
 #include "vtkFlowVolumeInputChecks.h"
 #include "vtkFlowVolumeMeshBuffers.h"
+#include "vtkFlowVolumePeelingSplit.h"
 #include "vtkFlowVolumeSmokeProgram.h"
 #include "vtkFlowVolumeTetMesh.h"
 
@@ -14,6 +15,7 @@
 #include <vtkOpenGLCamera.h>
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp3D.h>
 #include <vtkPropCollection.h>
@@ -39,6 +41,7 @@ struct vtkFlowVolumeMapper::Internals
   vtkFlowVolumeMeshBuffers Buffers;   // the uploaded geometry
   vtkFlowVolumeCompositor Compositor; // depth copy, exp table, accumulation, resolve
   vtkFlowVolumeSmokeProgram Smoke;    // the shaders, their uniforms and textures
+  vtkFlowVolumePeelingSplit Peeling;  // inside VTK's dual depth peeling of volumes
   bool WarnedTranslucent = false;
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
@@ -91,6 +94,7 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   Internals& in = *this->Internal;
   this->ReleaseGeometry(win);
   in.Compositor.Release(win);
+  in.Peeling.Release(win);
   in.UploadTime = vtkTimeStamp();
   in.UploadedInput = nullptr;
   in.GeometryKey.clear();
@@ -363,9 +367,21 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // interactive render: no smoke until the next still render
   }
-  this->WarnIfTranslucent(ren, vol);
+  const vtkFlowVolumePeelingSplit::Stage stage = in.Peeling.Detect(this, vol);
+  if (stage == vtkFlowVolumePeelingSplit::InsidePeels)
+  {
+    return; // drawn whole in the peeling's first volume call
+  }
+  if (stage == vtkFlowVolumePeelingSplit::NotPeeling)
+  {
+    this->WarnIfTranslucent(ren, vol);
+  }
   int w, h, x0, y0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (stage == vtkFlowVolumePeelingSplit::OutsidePeels)
+  {
+    x0 = y0 = 0; // the peeling's targets are the renderer's size
+  }
   if (w <= 0 || h <= 0)
   {
     return;
@@ -383,7 +399,45 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot compile the smoke shaders.", true);
     return;
   }
+  if (stage == vtkFlowVolumePeelingSplit::OutsidePeels)
+  {
+    this->DrawSplit(renWin, cam, prog, w, h, tau);
+    return;
+  }
   this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::DrawSplit(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam,
+  vtkShaderProgram* prog, int w, int h, float tau)
+{
+  // Inside dual depth peeling: the smoke clipped at the nearest translucent
+  // depth (front), the whole smoke, then front and the rest to the peeling's
+  // front and back buffers.
+  Internals& in = *this->Internal;
+  if (!in.Peeling.MakeFrontDepth(renWin, w, h, in.Compositor.GetSceneDepth()))
+  {
+    this->Report("cannot compile the depth peeling shaders.", true);
+    return;
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  GLint equation = GL_FUNC_ADD;
+  glGetIntegerv(GL_BLEND_EQUATION_RGB, &equation);
+  ostate->vtkglBlendEquation(GL_FUNC_ADD);
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    in.Compositor.SetClipDepth(layer == 0 ? in.Peeling.GetFrontDepth() : nullptr);
+    renWin->GetShaderCache()->ReadyShaderProgram(prog);
+    in.Peeling.BeginLayer(renWin, layer, w, h);
+    this->DrawSmoke(renWin, cam, prog, 0, 0, w, h, tau);
+    in.Peeling.EndLayer(renWin);
+  }
+  in.Compositor.SetClipDepth(nullptr);
+  ostate->vtkglBlendEquation(static_cast<GLenum>(equation));
+  if (!in.Peeling.Split(renWin, w, h))
+  {
+    this->Report("cannot compile the depth peeling shaders.", true);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -292,6 +292,8 @@ private:
   void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
   void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
     int x0, int y0, int w, int h, float tau);
+  void DrawSplit(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog, int w,
+    int h, float tau);
   void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
   bool DrawExact(
     vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
