@@ -17,8 +17,6 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
-#include <vtkProp3D.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkUnstructuredGrid.h>
@@ -42,7 +40,6 @@ struct vtkFlowVolumeMapper::Internals
   vtkFlowVolumeCompositor Compositor; // depth copy, exp table, accumulation, resolve
   vtkFlowVolumeSmokeProgram Smoke;    // the shaders, their uniforms and textures
   vtkFlowVolumePeelingSplit Peeling;  // inside VTK's dual depth peeling of volumes
-  bool WarnedTranslucent = false;
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
   std::string GeometryKey;          // what the buffers hold (mode, cell arrays, limits)
@@ -367,18 +364,19 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // interactive render: no smoke until the next still render
   }
-  const vtkFlowVolumePeelingSplit::Stage stage = in.Peeling.Detect(this, vol);
+  const vtkFlowVolumePeelingSplit::Stage stage = in.Peeling.Detect(this, ren, vol);
   if (stage == vtkFlowVolumePeelingSplit::InsidePeels)
   {
-    return; // drawn whole in the peeling's first volume call
+    return; // drawn once, in the peeling's first volume call
   }
-  if (stage == vtkFlowVolumePeelingSplit::NotPeeling)
+  const bool peeling = stage != vtkFlowVolumePeelingSplit::NotPeeling;
+  if (!peeling)
   {
-    this->WarnIfTranslucent(ren, vol);
+    in.Peeling.WarnIfTranslucent(this, ren, vol);
   }
   int w, h, x0, y0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (stage == vtkFlowVolumePeelingSplit::OutsidePeels)
+  if (peeling)
   {
     x0 = y0 = 0; // the peeling's targets are the renderer's size
   }
@@ -399,44 +397,20 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot compile the smoke shaders.", true);
     return;
   }
-  if (stage == vtkFlowVolumePeelingSplit::OutsidePeels)
+  if (!peeling)
   {
-    this->DrawSplit(renWin, cam, prog, w, h, tau);
+    this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
     return;
   }
-  this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::DrawSplit(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam,
-  vtkShaderProgram* prog, int w, int h, float tau)
-{
-  // Inside dual depth peeling: the smoke clipped at the nearest translucent
-  // depth (front), the whole smoke, then front and the rest to the peeling's
-  // front and back buffers.
-  Internals& in = *this->Internal;
-  if (!in.Peeling.MakeFrontDepth(renWin, w, h, in.Compositor.GetSceneDepth()))
+  const std::string error = in.Peeling.Draw(renWin, in.Compositor, stage, w, h,
+    [&]()
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(prog);
+      this->DrawSmoke(renWin, cam, prog, 0, 0, w, h, tau);
+    });
+  if (!error.empty())
   {
-    this->Report("cannot compile the depth peeling shaders.", true);
-    return;
-  }
-  vtkOpenGLState* ostate = renWin->GetState();
-  GLint equation = GL_FUNC_ADD;
-  glGetIntegerv(GL_BLEND_EQUATION_RGB, &equation);
-  ostate->vtkglBlendEquation(GL_FUNC_ADD);
-  for (int layer = 0; layer < 2; ++layer)
-  {
-    in.Compositor.SetClipDepth(layer == 0 ? in.Peeling.GetFrontDepth() : nullptr);
-    renWin->GetShaderCache()->ReadyShaderProgram(prog);
-    in.Peeling.BeginLayer(renWin, layer, w, h);
-    this->DrawSmoke(renWin, cam, prog, 0, 0, w, h, tau);
-    in.Peeling.EndLayer(renWin);
-  }
-  in.Compositor.SetClipDepth(nullptr);
-  ostate->vtkglBlendEquation(static_cast<GLenum>(equation));
-  if (!in.Peeling.Split(renWin, w, h))
-  {
-    this->Report("cannot compile the depth peeling shaders.", true);
+    this->Report(error, true);
   }
 }
 
@@ -455,31 +429,6 @@ bool vtkFlowVolumeMapper::CheckDrawSettings()
     return false;
   }
   return true;
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol)
-{
-  // Translucent surfaces cannot be interleaved with the smoke: it is
-  // composited after them. Say so once.
-  Internals& in = *this->Internal;
-  bool translucent = false;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* p = props->GetNextProp(it))
-  {
-    // Only 3D geometry matters (not text, not other volumes).
-    translucent = translucent ||
-      (p != vol && p->GetVisibility() && vtkProp3D::SafeDownCast(p) &&
-        !vtkVolume::SafeDownCast(p) && p->HasTranslucentPolygonalGeometry());
-  }
-  if (translucent && !in.WarnedTranslucent)
-  {
-    vtkWarningMacro("The scene has translucent geometry: the smoke is composited after it, "
-                    "so translucent surfaces in front of the smoke appear behind it.");
-  }
-  in.WarnedTranslucent = translucent;
 }
 
 //------------------------------------------------------------------------------

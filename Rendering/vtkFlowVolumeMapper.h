@@ -289,11 +289,8 @@ private:
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
   // The steps of a render besides the upload.
   bool CheckDrawSettings();
-  void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
   void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
     int x0, int y0, int w, int h, float tau);
-  void DrawSplit(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog, int w,
-    int h, float tau);
   void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
   bool DrawExact(
     vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);

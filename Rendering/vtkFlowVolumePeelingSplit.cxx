@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumePeelingSplit.h"
 
+#include "vtkFlowVolumeCompositor.h"
 #include "vtkFlowVolumeFrontDepthFS.h"
 #include "vtkFlowVolumeSplitFS.h"
 
+#include <vtkAbstractMapper.h>
+#include <vtkCallbackCommand.h>
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkInformation.h>
 #include <vtkOpenGLFramebufferObject.h>
@@ -12,6 +15,9 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp3D.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
 #include <vtkVolume.h>
@@ -20,14 +26,73 @@
 #include <string>
 
 //------------------------------------------------------------------------------
-vtkFlowVolumePeelingSplit::vtkFlowVolumePeelingSplit() = default;
+vtkFlowVolumePeelingSplit::vtkFlowVolumePeelingSplit()
+{
+  this->FrameCounter->SetClientData(this);
+  this->FrameCounter->SetCallback(
+    [](vtkObject*, unsigned long event, void* self, void*)
+    {
+      auto* split = static_cast<vtkFlowVolumePeelingSplit*>(self);
+      if (event == vtkCommand::DeleteEvent)
+      {
+        split->Observed = nullptr;
+      }
+      else
+      {
+        ++split->Frame;
+      }
+    });
+}
 
 //------------------------------------------------------------------------------
-vtkFlowVolumePeelingSplit::~vtkFlowVolumePeelingSplit() = default;
+vtkFlowVolumePeelingSplit::~vtkFlowVolumePeelingSplit()
+{
+  this->Observe(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumePeelingSplit::Observe(vtkRenderer* ren)
+{
+  if (this->Observed == ren)
+  {
+    return;
+  }
+  if (this->Observed)
+  {
+    this->Observed->RemoveObserver(this->FrameCounter);
+  }
+  this->Observed = ren;
+  if (ren)
+  {
+    ren->AddObserver(vtkCommand::StartEvent, this->FrameCounter);
+    ren->AddObserver(vtkCommand::DeleteEvent, this->FrameCounter);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkFlowVolumePeelingSplit::Stage vtkFlowVolumePeelingSplit::Classify(const std::string& fs)
+{
+  const bool inner = fs.find("innerDepthTex") != std::string::npos;
+  const bool lastFront = fs.find("lastFrontColorTex") != std::string::npos;
+  const bool range = fs.find("depthRange") != std::string::npos;
+  if (inner && !lastFront)
+  {
+    return OutsidePeels;
+  }
+  if (inner && lastFront)
+  {
+    return InsidePeels; // a peel
+  }
+  if (range)
+  {
+    return InsidePeels; // the final alpha blending
+  }
+  return Unrecognised;
+}
 
 //------------------------------------------------------------------------------
 vtkFlowVolumePeelingSplit::Stage vtkFlowVolumePeelingSplit::Detect(
-  vtkAbstractMapper* mapper, vtkVolume* volume)
+  vtkAbstractMapper* mapper, vtkRenderer* ren, vtkVolume* volume)
 {
   this->Pass = nullptr;
   vtkInformation* info = volume->GetPropertyKeys();
@@ -45,22 +110,91 @@ vtkFlowVolumePeelingSplit::Stage vtkFlowVolumePeelingSplit::Detect(
       continue;
     }
     // The pass does not publish its stage; the shader code it would give a
-    // volume mapper names it: the first volume call declares the inner and
-    // outer depths only, a peel also the last front colour, the final
-    // alpha blending a depth range.
+    // volume mapper names it.
     std::string vs, gs, fs = "//VTK::DepthPeeling::Dec\n";
     pass->PreReplaceShaderValues(vs, gs, fs, mapper, volume);
     this->Pass = pass;
     this->Mapper = mapper;
     this->Volume = volume;
-    if (fs.find("innerDepthTex") != std::string::npos &&
-      fs.find("lastFrontColorTex") == std::string::npos)
+    const Stage stage = Classify(fs);
+    if (stage != Unrecognised)
     {
-      return OutsidePeels;
+      return stage;
     }
-    return InsidePeels;
+    if (!this->WarnedUnrecognised)
+    {
+      this->WarnedUnrecognised = true;
+      vtkWarningWithObjectMacro(mapper,
+        "Depth peeling for volumes: the stage of vtkDualDepthPeelingPass cannot be recognised "
+        "from its shader code (a VTK other than 9.2?); the smoke is drawn once per frame "
+        "under every translucent layer instead of interleaved with them.");
+    }
+    this->Observe(ren);
+    if (this->DrawnFrame == this->Frame)
+    {
+      return InsidePeels;
+    }
+    this->DrawnFrame = this->Frame;
+    return Unrecognised;
   }
   return NotPeeling;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumePeelingSplit::Draw(vtkOpenGLRenderWindow* renWin,
+  vtkFlowVolumeCompositor& compositor, Stage stage, int w, int h,
+  const std::function<void()>& drawSmoke)
+{
+  // Front: the smoke clipped at the nearest translucent depth; whole: all
+  // of it; then front and the rest to the peeling's front and back buffers.
+  // Unrecognised: an empty front, the whole smoke behind.
+  const bool split = stage == OutsidePeels;
+  if (!this->MakeFrontDepth(renWin, w, h, split ? compositor.GetSceneDepth() : nullptr))
+  {
+    return "cannot compile the depth peeling shaders.";
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  GLint equation = GL_FUNC_ADD;
+  glGetIntegerv(GL_BLEND_EQUATION_RGB, &equation);
+  ostate->vtkglBlendEquation(GL_FUNC_ADD);
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    compositor.SetClipDepth(layer == 0 ? this->FrontDepth.GetPointer() : nullptr);
+    this->BeginLayer(renWin, layer, w, h);
+    if (layer == 1 || split)
+    {
+      drawSmoke();
+    }
+    this->EndLayer(renWin);
+  }
+  compositor.SetClipDepth(nullptr);
+  ostate->vtkglBlendEquation(static_cast<GLenum>(equation));
+  return this->Split(renWin, w, h) ? std::string() : "cannot compile the depth peeling shaders.";
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumePeelingSplit::WarnIfTranslucent(
+  vtkObject* mapper, vtkRenderer* ren, vtkVolume* vol)
+{
+  bool translucent = false;
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it))
+  {
+    // Only 3D geometry matters (not text, not other volumes).
+    translucent = translucent ||
+      (p != vol && p->GetVisibility() && vtkProp3D::SafeDownCast(p) &&
+        !vtkVolume::SafeDownCast(p) && p->HasTranslucentPolygonalGeometry());
+  }
+  if (translucent && !this->WarnedTranslucent)
+  {
+    vtkWarningWithObjectMacro(mapper,
+      "The scene has translucent geometry: the smoke is composited after it, so translucent "
+      "surfaces in front of the smoke appear behind it (turn on depth peeling and depth "
+      "peeling for volumes to interleave them by depth).");
+  }
+  this->WarnedTranslucent = translucent;
 }
 
 //------------------------------------------------------------------------------
@@ -96,6 +230,10 @@ bool vtkFlowVolumePeelingSplit::MakeFrontDepth(
     ostate->PopFramebufferBindings();
     this->Size[0] = w;
     this->Size[1] = h;
+  }
+  if (!opaque)
+  {
+    return true; // the textures only (no split)
   }
   if (!this->FrontDepthPass)
   {
@@ -209,4 +347,5 @@ void vtkFlowVolumePeelingSplit::Release(vtkWindow* win)
   }
   this->Size[0] = this->Size[1] = 0;
   this->Pass = nullptr;
+  this->Observe(nullptr);
 }
