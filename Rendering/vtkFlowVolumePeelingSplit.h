@@ -26,6 +26,8 @@
 #ifndef vtkFlowVolumePeelingSplit_h
 #define vtkFlowVolumePeelingSplit_h
 
+#include "FlowVolumesRenderingModule.h" // for export macro
+
 #include <vtkNew.h> // for vtkNew
 
 #include <functional> // for std::function
@@ -45,7 +47,7 @@ class vtkTextureObject;
 class vtkVolume;
 class vtkWindow;
 
-class vtkFlowVolumePeelingSplit
+class FLOWVOLUMESRENDERING_EXPORT vtkFlowVolumePeelingSplit
 {
 public:
   vtkFlowVolumePeelingSplit();

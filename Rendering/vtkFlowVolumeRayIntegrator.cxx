@@ -274,10 +274,32 @@ bool ClipRay(const Tetrahedron& tet, const double* o, const double* d, double& t
   return !miss && tout > tin;
 }
 
+/// Shortens [tin, tout] of the ray o + t d to where n . x <= c (clip: n, c);
+/// true when something is left.
+bool ClipToHalfSpace(
+  const double* clip, const double* o, const double* d, double& tin, double& tout)
+{
+  const double den = clip[0] * d[0] + clip[1] * d[1] + clip[2] * d[2];
+  const double num = clip[3] - (clip[0] * o[0] + clip[1] * o[1] + clip[2] * o[2]);
+  if (den > 0.0)
+  {
+    tout = std::min(tout, num / den);
+  }
+  else if (den < 0.0)
+  {
+    tin = std::max(tin, num / den);
+  }
+  else if (num < 0.0)
+  {
+    return false;
+  }
+  return tout > tin;
+}
+
 /// Adds tau times the chord length of tet to the depth of every pixel of box
 /// whose ray crosses it, and counts the hit.
 void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& rays,
-  const PixelBox& box, double* depth, int* hits)
+  const PixelBox& box, const double* clip, double* depth, int* hits)
 {
   const int w = rays.Width;
   for (int j = box.J0; j <= box.J1; ++j)
@@ -286,7 +308,8 @@ void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& 
     {
       const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
       double tin, tout;
-      if (ClipRay(tet, &rays.Origins[q], &rays.Directions[q], tin, tout))
+      if (ClipRay(tet, &rays.Origins[q], &rays.Directions[q], tin, tout) &&
+        (!clip || ClipToHalfSpace(clip, &rays.Origins[q], &rays.Directions[q], tin, tout)))
       {
         depth[static_cast<std::size_t>(j) * w + i] += tau * (tout - tin);
         ++hits[static_cast<std::size_t>(j) * w + i];
@@ -294,6 +317,18 @@ void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& 
     }
   }
 }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRayIntegrator::SetClipPlane(const double origin[3], const double normal[3])
+{
+  this->UseClipPlane = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->ClipPlane[k] = normal[k];
+  }
+  this->ClipPlane[3] = normal[0] * origin[0] + normal[1] * origin[1] + normal[2] * origin[2];
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -338,7 +373,8 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
       continue;
     }
     tet.OnPlane = OnPlaneDistance(tet);
-    AccumulateTetrahedron(tet, tau, rays, ScreenBox(tet, w, h), depth, hits);
+    AccumulateTetrahedron(tet, tau, rays, ScreenBox(tet, w, h),
+      this->UseClipPlane ? this->ClipPlane : nullptr, depth, hits);
   }
   return true;
 }
@@ -369,4 +405,14 @@ void vtkFlowVolumeRayIntegrator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tau: " << this->Tau << "\n";
   os << indent << "ScaleArrayName: " << (this->ScaleArrayName ? this->ScaleArrayName : "(none)")
      << "\n";
+  os << indent << "ClipPlane: ";
+  if (this->UseClipPlane)
+  {
+    os << this->ClipPlane[0] << " " << this->ClipPlane[1] << " " << this->ClipPlane[2] << " "
+       << this->ClipPlane[3] << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
 }

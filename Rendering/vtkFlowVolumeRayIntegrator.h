@@ -50,6 +50,15 @@ public:
   ///@}
 
   /**
+   * Integrates only the part of each ray where (x - origin) . normal <= 0
+   * (world coordinates): the smoke on one side of a plane, e.g. in front of
+   * or behind a translucent plane. Default: no clip plane.
+   */
+  void SetClipPlane(const double origin[3], const double normal[3]);
+  /// Integrates whole rays again (the default).
+  void RemoveClipPlane() { this->UseClipPlane = false; }
+
+  /**
    * Optical depth of every pixel of ren's viewport (width x height values,
    * row by row from the bottom) for the tetrahedra of grid. Returns false
    * when the grid has cells other than tetrahedra.
@@ -76,6 +85,8 @@ protected:
   double Tau = 1.0;
   char* ScaleArrayName = nullptr;
   vtkIntArray* HitCounts = nullptr;
+  bool UseClipPlane = false;
+  double ClipPlane[4] = { 0.0, 0.0, 0.0, 0.0 }; // normal, normal . origin
 
 private:
   vtkFlowVolumeRayIntegrator(const vtkFlowVolumeRayIntegrator&) = delete;

@@ -6,6 +6,7 @@ set(tests
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
   TestFlowVolumeMapperStability
+  TestFlowVolumeMapperTranslucent
   TestFlowVolumeMapperFuzz
   TestFlowVolumeTetMesh)
 set(test_sources)
@@ -65,6 +66,22 @@ foreach (scene IN LISTS scenes)
     COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperScenes ${scene}
       -V "${baselines}/TestFlowVolumeMapper_${scene}.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
   list(APPEND rendering_tests FlowVolumes.Rendering.Scene.${scene})
+endforeach ()
+# A translucent plane crossing the smoke, per mode, with ParaView's default
+# depth peeling (+ peeling for volumes) and without peeling, against the
+# exact reference; Exact + peeling also against a baseline.
+foreach (mode IN ITEMS exact exptexture linearalpha)
+  foreach (peel IN ITEMS peel plain)
+    set(name FlowVolumes.Rendering.Translucent.${mode}.${peel})
+    set(extra)
+    if (mode STREQUAL "exact" AND peel STREQUAL "peel")
+      set(extra -V "${baselines}/TestFlowVolumeMapper_translucent.png"
+        -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+    endif ()
+    add_test(NAME ${name}
+      COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} ${extra})
+    list(APPEND rendering_tests ${name})
+  endforeach ()
 endforeach ()
 foreach (t IN LISTS rendering_tests)
   set_tests_properties(${t} PROPERTIES
