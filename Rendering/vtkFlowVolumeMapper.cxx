@@ -4,6 +4,7 @@
 #include "vtkFlowVolumeCompositor.h"
 #include "vtkFlowVolumeInputChecks.h"
 #include "vtkFlowVolumeMeshBuffers.h"
+#include "vtkFlowVolumePeelingSplit.h"
 #include "vtkFlowVolumeSmokeProgram.h"
 #include "vtkFlowVolumeTetMesh.h"
 
@@ -14,9 +15,8 @@
 #include <vtkOpenGLCamera.h>
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
-#include <vtkProp3D.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkUnstructuredGrid.h>
@@ -39,7 +39,7 @@ struct vtkFlowVolumeMapper::Internals
   vtkFlowVolumeMeshBuffers Buffers;   // the uploaded geometry
   vtkFlowVolumeCompositor Compositor; // depth copy, exp table, accumulation, resolve
   vtkFlowVolumeSmokeProgram Smoke;    // the shaders, their uniforms and textures
-  bool WarnedTranslucent = false;
+  vtkFlowVolumePeelingSplit Peeling;  // inside VTK's dual depth peeling of volumes
   vtkTimeStamp UploadTime;
   vtkDataObject* UploadedInput = nullptr;
   std::string GeometryKey;          // what the buffers hold (mode, cell arrays, limits)
@@ -91,6 +91,7 @@ void vtkFlowVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   Internals& in = *this->Internal;
   this->ReleaseGeometry(win);
   in.Compositor.Release(win);
+  in.Peeling.Release(win);
   in.UploadTime = vtkTimeStamp();
   in.UploadedInput = nullptr;
   in.GeometryKey.clear();
@@ -363,9 +364,22 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // interactive render: no smoke until the next still render
   }
-  this->WarnIfTranslucent(ren, vol);
+  const vtkFlowVolumePeelingSplit::Stage stage = in.Peeling.Detect(this, ren, vol);
+  if (stage == vtkFlowVolumePeelingSplit::InsidePeels)
+  {
+    return; // drawn once, in the peeling's first volume call
+  }
+  const bool peeling = stage != vtkFlowVolumePeelingSplit::NotPeeling;
+  if (!peeling)
+  {
+    in.Peeling.WarnIfTranslucent(this, ren, vol);
+  }
   int w, h, x0, y0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (peeling)
+  {
+    x0 = y0 = 0; // the peeling's targets are the renderer's size
+  }
   if (w <= 0 || h <= 0)
   {
     return;
@@ -383,7 +397,21 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot compile the smoke shaders.", true);
     return;
   }
-  this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
+  if (!peeling)
+  {
+    this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
+    return;
+  }
+  const std::string error = in.Peeling.Draw(renWin, in.Compositor, stage, w, h,
+    [&]()
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(prog);
+      this->DrawSmoke(renWin, cam, prog, 0, 0, w, h, tau);
+    });
+  if (!error.empty())
+  {
+    this->Report(error, true);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -401,31 +429,6 @@ bool vtkFlowVolumeMapper::CheckDrawSettings()
     return false;
   }
   return true;
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumeMapper::WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol)
-{
-  // Translucent surfaces cannot be interleaved with the smoke: it is
-  // composited after them. Say so once.
-  Internals& in = *this->Internal;
-  bool translucent = false;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* p = props->GetNextProp(it))
-  {
-    // Only 3D geometry matters (not text, not other volumes).
-    translucent = translucent ||
-      (p != vol && p->GetVisibility() && vtkProp3D::SafeDownCast(p) &&
-        !vtkVolume::SafeDownCast(p) && p->HasTranslucentPolygonalGeometry());
-  }
-  if (translucent && !in.WarnedTranslucent)
-  {
-    vtkWarningMacro("The scene has translucent geometry: the smoke is composited after it, "
-                    "so translucent surfaces in front of the smoke appear behind it.");
-  }
-  in.WarnedTranslucent = translucent;
 }
 
 //------------------------------------------------------------------------------

@@ -289,7 +289,6 @@ private:
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
   // The steps of a render besides the upload.
   bool CheckDrawSettings();
-  void WarnIfTranslucent(vtkRenderer* ren, vtkVolume* vol);
   void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
     int x0, int y0, int w, int h, float tau);
   void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
