@@ -16,6 +16,7 @@ set(sources
   FlowVolumeCollectiveAdvection.cxx
   FlowVolumeCollectiveField.cxx
   FlowVolumeCompositeField.cxx
+  FlowVolumeDirection.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeFront.cxx
   FlowVolumeGeometryChecks.cxx
@@ -40,6 +41,7 @@ set(private_headers
   FlowVolumeCollectiveAdvection.h
   FlowVolumeCollectiveField.h
   FlowVolumeCompositeField.h
+  FlowVolumeDirection.h
   FlowVolumeDataSetField.h
   FlowVolumeDataSetFieldInternals.h
   FlowVolumeField.h

@@ -3,6 +3,7 @@
 
 #include "FlowVolumeBuilder.h"
 #include "FlowVolumeCollectiveField.h"
+#include "FlowVolumeDirection.h"
 #include "FlowVolumeOutput.h"
 #include "FlowVolumeParallel.h"
 #include "FlowVolumePreparedField.h"
@@ -456,7 +457,11 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
   options.AlignWithFlow = this->AlignSeedWithFlow != 0;
   options.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
   fv::DiskSeed disk;
-  const std::string error = fv::MakeDiskSeed(*ctx.Field, options, disk);
+  // Aligned with the direction of integration: upstream alone, along -v.
+  const fv::ReversedField reversed(*ctx.Field);
+  const fv::Field& field =
+    this->IntegrationDirection == BACKWARD ? static_cast<const fv::Field&>(reversed) : *ctx.Field;
+  const std::string error = fv::MakeDiskSeed(field, options, disk);
   for (const std::string& warning : disk.Warnings)
   {
     if (ctx.Speak)
@@ -525,8 +530,70 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   const double nv0 = static_cast<double>(ctx.Seed.Points.size() / 3);
   const double cap =
     ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
-  const double points = nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0);
+  const double runs = this->IntegrationDirection == BOTH ? 2.0 : 1.0;
+  const double points = runs * (nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0));
   opt.Use32BitIds = 4.0 * 8.0 * points < 2147483647.0;
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::BuildDirections(
+  RunContext& ctx, const fv::BuilderOptions& opt, fv::BuilderOutput& out, std::string& message)
+{
+  // Run, threaded as configured; progress and abort (together on every
+  // rank of a collective run) several times per layer, over both runs.
+  const fv::ParallelContext& ranks = ctx.Parallel;
+  const bool collective = ctx.Collective;
+  const bool both = this->IntegrationDirection == BOTH;
+  double done = 0.0;
+  auto progress = [&](double f)
+  {
+    this->UpdateProgress(both ? 0.5 * (done + f) : f);
+    const bool abort = this->CheckAbort();
+    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
+  };
+  auto run = [&](const fv::Field& field, fv::BuilderOutput& result, std::string& text)
+  {
+    fv::Builder::Result r = fv::Builder::Failure;
+    RunThreaded(this->NumberOfThreads,
+      [&]() { r = fv::Builder::Run(field, ctx.Seed, opt, result, text, progress); });
+    return r;
+  };
+  fv::Builder::Result result = fv::Builder::Success;
+  if (this->IntegrationDirection != BACKWARD)
+  {
+    result = run(*ctx.Field, out, message);
+    done = 1.0;
+  }
+  if (result != fv::Builder::Success || this->IntegrationDirection == FORWARD)
+  {
+    return result;
+  }
+  // Upstream: the reversed field forward in time, then negative times.
+  const fv::ReversedField reversed(*ctx.Field);
+  fv::BuilderOutput upstream;
+  std::string upstreamMessage;
+  fv::BuilderOutput& target = both ? upstream : out;
+  result = run(reversed, target, both ? upstreamMessage : message);
+  if (result != fv::Builder::Success)
+  {
+    message = both ? "upstream: " + upstreamMessage : message;
+    return result;
+  }
+  fv::MakeUpstream(target);
+  if (both)
+  {
+    std::istringstream lines(upstreamMessage);
+    for (std::string line; std::getline(lines, line);)
+    {
+      message += line.empty() ? std::string() : "upstream: " + line + "\n";
+    }
+    if (!fv::AppendOutput(out, upstream))
+    {
+      message = "the two directions together have more than 2^31 points";
+      return fv::Builder::Failure;
+    }
+  }
+  return fv::Builder::Success;
 }
 
 //------------------------------------------------------------------------------
@@ -540,17 +607,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   // rank of a collective run) several times per layer.
   fv::BuilderOutput out;
   std::string message;
-  fv::Builder::Result result = fv::Builder::Failure;
-  const fv::ParallelContext& ranks = ctx.Parallel;
-  const bool collective = ctx.Collective;
-  auto progress = [&](double f)
-  {
-    this->UpdateProgress(f);
-    const bool abort = this->CheckAbort();
-    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
-  };
-  RunThreaded(this->NumberOfThreads,
-    [&]() { result = fv::Builder::Run(*ctx.Field, ctx.Seed, opt, out, message, progress); });
+  const int result = this->BuildDirections(ctx, opt, out, message);
   if (result == fv::Builder::Failure)
   {
     return "Cannot build the flow volume: " + message + ".";
@@ -620,14 +677,15 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
   s.precision(17);
   s << this->SeedType << ' ' << this->SeedRadius << ' ' << this->NumberOfSides << ' '
     << this->AlignSeedWithFlow << ' ' << this->ClampSeedToBounds << ' ' << this->TimeStep << ' '
-    << this->NumberOfSteps << ' ' << this->Integrator << ' ' << this->NumberOfSubSteps << ' '
-    << this->AbsoluteTolerance << ' ' << this->RelativeTolerance << ' ' << this->MinimumStepSize
-    << ' ' << this->MaximumStepSize << ' ' << this->MaximumNumberOfSubSteps << ' '
-    << this->Refinement << ' ' << this->MaximumEdgeLength << ' ' << this->MaximumAngle << ' '
-    << this->MidpointMethod << ' ' << this->MaximumNumberOfVertices << ' '
-    << this->ComputeDensityScale << ' ' << this->ComputeVolume << ' ' << this->ComputeSeedPoints
-    << ' ' << this->NumberOfThreads << ' ' << this->UseAnalyticField << ' '
-    << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
+    << this->NumberOfSteps << ' ' << this->IntegrationDirection << ' ' << this->Integrator << ' '
+    << this->NumberOfSubSteps << ' ' << this->AbsoluteTolerance << ' ' << this->RelativeTolerance
+    << ' ' << this->MinimumStepSize << ' ' << this->MaximumStepSize << ' '
+    << this->MaximumNumberOfSubSteps << ' ' << this->Refinement << ' ' << this->MaximumEdgeLength
+    << ' ' << this->MaximumAngle << ' ' << this->MidpointMethod << ' '
+    << this->MaximumNumberOfVertices << ' ' << this->ComputeDensityScale << ' '
+    << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
+    << this->UseAnalyticField << ' ' << static_cast<const void*>(input) << ' '
+    << (input ? input->GetMTime() : 0);
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
   {
@@ -651,6 +709,11 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClampSeedToBounds: " << (this->ClampSeedToBounds ? "On" : "Off") << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "IntegrationDirection: "
+     << (this->IntegrationDirection == FORWARD
+            ? "FORWARD"
+            : (this->IntegrationDirection == BACKWARD ? "BACKWARD" : "BOTH"))
+     << "\n";
   os << indent
      << "Integrator: " << (this->Integrator == RUNGE_KUTTA_4 ? "RungeKutta4" : "DormandPrince5")
      << "\n";

@@ -106,6 +106,7 @@ class vtkPolyData;
 namespace flowvolumes
 {
 struct BuilderOptions;
+struct BuilderOutput;
 class PreparedField;
 }
 
@@ -130,6 +131,12 @@ public:
   {
     ESTIMATE = 0,
     READVECT = 1
+  };
+  enum IntegrationDirections
+  {
+    FORWARD = 0,
+    BACKWARD = 1,
+    BOTH = 2
   };
 
   /**
@@ -214,6 +221,21 @@ public:
    */
   vtkSetMacro(TimeStep, double);
   vtkGetMacro(TimeStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * FORWARD (downstream of the seed, t = 0 .. N TimeStep), BACKWARD
+   * (upstream, where the smoke came from: t = 0 .. -N TimeStep; the point
+   * array "Time" and the "StepIndex" arrays are then negative) or BOTH (the
+   * two joined at the seed). As vtkStreamTracer's IntegrationDirection.
+   * Default: FORWARD.
+   */
+  vtkSetClampMacro(IntegrationDirection, int, FORWARD, BOTH);
+  vtkGetMacro(IntegrationDirection, int);
+  void SetIntegrationDirectionToForward() { this->SetIntegrationDirection(FORWARD); }
+  void SetIntegrationDirectionToBackward() { this->SetIntegrationDirection(BACKWARD); }
+  void SetIntegrationDirectionToBoth() { this->SetIntegrationDirection(BOTH); }
   ///@}
 
   ///@{
@@ -416,6 +438,7 @@ protected:
   vtkTypeBool ClampSeedToBounds = 0;
   double TimeStep; // flowvolumes::DefaultTimeStep, set by the constructor
   int NumberOfSteps = 20;
+  int IntegrationDirection = FORWARD;
   int Integrator = DORMAND_PRINCE_5;
   int NumberOfSubSteps = 4;
   double AbsoluteTolerance = 1e-6;
@@ -447,6 +470,11 @@ private:
   std::string MakeDiskSeed(RunContext& ctx);
   void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  /// The builder's run(s) for IntegrationDirection into out (upstream runs in
+  /// the reversed field, their lines of message prefixed "upstream: " when
+  /// both directions run); a flowvolumes::Builder::Result.
+  int BuildDirections(RunContext& ctx, const flowvolumes::BuilderOptions& opt,
+    flowvolumes::BuilderOutput& out, std::string& message);
 
   /// Says a warning unless one of its kind (its text without its numbers)
   /// was said since the settings last changed (see the class description).

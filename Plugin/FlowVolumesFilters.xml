@@ -105,6 +105,14 @@
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step. The slider covers 1 to 1000; the text field accepts any number from 1 (a larger number costs time and memory in proportion).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="IntegrationDirection" command="SetIntegrationDirection" number_of_elements="1" default_values="0" label="Integration Direction">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="FORWARD"/>
+          <Entry value="1" text="BACKWARD"/>
+          <Entry value="2" text="BOTH"/>
+        </EnumerationDomain>
+        <Documentation>Forward: the flow volume downstream of the seed (t = 0 to Number Of Steps x Time Step). Backward: upstream, where the smoke came from (negative times; Time and StepIndex are negative). Both: the two joined at the seed. As Stream Tracer's Integration Direction.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Integrator" command="SetIntegrator" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Runge-Kutta 4"/>
@@ -214,6 +222,7 @@
       <PropertyGroup label="Integration">
         <Property name="TimeStep"/>
         <Property name="NumberOfSteps"/>
+        <Property name="IntegrationDirection"/>
         <Property name="Integrator"/>
         <Property name="NumberOfSubSteps"/>
         <Property name="AbsoluteTolerance"/>

@@ -30,6 +30,7 @@ BOXES = {  # name: (x, row, width, lines)
     "parallel": (6.3, 2, 3.0, ["Parallel", "ParallelContext, MPI glue"]),
     "field": (0.2, 3, 2.2, ["Field", "CollectiveField"]),
     "integ": (2.6, 3, 2.1, ["Integrator", "RK4 / DOPRI5"]),
+    "direction": (9.6, 4, 2.2, ["Direction", "upstream: -v, joined"]),
     "pool": (4.9, 3, 2.3, ["ParticlePool", "CollectiveAdvection"]),
     "front": (7.4, 3, 2.0, ["Front", "edges, refinement"]),
     "seed": (9.6, 3, 2.2, ["Seed", "disk, checks, orient"]),
@@ -52,7 +53,7 @@ ARROWS = [  # the data's way
 ]
 CALLS = [  # who drives whom (dashed)
     ("filter", "parallel"), ("filter", "builder"), ("filter", "seed"), ("builder", "pool"),
-    ("builder", "front"), ("builder", "layer"),
+    ("builder", "front"), ("builder", "layer"), ("filter", "direction"),
 ]
 
 

@@ -29,6 +29,9 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKPython.py")
   flowvolumes_add_python_test(FlowVolumes.Python.BadInput "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py")
+  # Backward and both-direction flow volumes against independent answers.
+  flowvolumes_add_python_test(FlowVolumes.Python.Direction "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestDirection.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
