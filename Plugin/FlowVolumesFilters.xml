@@ -62,6 +62,18 @@
         <Documentation>Centre of the seed polygon (defaults to the centre of the field).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SeedNormal" command="SetSeedNormal" number_of_elements="3" default_values="0 0 1" label="Seed Normal">
+        <Hints>
+          <!-- A text property, shown where it is the normal used: the
+               polygon seed with Align Seed With Flow off (with it on, the
+               flow gives the normal; this value is only the fallback where
+               the velocity at the centre is unavailable). -->
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="and">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AlignSeedWithFlow" value="0"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
         <Documentation>Normal of the seed polygon, used when Align Seed With Flow is off or the velocity at the centre is unavailable.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SeedRadius" command="SetSeedRadius" number_of_elements="1" default_values="0.1" label="Seed Radius">
@@ -198,14 +210,19 @@
       <PropertyGroup label="Seed">
         <Property name="SeedType"/>
         <Property name="Source"/>
-        <Property name="SeedRadius"/>
         <Property name="NumberOfSides"/>
         <Property name="AlignSeedWithFlow"/>
+        <Property name="SeedNormal"/>
         <Property name="ClampSeedToBounds"/>
       </PropertyGroup>
-      <PropertyGroup label="Seed Plane" panel_widget="InteractivePlane">
-        <Property function="Origin" name="SeedCenter"/>
-        <Property function="Normal" name="SeedNormal"/>
+      <!-- The 3D widget is the seed: ParaView's sphere widget with the seed's
+           centre and radius (the seed polygon is a disc through its centre, its vertices on a great circle);
+           dragging its surface scales the seed, dragging its centre moves it.
+           No normal handle: with Align Seed With Flow the flow gives the
+           normal, without it Seed Normal is a text property. -->
+      <PropertyGroup label="Seed Sphere" panel_widget="InteractiveSphere">
+        <Property function="Center" name="SeedCenter"/>
+        <Property function="Radius" name="SeedRadius"/>
         <Property function="Input" name="Input"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
