@@ -1,7 +1,7 @@
 # GUI test: a ParaView XML event recording played by the paraview client
-# (under the X server of the test command). Failed events and image
-# differences do not change paraview's exit code in 5.11, so the test also
-# fails on their messages.
+# (under the X server of the test command). Failed events, failed checks
+# (pqcheck: "... Expecting: ...") and image differences do not change
+# paraview's exit code in 5.11, so the test also fails on their messages.
 find_program(FLOWVOLUMES_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin")
 
 # flowvolumes_add_gui_test(<name> <recording.xml> [<pass regex>]): plays the
@@ -19,7 +19,7 @@ function (flowvolumes_add_gui_test name recording)
       "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary" --exit)
   set_tests_properties("${name}" PROPERTIES
     ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:FlowVolumes>"
-    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;ImageNotFound"
+    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;ImageNotFound;Expecting:"
     TIMEOUT 300
     RUN_SERIAL ON
     LABELS "FlowVolumes;GUI;ParaView")
@@ -34,4 +34,12 @@ if (FLOWVOLUMES_PARAVIEW)
   # pipeline must go on to draw a good flow volume.
   flowvolumes_add_gui_test(FlowVolumes.GUI.BadInput FlowVolumeGUIBadInput.xml
     "the field has no thickness")
+  # The seed sphere widget and a Clip's translucent plane widget over the
+  # smoke, ParaView's default depth peeling on.
+  flowvolumes_add_gui_test(FlowVolumes.GUI.Widgets FlowVolumeGUIWidgets.xml)
+  # An error (Time Step 0) draws no smoke; the next good run draws its own.
+  flowvolumes_add_gui_test(FlowVolumes.GUI.ErrorThenGood FlowVolumeGUIErrorThenGood.xml
+    "TimeStep must be finite")
+  # The widget is the seed: a right-button drag on the sphere scales it.
+  flowvolumes_add_gui_test(FlowVolumes.GUI.WidgetDrag FlowVolumeGUIWidgetDrag.xml)
 endif ()
