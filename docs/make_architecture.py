@@ -22,7 +22,7 @@ BANDS = [  # (title, bottom, top, colour)
 H = 0.95  # box height
 ROWS = [9.0, 7.25, 6.1, 4.45, 3.3, 1.65, 0.5]  # bottoms of the box rows, top to bottom
 BOXES = {  # name: (x, row, width, lines)
-    "xml": (6.3, 0, 3.0, ["FlowVolumesFilters.xml", "filter proxy, plane widget"]),
+    "xml": (6.3, 0, 3.0, ["FlowVolumesFilters.xml", "filter proxy, seed sphere widget"]),
     "dsfield": (0.2, 1, 3.2, ["DataSetField", "Structured / Locator / Composite", "fields; cell checks"]),
     "prepared": (3.6, 1, 2.5, ["PreparedField", "input kept between runs"]),
     "filter": (6.3, 1, 3.0, ["vtkFlowVolumeFilter", "RequestData: named steps"]),
