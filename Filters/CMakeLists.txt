@@ -27,6 +27,7 @@ set(sources
   FlowVolumeParallel.cxx
   FlowVolumeParticlePool.cxx
   FlowVolumePreparedField.cxx
+  FlowVolumeRun.cxx
   FlowVolumeSeed.cxx
   FlowVolumeSeedPolyData.cxx
   FlowVolumeStructuredFields.cxx)
@@ -55,6 +56,7 @@ set(private_headers
   FlowVolumeParallel.h
   FlowVolumeParticlePool.h
   FlowVolumePreparedField.h
+  FlowVolumeRun.h
   FlowVolumeSeed.h
   FlowVolumeSeedPolyData.h
   FlowVolumeStructuredFields.h)

@@ -7,6 +7,7 @@
 #include "FlowVolumeOutput.h"
 #include "FlowVolumeParallel.h"
 #include "FlowVolumePreparedField.h"
+#include "FlowVolumeRun.h"
 #include "FlowVolumeSeed.h"
 #include "FlowVolumeSeedPolyData.h"
 
@@ -32,30 +33,6 @@ vtkStandardNewMacro(vtkFlowVolumeFilter);
 namespace
 {
 namespace fv = flowvolumes;
-
-/**
- * Calls run with vtkSMPTools configured for threads (0: all cores, 1: one).
- * VTK's Sequential backend (the default of many builds) does not thread, so
- * with threads != 1 the STDThread backend is used instead, unless the
- * environment variable VTK_SMP_BACKEND_IN_USE names a backend explicitly.
- */
-template <typename F>
-void RunThreaded(int threads, F&& run)
-{
-  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
-  if (threads == 1)
-  {
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, backend, false }, run);
-  }
-  else
-  {
-    if (backend == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
-    {
-      backend = "STDThread";
-    }
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false }, run);
-  }
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -536,67 +513,6 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
 }
 
 //------------------------------------------------------------------------------
-int vtkFlowVolumeFilter::BuildDirections(
-  RunContext& ctx, const fv::BuilderOptions& opt, fv::BuilderOutput& out, std::string& message)
-{
-  // Run, threaded as configured; progress and abort (together on every
-  // rank of a collective run) several times per layer, over both runs.
-  const fv::ParallelContext& ranks = ctx.Parallel;
-  const bool collective = ctx.Collective;
-  const bool both = this->IntegrationDirection == BOTH;
-  double done = 0.0;
-  auto progress = [&](double f)
-  {
-    this->UpdateProgress(both ? 0.5 * (done + f) : f);
-    const bool abort = this->CheckAbort();
-    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
-  };
-  auto run = [&](const fv::Field& field, fv::BuilderOutput& result, std::string& text)
-  {
-    fv::Builder::Result r = fv::Builder::Failure;
-    RunThreaded(this->NumberOfThreads,
-      [&]() { r = fv::Builder::Run(field, ctx.Seed, opt, result, text, progress); });
-    return r;
-  };
-  fv::Builder::Result result = fv::Builder::Success;
-  if (this->IntegrationDirection != BACKWARD)
-  {
-    result = run(*ctx.Field, out, message);
-    done = 1.0;
-  }
-  if (result != fv::Builder::Success || this->IntegrationDirection == FORWARD)
-  {
-    return result;
-  }
-  // Upstream: the reversed field forward in time, then negative times.
-  const fv::ReversedField reversed(*ctx.Field);
-  fv::BuilderOutput upstream;
-  std::string upstreamMessage;
-  fv::BuilderOutput& target = both ? upstream : out;
-  result = run(reversed, target, both ? upstreamMessage : message);
-  if (result != fv::Builder::Success)
-  {
-    message = both ? "upstream: " + upstreamMessage : message;
-    return result;
-  }
-  fv::MakeUpstream(target);
-  if (both)
-  {
-    std::istringstream lines(upstreamMessage);
-    for (std::string line; std::getline(lines, line);)
-    {
-      message += line.empty() ? std::string() : "upstream: " + line + "\n";
-    }
-    if (!fv::AppendOutput(out, upstream))
-    {
-      message = "the two directions together have more than 2^31 points";
-      return fv::Builder::Failure;
-    }
-  }
-  return fv::Builder::Success;
-}
-
-//------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::BuildAndWrite(
   RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput)
 {
@@ -607,7 +523,19 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   // rank of a collective run) several times per layer.
   fv::BuilderOutput out;
   std::string message;
-  const int result = this->BuildDirections(ctx, opt, out, message);
+  // Progress and abort (together on every rank of a collective run)
+  // several times per layer.
+  const fv::ParallelContext& ranks = ctx.Parallel;
+  const bool collective = ctx.Collective;
+  auto progress = [&](double f)
+  {
+    this->UpdateProgress(f);
+    const bool abort = this->CheckAbort();
+    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
+  };
+  const fv::Builder::Result result =
+    fv::RunBuild(*ctx.Field, ctx.Seed, opt, static_cast<fv::Direction>(this->IntegrationDirection),
+      this->NumberOfThreads, progress, out, message);
   if (result == fv::Builder::Failure)
   {
     return "Cannot build the flow volume: " + message + ".";
@@ -698,6 +626,8 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
 void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Warnings said since the settings last changed: " << this->SaidWarnings.size()
+     << "\n";
   os << indent << "SeedType: " << (this->SeedType == SOURCE ? "Source" : "Polygon") << "\n";
   os << indent << "SeedCenter: " << this->SeedCenter[0] << " " << this->SeedCenter[1] << " "
      << this->SeedCenter[2] << "\n";

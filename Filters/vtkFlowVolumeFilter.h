@@ -106,7 +106,6 @@ class vtkPolyData;
 namespace flowvolumes
 {
 struct BuilderOptions;
-struct BuilderOutput;
 class PreparedField;
 }
 
@@ -470,11 +469,6 @@ private:
   std::string MakeDiskSeed(RunContext& ctx);
   void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
-  /// The builder's run(s) for IntegrationDirection into out (upstream runs in
-  /// the reversed field, their lines of message prefixed "upstream: " when
-  /// both directions run); a flowvolumes::Builder::Result.
-  int BuildDirections(RunContext& ctx, const flowvolumes::BuilderOptions& opt,
-    flowvolumes::BuilderOutput& out, std::string& message);
 
   /// Says a warning unless one of its kind (its text without its numbers)
   /// was said since the settings last changed (see the class description).
