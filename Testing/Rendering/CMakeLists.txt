@@ -81,6 +81,10 @@ foreach (mode IN ITEMS exact exptexture linearalpha)
     add_test(NAME ${name}
       COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} ${extra})
     list(APPEND rendering_tests ${name})
+    # The same with the renderer's FXAA (a ParaView view setting).
+    add_test(NAME ${name}.fxaa
+      COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} fxaa)
+    list(APPEND rendering_tests ${name}.fxaa)
   endforeach ()
 endforeach ()
 foreach (t IN LISTS rendering_tests)

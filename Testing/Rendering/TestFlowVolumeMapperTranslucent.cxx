@@ -14,7 +14,7 @@
 // error against the exact integral without the plane (same view, measured
 // here) plus 2 levels.
 // Usage: TestFlowVolumeMapperTranslucent exact|exptexture|linearalpha peel|plain
-//          [-V baseline.png -T dir]
+//          [fxaa|msaa] [-V baseline.png -T dir]
 #include "vtkFlowVolumePeelingSplit.h"
 
 #include "FlowVolumeRenderingTestUtilities.h"
@@ -149,6 +149,9 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
 {
   const std::string mode = argc > 1 ? argv[1] : "exact";
   const bool peel = !(argc > 2 && std::string(argv[2]) == "plain");
+  // Optional third argument: fxaa (the renderer's FXAA) or msaa (an 8-sample
+  // window), as ParaView's view settings can turn on.
+  const std::string antialias = argc > 3 && argv[3][0] != '-' ? argv[3] : "";
   if (!ClassifyStages())
   {
     return EXIT_FAILURE;
@@ -201,8 +204,9 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   ren->SetUseDepthPeelingForVolumes(peel);
   ren->SetMaximumNumberOfPeels(4);
   ren->SetOcclusionRatio(0.0);
+  ren->SetUseFXAA(antialias == "fxaa");
   vtkNew<vtkRenderWindow> rw;
-  rw->SetMultiSamples(0);
+  rw->SetMultiSamples(antialias == "msaa" ? 8 : 0);
   rw->SetSize(w, h);
   rw->AddRenderer(ren);
   if (!vtkFlowVolumeMapper::IsSupported(rw))
@@ -264,12 +268,15 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   {
     coveredPixels += c;
   }
-  const int bound = mode == "exact" ? 2 : alone.Max + 2;
+  // Exact: the peeling's 8-bit buffers round each part once (2 levels); the
+  // 8-bit modes and antialiasing: their own error on the smoke alone, plus 2.
+  const int bound = mode == "exact" && antialias.empty() ? 2 : alone.Max + 2;
   std::printf("%s, %s: smoke alone vs exact: max %d/255; with the plane (%ld pixels covered) vs "
               "the reference: max %d/255, mean %.3f/255 over %ld pixels (bound %d/255); %d "
               "warnings\n",
-    mode.c_str(), peel ? "depth peeling + peeling for volumes" : "no depth peeling", alone.Max,
-    coveredPixels, st.Max, st.Mean, st.Pixels, bound, messages->Warnings);
+    (mode + (antialias.empty() ? "" : " + " + antialias)).c_str(),
+    peel ? "depth peeling + peeling for volumes" : "no depth peeling", alone.Max, coveredPixels,
+    st.Max, st.Mean, st.Pixels, bound, messages->Warnings);
   int result = EXIT_SUCCESS;
   if (st.Max > bound || coveredPixels < w * h / 10)
   {
