@@ -123,26 +123,6 @@ inline Result Run(
   return r;
 }
 
-/// Largest distance between the points of a and b (HUGE_VAL when their
-/// point or cell counts differ, or they are empty).
-inline double MaxDistance(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
-    a->GetNumberOfCells() != b->GetNumberOfCells() || a->GetNumberOfPoints() == 0)
-  {
-    return HUGE_VAL;
-  }
-  double d = 0.0;
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    d = std::max(d, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
-  return d;
-}
-
 /// n points: a unit cube's corners, then points along a curve inside it
 /// (all finite, 3D spread).
 inline vtkSmartPointer<vtkPoints> CubePoints(int n)

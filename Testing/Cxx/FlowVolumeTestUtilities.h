@@ -14,6 +14,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkMath.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
@@ -43,6 +44,26 @@ namespace fvtest
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (0)
+
+/// Largest distance between the points of a and b (HUGE_VAL when their
+/// point or cell counts differ, or they are empty).
+inline double MaxDistance(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells() || a->GetNumberOfPoints() == 0)
+  {
+    return HUGE_VAL;
+  }
+  double d = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    d = std::max(d, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return d;
+}
 
 inline double Count(vtkUnstructuredGrid* ug, const char* name)
 {

@@ -73,24 +73,6 @@ vtkSmartPointer<vtkUnstructuredGrid> Run(vtkDataObject* field, int association =
   out->ShallowCopy(fv->GetOutput());
   return out;
 }
-
-double MaxDistance(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
-    a->GetNumberOfCells() != b->GetNumberOfCells())
-  {
-    return HUGE_VAL;
-  }
-  double d = 0.0;
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    d = std::max(d, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
-  return d;
-}
 }
 
 int TestFlowVolumeDataSets(int, char*[])
@@ -153,7 +135,7 @@ int TestFlowVolumeDataSets(int, char*[])
     fimage->DeepCopy(image);
     AddLinear(fimage, true);
     auto out = Run(fimage);
-    const double d = MaxDistance(out, reference);
+    const double d = fvtest::MaxDistance(out, reference);
     std::printf("float vectors: max distance to the double result %.3g\n", d);
     FV_CHECK(d < 1e-6, "float: distance %g", d);
   }
@@ -166,7 +148,7 @@ int TestFlowVolumeDataSets(int, char*[])
   for (const Case& c : cases)
   {
     auto out = Run(c.Data);
-    const double d = MaxDistance(out, reference);
+    const double d = fvtest::MaxDistance(out, reference);
     std::printf("%s: max distance to the image-data result %.3g\n", c.Name, d);
     FV_CHECK(d < 1e-8, "%s: distance %g", c.Name, d);
     conf = fvtest::CheckConformity(out, 12, true);

@@ -289,7 +289,7 @@ int TestFlat(vtkImageData* box)
   mb->SetBlock(1, box);
   Result r = Run(mb);
   Result ref = Run(box);
-  const double d = MaxDistance(r.Out, ref.Out);
+  const double d = fvtest::MaxDistance(r.Out, ref.Out);
   std::printf("multiblock of a polygon and a volume: distance to the volume alone %.3g\n", d);
   FV_CHECK(r.Errors == 0 && d == 0.0, "flat block beside a volume: %g, %s", d, r.Text.c_str());
   return EXIT_SUCCESS;

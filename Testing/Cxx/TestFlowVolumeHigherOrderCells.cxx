@@ -134,7 +134,7 @@ int TestQuadraticTets(vtkUnstructuredGrid* reference)
   FV_CHECK(probe < 1e-12, "quadratic tets: sampling error %g", probe);
   Result linear = Run(tri->GetOutput());
   Result quadratic = Run(quad);
-  const double d = MaxDistance(quadratic.Out, reference);
+  const double d = fvtest::MaxDistance(quadratic.Out, reference);
   std::printf("quadratic tets: %lld tets, max distance to the image result %.3g; %.3f s "
               "(linear tets %.3f s, ratio %.2f)\n",
     static_cast<long long>(quadratic.Out->GetNumberOfCells()), d, quadratic.Seconds, linear.Seconds,
@@ -189,7 +189,7 @@ int TestLagrange(vtkUnstructuredGrid* reference)
   // A flow volume through them equals the image data's (linear field).
   auto linear = LagrangeHexes(LinearAt);
   Result r = Run(linear);
-  const double d = MaxDistance(r.Out, reference);
+  const double d = fvtest::MaxDistance(r.Out, reference);
   std::printf("Lagrange hexahedra: max distance to the image result %.3g\n", d);
   FV_CHECK(r.Errors == 0 && d < 1e-8, "Lagrange: distance %g, %s", d, r.Text.c_str());
   return EXIT_SUCCESS;
