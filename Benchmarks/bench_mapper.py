@@ -16,11 +16,10 @@ import os
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkSMPTools, vtkUnsignedCharArray
+from vtkmodules.vtkCommonCore import vtkSMPTools
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fvbench  # noqa: E402
-from flowvolumes.FlowVolumesRendering import vtkFlowVolumeRayIntegrator  # noqa: E402
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--quick", action="store_true")
@@ -79,12 +78,7 @@ for target in sizes:
     mapper.SetSmokeColor(*COLOR)
     ren.ResetCamera()
     rw.Render()
-    ray = vtkFlowVolumeRayIntegrator()
-    ray.SetTau(TAU)
-    depth = vtkDoubleArray()
-    ray.ComputeOpticalDepth(grid, ren, depth)
-    ref = vtkUnsignedCharArray()
-    vtkFlowVolumeRayIntegrator.Composite(depth, COLOR, (0, 0, 0), ref)
+    depth, ref = fvbench.exact_smoke(grid, ren, TAU, COLOR)
     frames = 5 if n < 5e5 else 3
     rows = {}
     for mode, name in ((2, "Exact"), (1, "ExpTexture"), (0, "LinearAlpha")):

@@ -222,3 +222,18 @@ def pixel_data(rw, w, h):
     px = vtkUnsignedCharArray()
     rw.GetPixelData(0, 0, w - 1, h - 1, 0, px, 0)
     return px
+
+
+def exact_smoke(grid, ren, tau, color):
+    """The exact smoke of grid as ren shows it (vtkFlowVolumeRayIntegrator):
+    (optical depth per pixel, vtkDoubleArray; RGB image over black,
+    vtkUnsignedCharArray)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkUnsignedCharArray
+    from flowvolumes.FlowVolumesRendering import vtkFlowVolumeRayIntegrator
+    ray = vtkFlowVolumeRayIntegrator()
+    ray.SetTau(tau)
+    depth = vtkDoubleArray()
+    ray.ComputeOpticalDepth(grid, ren, depth)
+    image = vtkUnsignedCharArray()
+    vtkFlowVolumeRayIntegrator.Composite(depth, color, (0, 0, 0), image)
+    return depth, image

@@ -20,14 +20,7 @@ def pixels(rw, w, h):
 def reference_image(grid, ren, tau, color, w, h):
     """The exact image of grid as ren shows it (vtkFlowVolumeRayIntegrator):
     (RGB (h, w, 3), pixels away from the silhouette, those inside the smoke)."""
-    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkUnsignedCharArray
-    from flowvolumes.FlowVolumesRendering import vtkFlowVolumeRayIntegrator
-    ray = vtkFlowVolumeRayIntegrator()
-    ray.SetTau(tau)
-    depth = vtkDoubleArray()
-    ray.ComputeOpticalDepth(grid, ren, depth)
-    ref = vtkUnsignedCharArray()
-    vtkFlowVolumeRayIntegrator.Composite(depth, color, (0, 0, 0), ref)
+    depth, ref = fvbench.exact_smoke(grid, ren, tau, color)
     d = vtk_to_numpy(depth).reshape(h, w)
     # Pixels away from the silhouette (a neighbour outside changes coverage).
     inside = d > 0
