@@ -13,6 +13,7 @@ xvfb="xvfb-run -a -s -noreset"
 $xvfb /usr/bin/python3 "$root/Benchmarks/work_precision.py" --output "$root/docs" "$@"
 /usr/bin/python3 "$root/Benchmarks/bench_filter.py"
 $xvfb /usr/bin/python3 "$root/Benchmarks/bench_mapper.py"
+$xvfb /usr/bin/python3 "$root/Benchmarks/bench_translucent.py"
 # Parallel runs (pvbatch under mpirun, 1-4 ranks): table and plot of docs/parallel.md.
 $xvfb /usr/bin/python3 "$root/Benchmarks/bench_mpi.py" \
   --plugin "$build/lib/paraview-5.11/plugins/FlowVolumes/FlowVolumes.so" --threads 1 \

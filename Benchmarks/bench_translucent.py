@@ -1,0 +1,77 @@
+"""Frame time of the smoke beside a translucent plane: ParaView's default
+(depth peeling with peeling for volumes, where the smoke is split at the
+plane: vtkFlowVolumePeelingSplit) against no peeling (the smoke drawn once
+over the plane), with VTK's projected tetrahedra in the same scene and run.
+
+    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a python3 Benchmarks/bench_translucent.py [--quick]
+
+Median frame time over renders with the camera turned between them; the
+same tets (a flow volume of solid-body rotation), window and plane.
+"""
+import argparse
+
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
+
+import fvbench
+
+W, H, TAU, COLOR = 800, 600, 4.0, (1.0, 0.6, 0.2)
+
+
+def scene(grid, peer):
+    rw, ren, mapper, vol = fvbench.offscreen_render(grid, W, H)
+    mapper.SetTau(TAU)
+    mapper.SetSmokeColor(*COLOR)
+    if peer:
+        vol.SetMapper(None)
+        ren.RemoveVolume(vol)
+        ren.AddVolume(fvbench.peer_volume(grid, TAU, COLOR))
+    plane = vtkPlaneSource()
+    plane.SetOrigin(-1.2, 0, -1.2)
+    plane.SetPoint1(1.2, 0, -1.2)
+    plane.SetPoint2(-1.2, 0, 1.2)
+    pm = vtkPolyDataMapper()
+    pm.SetInputConnection(plane.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(pm)
+    actor.GetProperty().SetColor(0.2, 0.4, 1.0)
+    actor.GetProperty().SetOpacity(0.5)
+    ren.AddActor(actor)
+    cam = ren.GetActiveCamera()
+    cam.SetPosition(0.5, -3, 2)
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetViewUp(0, 0, 1)
+    ren.ResetCamera()
+    return rw, ren
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    print(fvbench.machine())
+    print("| tets | renderer | depth peeling | frame (s) | ratio to the peer (same peeling) |")
+    print("|---|---|---|---|---|")
+    for n in ((10000,) if args.quick else (10000, 100000, 1000000)):
+        grid = fvbench.rotation_volume(n)
+        times = {}
+        for peer in (False, True):
+            for peel in (True, False):
+                rw, ren = scene(grid, peer)
+                ren.SetUseDepthPeeling(peel)
+                ren.SetUseDepthPeelingForVolumes(peel)
+                rw.Render()
+                frames = 5 if n < 500000 else 3
+                times[(peer, peel)] = fvbench.frame_time(
+                    rw, ren, lambda: fvbench.pixel_data(rw, W, H).GetValue(0), frames)
+        for peer in (False, True):
+            for peel in (True, False):
+                t = times[(peer, peel)]
+                name = "vtkOpenGLProjectedTetrahedraMapper" if peer else "vtkFlowVolumeMapper Exact"
+                ratio = "" if peer else "%.2f" % (times[(True, peel)] / t)
+                print("| %d | %s | %s | %.4f | %s |" % (grid.GetNumberOfCells(), name,
+                                                      "on (+ volumes)" if peel else "off", t, ratio))
+
+
+if __name__ == "__main__":
+    main()
