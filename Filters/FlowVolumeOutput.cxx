@@ -93,7 +93,6 @@ void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructu
   {
     pd->AddArray(Adopt<vtkDoubleArray>(out.SeedPoints, "SeedPoint", 3));
   }
-  pd->SetActiveScalars("Time");
   // 32-bit connectivity when the points fit (the usual case): 20 bytes less
   // per tet, and what OpenGL index buffers take.
   vtkNew<vtkCellArray> cells;
@@ -117,7 +116,6 @@ void WriteFlowVolume(BuilderOutput& out, const BuilderOptions& opt, vtkUnstructu
   if (opt.ComputeDensityScale)
   {
     cd->AddArray(Adopt<vtkDoubleArray>(out.DensityScale, "DensityScale", 1));
-    cd->SetActiveScalars("DensityScale");
   }
 }
 

@@ -9,10 +9,12 @@
  * arrays it can release; here they become the VTK arrays of output 0:
  *
  *  - points (double), point arrays "Time", "StepIndex", "VertexState" and
- *    optionally "SeedPoint"; active scalars "Time";
+ *    optionally "SeedPoint";
  *  - VTK_TETRA cells (32-bit connectivity and offsets when
  *    BuilderOptions::Use32BitIds, else vtkIdType), cell arrays "StepIndex"
- *    and optionally "Volume" and "DensityScale" (then the active scalars);
+ *    and optionally "Volume" and "DensityScale";
+ *  - no active scalars: the smoke has one colour, so ParaView shows it
+ *    with "Solid Color" and no colour legend (colour by an array by choice);
  *  - field data: one 64-bit count per array (VelocityEvaluations ...
  *    SeedVerticesOutside, this rank's Collective* traffic in a collective
  *    run) and "SeedNormal" for the built-in polygon.

@@ -50,6 +50,9 @@
  *    triangles, seed vertices outside the field, in a collective run the
  *    exchanges, reductions and points sent, and the seed normal used
  *    ("SeedNormal").
+ * No array is made the active scalars: the smoke has one colour, so ParaView
+ * shows the output with "Solid Color" (no colour legend) until the user
+ * colours it by an array.
  *
  * Threads: the vertices of each layer are integrated in parallel with
  * vtkSMPTools. VTK's Sequential backend (the default of many builds) does not

@@ -1,2 +1,2 @@
 vtk_module_add_module(FlowVolumes::ParaViewRepresentation
-  CLASSES vtkFlowVolumeRepresentation)
+  CLASSES vtkFlowVolumeLODVolume vtkFlowVolumeRepresentation)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "vtkFlowVolumeLODVolume.h"
 #include "vtkFlowVolumeMapper.h"
 
 #include <vtkCommand.h>
@@ -15,6 +16,8 @@
 #include <vtkPVLODVolume.h>
 #include <vtkPVRenderView.h>
 #include <vtkPVView.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProjectedTetrahedraMapper.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkVolumeRepresentationPreprocessor.h>
 
@@ -29,6 +32,13 @@ const char* const MapperName = "Flow Volume";
 vtkFlowVolumeRepresentation::vtkFlowVolumeRepresentation()
   : FlowMapper(vtkFlowVolumeMapper::New())
 {
+  // A prop that draws the smoke without a colour array, as the superclasses
+  // set up theirs (vtkVolumeRepresentation, vtkUnstructuredGridVolumeRepresentation).
+  vtkNew<vtkFlowVolumeLODVolume> actor;
+  actor->SetProperty(this->Property);
+  actor->SetMapper(this->DefaultMapper);
+  actor->SetLODMapper(this->LODMapper);
+  this->Actor = actor;
   this->FlowMapper->SetSmokeColor(1.0, 0.6, 0.2);
   this->FlowMapper->SetTau(1.0);
   this->AddVolumeMapper(MapperName, this->FlowMapper);

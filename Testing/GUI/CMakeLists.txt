@@ -42,4 +42,7 @@ if (FLOWVOLUMES_PARAVIEW)
     "TimeStep must be finite")
   # The widget is the seed: a right-button drag on the sphere scales it.
   flowvolumes_add_gui_test(FlowVolumes.GUI.WidgetDrag FlowVolumeGUIWidgetDrag.xml)
+  # The panel shows only the settings that apply (Seed Type, Align Seed With
+  # Flow, Integrator, Smoke Puffs).
+  flowvolumes_add_gui_test(FlowVolumes.GUI.Panel FlowVolumeGUIPanel.xml)
 endif ()

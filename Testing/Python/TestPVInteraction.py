@@ -1,7 +1,15 @@
-"""pvpython: the smoke while the camera moves. Above ParaView's LOD threshold
-(set to 0 here, so every interactive render asks for LOD) an interactive
-render draws the same smoke as a still render, not ParaView's LOD surface
-(a decimated surface coloured by the output's scalars)."""
+"""pvpython: one-colour smoke by default, and the smoke while the camera
+moves.
+
+1. Show() of a flow volume (with ParaView's automatic colour legends, the
+   GUI's default) picks no colour array, so no colour legend is shown, and
+   the smoke is drawn; colouring by an array and back to Solid Color draws
+   the same smoke (the smoke has one colour: ParaView's guard that hides
+   volumes without a colour array must not hide it).
+2. Above ParaView's LOD threshold (set to 0 here, so every interactive
+   render asks for LOD) an interactive render draws the same smoke as a still
+   render, not ParaView's LOD surface (a decimated surface coloured by the
+   output's scalars)."""
 import sys
 
 from paraview.simple import *
@@ -28,6 +36,7 @@ def grab(view, rerender=True):
     return [tuple(v[i:i + 3]) for i in range(0, len(v), c)]
 
 
+GetSettingsProxy("GeneralSettings").ScalarBarMode = "Automatically show and/or hide color bars"
 src = AnalyticFlow(Dimensions=[32, 32, 32])
 fv = FlowVolume(Input=src, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.05],
                 SeedRadius=0.04, NumberOfSteps=40, TimeStep=0.06)
@@ -40,6 +49,28 @@ disp = Show(fv, view)
 disp.Tau = 12.0
 Hide(src, view)
 Render(view)
+
+# 1. Solid Color by default: no colour array, no legend, smoke drawn.
+view.CameraPosition = [1.0, -0.2, 0.7]
+view.CameraFocalPoint = [0.6, 0.65, 0.06]
+view.CameraViewUp = [0, 0, 1]
+print("default colouring:", list(disp.ColorArrayName), "legend shown:",
+      disp.IsScalarBarVisible(view))
+if disp.ColorArrayName[1] or disp.IsScalarBarVisible(view):
+    fail("the one-colour smoke is coloured by %s with a legend" % list(disp.ColorArrayName))
+solid = grab(view)
+solid_lit = sum(1 for p in solid if max(p) > 8)
+ColorBy(disp, ("POINTS", "Time"))
+by_time = grab(view)
+ColorBy(disp, None)
+solid_again = grab(view)
+print("Solid Color: %d lit pixels; coloured by Time: %d differ; Solid Color again: %d differ"
+      % (solid_lit, sum(1 for a, b in zip(solid, by_time) if a != b),
+         sum(1 for a, b in zip(solid, solid_again) if a != b)))
+if solid_lit < 1000:
+    fail("Solid Color draws almost no smoke (%d lit pixels)" % solid_lit)
+if solid != by_time or solid != solid_again:
+    fail("the smoke depends on the colour array")
 
 # LOD: every interactive render above the threshold.
 view.LODThreshold = 0.0

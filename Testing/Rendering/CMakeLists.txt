@@ -85,6 +85,10 @@ foreach (mode IN ITEMS exact exptexture linearalpha)
     add_test(NAME ${name}.fxaa
       COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} fxaa)
     list(APPEND rendering_tests ${name}.fxaa)
+    # And in an 8-sample window (ParaView's view property MultiSamples).
+    add_test(NAME ${name}.msaa
+      COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} msaa)
+    list(APPEND rendering_tests ${name}.msaa)
   endforeach ()
 endforeach ()
 foreach (t IN LISTS rendering_tests)

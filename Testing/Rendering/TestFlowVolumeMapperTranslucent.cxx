@@ -25,6 +25,7 @@
 #include <vtkProperty.h>
 #include <vtkRegressionTestImage.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -236,6 +237,16 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
       covered[p] = covered[p] ||
         std::abs(planeOnly->GetValue(3 * p + k) - std::lround(255 * Background[k])) > 2;
     }
+  }
+  if (antialias == "msaa" && peel && std::count(covered.begin(), covered.end(), 1) == 0)
+  {
+    // VTK 9.2's dual depth peeling in a multisampled window draws no
+    // translucent geometry on some drivers (llvmpipe: GL errors in the
+    // pass, the plane alone covers no pixel, with no FlowVolumes object in
+    // the scene), so there is nothing to composite the smoke with.
+    std::printf("SKIP: depth peeling in this 8-sample window draws no translucent geometry "
+                "(the plane alone covers 0 pixels): a VTK / driver limit\n");
+    return 125;
   }
   // The smoke alone, against the exact integral: this mode's own error.
   planeActor->VisibilityOff();
