@@ -74,7 +74,10 @@ std::string WarningReport(
   if (counters.SeedVerticesOutside > 0)
   {
     w << counters.SeedVerticesOutside
-      << " seed vertices lie outside the field (or at non-finite velocities)\n";
+      << " seed vertices lie outside the field (or at non-finite velocities): the "
+      << counters.SeedTrianglesOutside
+      << " seed triangles that use them were left out, the flow volume starts from the part of "
+         "the seed inside the field\n";
   }
   if (nTets > 0 && counters.InvertedTets * 100 > nTets)
   {
@@ -147,6 +150,7 @@ std::string Build::Start(const SeedSurface& seed)
   const std::string error = SetUpSeed(seed, this->Pool, vertexParticles, triangles, report);
   this->Out.Counters.DegenerateSeedTriangles += report.DegenerateTriangles;
   this->Out.Counters.SeedVerticesOutside += report.VerticesOutside;
+  this->Out.Counters.SeedTrianglesOutside += report.TrianglesOutside;
   if (!error.empty())
   {
     return error;

@@ -70,6 +70,7 @@ struct BuilderCounters
   std::int64_t InvertedTets = 0;            ///< tets written with negative orientation
   std::int64_t DegenerateSeedTriangles = 0; ///< seed triangles the builder cannot use
   std::int64_t SeedVerticesOutside = 0;     ///< seed vertices outside the field
+  std::int64_t SeedTrianglesOutside = 0;    ///< seed triangles dropped: a vertex outside
   /// All stopped vertices.
   std::int64_t FrozenVertices() const
   {

@@ -49,6 +49,7 @@ void AddCounters(BuilderCounters& a, const BuilderCounters& b)
   // The seed is the same in both directions: its counts once.
   a.DegenerateSeedTriangles = std::max(a.DegenerateSeedTriangles, b.DegenerateSeedTriangles);
   a.SeedVerticesOutside = std::max(a.SeedVerticesOutside, b.SeedVerticesOutside);
+  a.SeedTrianglesOutside = std::max(a.SeedTrianglesOutside, b.SeedTrianglesOutside);
 }
 
 } // namespace

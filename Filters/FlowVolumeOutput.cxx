@@ -216,6 +216,7 @@ void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   AddCount(fd, "InvertedTets", n.InvertedTets);
   AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedSeedCells);
   AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
+  AddCount(fd, "SeedTrianglesOutside", n.SeedTrianglesOutside);
   if (collective)
   {
     const CollectiveCounters& c = *collective;

@@ -16,7 +16,7 @@
  *  - no active scalars: the smoke has one colour, so ParaView shows it
  *    with "Solid Color" and no colour legend (colour by an array by choice);
  *  - field data: one 64-bit count per array (VelocityEvaluations ...
- *    SeedVerticesOutside, this rank's Collective* traffic in a collective
+ *    SeedVerticesOutside, SeedTrianglesOutside, this rank's Collective* traffic in a collective
  *    run) and "SeedNormal" for the built-in polygon.
  *
  * Not wrapped.
@@ -57,7 +57,7 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
  * SplitsRefusedByCap, FrozenVertices, VerticesLeftDomain,
  * VerticesInvalidVelocity, VerticesStalled, DroppedTets, InvertedTets,
  * DegenerateSeedTriangles (the builder's plus skippedSeedCells, the seed
- * cells of fewer than 3 points), SeedVerticesOutside; then, when collective
+ * cells of fewer than 3 points), SeedVerticesOutside, SeedTrianglesOutside; then, when collective
  * is given, this rank's CollectiveExchanges, CollectiveReductions,
  * CollectivePoints, CollectiveFirstTry, LocalSamples and CollectiveBytes;
  * then, when seedNormal is given (the built-in polygon), "SeedNormal".

@@ -106,6 +106,46 @@ std::string CheckSeed(const SeedSurface& seed, UsableSeed& usable, SeedReport& r
   return std::string();
 }
 
+/// Drop the triangles with a vertex that did not enter the field (stopped
+/// at once: outside it or at a non-finite velocity), and the vertices no
+/// kept triangle uses (their particles freed; the others keep their order).
+/// A tet must not join a point that never moved to advected ones.
+void ClipToField(ParticlePool& pool, std::vector<int>& vertexParticles,
+  std::vector<Triangle>& triangles, SeedReport& report)
+{
+  auto entered = [&](int v) { return pool.Get(vertexParticles[v]).HasV; };
+  std::vector<Triangle> kept;
+  std::vector<char> used(vertexParticles.size(), 0);
+  for (const Triangle& t : triangles)
+  {
+    if (entered(t[0]) && entered(t[1]) && entered(t[2]))
+    {
+      kept.push_back(t);
+      used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    }
+  }
+  report.TrianglesOutside += static_cast<std::int64_t>(triangles.size() - kept.size());
+  std::vector<int> newId(vertexParticles.size(), -1), particles;
+  for (std::size_t v = 0; v < vertexParticles.size(); ++v)
+  {
+    if (used[v])
+    {
+      newId[v] = static_cast<int>(particles.size());
+      particles.push_back(vertexParticles[v]);
+    }
+    else
+    {
+      pool.Free(vertexParticles[v]);
+    }
+  }
+  for (Triangle& t : kept)
+  {
+    t = { newId[t[0]], newId[t[1]], newId[t[2]] };
+  }
+  vertexParticles = std::move(particles);
+  triangles = std::move(kept);
+}
+
 /// Turn each triangle so that its normal points along the flow: the
 /// velocity at its centroid (all sampled at once), or where that fails the
 /// sum of its vertices' velocities.
@@ -206,6 +246,17 @@ std::string SetUpSeed(const SeedSurface& seed, ParticlePool& pool,
     return "the seed lies entirely outside the field (or where its velocity is not finite)";
   }
   triangles = std::move(usable.Triangles);
+  if (report.VerticesOutside > 0)
+  {
+    ClipToField(pool, vertexParticles, triangles, report);
+    if (triangles.empty())
+    {
+      return "no seed triangle lies inside the field: each has a vertex outside it (or where "
+             "its velocity is not finite); " +
+        std::to_string(report.VerticesOutside) + " of " + std::to_string(nv) +
+        " seed vertices are outside. Move the seed into the field";
+    }
+  }
   OrientAlongFlow(pool, vertexParticles, triangles);
   return std::string();
 }

@@ -101,6 +101,7 @@ struct SeedReport
 {
   std::int64_t DegenerateTriangles = 0; ///< skipped: repeated, non-finite or flat
   std::int64_t VerticesOutside = 0;     ///< outside the field or at non-finite velocities
+  std::int64_t TrianglesOutside = 0;    ///< dropped: a vertex outside (as VerticesOutside)
   /// The longest edge of the triangles with finite points, squared
   /// (degenerate ones included).
   double LongestEdge2 = 0.0;
@@ -111,8 +112,12 @@ struct SeedReport
 /// particle; its velocity sampled, those outside the field stopped), and the
 /// triangles in vertex ids, each turned so that its normal points along the
 /// velocity at its centroid (where that is not known, the sum of its
-/// vertices' velocities). Returns the empty string, or why the seed cannot be
-/// used (a bad point id, no usable triangle, no vertex inside the field).
+/// vertices' velocities). The seed is clipped to the field: a triangle with a
+/// vertex outside it (or at a non-finite velocity) is dropped, and so are the
+/// vertices only such triangles use (report.TrianglesOutside), so that no tet
+/// joins a point that never entered the field. Returns the empty string, or
+/// why the seed cannot be used (a bad point id, no usable triangle, no vertex
+/// inside the field, no triangle inside it).
 std::string SetUpSeed(const SeedSurface& seed, ParticlePool& pool,
   std::vector<int>& vertexParticles, std::vector<Triangle>& triangles, SeedReport& report);
 

@@ -450,8 +450,22 @@ int TestSeedOutsideOrOnBoundary()
              },
              r),
     "seed partly outside");
-  FV_CHECK(r.Count("SeedVerticesOutside") > 0 && r.Warnings > 0 && r.Out->GetNumberOfCells() > 0,
+  FV_CHECK(r.Count("SeedVerticesOutside") > 0 && r.Count("SeedTrianglesOutside") > 0 &&
+      r.Warnings > 0 && r.Out->GetNumberOfCells() > 0,
     "seed partly outside: not reported");
+  // The seed is clipped to the field: no tet joins a point that never
+  // entered it, so every point of the flow volume lies in the field's box.
+  double fb[6], worst = 0.0;
+  field->GetBounds(fb);
+  for (vtkIdType i = 0; i < r.Out->GetNumberOfPoints(); ++i)
+  {
+    const double* x = r.Out->GetPoint(i);
+    for (int k = 0; k < 3; ++k)
+    {
+      worst = std::max({ worst, fb[2 * k] - x[k], x[k] - fb[2 * k + 1] });
+    }
+  }
+  FV_CHECK(worst <= 1e-12, "seed partly outside: a point %g outside the field", worst);
   Result b;
   FV_CHECK(Run(
              "seed on the boundary", field,
