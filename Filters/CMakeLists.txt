@@ -9,6 +9,7 @@ set(classes
 # FlowVolumePreparedField and FlowVolumeSeedPolyData. docs/architecture.md
 # maps them.
 set(sources
+  FlowVolumeAutomatic.cxx
   FlowVolumeBuilder.cxx
   FlowVolumeCellChecks.cxx
   FlowVolumeCellSolver.cxx
@@ -33,6 +34,7 @@ set(sources
   FlowVolumeStructuredFields.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
+  FlowVolumeAutomatic.h
   FlowVolumeBuffer.h
   FlowVolumeBuilder.h
   FlowVolumeBuilderOptions.h
@@ -58,6 +60,7 @@ set(private_headers
   FlowVolumePreparedField.h
   FlowVolumeRun.h
   FlowVolumeSeed.h
+  FlowVolumeWarnOnce.h
   FlowVolumeSeedPolyData.h
   FlowVolumeStructuredFields.h)
 

@@ -52,6 +52,14 @@ std::string WarningReport(
       << counters.CapReachedAtStep << "; " << counters.SplitsRefusedByCap
       << " edge splits were refused\n";
   }
+  if (counters.TetBudgetReachedAtStep > 0)
+  {
+    w << "the work budget MaximumNumberOfTets (" << options.MaximumNumberOfTets
+      << ") was reached at step " << counters.TetBudgetReachedAtStep << " of "
+      << options.NumberOfSteps
+      << ": the flow volume ends there (raise MaximumNumberOfTets, or lower NumberOfSteps or "
+         "MaximumNumberOfVertices)\n";
+  }
   if (counters.VerticesStalled > 0)
   {
     w << counters.VerticesStalled << " vertices stopped: the sub-step cap per layer was reached\n";
@@ -129,6 +137,7 @@ private:
   void AdvectSurface(int n, double tNext);
   std::vector<int> RefineSurface(int step);
   void RenewMidpoints(double tNext, bool dead, const std::vector<int>& splits);
+  bool WithinBudget(int n, std::int64_t tetsBefore);
 
   const BuilderOptions& Options;
   BuilderOutput& Out;
@@ -137,6 +146,7 @@ private:
   ParticlePool Pool;
   Front Surface;
   Layer Layers;
+  bool Projected = false; ///< the budget's early warning was given
 };
 
 //------------------------------------------------------------------------------
@@ -247,6 +257,40 @@ void Build::RenewMidpoints(double tNext, bool dead, const std::vector<int>& spli
 }
 
 //------------------------------------------------------------------------------
+// After layer n: false when the work budget ends the flow volume there (the
+// early warning once the layers' growth projects past it).
+bool Build::WithinBudget(int n, std::int64_t tetsBefore)
+{
+  const std::int64_t budget = this->Options.MaximumNumberOfTets;
+  if (budget <= 0)
+  {
+    return true;
+  }
+  const std::int64_t tets = this->Out.GetNumberOfTets();
+  const int nSteps = this->Options.NumberOfSteps;
+  if (tets >= budget && n + 1 < nSteps)
+  {
+    this->Out.Counters.TetBudgetReachedAtStep = n + 1;
+    return false;
+  }
+  const double layer = static_cast<double>(tets - tetsBefore);
+  const double projected = static_cast<double>(tets) + layer * (nSteps - n - 1);
+  if (!this->Projected && projected > static_cast<double>(budget) && this->Options.Notify)
+  {
+    this->Projected = true;
+    const double left = layer > 0.0 ? (static_cast<double>(budget) - tets) / layer : 0.0;
+    std::ostringstream w;
+    w.precision(3);
+    w << "at " << tets << " tetrahedra after step " << n + 1 << " of " << nSteps << ", growing by "
+      << static_cast<std::int64_t>(layer) << " a step, the flow volume would reach about "
+      << projected << " tetrahedra, past the work budget MaximumNumberOfTets (" << budget
+      << "): it will end near step " << n + 1 + static_cast<int>(std::ceil(left));
+    this->Options.Notify(w.str());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
 {
   message = CheckBuilderOptions(this->Options);
@@ -261,6 +305,7 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
   const int nSteps = this->Options.NumberOfSteps;
   for (int n = 0; n < nSteps; ++n)
   {
+    const std::int64_t tetsBefore = this->Out.GetNumberOfTets();
     const double tNext = (n + 1) * this->Options.TimeStep;
     // 1. Advect every live particle (vertices and midpoints) to t_n+1.
     this->AdvectSurface(n, tNext);
@@ -283,6 +328,10 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
     if (this->Surface.GetTriangles().empty())
     {
       break; // everything stopped
+    }
+    if (!this->WithinBudget(n, tetsBefore))
+    {
+      break;
     }
   }
   // Why vertices stopped; what to tell the user.

@@ -15,6 +15,8 @@
 #include "FlowVolumeSeed.h"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 
 namespace flowvolumes
 {
@@ -50,6 +52,13 @@ struct BuilderOptions
   bool ComputeSeedPoints = false;  ///< store each point's pre-image on S0
   /// Tets with |6 V| <= this times (longest edge)^3 are dropped as degenerate.
   double DegenerateVolumeTolerance = 1e-12;
+  /// The work budget: no layer is started once the output has this many
+  /// tets (0: no limit); see Counters.TetBudgetReachedAtStep.
+  std::int64_t MaximumNumberOfTets = 0;
+  /// Told during the run, once, when the growth of the layers projects the
+  /// output past MaximumNumberOfTets (a sentence without a final stop);
+  /// optional.
+  std::function<void(const std::string&)> Notify;
   /// Write the connectivity as 32-bit ids (Connectivity32) instead of 64-bit.
   /// The caller must make sure the points stay below 2^31: Run fails
   /// otherwise.
@@ -63,6 +72,7 @@ struct BuilderCounters
   std::int64_t Splits = 0;                  ///< edges split by refinement
   std::int64_t SplitsRefusedByCap = 0;      ///< splits left out at the vertex cap
   int CapReachedAtStep = -1;                ///< first surface at the cap; -1: never
+  int TetBudgetReachedAtStep = 0;           ///< the last surface when the budget ended it; 0: never
   std::int64_t VerticesLeftDomain = 0;      ///< vertices stopped at the field's boundary
   std::int64_t VerticesInvalidVelocity = 0; ///< stopped at a non-finite velocity
   std::int64_t VerticesStalled = 0;         ///< stopped at the sub-step cap

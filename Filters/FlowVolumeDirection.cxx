@@ -41,6 +41,7 @@ void AddCounters(BuilderCounters& a, const BuilderCounters& b)
     a.CapReachedAtStep = a.CapReachedAtStep >= 0 ? std::min(a.CapReachedAtStep, b.CapReachedAtStep)
                                                  : b.CapReachedAtStep;
   }
+  a.TetBudgetReachedAtStep = std::max(a.TetBudgetReachedAtStep, b.TetBudgetReachedAtStep);
   a.VerticesLeftDomain += b.VerticesLeftDomain;
   a.VerticesInvalidVelocity += b.VerticesInvalidVelocity;
   a.VerticesStalled += b.VerticesStalled;

@@ -195,6 +195,23 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
 }
 
 //------------------------------------------------------------------------------
+void WriteScales(const AutomaticScales& scales, double seedExtent, vtkUnstructuredGrid* output)
+{
+  vtkFieldData* fd = output->GetFieldData();
+  auto add = [fd](const char* name, double value)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fd->AddArray(a);
+  };
+  add("TimeStepUsed", scales.TimeStep);
+  AddCount(fd, "NumberOfStepsUsed", scales.NumberOfSteps);
+  add("ProbeSpeed", scales.Speed);
+  add("SeedDiameter", seedExtent);
+}
+
+//------------------------------------------------------------------------------
 void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   const CollectiveCounters* collective, const double seedNormal[3], vtkUnstructuredGrid* output)
 {
@@ -217,6 +234,7 @@ void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedSeedCells);
   AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
   AddCount(fd, "SeedTrianglesOutside", n.SeedTrianglesOutside);
+  AddCount(fd, "TetBudgetReachedAtStep", n.TetBudgetReachedAtStep);
   if (collective)
   {
     const CollectiveCounters& c = *collective;

@@ -24,6 +24,7 @@
 #ifndef FlowVolumeOutput_h
 #define FlowVolumeOutput_h
 
+#include "FlowVolumeAutomatic.h"      // for AutomaticScales
 #include "FlowVolumeBuilderOptions.h" // for BuilderOutput, BuilderOptions, BuilderCounters
 
 #include <cstdint>
@@ -57,7 +58,8 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
  * SplitsRefusedByCap, FrozenVertices, VerticesLeftDomain,
  * VerticesInvalidVelocity, VerticesStalled, DroppedTets, InvertedTets,
  * DegenerateSeedTriangles (the builder's plus skippedSeedCells, the seed
- * cells of fewer than 3 points), SeedVerticesOutside, SeedTrianglesOutside; then, when collective
+ * cells of fewer than 3 points), SeedVerticesOutside, SeedTrianglesOutside,
+ * TetBudgetReachedAtStep (0: not reached); then, when collective
  * is given, this rank's CollectiveExchanges, CollectiveReductions,
  * CollectivePoints, CollectiveFirstTry, LocalSamples and CollectiveBytes;
  * then, when seedNormal is given (the built-in polygon), "SeedNormal".
@@ -66,6 +68,15 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
  */
 void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   const CollectiveCounters* collective, const double seedNormal[3], vtkUnstructuredGrid* output);
+
+/**
+ * The scales of the run in output's field data: "TimeStepUsed" and
+ * "NumberOfStepsUsed" (as given, or chosen from the field), "ProbeSpeed"
+ * (the speed near the seed they were chosen from; 0 when both were given),
+ * "SeedDiameter" (the seed's largest extent: the length the Flow Volume
+ * representation's automatic opacity is relative to).
+ */
+void WriteScales(const AutomaticScales& scales, double seedExtent, vtkUnstructuredGrid* output);
 
 } // namespace flowvolumes
 

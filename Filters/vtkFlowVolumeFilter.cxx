@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeFilter.h"
 
+#include "FlowVolumeAutomatic.h"
 #include "FlowVolumeBuilder.h"
 #include "FlowVolumeCollectiveField.h"
 #include "FlowVolumeDirection.h"
@@ -10,6 +11,7 @@
 #include "FlowVolumeRun.h"
 #include "FlowVolumeSeed.h"
 #include "FlowVolumeSeedPolyData.h"
+#include "FlowVolumeWarnOnce.h"
 
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
@@ -23,7 +25,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -40,8 +41,8 @@ vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
 
 //------------------------------------------------------------------------------
 vtkFlowVolumeFilter::vtkFlowVolumeFilter()
-  : TimeStep(fv::DefaultTimeStep)
-  , InputField(new fv::PreparedField)
+  : InputField(new fv::PreparedField)
+  , Warnings(new fv::WarnOnce)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -126,6 +127,7 @@ struct vtkFlowVolumeFilter::RunContext
   fv::DataSetFieldInfo Info; ///< what the field adapter found (whole field when collective)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< the field's bounds (whole field)
   double Diagonal = 0.0;                   ///< their diagonal, the length scale of the checks
+  fv::AutomaticScales Scales;              ///< the time step and steps used
 
   /// In a collective run, the first rank's error on every rank (the ranks
   /// must not part before a collective step); else error as it is.
@@ -149,11 +151,7 @@ int vtkFlowVolumeFilter::RequestData(
   }
   RunContext ctx(vtkMultiProcessController::GetGlobalController());
   const std::string settings = this->WarningSettings(input);
-  if (settings != this->WarnedSettings)
-  {
-    this->SaidWarnings.clear();
-    this->WarnedSettings = settings;
-  }
+  this->Warnings->Rearm(settings);
 
   // 1. Local checks: the parameters, this rank's piece of the field, the
   // seed source. 2. Agreed on by every rank before any goes on.
@@ -210,13 +208,24 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
     }
     return true;
   };
-  fv::BuilderOptions steps;
-  steps.TimeStep = this->TimeStep;
-  steps.NumberOfSteps = this->NumberOfSteps;
-  const std::string stepsError = fv::CheckBuilderOptions(steps);
-  if (!stepsError.empty())
+  if (!finite("TimeStep", this->TimeStep, 0.0, false))
   {
-    return stepsError;
+    return e.str() + "; 0 chooses it from the field";
+  }
+  if (this->NumberOfSteps < 0)
+  {
+    return "NumberOfSteps must be at least 1, or 0 to choose it from the field (it is " +
+      std::to_string(this->NumberOfSteps) + ")";
+  }
+  if (!std::isfinite(this->StepFraction) || !(this->StepFraction > 0.0) || this->StepFraction > 1.0)
+  {
+    return "StepFraction must be above 0 and at most 1 (it is " +
+      std::to_string(this->StepFraction) + ")";
+  }
+  if (this->MaximumNumberOfTets < 0)
+  {
+    return "MaximumNumberOfTets must be 0 (no limit) or more (it is " +
+      std::to_string(this->MaximumNumberOfTets) + ")";
   }
   if (!finite("AbsoluteTolerance", this->AbsoluteTolerance, 0.0, false) ||
     !finite("RelativeTolerance", this->RelativeTolerance, 0.0, false) ||
@@ -366,6 +375,14 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
       ctx.Phase = "building the seed";
       error = this->MakeDiskSeed(ctx);
     }
+    if (error.empty())
+    {
+      ctx.Phase = "choosing the time scale";
+      ctx.Scales.TimeStep = this->TimeStep;
+      ctx.Scales.NumberOfSteps = this->NumberOfSteps;
+      error = fv::ChooseScales(*ctx.Field, ctx.Seed, this->SeedCenter, ctx.Diagonal,
+        this->StepFraction, static_cast<fv::Direction>(this->IntegrationDirection), ctx.Scales);
+    }
     error = ctx.Agree(error);
     if (!error.empty())
     {
@@ -429,6 +446,12 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
       : this->SeedCenter[k];
     options.Normal[k] = this->SeedNormal[k];
   }
+  const std::string moved =
+    this->MoveSeedIntoFlow ? fv::MoveIntoFlow(*ctx.Field, options.Center) : "";
+  if (!moved.empty() && ctx.Speak)
+  {
+    this->Warn(moved);
+  }
   options.Radius = this->SeedRadius;
   options.NumberOfSides = this->NumberOfSides;
   options.AlignWithFlow = this->AlignSeedWithFlow != 0;
@@ -454,8 +477,15 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
 //------------------------------------------------------------------------------
 void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions& opt)
 {
-  opt.TimeStep = this->TimeStep;
-  opt.NumberOfSteps = this->NumberOfSteps;
+  opt.TimeStep = ctx.Scales.TimeStep;
+  opt.NumberOfSteps = ctx.Scales.NumberOfSteps;
+  // The budget of the whole output: half for each of both directions.
+  opt.MaximumNumberOfTets = this->IntegrationDirection == BOTH ? (this->MaximumNumberOfTets + 1) / 2
+                                                               : this->MaximumNumberOfTets;
+  if (ctx.Speak)
+  {
+    opt.Notify = [this](const std::string& text) { this->Warn("Flow volume: " + text + "."); };
+  }
   fv::IntegratorOptions& io = opt.Integrator;
   io.Method =
     this->Integrator == RUNGE_KUTTA_4 ? fv::IntegratorOptions::RK4 : fv::IntegratorOptions::DOPRI5;
@@ -573,26 +603,14 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   fv::WriteCounts(out.Counters, ctx.SkippedCells,
     ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr,
     this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
+  fv::WriteScales(ctx.Scales, fv::SeedExtent(out.Seed), output);
   return std::string();
 }
 
 //------------------------------------------------------------------------------
 void vtkFlowVolumeFilter::Warn(const std::string& text)
 {
-  std::string kind;
-  for (std::size_t i = 0; i < text.size(); ++i)
-  {
-    const bool digit = std::isdigit(static_cast<unsigned char>(text[i])) != 0;
-    if (!digit)
-    {
-      kind += text[i];
-    }
-    else if (i == 0 || !std::isdigit(static_cast<unsigned char>(text[i - 1])))
-    {
-      kind += '#';
-    }
-  }
-  if (this->SaidWarnings.insert(kind).second)
+  if (this->Warnings->First(text))
   {
     vtkWarningMacro(<< text);
   }
@@ -604,7 +622,8 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
   std::ostringstream s;
   s.precision(17);
   s << this->SeedType << ' ' << this->SeedRadius << ' ' << this->NumberOfSides << ' '
-    << this->AlignSeedWithFlow << ' ' << this->ClampSeedToBounds << ' ' << this->TimeStep << ' '
+    << this->AlignSeedWithFlow << ' ' << this->ClampSeedToBounds << ' ' << this->MoveSeedIntoFlow
+    << ' ' << this->TimeStep << ' ' << this->StepFraction << ' ' << this->MaximumNumberOfTets << ' '
     << this->NumberOfSteps << ' ' << this->IntegrationDirection << ' ' << this->Integrator << ' '
     << this->NumberOfSubSteps << ' ' << this->AbsoluteTolerance << ' ' << this->RelativeTolerance
     << ' ' << this->MinimumStepSize << ' ' << this->MaximumStepSize << ' '
@@ -626,7 +645,7 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
 void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Warnings said since the settings last changed: " << this->SaidWarnings.size()
+  os << indent << "Warnings said since the settings last changed: " << this->Warnings->Count()
      << "\n";
   os << indent << "SeedType: " << (this->SeedType == SOURCE ? "Source" : "Polygon") << "\n";
   os << indent << "SeedCenter: " << this->SeedCenter[0] << " " << this->SeedCenter[1] << " "
@@ -637,8 +656,13 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSides: " << this->NumberOfSides << "\n";
   os << indent << "AlignSeedWithFlow: " << (this->AlignSeedWithFlow ? "On" : "Off") << "\n";
   os << indent << "ClampSeedToBounds: " << (this->ClampSeedToBounds ? "On" : "Off") << "\n";
-  os << indent << "TimeStep: " << this->TimeStep << "\n";
-  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "MoveSeedIntoFlow: " << (this->MoveSeedIntoFlow ? "On" : "Off") << "\n";
+  os << indent << "TimeStep: " << this->TimeStep << (this->TimeStep == 0.0 ? " (automatic)" : "")
+     << "\n";
+  os << indent << "StepFraction: " << this->StepFraction << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps
+     << (this->NumberOfSteps == 0 ? " (automatic)" : "") << "\n";
+  os << indent << "MaximumNumberOfTets: " << this->MaximumNumberOfTets << "\n";
   os << indent << "IntegrationDirection: "
      << (this->IntegrationDirection == FORWARD
             ? "FORWARD"

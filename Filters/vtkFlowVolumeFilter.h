@@ -102,7 +102,6 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
-#include <set>    // for std::set
 #include <string> // for std::string
 
 class vtkPolyData;
@@ -110,6 +109,7 @@ namespace flowvolumes
 {
 struct BuilderOptions;
 class PreparedField;
+class WarnOnce;
 }
 
 class FLOWVOLUMESFILTERS_EXPORT vtkFlowVolumeFilter : public vtkUnstructuredGridAlgorithm
@@ -218,11 +218,39 @@ public:
 
   ///@{
   /**
-   * Time between successive surfaces S_n and S_n+1 (> 0, in the time unit
-   * of the field: length / velocity). Default: 0.05.
+   * Move the built-in polygon's centre into the flow when it is outside the
+   * field, or where the speed is under 1% of the field's typical speed (the
+   * 90th percentile of |v| on a 24^3 lattice of its bounds: solid, still
+   * air): to the nearest lattice point in the flow, with a warning. A centre
+   * in the flow is kept as it is. Default: off (on in ParaView).
+   */
+  vtkSetMacro(MoveSeedIntoFlow, vtkTypeBool);
+  vtkGetMacro(MoveSeedIntoFlow, vtkTypeBool);
+  vtkBooleanMacro(MoveSeedIntoFlow, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Time between successive surfaces S_n and S_n+1 (in the time unit of the
+   * field: length / velocity). 0 (the default): chosen from the field, so
+   * that the seed moves StepFraction of the field's diagonal per step at
+   * the speed near the seed (the median of |v| at the seed's points and
+   * along short probe paths from its centre; see FlowVolumeAutomatic.h).
+   * The time step used is in the output's field data ("TimeStepUsed", with
+   * "ProbeSpeed"). A value > 0 is used as it is. Negative or not finite is
+   * an error. Default: 0.
    */
   vtkSetMacro(TimeStep, double);
   vtkGetMacro(TimeStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * With TimeStep 0: the fraction of the field's bounding-box diagonal the
+   * seed moves per step, in (0, 1]. Default: 0.01.
+   */
+  vtkSetMacro(StepFraction, double);
+  vtkGetMacro(StepFraction, double);
   ///@}
 
   ///@{
@@ -242,11 +270,26 @@ public:
 
   ///@{
   /**
-   * Number of layers N (>= 1): the output spans t = 0 .. N TimeStep.
-   * Default: 20.
+   * Number of layers N: the output spans t = 0 .. N TimeStep. 0 (the
+   * default): enough to cross the field's diagonal at the speed near the
+   * seed (1 / StepFraction steps with an automatic TimeStep; at most
+   * 10000), within MaximumNumberOfTets ("NumberOfStepsUsed" in the field
+   * data). Negative is an error. Default: 0.
    */
   vtkSetMacro(NumberOfSteps, int);
   vtkGetMacro(NumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * The work budget: no layer is started once the flow volume has this many
+   * tetrahedra (it then ends there, with a warning and the field-data count
+   * "TetBudgetReachedAtStep"); a warning comes early, as soon as the growth
+   * of the layers projects past it. 0: no limit. Negative is an error.
+   * Default: 1000000.
+   */
+  vtkSetMacro(MaximumNumberOfTets, vtkIdType);
+  vtkGetMacro(MaximumNumberOfTets, vtkIdType);
   ///@}
 
   ///@{
@@ -438,8 +481,11 @@ protected:
   int NumberOfSides = 24;
   vtkTypeBool AlignSeedWithFlow = 1;
   vtkTypeBool ClampSeedToBounds = 0;
-  double TimeStep; // flowvolumes::DefaultTimeStep, set by the constructor
-  int NumberOfSteps = 20;
+  vtkTypeBool MoveSeedIntoFlow = 0;
+  double TimeStep = 0.0;
+  double StepFraction = 0.01;
+  int NumberOfSteps = 0;
+  vtkIdType MaximumNumberOfTets = 1000000;
   int IntegrationDirection = FORWARD;
   int Integrator = DORMAND_PRINCE_5;
   int NumberOfSubSteps = 4;
@@ -479,8 +525,7 @@ private:
   /// The settings that re-arm the warnings: every parameter but the seed's
   /// placement, the input and its modification time.
   std::string WarningSettings(vtkDataObject* input) const;
-  std::set<std::string> SaidWarnings; ///< kinds said under WarnedSettings
-  std::string WarnedSettings;         ///< WarningSettings of the last run
+  std::unique_ptr<flowvolumes::WarnOnce> Warnings; ///< kinds said under the last settings
 
   // The input as a field (its sampler: locator, array views) is kept between
   // runs and rebuilt only when the input or the selected array changes, so

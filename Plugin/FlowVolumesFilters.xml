@@ -109,14 +109,29 @@
         <Documentation>Turn the seed polygon normal to the flow at its centre, as the paper's cursor does.</Documentation>
       </IntVectorProperty>
 
-      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1" default_values="0.05" label="Time Step">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Time between successive surfaces S_n and S_n+1, in the field's time unit (length / velocity).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="NumberOfSteps" command="SetNumberOfSteps" number_of_elements="1" default_values="20" label="Number Of Steps">
-        <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step. The slider covers 1 to 1000; the text field accepts any number from 1 (a larger number costs time and memory in proportion).</Documentation>
+      <IntVectorProperty name="MoveSeedIntoFlow" command="SetMoveSeedIntoFlow" number_of_elements="1" default_values="1" label="Move Seed Into Flow" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
+        </Hints>
+        <Documentation>When the seed centre is outside the field, inside a solid or in still flow (speed under 1% of the field's typical speed), start the seed at the nearest point in the flow instead, with a warning that says where. A centre in the flow is kept.</Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1" default_values="0" label="Time Step">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Time between successive surfaces S_n and S_n+1, in the field's time unit (length / velocity). 0 (the default): automatic, chosen from the field so that the seed moves Step Fraction (1%) of the field's diagonal per step at the speed near the seed (the median speed at the seed and along short probe paths from it). The time step used is in the Information panel's field data (TimeStepUsed, with ProbeSpeed). Any value above 0 is used as it is.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepFraction" command="SetStepFraction" number_of_elements="1" default_values="0.01" label="Step Fraction" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>With Time Step 0: the fraction of the field's bounding-box diagonal the seed moves per step (0.01: 1%).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSteps" command="SetNumberOfSteps" number_of_elements="1" default_values="0" label="Number Of Steps">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Number of layers: the flow volume spans t = 0 to Number Of Steps x Time Step. 0 (the default): automatic, enough steps to cross the field's diagonal at the speed near the seed (100 with the automatic Time Step), within Maximum Tets (NumberOfStepsUsed in the field data). The slider covers 0 to 1000; the text field accepts any number (a larger number costs time and memory in proportion).</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumNumberOfTets" command="SetMaximumNumberOfTets" number_of_elements="1" default_values="1000000" label="Maximum Tets" panel_visibility="advanced">
+        <Documentation>The work budget: no layer is started once the flow volume has this many tetrahedra (it ends there, with a warning and TetBudgetReachedAtStep in the field data); a warning comes early, as soon as the layers' growth projects past it. 0: no limit.</Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="IntegrationDirection" command="SetIntegrationDirection" number_of_elements="1" default_values="0" label="Integration Direction">
         <EnumerationDomain name="enum">
           <Entry value="0" text="FORWARD"/>
@@ -222,6 +237,7 @@
         <Property name="AlignSeedWithFlow"/>
         <Property name="SeedNormal"/>
         <Property name="ClampSeedToBounds"/>
+        <Property name="MoveSeedIntoFlow"/>
       </PropertyGroup>
       <!-- The 3D widget is the seed: ParaView's sphere widget with the seed's
            centre and radius (the seed polygon is a disc through its centre, its vertices on a great circle);
@@ -238,7 +254,9 @@
       </PropertyGroup>
       <PropertyGroup label="Integration">
         <Property name="TimeStep"/>
+        <Property name="StepFraction"/>
         <Property name="NumberOfSteps"/>
+        <Property name="MaximumNumberOfTets"/>
         <Property name="IntegrationDirection"/>
         <Property name="Integrator"/>
         <Property name="NumberOfSubSteps"/>

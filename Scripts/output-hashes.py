@@ -76,7 +76,8 @@ def digest(fv):
 
 # Field-data arrays added after the reference was made (their values are
 # checked by tests): left out so that the rest can still be compared.
-ADDED_FIELD_DATA = {"SeedTrianglesOutside"}
+ADDED_FIELD_DATA = {"SeedTrianglesOutside", "TetBudgetReachedAtStep", "TimeStepUsed", "NumberOfStepsUsed",
+                    "ProbeSpeed", "SeedDiameter"}
 
 
 def analytic(flow, n=24):

@@ -7,8 +7,10 @@
 #include "vtkFlowVolumeMapper.h"
 
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
@@ -103,7 +105,6 @@ void vtkFlowVolumeRepresentation::ShowNothing()
     this->FlowMapper->Set##name(value);                                                            \
     this->Modified();                                                                              \
   }
-FV_FORWARD(Tau, double)
 FV_FORWARD(CompositeMode, int)
 FV_FORWARD(Compressible, int)
 FV_FORWARD(Puffs, int)
@@ -111,6 +112,64 @@ FV_FORWARD(PuffPeriod, double)
 FV_FORWARD(PuffDutyCycle, double)
 FV_FORWARD(SuspendWhileInteracting, int)
 #undef FV_FORWARD
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetTau(double tau)
+{
+  if (!(tau >= 0.0) || std::isinf(tau))
+  {
+    vtkErrorMacro("Tau " << tau
+                         << " refused: it must be 0 (automatic) or a finite positive "
+                            "value; it stays as it was.");
+    return;
+  }
+  this->Tau = tau;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetSeedOpticalDepth(double depth)
+{
+  if (!(depth > 0.0) || std::isinf(depth))
+  {
+    vtkErrorMacro("SeedOpticalDepth " << depth
+                                      << " refused: it must be finite and above 0; it stays as "
+                                         "it was.");
+    return;
+  }
+  this->SeedOpticalDepth = depth;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+double vtkFlowVolumeRepresentation::GetEffectiveTau()
+{
+  if (this->Tau > 0.0)
+  {
+    return this->Tau;
+  }
+  // The seed's size as the filter wrote it; for other grids a tenth of their
+  // bounding box.
+  double length = 0.0;
+  if (auto* ds = vtkDataSet::SafeDownCast(this->GetRenderedDataObject(0)))
+  {
+    auto* diameter =
+      vtkDataArray::SafeDownCast(ds->GetFieldData()->GetAbstractArray("SeedDiameter"));
+    if (diameter && diameter->GetNumberOfTuples() > 0)
+    {
+      length = diameter->GetTuple1(0);
+    }
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      length = 0.1 * ds->GetLength();
+    }
+  }
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return 1.0;
+  }
+  return this->SeedOpticalDepth / length;
+}
 
 //------------------------------------------------------------------------------
 void vtkFlowVolumeRepresentation::SetSmokeColor(double r, double g, double b)
@@ -150,6 +209,11 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
 {
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
+    const double tau = this->GetEffectiveTau();
+    if (std::isfinite(tau))
+    {
+      this->FlowMapper->SetTau(tau);
+    }
     // The puffs blow with the animation: only a uniform changes.
     double t = 0.0;
     if (auto* view = vtkPVView::SafeDownCast(this->GetView()))
@@ -203,6 +267,8 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
 void vtkFlowVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tau: " << this->Tau << (this->Tau > 0.0 ? "" : " (automatic)") << "\n";
+  os << indent << "SeedOpticalDepth: " << this->SeedOpticalDepth << "\n";
   os << indent << "PuffPhase: " << this->PuffPhase << "\n";
   os << indent << "PuffSpeed: " << this->PuffSpeed << "\n";
   os << indent << "FlowMapper:\n";

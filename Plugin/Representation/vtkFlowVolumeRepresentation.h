@@ -54,7 +54,6 @@ public:
    * Forwarded to vtkFlowVolumeMapper (see there for meanings and defaults).
    */
   void SetSmokeColor(double r, double g, double b);
-  void SetTau(double tau);
   void SetCompositeMode(int mode);
   void SetCompressible(int on);
   void SetPuffs(int on);
@@ -65,8 +64,34 @@ public:
 
   ///@{
   /**
+   * The smoke's differential opacity per unit length. 0 (the default):
+   * automatic, SeedOpticalDepth across the seed: SeedOpticalDepth divided
+   * by the field-data value "SeedDiameter" the filter writes (for other
+   * grids, a tenth of the bounding-box diagonal), so the smoke is visible
+   * whatever the data's units. Negative, NaN or infinite is refused.
+   */
+  void SetTau(double tau);
+  vtkGetMacro(Tau, double);
+  ///@}
+
+  ///@{
+  /**
+   * With Tau 0: the optical depth across the seed's diameter (> 0; a ray
+   * through that much smoke keeps exp(-depth) of the light behind it).
+   * Default: 4.
+   */
+  void SetSeedOpticalDepth(double depth);
+  vtkGetMacro(SeedOpticalDepth, double);
+  ///@}
+
+  /// The tau given to the mapper at the next render (Tau, or automatic).
+  double GetEffectiveTau();
+
+  ///@{
+  /**
    * Puff phase (layers) at time 0, and how many layers it advances per unit
-   * of the view's time. Defaults: 0 and 0 (still puffs).
+   * of the view's time. Defaults: 0 and 0 (still puffs; the ParaView
+   * proxy's PuffSpeed default is 10).
    */
   void SetPuffPhase(double phase);
   vtkGetMacro(PuffPhase, double);
@@ -99,6 +124,8 @@ protected:
   void ShowNothing();
 
   vtkFlowVolumeMapper* FlowMapper;
+  double Tau = 0.0;
+  double SeedOpticalDepth = 4.0;
   double PuffPhase = 0.0;
   double PuffSpeed = 0.0;
   bool PhaseOverflowWarned = false;

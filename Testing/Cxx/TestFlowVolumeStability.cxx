@@ -271,9 +271,24 @@ int TestZeroField()
       s->SetFlowTypeToUniform();
       s->SetUniformVector(0, 0, 0);
     });
+  // The automatic time step has no speed to go by: an error that says so.
+  Result a;
+  Run(
+    "zero field, automatic time step", field, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.2); },
+    a);
+  FV_CHECK(a.Errors >= 1 && a.Text.find("velocity is zero") != std::string::npos &&
+      a.Out->GetNumberOfCells() == 0 && a.Out->GetNumberOfPoints() == 0,
+    "zero field, automatic time step: no error naming the zero velocity");
   Result r;
   FV_CHECK(Run(
-             "zero field", field, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.2); }, r),
+             "zero field", field,
+             [](vtkFlowVolumeFilter* f)
+             {
+               f->SetSeedRadius(0.2);
+               f->SetTimeStep(0.05);
+               f->SetNumberOfSteps(20);
+             },
+             r),
     "zero field");
   FV_CHECK(r.Errors == 0 && r.Warnings > 0 && r.Text.find("empty") != std::string::npos,
     "zero field: no warning that the volume is empty");

@@ -37,7 +37,7 @@ if (FLOWVOLUMES_PARAVIEW)
   # The seed sphere widget and a Clip's translucent plane widget over the
   # smoke, ParaView's default depth peeling on.
   flowvolumes_add_gui_test(FlowVolumes.GUI.Widgets FlowVolumeGUIWidgets.xml)
-  # An error (Time Step 0) draws no smoke; the next good run draws its own.
+  # An error (Time Step -1) draws no smoke; the next good run draws its own.
   flowvolumes_add_gui_test(FlowVolumes.GUI.ErrorThenGood FlowVolumeGUIErrorThenGood.xml
     "TimeStep must be finite")
   # The widget is the seed: a right-button drag on the sphere scales it.

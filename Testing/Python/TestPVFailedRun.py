@@ -1,5 +1,5 @@
 """pvpython: a failed run draws nothing, and the next good run draws its own
-smoke. A good flow volume is rendered; a bad parameter (Time Step 0) makes an
+smoke. A good flow volume is rendered; a bad parameter (Time Step -1) makes an
 error and an empty output, and the render then has no smoke; a good run with
 other parameters then draws the same image as a new filter with those
 parameters (not the smoke from before the error)."""
@@ -66,7 +66,7 @@ if good < 2000:
     fail("the good run drew no smoke (%d lit pixels)" % good)
 
 # 1. A bad parameter: an error, an empty output, no smoke.
-fv.TimeStep = 0.0
+fv.TimeStep = -1.0
 bad, _ = pixels(view)
 print("failed run:", bad, "lit pixels;", len(messages.errors), "error(s)")
 if not any("TimeStep" in e for e in messages.errors):

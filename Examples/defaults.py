@@ -1,0 +1,164 @@
+"""The first Apply on real data: the Flow Volume filter and representation with
+all their defaults (nothing set but the input) on the project's real datasets
+and on an analytic field scaled by 1e-3 and 1e3 in space and in speed.
+
+    pvbatch Examples/defaults.py --plugin <FlowVolumes.so> [--data <folder>] [--output <dir>] [--check]
+
+For each case it prints the time step and number of steps the filter chose,
+how far the flow volume reaches from the seed (as a fraction of the field's
+diagonal), the share of its points inside the field (probed), and how many
+pixels of the saved image the smoke changes; it writes <output>/defaults-<case>.png.
+With --check it exits with status 1 unless every case reaches at least 10% of
+the diagonal, keeps every point in the field, and shows smoke on at least 0.5%
+of the image. <folder> holds combustor/, office/, disk_out_ref/ and carotid/
+as in pyvista/vtk-data's Data/ (this project reads them from ../shared/data by
+default); cases whose files are missing are skipped.
+"""
+import argparse
+import math
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager
+from vtkmodules.vtkFiltersCore import vtkProbeFilter
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                   "..", "..", "shared", "data"))
+parser.add_argument("--output", default="flowvolumes-output")
+parser.add_argument("--check", action="store_true")
+parser.add_argument("--size", type=int, nargs=2, default=[800, 600])
+args = parser.parse_args()
+os.makedirs(args.output, exist_ok=True)
+LoadPlugin(args.plugin, ns=globals())
+
+
+def real_cases():
+    d = args.data
+    comb = os.path.join(d, "combustor", "combxyz.bin")
+    if os.path.exists(comb):
+        yield "combustor", lambda: PLOT3DReader(
+            FileName=comb, QFileName=[os.path.join(d, "combustor", "combq.bin")],
+            Functions=[200, 110])
+    office = os.path.join(d, "office", "office.binary.vtk")
+    if os.path.exists(office):
+        yield "office", lambda: LegacyVTKReader(FileNames=[office])
+    disk = os.path.join(d, "disk_out_ref", "disk_out_ref.ex2")
+    if os.path.exists(disk):
+        def exodus():
+            r = ExodusIIReader(FileName=[disk])
+            r.PointVariables = ["V"]
+            return r
+        yield "disk_out_ref", exodus
+    carotid = os.path.join(d, "carotid", "carotid.vtk")
+    if os.path.exists(carotid):
+        yield "carotid", lambda: LegacyVTKReader(FileNames=[carotid])
+
+
+def scaled_tornado(space, speed):
+    """Crawfis' tornado on [0, space]^3 with speeds times speed."""
+    def make():
+        src = AnalyticFlow(Dimensions=[32, 32, 32], ModelBounds=[0, space, 0, space, 0, space])
+        calc = Calculator(Input=src, ResultArrayName="Velocity",
+                          Function="Velocity*%r" % speed)
+        return calc
+    return make
+
+
+def cases():
+    yield from real_cases()
+    for space in (1e-3, 1.0, 1e3):
+        for speed in (1e-3, 1e3):
+            yield "tornado-space%g-speed%g" % (space, speed), scaled_tornado(space, speed)
+
+
+def field_value(data, name, default=float("nan")):
+    a = data.GetFieldData().GetArray(name)
+    return a.GetTuple1(0) if a is not None and a.GetNumberOfTuples() else default
+
+
+def lit_pixels(view, background):
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    img = grab.GetOutput()
+    s = img.GetPointData().GetScalars()
+    c = s.GetNumberOfComponents()
+    n = img.GetNumberOfPoints()
+    return sum(1 for i in range(n)
+               if max(abs(s.GetComponent(i, k) - background[k]) for k in range(3)) > 8), n
+
+
+def run(name, make):
+    reader = make()
+    reader.UpdatePipeline()
+    fv = FlowVolume(Input=reader)  # every setting at its default
+    fv.UpdatePipeline()
+    vol = servermanager.Fetch(fv)
+    seed = servermanager.Fetch(OutputPort(fv, 1))
+    field = servermanager.Fetch(reader)
+    if field.IsA("vtkMultiBlockDataSet"):
+        merged = MergeBlocks(Input=reader)
+        field = servermanager.Fetch(merged)
+    b = field.GetBounds()
+    diagonal = math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3)))
+    centre = [0.0, 0.0, 0.0]
+    for i in range(seed.GetNumberOfPoints()):
+        for k in range(3):
+            centre[k] += seed.GetPoint(i)[k] / max(1, seed.GetNumberOfPoints())
+    reach = 0.0
+    for i in range(vol.GetNumberOfPoints()):
+        x = vol.GetPoint(i)
+        reach = max(reach, math.sqrt(sum((x[k] - centre[k]) ** 2 for k in range(3))))
+    reach /= diagonal
+    probe = vtkProbeFilter()
+    probe.SetInputData(vol)
+    probe.SetSourceData(field)
+    probe.Update()
+    mask = probe.GetOutput().GetPointData().GetArray(probe.GetValidPointMaskArrayName())
+    inside = (sum(mask.GetTuple1(i) for i in range(mask.GetNumberOfTuples())) /
+              max(1, mask.GetNumberOfTuples()))
+
+    view = CreateView("RenderView")
+    view.ViewSize = args.size
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    background = [0.08, 0.09, 0.12]
+    view.Background = background
+    outline = Show(reader, view)
+    outline.SetRepresentationType("Outline")
+    smoke = Show(fv, view)  # the Flow Volume representation, its defaults
+    Show(OutputPort(fv, 1), view)
+    view.ResetCamera(False)
+    Render(view)
+    lit, total = lit_pixels(view, [round(255 * c) for c in background])
+    smoke.Visibility = 0
+    Render(view)
+    lit_without, _ = lit_pixels(view, [round(255 * c) for c in background])
+    smoke.Visibility = 1
+    png = os.path.join(args.output, "defaults-%s.png" % name)
+    SaveScreenshot(png, view, ImageResolution=args.size)
+    shown = max(0, lit - lit_without) / total
+    print("%-28s dt %-10.4g steps %-5d tets %-8d reach %5.1f%% of the diagonal, inside %6.2f%%, "
+          "smoke on %5.2f%% of the image (tau %.4g) -> %s"
+          % (name, field_value(vol, "TimeStepUsed"), int(field_value(vol, "NumberOfStepsUsed", -1)),
+             vol.GetNumberOfCells(), 100 * reach, 100 * inside, 100 * shown,
+             smoke.SMProxy.GetProperty("Tau").GetElement(0) or float("nan"), png))
+    ok = reach >= 0.1 and inside >= 1.0 - 1e-9 and shown >= 0.005 and vol.GetNumberOfCells() > 0
+    for proxy in (fv, reader):
+        Delete(proxy)
+    Delete(view)
+    return ok
+
+
+failed = [name for name, make in cases() if not run(name, make)]
+if failed:
+    print("cases below the bounds (reach >= 10% of the diagonal, every point in the field, smoke on "
+          ">= 0.5% of the image):", ", ".join(failed))
+    if args.check:
+        sys.exit(1)
+print("OK" if not failed else "")

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowVolumeAutomatic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace flowvolumes
+{
+namespace
+{
+double Norm(const double v[3])
+{
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+/// The median of values (reordered); 0 when empty.
+double Median(std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  return values[mid];
+}
+
+/// |v| at x, or -1 where the field does not hold x or v is zero or not finite;
+/// the unit velocity into u.
+double SpeedAt(const Field& field, FieldCache& cache, const double x[3], double u[3])
+{
+  double v[3];
+  if (field.Sample(x, v, cache) != SampleStatus::Ok)
+  {
+    return -1.0;
+  }
+  const double s = Norm(v);
+  if (!(s > 0.0) || !std::isfinite(s))
+  {
+    return -1.0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    u[k] = v[k] / s;
+  }
+  return s;
+}
+
+/// The speeds along one probe path from x0 (sign +1 downstream, -1 upstream).
+void ProbePath(const Field& field, const double x0[3], double h, int steps, double sign,
+  std::vector<double>& speeds)
+{
+  auto cache = field.NewCache();
+  double x[3] = { x0[0], x0[1], x0[2] }, u[3], um[3], xm[3];
+  for (int i = 0; i < steps; ++i)
+  {
+    const double s = SpeedAt(field, *cache, x, u);
+    if (s < 0.0)
+    {
+      return;
+    }
+    if (i > 0)
+    {
+      speeds.push_back(s); // x0 itself is one of the seed's samples
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      xm[k] = x[k] + 0.5 * h * sign * u[k];
+    }
+    const double sm = SpeedAt(field, *cache, xm, um);
+    if (sm < 0.0)
+    {
+      return;
+    }
+    speeds.push_back(sm);
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] += h * sign * um[k];
+    }
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+FieldSurvey SurveyField(const Field& field, int n)
+{
+  double b[6];
+  field.GetBounds(b);
+  const std::size_t count = static_cast<std::size_t>(n) * n * n;
+  std::vector<double> xs(3 * count), vs(3 * count);
+  std::vector<SampleStatus> status(count);
+  std::size_t p = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i, ++p)
+      {
+        const int ijk[3] = { i, j, k };
+        for (int d = 0; d < 3; ++d)
+        {
+          xs[3 * p + d] = b[2 * d] + (ijk[d] + 0.5) / n * (b[2 * d + 1] - b[2 * d]);
+        }
+      }
+    }
+  }
+  auto cache = field.NewCache();
+  field.SampleMany(count, xs.data(), vs.data(), status.data(), *cache);
+  FieldSurvey survey;
+  for (std::size_t q = 0; q < count; ++q)
+  {
+    const double s = Norm(&vs[3 * q]);
+    if (status[q] == SampleStatus::Ok && std::isfinite(s))
+    {
+      survey.Points.insert(survey.Points.end(), &xs[3 * q], &xs[3 * q] + 3);
+      survey.Speeds.push_back(s);
+    }
+  }
+  if (!survey.Speeds.empty())
+  {
+    std::vector<double> sorted = survey.Speeds;
+    const std::size_t at = (sorted.size() - 1) * 9 / 10;
+    std::nth_element(sorted.begin(), sorted.begin() + at, sorted.end());
+    survey.Speed90 = sorted[at];
+  }
+  return survey;
+}
+
+//------------------------------------------------------------------------------
+bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& speed)
+{
+  auto cache = field.NewCache();
+  double u[3];
+  speed = SpeedAt(field, *cache, x, u);
+  return speed >= 0.0 && speed >= minimumSpeed;
+}
+
+//------------------------------------------------------------------------------
+bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double centre[3],
+  double minimumSpeed, double placed[3])
+{
+  double speed;
+  std::copy(centre, centre + 3, placed);
+  if (InFlow(field, centre, minimumSpeed, speed))
+  {
+    return true;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t q = 0; q < survey.Speeds.size(); ++q)
+  {
+    if (!(survey.Speeds[q] >= minimumSpeed && survey.Speeds[q] > 0.0))
+    {
+      continue;
+    }
+    const double* x = &survey.Points[3 * q];
+    const double d2 = (x[0] - centre[0]) * (x[0] - centre[0]) +
+      (x[1] - centre[1]) * (x[1] - centre[1]) + (x[2] - centre[2]) * (x[2] - centre[2]);
+    if (d2 < best)
+    {
+      best = d2;
+      std::copy(x, x + 3, placed);
+    }
+  }
+  return best < std::numeric_limits<double>::infinity();
+}
+
+//------------------------------------------------------------------------------
+std::string MoveIntoFlow(const Field& field, double centre[3])
+{
+  const FieldSurvey survey = SurveyField(field, 24);
+  const double still = 0.01 * survey.Speed90;
+  double placed[3], speed = 0.0;
+  if (InFlow(field, centre, still, speed) || !PlaceInFlow(field, survey, centre, still, placed))
+  {
+    return std::string();
+  }
+  std::ostringstream w;
+  w << "The seed centre (" << centre[0] << ", " << centre[1] << ", " << centre[2] << ") is "
+    << (speed < 0.0 ? "outside the field (or where the velocity is zero or not finite)"
+                    : "in still flow (speed " + std::to_string(speed) +
+             ", under 1% of the field's typical speed " + std::to_string(survey.Speed90) + ")")
+    << ": the seed starts at (" << placed[0] << ", " << placed[1] << ", " << placed[2]
+    << "), the nearest point in the flow (MoveSeedIntoFlow off keeps it where it is).";
+  std::copy(placed, placed + 3, centre);
+  return w.str();
+}
+
+//------------------------------------------------------------------------------
+double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3], double h,
+  int steps, Direction direction, int& samples)
+{
+  std::vector<double> speeds;
+  // The seed's points, evenly strided (one SampleMany call).
+  const std::size_t np = seed.Points.size() / 3;
+  const std::size_t stride = std::max<std::size_t>(1, np / 4096);
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < np; i += stride)
+  {
+    xs.insert(xs.end(), &seed.Points[3 * i], &seed.Points[3 * i] + 3);
+  }
+  const std::size_t n = xs.size() / 3;
+  std::vector<double> vs(3 * n);
+  std::vector<SampleStatus> status(n);
+  auto cache = field.NewCache();
+  field.SampleMany(n, xs.data(), vs.data(), status.data(), *cache);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double s = Norm(&vs[3 * i]);
+    if (status[i] == SampleStatus::Ok && s > 0.0 && std::isfinite(s))
+    {
+      speeds.push_back(s);
+    }
+  }
+  if (direction != Direction::Backward)
+  {
+    ProbePath(field, x0, h, steps, 1.0, speeds);
+  }
+  if (direction != Direction::Forward)
+  {
+    ProbePath(field, x0, h, steps, -1.0, speeds);
+  }
+  samples = static_cast<int>(speeds.size());
+  return Median(speeds);
+}
+
+//------------------------------------------------------------------------------
+std::string ChooseScales(const Field& field, const SeedSurface& seed, const double fallback[3],
+  double diagonal, double fraction, Direction direction, AutomaticScales& scales)
+{
+  if (scales.TimeStep > 0.0 && scales.NumberOfSteps > 0)
+  {
+    return std::string();
+  }
+  double x0[3];
+  if (!SeedCentroid(seed, x0))
+  {
+    std::copy(fallback, fallback + 3, x0);
+  }
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal))
+  {
+    return "cannot choose the time scale automatically: the field's bounds have no size; set "
+           "TimeStep and NumberOfSteps";
+  }
+  scales.Speed =
+    ProbeSpeed(field, seed, x0, 0.25 * fraction * diagonal, 40, direction, scales.Samples);
+  if (!(scales.Speed > 0.0) || !std::isfinite(scales.Speed))
+  {
+    return "cannot choose the time step automatically: the velocity is zero or not finite at "
+           "every point sampled near the seed; move the seed into the flow or set TimeStep";
+  }
+  if (!(scales.TimeStep > 0.0))
+  {
+    scales.TimeStep = fraction * diagonal / scales.Speed;
+    if (!std::isfinite(scales.TimeStep) || !(scales.TimeStep > 0.0))
+    {
+      return "cannot choose the time step automatically: the field's speed near the seed (" +
+        std::to_string(scales.Speed) + ") and its size (" + std::to_string(diagonal) +
+        ") give no finite time step; set TimeStep";
+    }
+  }
+  if (scales.NumberOfSteps <= 0)
+  {
+    const double n = std::ceil(diagonal / (scales.Speed * scales.TimeStep) * (1.0 - 1e-12));
+    scales.NumberOfSteps =
+      static_cast<int>(std::min(std::max(n, 1.0), static_cast<double>(MaximumAutomaticSteps)));
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+bool SeedCentroid(const SeedSurface& seed, double centroid[3])
+{
+  double sum[3] = { 0, 0, 0 }, area = 0.0;
+  const std::size_t np = seed.Points.size() / 3;
+  for (std::size_t t = 0; t + 2 < seed.Triangles.size(); t += 3)
+  {
+    const std::int64_t* id = &seed.Triangles[t];
+    if (id[0] < 0 || id[1] < 0 || id[2] < 0 || static_cast<std::size_t>(id[0]) >= np ||
+      static_cast<std::size_t>(id[1]) >= np || static_cast<std::size_t>(id[2]) >= np)
+    {
+      continue;
+    }
+    const double* a = &seed.Points[3 * id[0]];
+    const double* b = &seed.Points[3 * id[1]];
+    const double* c = &seed.Points[3 * id[2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+      u[0] * w[1] - u[1] * w[0] };
+    const double ta = 0.5 * Norm(n);
+    if (!std::isfinite(ta))
+    {
+      continue;
+    }
+    area += ta;
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[k] += ta * (a[k] + b[k] + c[k]) / 3.0;
+    }
+  }
+  if (area > 0.0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      centroid[k] = sum[k] / area;
+    }
+    return true;
+  }
+  if (np == 0)
+  {
+    return false;
+  }
+  std::fill(centroid, centroid + 3, 0.0);
+  for (std::size_t i = 0; i < np; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      centroid[k] += seed.Points[3 * i + k] / static_cast<double>(np);
+    }
+  }
+  return std::isfinite(centroid[0] + centroid[1] + centroid[2]);
+}
+
+//------------------------------------------------------------------------------
+double SeedExtent(const SeedSurface& seed)
+{
+  double lo[3], hi[3];
+  std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
+  std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i + 2 < seed.Points.size(); i += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::isfinite(seed.Points[i + k]))
+      {
+        lo[k] = std::min(lo[k], seed.Points[i + k]);
+        hi[k] = std::max(hi[k], seed.Points[i + k]);
+      }
+    }
+  }
+  double extent = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (hi[k] >= lo[k])
+    {
+      extent = std::max(extent, hi[k] - lo[k]);
+    }
+  }
+  return extent;
+}
+
+} // namespace flowvolumes

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FlowVolumeAutomatic.h
+ * @brief Scales taken from the field: the automatic time step and number of
+ * steps, and a seed centre moved out of solid or still regions into the
+ * flow.
+ *
+ * A time step of 0.05 is meaningful for a field of size 1 and speed 1 only:
+ * real data comes in any units. The filter's defaults (TimeStep 0,
+ * NumberOfSteps 0: automatic) take their scales from the field instead:
+ *
+ *  - the speed U near the seed: the median of |v| at the seed's points and
+ *    along short probe paths from the seed's centre, downstream, upstream or
+ *    both as the flow volume goes (ProbeSpeed; a robust local speed: the
+ *    median of the whole field misleads where most of it is still or fast);
+ *  - the time step dt = StepFraction x D / U (D: the field's bounding-box
+ *    diagonal), so that the seed moves about StepFraction of the domain per
+ *    step;
+ *  - the number of steps N = ceil(D / (U dt)), enough to cross the domain
+ *    at that speed (1 / StepFraction with an automatic dt).
+ *
+ * A field survey (a lattice over the bounds) gives the field's speed scale
+ * (its 90th percentile) and the candidates for a seed centre in the flow
+ * (PlaceInFlow). Everything here samples the field with the same calls on
+ * every rank, so collective fields work. VTK-free; not wrapped.
+ */
+#ifndef FlowVolumeAutomatic_h
+#define FlowVolumeAutomatic_h
+
+#include "FlowVolumeField.h"
+#include "FlowVolumeRun.h"  // for Direction
+#include "FlowVolumeSeed.h" // for SeedSurface
+
+#include <string>
+#include <vector>
+
+namespace flowvolumes
+{
+
+/// Samples of a field on a lattice of its bounds.
+struct FieldSurvey
+{
+  std::vector<double> Points; ///< xyz of the lattice points inside the field, finite v
+  std::vector<double> Speeds; ///< |v| there
+  double Speed90 = 0.0;       ///< the 90th percentile of Speeds; 0 without any
+};
+
+/// The field sampled at the n^3 cell centres of a lattice over its bounds
+/// (one SampleMany call).
+FieldSurvey SurveyField(const Field& field, int n);
+
+/// Whether the field holds x with a speed of at least minimumSpeed (and
+/// the speed found there).
+bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& speed);
+
+/**
+ * The centre for a seed asked at `centre`: itself when the field holds it
+ * with a speed of at least minimumSpeed, else the nearest survey point that
+ * does (ties: the first in lattice order). False when none does.
+ */
+bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double centre[3],
+  double minimumSpeed, double placed[3]);
+
+/**
+ * The filter's MoveSeedIntoFlow: when `centre` is outside the field or
+ * where the speed is under 1% of the field's typical speed (Speed90 of a
+ * 24^3 survey), it is moved to the nearest survey point in the flow
+ * (PlaceInFlow) and the warning that says so is returned; "" when it stays
+ * (in the flow, or nowhere to go: the seed then says why it fails).
+ */
+std::string MoveIntoFlow(const Field& field, double centre[3]);
+
+/**
+ * The median speed at the seed's points (at most 4096 of them, evenly
+ * strided) and along probe paths from x0: steps of length h along the unit
+ * velocity (midpoint rule, so the path needs no time step), `steps` at
+ * most, downstream for Forward, upstream for Backward, both for Both; a
+ * path ends where the field ends or the velocity is zero or not finite.
+ * samples: how many speeds the median is of. 0 when there are none.
+ */
+double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3], double h,
+  int steps, Direction direction, int& samples);
+
+/// What the automatic scales chose.
+struct AutomaticScales
+{
+  double TimeStep = 0.0;
+  int NumberOfSteps = 0;
+  double Speed = 0.0; ///< the probe's median speed (0 when not probed)
+  int Samples = 0;    ///< the speeds it is the median of
+};
+
+/// The upper bound of an automatic number of steps.
+constexpr int MaximumAutomaticSteps = 10000;
+
+/**
+ * Fills in scales.TimeStep and scales.NumberOfSteps where they are 0 (see
+ * the file's documentation; others are kept): U from ProbeSpeed about the
+ * seed's centroid (`fallback` when it has none) with h = fraction x
+ * diagonal / 4 and 40 steps. Returns why no scale could be chosen (no speed
+ * near the seed), "" else.
+ */
+std::string ChooseScales(const Field& field, const SeedSurface& seed, const double fallback[3],
+  double diagonal, double fraction, Direction direction, AutomaticScales& scales);
+
+/// The area-weighted centroid of the seed's triangles (their mean point
+/// when they have no area); false when there is none.
+bool SeedCentroid(const SeedSurface& seed, double centroid[3]);
+
+/// The largest extent of the seed's points along x, y or z (its bounding box's
+/// longest side); 0 without points.
+double SeedExtent(const SeedSurface& seed);
+
+} // namespace flowvolumes
+
+#endif
