@@ -1,6 +1,7 @@
 set(classes
   vtkAnalyticFlowSource
-  vtkFlowVolumeFilter)
+  vtkFlowVolumeFilter
+  vtkFlowVolumeVectorNames)
 
 # Not wrapped: the algorithmic core, plain C++ (no VTK types in its interfaces),
 # and the VTK-side rooms: the field adapter (FlowVolumeDataSetField with its
@@ -26,11 +27,14 @@ set(sources
   FlowVolumeOutput.cxx
   FlowVolumeParallel.cxx
   FlowVolumeParticlePool.cxx
+  FlowVolumePlanarField.cxx
   FlowVolumePreparedField.cxx
   FlowVolumeRun.cxx
   FlowVolumeSeed.cxx
   FlowVolumeSeedPolyData.cxx
-  FlowVolumeStructuredFields.cxx)
+  FlowVolumeSlab.cxx
+  FlowVolumeStructuredFields.cxx
+  FlowVolumeVectorChoice.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
   FlowVolumeBuffer.h
@@ -55,11 +59,14 @@ set(private_headers
   FlowVolumeOutput.h
   FlowVolumeParallel.h
   FlowVolumeParticlePool.h
+  FlowVolumePlanarField.h
   FlowVolumePreparedField.h
   FlowVolumeRun.h
   FlowVolumeSeed.h
   FlowVolumeSeedPolyData.h
-  FlowVolumeStructuredFields.h)
+  FlowVolumeSlab.h
+  FlowVolumeStructuredFields.h
+  FlowVolumeVectorChoice.h)
 
 vtk_module_add_module(FlowVolumes::Filters
   CLASSES ${classes}

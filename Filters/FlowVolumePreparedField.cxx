@@ -118,7 +118,7 @@ std::string RequestedArray(vtkInformation* info)
 
 //------------------------------------------------------------------------------
 std::string PreparedField::Prepare(vtkDataObject* input, const ArraySelector& select,
-  vtkInformation* arrayInformation, bool analytic, bool& hasPiece)
+  vtkInformation* arrayInformation, bool analytic, bool& hasPiece, double slabThickness)
 {
   hasPiece = HasCells(input);
   if (!hasPiece)
@@ -131,7 +131,8 @@ std::string PreparedField::Prepare(vtkDataObject* input, const ArraySelector& se
   }
   const vtkMTimeType inputTime = input->GetMTime();
   if (this->Sampler && this->Input == input && this->InputTime == inputTime &&
-    this->SelectionTime == arrayInformation->GetMTime() && this->Analytic == analytic)
+    this->SelectionTime == arrayInformation->GetMTime() && this->Analytic == analytic &&
+    this->SlabThickness == slabThickness)
   {
     return std::string(); // the field is reused while nothing changed
   }
@@ -141,8 +142,26 @@ std::string PreparedField::Prepare(vtkDataObject* input, const ArraySelector& se
   try
   {
     this->Analytic = analytic;
-    this->Sampler = this->Analytic ? MakeAnalyticField(input, this->Info, error)
-                                   : MakeDataSetField(input, select, this->Info, error);
+    this->SlabThickness = slabThickness;
+    this->Slab = SlabInfo();
+    this->SlabInput = nullptr;
+    if (!analytic && slabThickness > 0.0)
+    {
+      error = MakeSlab(input, select, slabThickness, this->SlabInput, this->Slab);
+    }
+    if (!error.empty())
+    {
+      this->Sampler.reset();
+    }
+    else if (this->SlabInput)
+    {
+      this->Sampler = MakeDataSetField(this->SlabInput, SlabSelector(), this->Info, error);
+    }
+    else
+    {
+      this->Sampler = this->Analytic ? MakeAnalyticField(input, this->Info, error)
+                                     : MakeDataSetField(input, select, this->Info, error);
+    }
   }
   catch (const std::exception& x)
   {
@@ -155,8 +174,12 @@ std::string PreparedField::Prepare(vtkDataObject* input, const ArraySelector& se
     {
       error += RequestedArray(arrayInformation);
     }
+    // A field without thickness: what to do instead (SlabThickness, ...).
+    const std::string advice = !analytic && error.find("no thickness") != std::string::npos
+      ? " " + FlatFieldAdvice(input)
+      : std::string();
     return "Cannot use the input as a vector field: " + (error.empty() ? "it is empty" : error) +
-      ".";
+      "." + (advice.size() > 1 ? advice : std::string());
   }
   this->Input = input;
   this->InputTime = inputTime;
@@ -208,6 +231,10 @@ void PreparedField::WarnAboutInput(vtkObject* filter, vtkInformation* inInfo, vt
       filter, << info.DisagreeingBlockPairs
               << " pairs of overlapping blocks of the input have different vectors where "
                  "they overlap; there a point is answered by the first block in order.");
+  }
+  if (!this->Slab.Ignored.empty() && speak)
+  {
+    vtkWarningWithObjectMacro(filter, << this->Slab.Ignored);
   }
   const vtkIdType hiddenCells = this->HiddenCells;
   if (hiddenCells > 0)

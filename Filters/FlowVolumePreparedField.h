@@ -19,6 +19,7 @@
 #define FlowVolumePreparedField_h
 
 #include "FlowVolumeDataSetField.h" // for ArraySelector, DataSetFieldInfo
+#include "FlowVolumeSlab.h"         // for SlabInfo
 
 #include <vtkType.h> // for vtkMTimeType, vtkIdType
 
@@ -50,11 +51,17 @@ public:
    * message that none was found); analytic: evaluate the closed form of a
    * vtkAnalyticFlowSource output instead of its samples. hasPiece: whether
    * input has a dataset with points and cells (a piece without cells has no
-   * field here: another rank may hold it, and that is no error). Returns an
-   * error ("Cannot use the input as a vector field: ..."), "" when none.
+   * field here: another rank may hold it, and that is no error).
+   * slabThickness > 0: a planar input is sampled as the slab of that
+   * thickness (FlowVolumeSlab.h). Returns an error ("Cannot use the input as
+   * a vector field: ..."; for a field without thickness, with what to do
+   * instead), "" when none.
    */
   std::string Prepare(vtkDataObject* input, const ArraySelector& select,
-    vtkInformation* arrayInformation, bool analytic, bool& hasPiece);
+    vtkInformation* arrayInformation, bool analytic, bool& hasPiece, double slabThickness = 0.0);
+
+  /// What SlabThickness did for the field made last.
+  const SlabInfo& GetSlab() const { return this->Slab; }
 
   /// The sampler of this rank's piece; nullptr when it has none.
   Field* GetField() const { return this->Sampler.get(); }
@@ -67,7 +74,8 @@ public:
    * taken as steady (once per input and number of time steps; inInfo is the
    * input's pipeline information), blocks without thickness and overlapping
    * blocks that disagree (info: of the whole field), blanked cells and
-   * points (of this rank's piece, said on every rank). speak: whether this
+   * points (of this rank's piece, said on every rank), a SlabThickness that
+   * is ignored (the field is 3D). speak: whether this
    * rank says the warnings about the whole run.
    */
   void WarnAboutInput(vtkObject* filter, vtkInformation* inInfo, vtkDataObject* input,
@@ -80,8 +88,11 @@ private:
   vtkMTimeType InputTime = 0;     ///< its modification time then
   vtkMTimeType SelectionTime = 0; ///< the array selection's (the filter's input array information)
   bool Analytic = false;          ///< made of the closed form
-  int WarnedTimes = 0;            ///< time steps last warned about
-  vtkDataObject* WarnedInput = nullptr; ///< the input last warned about
+  double SlabThickness = 0.0;     ///< the slab thickness it was made with
+  SlabInfo Slab;                  ///< what the slab did
+  vtkSmartPointer<vtkDataObject> SlabInput; ///< the slab Sampler samples (when used)
+  int WarnedTimes = 0;                      ///< time steps last warned about
+  vtkDataObject* WarnedInput = nullptr;     ///< the input last warned about
   /// Blanked cells whose vectors are used (HIDDENCELL where blanked cells
   /// are not skipped) and blanked points: counted once per field.
   vtkIdType HiddenCells = 0;

@@ -10,6 +10,8 @@
 #include "FlowVolumeRun.h"
 #include "FlowVolumeSeed.h"
 #include "FlowVolumeSeedPolyData.h"
+#include "FlowVolumeSlab.h"
+#include "FlowVolumeVectorChoice.h"
 
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
@@ -222,7 +224,8 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
     !finite("RelativeTolerance", this->RelativeTolerance, 0.0, false) ||
     !finite("MinimumStepSize", this->MinimumStepSize, 0.0, false) ||
     !finite("MaximumStepSize", this->MaximumStepSize, 0.0, false) ||
-    !finite("MaximumAngle", this->MaximumAngle, 0.0, false))
+    !finite("MaximumAngle", this->MaximumAngle, 0.0, false) ||
+    !finite("SlabThickness", this->SlabThickness, 0.0, false))
   {
     return e.str();
   }
@@ -287,10 +290,16 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
 //------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPiece)
 {
-  auto select = [this](vtkDataSet* ds, int& association)
-  { return this->GetInputArrayToProcess(0, ds, association); };
-  return this->InputField->Prepare(
-    input, select, this->GetInputArrayInformation(0), this->UseAnalyticField != 0, hasPiece);
+  // The default selection prefers an array named as a velocity
+  // (FlowVolumeVectorChoice.h); a selection by name is taken as given.
+  const fv::VectorChoice choice = fv::ChooseVectors(input, this->GetInputArrayInformation(0));
+  auto select = [this, &choice](vtkDataSet* ds, int& association)
+  {
+    vtkDataArray* chosen = fv::SelectChosenVectors(ds, choice, association);
+    return chosen ? chosen : this->GetInputArrayToProcess(0, ds, association);
+  };
+  return this->InputField->Prepare(input, select, this->GetInputArrayInformation(0),
+    this->UseAnalyticField != 0, hasPiece, this->SlabThickness);
 }
 
 //------------------------------------------------------------------------------
@@ -408,6 +417,12 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
     this->Warn(std::to_string(ctx.Info.NonFiniteVectors) + " of " +
       std::to_string(ctx.Info.Vectors) + " vectors of '" + ctx.Info.ArrayName +
       "' are NaN or infinite; vertices that reach them stop there.");
+  }
+  const std::string named =
+    fv::VectorNameWarning(input, this->GetInputArrayInformation(0), ctx.Info.ArrayName);
+  if (!named.empty() && ctx.Speak)
+  {
+    this->Warn(named);
   }
   this->InputField->WarnAboutInput(
     this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
@@ -558,6 +573,13 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
       this->Warn("Flow volume: " + line + ".");
     }
   }
+  const fv::SlabInfo& slab = this->InputField->GetSlab();
+  const std::string thin =
+    fv::ThinFieldWarning(ctx.Bounds, out.Seed.Points, out.Counters.SeedVerticesOutside, slab);
+  if (!thin.empty() && ctx.Speak)
+  {
+    this->Warn(thin);
+  }
   ctx.Phase = "writing the output";
   // Collective: this rank's contiguous share of the tets (layer order).
   if (ctx.Collective)
@@ -573,6 +595,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   fv::WriteCounts(out.Counters, ctx.SkippedCells,
     ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr,
     this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
+  fv::WriteSlab(slab, output);
   return std::string();
 }
 
@@ -612,8 +635,8 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
     << ' ' << this->MaximumAngle << ' ' << this->MidpointMethod << ' '
     << this->MaximumNumberOfVertices << ' ' << this->ComputeDensityScale << ' '
     << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
-    << this->UseAnalyticField << ' ' << static_cast<const void*>(input) << ' '
-    << (input ? input->GetMTime() : 0);
+    << this->UseAnalyticField << ' ' << this->SlabThickness << ' '
+    << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
   {
@@ -664,4 +687,5 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeSeedPoints: " << (this->ComputeSeedPoints ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseAnalyticField: " << (this->UseAnalyticField ? "On" : "Off") << "\n";
+  os << indent << "SlabThickness: " << this->SlabThickness << "\n";
 }

@@ -421,6 +421,25 @@ public:
   vtkBooleanMacro(UseAnalyticField, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * A planar field (a 2D image, a one-layer grid, a planar surface with
+   * vectors: all points in one plane, whatever its orientation) is taken as
+   * the same across a slab of this thickness centred on its plane: it is
+   * sampled at the projection onto the plane, the vectors' component normal
+   * to the plane is dropped (the flow stays in the slab), and outside the
+   * slab is outside the field. The output's field data then holds
+   * "SlabThickness", "SlabNormal" and "SlabCenter". A seed must lie in the
+   * slab (SeedRadius at most half the thickness for the built-in polygon,
+   * which the flow turns across the plane). 0: off (a field without
+   * thickness is an error that says so). Ignored, with a warning, for a 3D
+   * field; a field neither 3D nor planar (a curved surface) is an error.
+   * Negative, NaN or infinite: an error. Default: 0.
+   */
+  vtkSetMacro(SlabThickness, double);
+  vtkGetMacro(SlabThickness, double);
+  ///@}
+
 protected:
   vtkFlowVolumeFilter();
   ~vtkFlowVolumeFilter() override;
@@ -458,6 +477,7 @@ protected:
   vtkTypeBool ComputeSeedPoints = 0;
   int NumberOfThreads = 0;
   vtkTypeBool UseAnalyticField = 0;
+  double SlabThickness = 0.0;
 
 private:
   // RequestData's steps (see there); each returns an error, "" when none.
