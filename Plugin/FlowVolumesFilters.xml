@@ -27,12 +27,12 @@
       </InputProperty>
       <StringVectorProperty name="Vectors" command="SetInputArrayToProcess"
         number_of_elements="5" element_types="0 0 0 0 2" label="Vectors">
-        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+        <FlowVolumeVectorsDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The velocity: point vectors are interpolated, cell vectors are constant in each cell.</Documentation>
+        </FlowVolumeVectorsDomain>
+        <Documentation>The velocity: point vectors are interpolated, cell vectors are constant in each cell. The default is an array whose name says it is a velocity (Velocity, velocity, U, V, vel, MeanVelocity, ...), else one whose name says nothing either way (the active vectors first), and only then one named as something else (Momentum, Normals, Vorticity, a gradient, a displacement, a force, ...). When the vectors followed are named as something else than a velocity, the filter warns and names the array named as a velocity if there is one.</Documentation>
       </StringVectorProperty>
       <InputProperty name="Source" command="SetSourceConnection" label="Seed Source">
         <ProxyGroupDomain name="groups">
@@ -214,6 +214,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>For accuracy studies: when the input is an Analytic Flow, evaluate its closed form instead of interpolating its samples (integration error without sampling error). Any other input is an error.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SlabThickness" command="SetSlabThickness" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>For a planar 2D field (a 2D image, a one-layer grid, a planar surface with vectors: all points in one plane, whatever its orientation): treat it as the same across a slab of this thickness centred on its plane. It is sampled at the projection onto the plane, the vectors lose their component normal to the plane (the flow stays in the slab), and outside the slab is outside the field; the output's field data holds SlabThickness, SlabNormal and SlabCenter. Keep the seed in the slab (Seed Radius at most half the thickness: the polygon is turned across the plane, along the flow). 0: off, and a field without thickness is an error that says so. Ignored, with a warning, for a 3D field; a curved surface is an error.</Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Seed">
         <Property name="SeedType"/>
@@ -261,6 +265,9 @@
         <Property name="ComputeSeedPoints"/>
         <Property name="NumberOfThreads"/>
         <Property name="UseAnalyticField"/>
+      </PropertyGroup>
+      <PropertyGroup label="2D Fields">
+        <Property name="SlabThickness"/>
       </PropertyGroup>
       <OutputPort name="Flow Volume" index="0"/>
       <OutputPort name="Seed" index="1"/>

@@ -32,6 +32,13 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # Backward and both-direction flow volumes against independent answers.
   flowvolumes_add_python_test(FlowVolumes.Python.Direction "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestDirection.py")
+  # Which vectors are followed (a velocity by name before others; warnings),
+  # with the real PLOT3D reader where the data is.
+  flowvolumes_add_python_test(FlowVolumes.Python.VectorChoice "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestVectorChoice.py" "${FLOWVOLUMES_DATA_DIR}")
+  # Fields without thickness: the errors, and SlabThickness against closed forms.
+  flowvolumes_add_python_test(FlowVolumes.Python.FlatFields "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestFlatFields.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
@@ -55,6 +62,10 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.MainJob "FlowVolumes;Python;ParaView"
     "${PROJECT_SOURCE_DIR}/Examples/tornado.py" --plugin "$<TARGET_FILE:FlowVolumes>"
     --output "${CMAKE_CURRENT_BINARY_DIR}/main-job" --small)
+  # The Vectors property's default (a velocity by name) and SlabThickness in ParaView.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVFieldInput "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFieldInput.py" "$<TARGET_FILE:FlowVolumes>"
+    "${FLOWVOLUMES_DATA_DIR}")
   # A failed run draws nothing; the next good run draws its own smoke.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.FailedRun "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFailedRun.py" "$<TARGET_FILE:FlowVolumes>")

@@ -57,6 +57,35 @@ def field(piece=None, components=3, nan=False):
     return img
 
 
+def flat_field(piece=None):
+    """The swirl's plane z = 0.5 as a 2D image (N x N x 1 points); piece k of
+    `ranks` is the y band [k, k+1] (with a shared row), None is all of it."""
+    y0, y1 = 0, N - 1
+    if piece is not None:
+        y0 = (N - 1) * piece // ranks
+        y1 = (N - 1) * (piece + 1) // ranks
+    img = vtkImageData()
+    img.SetSpacing(1.0 / (N - 1), 1.0 / (N - 1), 1.0)
+    img.SetOrigin(0.0, 0.0, 0.5)
+    img.SetExtent(0, N - 1, y0, y1, 0, 0)
+    v = vtkDoubleArray()
+    v.SetName("Velocity")
+    v.SetNumberOfComponents(3)
+    v.SetNumberOfTuples(img.GetNumberOfPoints())
+    for i in range(img.GetNumberOfPoints()):
+        x, y, z = img.GetPoint(i)
+        v.SetTuple(i, (-(y - 0.5), x - 0.5, 0.0))
+    img.GetPointData().SetVectors(v)
+    return img
+
+
+def slab(f):
+    """SlabThickness 0.2 and a seed inside the slab, off the swirl's axis."""
+    f.SetSlabThickness(0.2)
+    f.SetSeedCenter(0.75, 0.5, 0.5)
+    f.SetSeedRadius(0.05)
+
+
 def points_only():
     """A piece with points but no cells (a vtkPolyData of vertices only)."""
     pd = vtkPolyData()
@@ -154,6 +183,11 @@ run("bad_seed_id_one_rank", piece, grid_seed(bad_id=rank == 1))
 run("all_nan", field(rank, nan=True), whole_seed)
 # The seed outside the field.
 run("seed_outside", piece, None, lambda f: f.SetSeedCenter(5.0, 5.0, 5.0))
+# A 2D field (each rank a band of the plane): no thickness, on every rank.
+run("flat_field", flat_field(rank), None, lambda f: f.SetSeedCenter(0.75, 0.5, 0.5))
+# The same with SlabThickness: whole on every rank, and distributed.
+run("slab_whole", flat_field(), None, slab)
+run("slab_pieces", flat_field(rank), None, slab)
 # 4. A huge seed under an address-space limit (1.5 GB above what the rank
 # uses): out of memory, reported on every rank.
 run("huge_seed", piece, None,

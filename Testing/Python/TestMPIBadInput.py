@@ -9,7 +9,8 @@ Checks:
   message names the cause;
 - a case that must work gives, summed over the ranks, the tets of the
   reference run (the field distributed, the whole seed on every rank), with
-  no error.
+  no error; a 2D field distributed with SlabThickness gives the tets of the
+  same field whole on every rank.
 
 Also the exact pipeline of the report: a seed from Sphere ->
 RedistributeDataSet -> ExtractSurface (every rank holds a different part,
@@ -48,6 +49,9 @@ CASES = {
     "all_nan": "NaN or infinite",
     "seed_outside": "outside the field",
     "huge_seed": "Out of memory",
+    "flat_field": "no thickness",
+    "slab_whole": ("like", None),
+    "slab_pieces": ("like", "slab_whole"),
 }
 
 cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(RANKS), pvbatch,
@@ -85,7 +89,12 @@ for case, expect in CASES.items():
     print("%-22s cells %6d  %5.2f s  errors: %s" % (case, cells, slowest, errs[0][:150]))
     if len(set(errs)) != 1:
         failures.append("%s: the ranks report different errors: %s" % (case, errs))
-    if expect is None:
+    if isinstance(expect, tuple):
+        # Works, with the tets of the case named (any, when None).
+        ref = sum(p["cells"] for p in results[expect[1]]) if expect[1] else cells
+        if errs[0] or cells != ref or cells == 0:
+            failures.append("%s: expected %d tets and no error, got %d: %s" % (case, ref, cells, errs[0]))
+    elif expect is None:
         ref = sum(p["cells"] for p in results["reference"])
         if errs[0] or cells != ref or cells == 0:
             failures.append("%s: expected %d tets and no error, got %d: %s" % (case, ref, cells, errs[0]))
