@@ -6,9 +6,15 @@
  *
  * Input 0 is the field: any vtkDataSet (image, rectilinear, structured,
  * unstructured, ...) or composite dataset. The vectors are chosen with
- * SetInputArrayToProcess(0, ...) (default: the active point vectors, else
- * the active cell vectors); point vectors are interpolated, cell vectors taken
- * as constant in each cell.
+ * SetInputArrayToProcess(0, ...), followed as given. By default the filter
+ * prefers, among the 3-component point and cell arrays, one named as a
+ * velocity, then one whose name says nothing either way, then the others,
+ * and within each the active vectors (points, then cells) first
+ * (vtkFlowVolumeVectorNames has the names); it warns when the vectors
+ * followed are named as something else (Momentum, Normals, ...). Point
+ * vectors are interpolated, cell vectors taken as constant in each cell. A
+ * field without thickness is an error, unless it is planar and
+ * SlabThickness is set.
  *
  * The seed S0 is either the built-in regular polygon (SeedType POLYGON:
  * SeedCenter, SeedRadius, SeedNormal, NumberOfSides; with AlignSeedWithFlow
