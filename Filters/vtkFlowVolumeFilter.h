@@ -6,9 +6,15 @@
  *
  * Input 0 is the field: any vtkDataSet (image, rectilinear, structured,
  * unstructured, ...) or composite dataset. The vectors are chosen with
- * SetInputArrayToProcess(0, ...) (default: the active point vectors, else
- * the active cell vectors); point vectors are interpolated, cell vectors taken
- * as constant in each cell.
+ * SetInputArrayToProcess(0, ...), followed as given. By default the filter
+ * prefers, among the 3-component point and cell arrays, one named as a
+ * velocity, then one whose name says nothing either way, then the others,
+ * and within each the active vectors (points, then cells) first
+ * (vtkFlowVolumeVectorNames has the names); it warns when the vectors
+ * followed are named as something else (Momentum, Normals, ...). Point
+ * vectors are interpolated, cell vectors taken as constant in each cell. A
+ * field without thickness is an error, unless it is planar and
+ * SlabThickness is set.
  *
  * The seed S0 is either the built-in regular polygon (SeedType POLYGON:
  * SeedCenter, SeedRadius, SeedNormal, NumberOfSides; with AlignSeedWithFlow
@@ -464,6 +470,25 @@ public:
   vtkBooleanMacro(UseAnalyticField, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * A planar field (a 2D image, a one-layer grid, a planar surface with
+   * vectors: all points in one plane, whatever its orientation) is taken as
+   * the same across a slab of this thickness centred on its plane: it is
+   * sampled at the projection onto the plane, the vectors' component normal
+   * to the plane is dropped (the flow stays in the slab), and outside the
+   * slab is outside the field. The output's field data then holds
+   * "SlabThickness", "SlabNormal" and "SlabCenter". A seed must lie in the
+   * slab (SeedRadius at most half the thickness for the built-in polygon,
+   * which the flow turns across the plane). 0: off (a field without
+   * thickness is an error that says so). Ignored, with a warning, for a 3D
+   * field; a field neither 3D nor planar (a curved surface) is an error.
+   * Negative, NaN or infinite: an error. Default: 0.
+   */
+  vtkSetMacro(SlabThickness, double);
+  vtkGetMacro(SlabThickness, double);
+  ///@}
+
 protected:
   vtkFlowVolumeFilter();
   ~vtkFlowVolumeFilter() override;
@@ -504,6 +529,7 @@ protected:
   vtkTypeBool ComputeSeedPoints = 0;
   int NumberOfThreads = 0;
   vtkTypeBool UseAnalyticField = 0;
+  double SlabThickness = 0.0;
 
 private:
   // RequestData's steps (see there); each returns an error, "" when none.
