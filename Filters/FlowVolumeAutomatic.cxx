@@ -270,6 +270,24 @@ std::string ChooseScales(const Field& field, const SeedSurface& seed, const doub
 }
 
 //------------------------------------------------------------------------------
+std::string TinySeedWarning(const IntegratorOptions& io, double seedEdge)
+{
+  const double scale = io.LengthScale;
+  const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
+  if (io.Method == IntegratorOptions::RK4 || !(seedEdge > 0.0) || !(atSeed > 0.01 * seedEdge))
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << "The seed (edge " << seedEdge << ") is tiny against the field (diagonal " << scale
+       << "): the DOPRI5 tolerance there (" << atSeed
+       << ") is over 1% of the seed's edge, so the flow volume may be integration noise "
+          "(inverted tetrahedra). Lower AbsoluteTolerance and RelativeTolerance, use RK4 (its "
+          "errors are alike for neighbouring vertices), or use a larger seed.";
+  return text.str();
+}
+
+//------------------------------------------------------------------------------
 bool SeedCentroid(const SeedSurface& seed, double centroid[3])
 {
   double sum[3] = { 0, 0, 0 }, area = 0.0;

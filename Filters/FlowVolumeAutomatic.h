@@ -28,8 +28,9 @@
 #define FlowVolumeAutomatic_h
 
 #include "FlowVolumeField.h"
-#include "FlowVolumeRun.h"  // for Direction
-#include "FlowVolumeSeed.h" // for SeedSurface
+#include "FlowVolumeIntegrator.h" // for IntegratorOptions
+#include "FlowVolumeRun.h"        // for Direction
+#include "FlowVolumeSeed.h"       // for SeedSurface
 
 #include <string>
 #include <vector>
@@ -102,6 +103,15 @@ constexpr int MaximumAutomaticSteps = 10000;
  */
 std::string ChooseScales(const Field& field, const SeedSurface& seed, const double fallback[3],
   double diagonal, double fraction, Direction direction, AutomaticScales& scales);
+
+/**
+ * A seed tiny against the field: the DOPRI5 tolerances (scaled by the
+ * field's LengthScale) are then over 1% of the seed's longest edge, and its
+ * flow volume would be integration noise (inverted tets). The warning that
+ * says so and what helps; "" when the seed is large enough or the method is
+ * RK4.
+ */
+std::string TinySeedWarning(const IntegratorOptions& integrator, double seedEdge);
 
 /// The area-weighted centroid of the seed's triangles (their mean point
 /// when they have no area); false when there is none.

@@ -195,6 +195,18 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
 }
 
 //------------------------------------------------------------------------------
+bool Fits32BitIds(const BuilderOptions& opt, std::int64_t seedPoints, bool both)
+{
+  const RefinementOptions& ro = opt.Refinement;
+  const double nv0 = static_cast<double>(seedPoints);
+  const double cap =
+    ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
+  const double runs = both ? 2.0 : 1.0;
+  const double points = runs * (nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0));
+  return 4.0 * 8.0 * points < 2147483647.0;
+}
+
+//------------------------------------------------------------------------------
 void WriteScales(const AutomaticScales& scales, double seedExtent, vtkUnstructuredGrid* output)
 {
   vtkFieldData* fd = output->GetFieldData();

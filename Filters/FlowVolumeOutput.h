@@ -70,6 +70,14 @@ void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   const CollectiveCounters* collective, const double seedNormal[3], vtkUnstructuredGrid* output);
 
 /**
+ * Whether the flow volume of opt (seedPoints seed points; both directions
+ * or one) surely fits 32-bit ids: points are the seed's, then at most the
+ * vertex cap per surface; 32-bit offsets also need 4 x tets below 2^31 (6
+ * tets per point at most, roughly).
+ */
+bool Fits32BitIds(const BuilderOptions& opt, std::int64_t seedPoints, bool both);
+
+/**
  * The scales of the run in output's field data: "TimeStepUsed" and
  * "NumberOfStepsUsed" (as given, or chosen from the field), "ProbeSpeed"
  * (the speed near the seed they were chosen from; 0 when both were given),

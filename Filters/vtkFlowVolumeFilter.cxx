@@ -513,20 +513,10 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
     io.AbsoluteTolerance = 1e-15 * scale; // both zero: as tight as doubles allow
   }
   io.LengthScale = scale;
-  // A seed tiny against the field: the DOPRI5 tolerances (scaled by the
-  // field) are then near the size of the seed, and its flow volume would be
-  // integration noise (inverted tets): say so.
-  const double seedEdge = fv::LongestEdge(ctx.Seed);
-  const double atSeed = io.AbsoluteTolerance + io.RelativeTolerance * 0.5 * scale;
-  if (this->Integrator != RUNGE_KUTTA_4 && seedEdge > 0.0 && atSeed > 0.01 * seedEdge && ctx.Speak)
+  const std::string tiny = fv::TinySeedWarning(io, fv::LongestEdge(ctx.Seed));
+  if (!tiny.empty() && ctx.Speak)
   {
-    std::ostringstream text;
-    text << "The seed (edge " << seedEdge << ") is tiny against the field (diagonal " << scale
-         << "): the DOPRI5 tolerance there (" << atSeed
-         << ") is over 1% of the seed's edge, so the flow volume may be integration noise "
-            "(inverted tetrahedra). Lower AbsoluteTolerance and RelativeTolerance, use RK4 (its "
-            "errors are alike for neighbouring vertices), or use a larger seed.";
-    this->Warn(text.str());
+    this->Warn(tiny);
   }
   for (int k = 0; k < 3; ++k)
   {
@@ -547,14 +537,8 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   opt.ComputeDensityScale = this->ComputeDensityScale != 0;
   opt.ComputeVolume = this->ComputeVolume != 0;
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
-  // Points: the seed's, then at most the vertex cap per surface; 32-bit
-  // offsets also need 4 x tets below 2^31 (6 tets per point at most, roughly).
-  const double nv0 = static_cast<double>(ctx.Seed.Points.size() / 3);
-  const double cap =
-    ro.Enabled ? std::max(nv0, static_cast<double>(ro.MaximumNumberOfVertices)) : nv0;
-  const double runs = this->IntegrationDirection == BOTH ? 2.0 : 1.0;
-  const double points = runs * (nv0 + 4.0 * nv0 + cap * (opt.NumberOfSteps + 1.0));
-  opt.Use32BitIds = 4.0 * 8.0 * points < 2147483647.0;
+  opt.Use32BitIds = fv::Fits32BitIds(
+    opt, static_cast<std::int64_t>(ctx.Seed.Points.size() / 3), this->IntegrationDirection == BOTH);
 }
 
 //------------------------------------------------------------------------------
