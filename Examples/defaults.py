@@ -1,6 +1,7 @@
 """The first Apply on real data: the Flow Volume filter and representation with
 all their defaults (nothing set but the input) on the project's real datasets
-and on an analytic field scaled by 1e-3 and 1e3 in space and in speed.
+and on an analytic field scaled by 1e-3 and 1e3 in space and in speed (the
+same flow in other units: the flow volumes must be the same up to the scale).
 
     pvbatch Examples/defaults.py --plugin <FlowVolumes.so> [--data <folder>] [--output <dir>] [--check]
 
@@ -10,7 +11,8 @@ diagonal), the share of its points inside the field (probed), and how many
 pixels of the saved image the smoke changes; it writes <output>/defaults-<case>.png.
 With --check it exits with status 1 unless every case reaches at least 10% of
 the diagonal, keeps every point in the field, and shows smoke on at least 0.5%
-of the image. <folder> holds combustor/, office/, disk_out_ref/ and carotid/
+of the image, and the scaled tornadoes have the same number of tetrahedra
+within 1%. --only NAME runs the cases whose name starts with NAME. <folder> holds combustor/, office/, disk_out_ref/ and carotid/
 as in pyvista/vtk-data's Data/ (this project reads them from ../shared/data by
 default); cases whose files are missing are skipped.
 """
@@ -31,6 +33,7 @@ parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspa
 parser.add_argument("--output", default="flowvolumes-output")
 parser.add_argument("--check", action="store_true")
 parser.add_argument("--size", type=int, nargs=2, default=[800, 600])
+parser.add_argument("--only", nargs="*", default=[])
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 LoadPlugin(args.plugin, ns=globals())
@@ -59,20 +62,22 @@ def real_cases():
 
 
 def scaled_tornado(space, speed):
-    """Crawfis' tornado on [0, space]^3 with speeds times speed."""
+    """Crawfis' tornado (32^3 samples of the unit cube) with lengths times
+    space and speeds times speed: a Transform scales the points and the
+    vectors by space, a Calculator the vectors by speed / space."""
     def make():
-        src = AnalyticFlow(Dimensions=[32, 32, 32], ModelBounds=[0, space, 0, space, 0, space])
-        calc = Calculator(Input=src, ResultArrayName="Velocity",
-                          Function="Velocity*%r" % speed)
-        return calc
+        src = AnalyticFlow(Dimensions=[32, 32, 32])
+        scaled = Transform(Input=src)
+        scaled.Transform.Scale = [space, space, space]
+        return Calculator(Input=scaled, ResultArrayName="Velocity",
+                          Function="Velocity*%r" % (speed / space))
     return make
 
 
 def cases():
     yield from real_cases()
-    for space in (1e-3, 1.0, 1e3):
-        for speed in (1e-3, 1e3):
-            yield "tornado-space%g-speed%g" % (space, speed), scaled_tornado(space, speed)
+    for space, speed in ((1.0, 1.0), (1e-3, 1e-3), (1e-3, 1e3), (1e3, 1e-3), (1e3, 1e3)):
+        yield "tornado-space%g-speed%g" % (space, speed), scaled_tornado(space, speed)
 
 
 def field_value(data, name, default=float("nan")):
@@ -149,16 +154,25 @@ def run(name, make):
              vol.GetNumberOfCells(), 100 * reach, 100 * inside, 100 * shown,
              smoke.SMProxy.GetProperty("Tau").GetElement(0) or float("nan"), png))
     ok = reach >= 0.1 and inside >= 1.0 - 1e-9 and shown >= 0.005 and vol.GetNumberOfCells() > 0
+    tets[name] = vol.GetNumberOfCells()
     for proxy in (fv, reader):
         Delete(proxy)
     Delete(view)
     return ok
 
 
-failed = [name for name, make in cases() if not run(name, make)]
+tets = {}
+failed = [name for name, make in cases()
+          if (not args.only or any(name.startswith(o) for o in args.only)) and not run(name, make)]
+scaled = [n for n in tets if n.startswith("tornado-")]
+if scaled:
+    low, high = min(tets[n] for n in scaled), max(tets[n] for n in scaled)
+    print("scaled tornadoes: %d to %d tetrahedra" % (low, high))
+    if high > 1.01 * low:
+        failed.append("tornado scale invariance")
 if failed:
     print("cases below the bounds (reach >= 10% of the diagonal, every point in the field, smoke on "
-          ">= 0.5% of the image):", ", ".join(failed))
+          ">= 0.5% of the image, scaled fields alike):", ", ".join(failed))
     if args.check:
         sys.exit(1)
 print("OK" if not failed else "")

@@ -472,8 +472,8 @@ std::string ThinFieldWarning(const double bounds[6], const std::vector<double>& 
   std::ostringstream s;
   s << "The field is only " << thickness << " thick along " << Vec(axis) << " and the seed spans "
     << (hi - lo) << " there: " << seedVerticesOutside
-    << " seed vertices lie outside it and do not move (a 2D field given as a slab one cell thick "
-       "is such a field). Use a seed inside the field (SeedRadius at most "
+    << " seed vertices lie outside it and were left out with their triangles (a 2D field given "
+       "as a slab one cell thick is such a field). Use a seed inside the field (SeedRadius at most "
     << 0.5 * thickness << " centred in it, or a seed source in its plane)"
     << (slab.Used ? ", or a larger SlabThickness." : ".");
   return s.str();

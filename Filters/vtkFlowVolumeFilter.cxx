@@ -589,7 +589,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
   }
   const fv::SlabInfo& slab = this->InputField->GetSlab();
   const std::string thin =
-    fv::ThinFieldWarning(ctx.Bounds, out.Seed.Points, out.Counters.SeedVerticesOutside, slab);
+    fv::ThinFieldWarning(ctx.Bounds, ctx.Seed.Points, out.Counters.SeedVerticesOutside, slab);
   if (!thin.empty() && ctx.Speak)
   {
     this->Warn(thin);

@@ -26,10 +26,10 @@
         <Documentation>Differential opacity per unit length: a ray through a thickness l of smoke keeps exp(-tau l) of the light behind it. 0 (the default): automatic, Seed Optical Depth across the seed's diameter (tau = Seed Optical Depth / SeedDiameter of the filter's field data), so the smoke shows whatever the data's units.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SeedOpticalDepth" command="SetSeedOpticalDepth"
-        number_of_elements="1" default_values="4" label="Seed Optical Depth"
+        number_of_elements="1" default_values="2" label="Seed Optical Depth"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001"/>
-        <Documentation>With Smoke Opacity 0: the optical depth across the seed's diameter (4: a ray across the seed keeps exp(-4), 2%, of the light behind it).</Documentation>
+        <Documentation>With Smoke Opacity 0: the optical depth across the seed's diameter (2: a ray across the seed keeps exp(-2), 14%, of the light behind it).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CompositeMode" command="SetCompositeMode"
         number_of_elements="1" default_values="2" label="Smoke Compositing">

@@ -78,7 +78,7 @@ public:
   /**
    * With Tau 0: the optical depth across the seed's diameter (> 0; a ray
    * through that much smoke keeps exp(-depth) of the light behind it).
-   * Default: 4.
+   * Default: 2.
    */
   void SetSeedOpticalDepth(double depth);
   vtkGetMacro(SeedOpticalDepth, double);
@@ -125,7 +125,7 @@ protected:
 
   vtkFlowVolumeMapper* FlowMapper;
   double Tau = 0.0;
-  double SeedOpticalDepth = 4.0;
+  double SeedOpticalDepth = 2.0;
   double PuffPhase = 0.0;
   double PuffSpeed = 0.0;
   bool PhaseOverflowWarned = false;

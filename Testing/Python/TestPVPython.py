@@ -22,8 +22,18 @@ if list(fv.SeedCenter) != [0.5, 0.5, 0.5] or abs(fv.SeedRadius - 0.05) > 1e-12:
     fail("defaults %s %s" % (list(fv.SeedCenter), fv.SeedRadius))
 if list(fv.Vectors) != ["POINTS", "Velocity"]:
     fail("vectors default %s" % list(fv.Vectors))
-if fv.TimeStep != 0.05 or fv.NumberOfSteps != 20 or fv.Integrator != "Dormand-Prince 5(4)":
+# Time step and steps from the field (0: automatic): the seed moves 1% of the
+# diagonal per step at the speed near it, 100 steps cross the domain.
+if fv.TimeStep != 0 or fv.NumberOfSteps != 0 or fv.Integrator != "Dormand-Prince 5(4)":
     fail("integration defaults")
+fv.UpdatePipeline()
+auto = servermanager.Fetch(fv)
+used = [auto.GetFieldData().GetArray(n).GetTuple1(0) for n in
+        ("TimeStepUsed", "NumberOfStepsUsed", "ProbeSpeed")]
+print("automatic: time step %g, %d steps, probe speed %g" % tuple(used))
+if not (used[0] > 0 and used[1] == 100 and abs(used[0] * used[2] - 0.01 * 3 ** 0.5) < 1e-12):
+    fail("automatic scales %s" % used)
+fv.TimeStep = 0.05  # the rest as before the automatic scales
 fv.SeedCenter = [0.35, 0.45, 0.4]
 fv.SeedRadius = 0.04
 fv.NumberOfSteps = 10
@@ -61,7 +71,7 @@ if out2.GetNumberOfCells() == 0 or out2.GetPoints().GetBounds() == out.GetPoints
     fail("the filter did not re-execute")
 
 # A seed source from the list (a plane) instead of the built-in polygon.
-fv2 = FlowVolume(Input=src, Vectors=["POINTS", "Velocity"])
+fv2 = FlowVolume(Input=src, Vectors=["POINTS", "Velocity"], TimeStep=0.05)
 fv2.SeedType = "Source"
 fv2.SeedSource.Origin = [0.35, 0.55, 0.1]
 fv2.SeedSource.Point1 = [0.45, 0.55, 0.1]
