@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,6 +38,38 @@ IntegratorOptions IntegratorOptionsOf(const BuilderOptions& options)
   IntegratorOptions integrator = options.Integrator;
   integrator.TimeStep = options.TimeStep;
   return integrator;
+}
+
+/// What helps against folds, as measured (docs/stability.md, "Folds").
+const char* const FoldAdvice =
+  "where the surfaces lie almost along the flow (a seed straddling a stagnation line, whose "
+  "surface wraps the obstacle), straight prisms fold at any time step, and a smaller one or "
+  "finer refinement shrinks that only slowly; a seed moved off the stagnation line, or fewer "
+  "steps, avoids it (near a vortex core, where the flow turns within one step, a smaller time "
+  "step does help)";
+
+/// The warnings about prisms that fold over: dropped (DropFoldedPrisms),
+/// above 1% of the tets or of the volume; or written as inverted tets, above
+/// 1% of the tets.
+void FoldWarnings(const BuilderCounters& counters, std::int64_t nTets, std::ostringstream& w)
+{
+  const double all = counters.WrittenVolume + counters.FoldedVolume;
+  const double share = all > 0.0 ? 100.0 * counters.FoldedVolume / all : 0.0;
+  if (counters.FoldedTets > 0 &&
+    ((counters.FoldedTets * 100 > nTets + counters.FoldedTets) || share > 1.0))
+  {
+    std::ostringstream percent;
+    percent << std::setprecision(2) << share;
+    w << counters.FoldedPrisms << " prisms (" << counters.FoldedTets << " tetrahedra, "
+      << percent.str() << "% of the volume) folded over and were left out: " << FoldAdvice
+      << "; DropFoldedPrisms off keeps them, as inverted tetrahedra\n";
+  }
+  if (nTets > 0 && counters.InvertedTets * 100 > nTets)
+  {
+    w << counters.InvertedTets << " of " << nTets
+      << " tetrahedra are inverted (their prisms fold over): " << FoldAdvice
+      << "; DropFoldedPrisms on leaves such prisms out\n";
+  }
 }
 
 /// The warnings of a successful run (one per line): what the counters say
@@ -76,12 +109,7 @@ std::string WarningReport(
     w << counters.SeedVerticesOutside
       << " seed vertices lie outside the field (or at non-finite velocities)\n";
   }
-  if (nTets > 0 && counters.InvertedTets * 100 > nTets)
-  {
-    w << counters.InvertedTets << " of " << nTets
-      << " tetrahedra are inverted: the flow turns or shears too much within one time step "
-         "for the resolution of the surfaces; a smaller time step or seed helps\n";
-  }
+  FoldWarnings(counters, nTets, w);
   if (nTets == 0)
   {
     w << "the flow volume is empty: no tetrahedron has a positive volume";

@@ -54,6 +54,14 @@ struct BuilderOptions
   /// The caller must make sure the points stay below 2^31: Run fails
   /// otherwise.
   bool Use32BitIds = false;
+  /// Drop every prism that folds over (one of its tets, bisected ones
+  /// included, is inverted): all its tets are left out, counted
+  /// (BuilderCounters::FoldedPrisms, FoldedTets, FoldedVolume). Where the
+  /// surfaces lie almost along the flow (a seed straddling a stagnation line
+  /// wraps the obstacle) straight prisms cannot follow them at any time step
+  /// (docs/stability.md); dropping them keeps the mesh conforming and free of
+  /// overlaps. false: they are written, inverted tets and all.
+  bool DropFoldedPrisms = true;
 };
 
 /// Counts of everything that happened (all failure modes included).
@@ -68,6 +76,12 @@ struct BuilderCounters
   std::int64_t VerticesStalled = 0;         ///< stopped at the sub-step cap
   std::int64_t DroppedTets = 0;             ///< flat or degenerate tets not written
   std::int64_t InvertedTets = 0;            ///< tets written with negative orientation
+  std::int64_t FoldedPrisms = 0;            ///< prisms with an inverted tet (DropFoldedPrisms)
+  std::int64_t FoldedTets = 0;              ///< their tets, not written (DropFoldedPrisms)
+  /// The signed volume of those tets: what the flow volume lacks for them.
+  double FoldedVolume = 0.0;
+  /// The volume of the tets written (|volume| each); not an output count.
+  double WrittenVolume = 0.0;
   std::int64_t DegenerateSeedTriangles = 0; ///< seed triangles the builder cannot use
   std::int64_t SeedVerticesOutside = 0;     ///< seed vertices outside the field
   /// All stopped vertices.

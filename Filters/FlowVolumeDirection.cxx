@@ -46,6 +46,10 @@ void AddCounters(BuilderCounters& a, const BuilderCounters& b)
   a.VerticesStalled += b.VerticesStalled;
   a.DroppedTets += b.DroppedTets;
   a.InvertedTets += b.InvertedTets;
+  a.FoldedPrisms += b.FoldedPrisms;
+  a.FoldedTets += b.FoldedTets;
+  a.FoldedVolume += b.FoldedVolume;
+  a.WrittenVolume += b.WrittenVolume;
   // The seed is the same in both directions: its counts once.
   a.DegenerateSeedTriangles = std::max(a.DegenerateSeedTriangles, b.DegenerateSeedTriangles);
   a.SeedVerticesOutside = std::max(a.SeedVerticesOutside, b.SeedVerticesOutside);

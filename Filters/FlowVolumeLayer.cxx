@@ -232,7 +232,8 @@ void Layer::Bisect(const Front& front, const std::vector<int>& splits, int step)
 //------------------------------------------------------------------------------
 // The geometry of every tet, in parallel: TetFlag 0 (an empty slot), 1
 // (dropped: collapsed or flat), 2 (kept) or 3 (kept, inverted), with the
-// volume and the density scale of those kept.
+// volume and the density scale of those kept. DropFolded then flags the
+// tets of folded prisms 4 (dropped).
 void Layer::MeasureTets(int step)
 {
   const double tol = this->Options.DegenerateVolumeTolerance;
@@ -295,15 +296,52 @@ void Layer::MeasureTets(int step)
 }
 
 //------------------------------------------------------------------------------
+// A prism with an inverted tet folds over: its tets overlap one another or
+// its neighbours, and the inverted one cancels the overlap only in a signed
+// sum. Every tet of the prism (bisected ones too) is dropped (flag 4), so
+// the mesh left is conforming (a face of it is shared by the tets that
+// shared it before, or by one) and free of that overlap, with a hole where
+// the layer folded.
+void Layer::DropFolded()
+{
+  for (int t = 0; t < static_cast<int>(this->FirstTet.size()); ++t)
+  {
+    bool folded = false;
+    for (int k = this->FirstTet[t]; k >= 0 && !folded; k = this->NextTet[k])
+    {
+      folded = this->TetFlag[k] == 3;
+    }
+    if (!folded)
+    {
+      continue;
+    }
+    ++this->Out.Counters.FoldedPrisms;
+    for (int k = this->FirstTet[t]; k >= 0; k = this->NextTet[k])
+    {
+      if (this->TetFlag[k] >= 2)
+      {
+        this->TetFlag[k] = 4;
+        ++this->Out.Counters.FoldedTets;
+        this->Out.Counters.FoldedVolume += this->TetVolume6[k] / 6.0;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void Layer::Finish(int step)
 {
   // Geometry of every tet in parallel, then a serial append of those kept.
   this->MeasureTets(step);
+  if (this->Options.DropFoldedPrisms)
+  {
+    this->DropFolded();
+  }
   const std::size_t n = this->Tets.size();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    kept += this->TetFlag[i] >= 2;
+    kept += this->TetFlag[i] == 2 || this->TetFlag[i] == 3;
     this->Out.Counters.DroppedTets += this->TetFlag[i] == 1;
     this->Out.Counters.InvertedTets += this->TetFlag[i] == 3;
   }
@@ -319,7 +357,7 @@ void Layer::Finish(int step)
   double* den = this->Options.ComputeDensityScale ? this->Out.DensityScale.grow(kept) : nullptr;
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (this->TetFlag[i] < 2)
+    if (this->TetFlag[i] != 2 && this->TetFlag[i] != 3)
     {
       continue;
     }
@@ -341,9 +379,11 @@ void Layer::Finish(int step)
       c += 4;
     }
     *cs++ = step;
+    const double v = std::abs(this->TetVolume6[i]) / 6.0;
+    this->Out.Counters.WrittenVolume += v;
     if (vol)
     {
-      *vol++ = std::abs(this->TetVolume6[i]) / 6.0;
+      *vol++ = v;
     }
     if (den)
     {

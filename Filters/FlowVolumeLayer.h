@@ -4,7 +4,7 @@
  * @brief The layers of a flow volume: the points of each surface S_n, the
  * prisms between S_n and S_n+1 as three tetrahedra each, their bisection
  * where the front splits an edge, and the tetrahedra written out with their
- * volume and density scale.
+ * volume and density scale (those of prisms that fold over left out).
  */
 #ifndef FlowVolumeLayer_h
 #define FlowVolumeLayer_h
@@ -30,7 +30,8 @@ namespace flowvolumes
  * writes the points of S_n+1, BuildPrisms makes three tets of each front
  * triangle with its image (split by the global vertex order), Bisect halves
  * the tets holding an edge the front split, Finish writes the tets that are
- * not degenerate with their arrays.
+ * not degenerate with their arrays, less those of the prisms that fold over
+ * (an inverted tet) when BuilderOptions::DropFoldedPrisms is set.
  */
 class Layer
 {
@@ -56,7 +57,8 @@ public:
   /// For each edge of splits (just split by front, in its order): write the
   /// point of its new vertex on S_step and bisect the tets holding the edge.
   void Bisect(const Front& front, const std::vector<int>& splits, int step);
-  /// Write the tets of layer step that are not degenerate, with their arrays.
+  /// Write the tets of layer step that are not degenerate, with their arrays
+  /// (not those of folded prisms with DropFoldedPrisms: counted instead).
   void Finish(int step);
   /// Per front triangle: whether its prism is dead (BuildPrisms).
   const std::vector<char>& GetDeadPrisms() const { return this->DeadPrism; }
@@ -65,6 +67,7 @@ private:
   Id EmitPoint(int particle, int step);
   void Reserve(const Front& front, int numberOfSteps);
   void MeasureTets(int step);
+  void DropFolded();
 
   ParticlePool& Pool;
   const BuilderOptions& Options;

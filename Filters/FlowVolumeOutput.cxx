@@ -214,6 +214,17 @@ void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   AddCount(fd, "VerticesStalled", n.VerticesStalled);
   AddCount(fd, "DroppedTets", n.DroppedTets);
   AddCount(fd, "InvertedTets", n.InvertedTets);
+  if (n.FoldedPrisms > 0)
+  {
+    // Only where prisms folded, so that outputs without folds keep their
+    // arrays as before.
+    AddCount(fd, "FoldedPrisms", n.FoldedPrisms);
+    AddCount(fd, "FoldedTets", n.FoldedTets);
+    vtkNew<vtkDoubleArray> folded;
+    folded->SetName("FoldedVolume");
+    folded->InsertNextValue(n.FoldedVolume);
+    fd->AddArray(folded);
+  }
   AddCount(fd, "DegenerateSeedTriangles", n.DegenerateSeedTriangles + skippedSeedCells);
   AddCount(fd, "SeedVerticesOutside", n.SeedVerticesOutside);
   if (collective)

@@ -12,7 +12,8 @@
  *    optionally "SeedPoint";
  *  - VTK_TETRA cells (32-bit connectivity and offsets when
  *    BuilderOptions::Use32BitIds, else vtkIdType), cell arrays "StepIndex"
- *    and optionally "Volume" and "DensityScale";
+ *    and optionally "Volume" (|volume|: never negative, so it cannot show an
+ *    inverted tet; InvertedTets counts them) and "DensityScale";
  *  - no active scalars: the smoke has one colour, so ParaView shows it
  *    with "Solid Color" and no colour legend (colour by an array by choice);
  *  - field data: one 64-bit count per array (VelocityEvaluations ...
@@ -56,13 +57,16 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
  * ForcedMinimumSubSteps, BoundaryRetries, StabilityLimitedSubSteps, Splits,
  * SplitsRefusedByCap, FrozenVertices, VerticesLeftDomain,
  * VerticesInvalidVelocity, VerticesStalled, DroppedTets, InvertedTets,
- * DegenerateSeedTriangles (the builder's plus skippedSeedCells, the seed
- * cells of fewer than 3 points), SeedVerticesOutside; then, when collective
- * is given, this rank's CollectiveExchanges, CollectiveReductions,
- * CollectivePoints, CollectiveFirstTry, LocalSamples and CollectiveBytes;
- * then, when seedNormal is given (the built-in polygon), "SeedNormal".
- * An output without tetrahedra (the builder warned why) is emptied of its
- * points too; the counts stay, they say what happened.
+ * then, only when prisms folded and were left out (BuilderOptions::
+ * DropFoldedPrisms), FoldedPrisms, FoldedTets and FoldedVolume (a double:
+ * the signed volume of the tets left out); DegenerateSeedTriangles (the
+ * builder's plus skippedSeedCells, the seed cells of fewer than 3 points),
+ * SeedVerticesOutside; then, when collective is given, this rank's
+ * CollectiveExchanges, CollectiveReductions, CollectivePoints,
+ * CollectiveFirstTry, LocalSamples and CollectiveBytes; then, when
+ * seedNormal is given (the built-in polygon), "SeedNormal". An output
+ * without tetrahedra (the builder warned why) is emptied of its points too;
+ * the counts stay, they say what happened.
  */
 void WriteCounts(const BuilderCounters& counters, std::int64_t skippedSeedCells,
   const CollectiveCounters* collective, const double seedNormal[3], vtkUnstructuredGrid* output);

@@ -499,6 +499,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
                                                   : fv::RefinementOptions::Estimate;
   ro.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
+  opt.DropFoldedPrisms = this->DropFoldedPrisms != 0;
   opt.ComputeDensityScale = this->ComputeDensityScale != 0;
   opt.ComputeVolume = this->ComputeVolume != 0;
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
@@ -614,6 +615,7 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
     << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
     << this->UseAnalyticField << ' ' << static_cast<const void*>(input) << ' '
     << (input ? input->GetMTime() : 0);
+  s << ' ' << this->DropFoldedPrisms;
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
   {
@@ -659,6 +661,7 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MidpointMethod: " << (this->MidpointMethod == READVECT ? "Readvect" : "Estimate")
      << "\n";
   os << indent << "MaximumNumberOfVertices: " << this->MaximumNumberOfVertices << "\n";
+  os << indent << "DropFoldedPrisms: " << (this->DropFoldedPrisms ? "On" : "Off") << "\n";
   os << indent << "ComputeDensityScale: " << (this->ComputeDensityScale ? "On" : "Off") << "\n";
   os << indent << "ComputeVolume: " << (this->ComputeVolume ? "On" : "Off") << "\n";
   os << indent << "ComputeSeedPoints: " << (this->ComputeSeedPoints ? "On" : "Off") << "\n";

@@ -374,6 +374,21 @@ public:
 
   ///@{
   /**
+   * Leave out the prisms that fold over (one of their tets is inverted):
+   * where the surfaces lie almost along the flow, as where a seed straddles
+   * a stagnation line and its surface wraps an obstacle, straight prisms
+   * cannot follow them at any time step. Their tets are counted in the field
+   * data (FoldedPrisms, FoldedTets, and FoldedVolume, the volume left out;
+   * written only when some folded) and the mesh stays conforming. Off: they
+   * are written, and InvertedTets counts their inverted tets. Default: on.
+   */
+  vtkSetMacro(DropFoldedPrisms, vtkTypeBool);
+  vtkGetMacro(DropFoldedPrisms, vtkTypeBool);
+  vtkBooleanMacro(DropFoldedPrisms, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Compute the cell array "DensityScale" (pre-image volumes). Default: on.
    */
   vtkSetMacro(ComputeDensityScale, vtkTypeBool);
@@ -453,6 +468,7 @@ protected:
   double MaximumAngle = 10.0;
   int MidpointMethod = ESTIMATE;
   vtkIdType MaximumNumberOfVertices = 20000;
+  vtkTypeBool DropFoldedPrisms = 1;
   vtkTypeBool ComputeDensityScale = 1;
   vtkTypeBool ComputeVolume = 1;
   vtkTypeBool ComputeSeedPoints = 0;

@@ -194,6 +194,11 @@
         <Documentation>Cap on the vertices of one surface S_n; refinement stops there with a warning.</Documentation>
       </IdTypeVectorProperty>
 
+      <IntVectorProperty name="DropFoldedPrisms" command="SetDropFoldedPrisms" number_of_elements="1" default_values="1" label="Drop Folded Prisms" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Leave out the prisms that fold over (one of their tetrahedra is inverted). Where the surfaces lie almost along the flow, as where a seed straddles a stagnation line and its surface wraps an obstacle, straight prisms cannot follow them at any time step; a seed off the stagnation line avoids it. The field data counts them (FoldedPrisms, FoldedTets, FoldedVolume: the volume left out). Off: they are written, and InvertedTets counts their inverted tetrahedra.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ComputeDensityScale" command="SetComputeDensityScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Compute the cell array DensityScale: the volume of each tetrahedron's pre-image in the first layer over its own volume.</Documentation>
@@ -254,6 +259,7 @@
         <Property name="MaximumAngle"/>
         <Property name="MidpointMethod"/>
         <Property name="MaximumNumberOfVertices"/>
+        <Property name="DropFoldedPrisms"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="ComputeDensityScale"/>

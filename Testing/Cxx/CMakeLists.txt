@@ -4,6 +4,7 @@ set(tests
   TestFlowVolumeRotation
   TestFlowVolumeLinear
   TestFlowVolumeDivergenceFree
+  TestFlowVolumeFolds
   TestFlowVolumeDataSets
   TestFlowVolumeThreads
   TestFlowVolumeBadInput

@@ -5,6 +5,7 @@
 // stretching toward its pole) and the ABC flow (chaotic).
 #include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeBuilder.h"
+#include "FlowVolumeCoreGrid.h"
 #include "FlowVolumeTestUtilities.h"
 
 #include <vtkDoubleArray.h>
@@ -18,46 +19,6 @@
 namespace
 {
 namespace fv = flowvolumes;
-
-/// Copy a core output into a vtkUnstructuredGrid (for the shared checks).
-vtkSmartPointer<vtkUnstructuredGrid> ToGrid(const fv::BuilderOutput& o)
-{
-  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  const vtkIdType np = o.GetNumberOfPoints();
-  pts->SetNumberOfPoints(np);
-  vtkNew<vtkIntArray> step;
-  step->SetName("StepIndex");
-  vtkNew<vtkDoubleArray> seed;
-  seed->SetName("SeedPoint");
-  seed->SetNumberOfComponents(3);
-  vtkNew<vtkUnsignedCharArray> state;
-  state->SetName("VertexState");
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    pts->SetPoint(i, &o.Points[3 * i]);
-    step->InsertNextValue(o.PointStep[i]);
-    seed->InsertNextTuple(&o.SeedPoints[3 * i]);
-    state->InsertNextValue(o.PointState[i]);
-  }
-  ug->SetPoints(pts);
-  ug->GetPointData()->AddArray(step);
-  ug->GetPointData()->AddArray(seed);
-  ug->GetPointData()->AddArray(state);
-  vtkNew<vtkIntArray> layer;
-  layer->SetName("StepIndex");
-  ug->Allocate(o.GetNumberOfTets());
-  for (vtkIdType c = 0; c < o.GetNumberOfTets(); ++c)
-  {
-    const vtkIdType ids[4] = { o.Connectivity[4 * c], o.Connectivity[4 * c + 1],
-      o.Connectivity[4 * c + 2], o.Connectivity[4 * c + 3] };
-    ug->InsertNextCell(VTK_TETRA, 4, ids);
-    layer->InsertNextValue(o.CellStep[c]);
-  }
-  ug->GetCellData()->AddArray(layer);
-  return ug;
-}
 
 /// A fan of sides triangles about c in the plane z = c[2]: the core's disk
 /// in one ring.
@@ -76,7 +37,7 @@ int Check(const char* name, const fv::Field& field, const fv::SeedSurface& seed,
   fv::BuilderOutput out;
   std::string msg;
   FV_CHECK(fv::Builder::Run(field, seed, opt, out, msg) == fv::Builder::Success, "%s", msg.c_str());
-  auto ug = ToGrid(out);
+  auto ug = fvtest::ToGrid(out);
   const std::vector<double> v = fvtest::LayerVolumes(ug);
   double total = 0.0, worst = 0.0;
   for (double x : v)
