@@ -78,7 +78,8 @@ struct BuilderCounters
   std::int64_t InvertedTets = 0;            ///< tets written with negative orientation
   std::int64_t FoldedPrisms = 0;            ///< prisms with an inverted tet (DropFoldedPrisms)
   std::int64_t FoldedTets = 0;              ///< their tets, not written (DropFoldedPrisms)
-  /// The signed volume of those tets: what the flow volume lacks for them.
+  /// The volume of those tets, |volume| each (as the cell array Volume and
+  /// the smoke would have taken them).
   double FoldedVolume = 0.0;
   /// The volume of the tets written (|volume| each); not an output count.
   double WrittenVolume = 0.0;

@@ -59,7 +59,7 @@ void KeepTets(BuilderOutput& out, std::int64_t first, std::int64_t last, bool us
  * VerticesInvalidVelocity, VerticesStalled, DroppedTets, InvertedTets,
  * then, only when prisms folded and were left out (BuilderOptions::
  * DropFoldedPrisms), FoldedPrisms, FoldedTets and FoldedVolume (a double:
- * the signed volume of the tets left out); DegenerateSeedTriangles (the
+ * the |volume| of the tets left out); DegenerateSeedTriangles (the
  * builder's plus skippedSeedCells, the seed cells of fewer than 3 points),
  * SeedVerticesOutside; then, when collective is given, this rank's
  * CollectiveExchanges, CollectiveReductions, CollectivePoints,

@@ -408,6 +408,128 @@ inline std::string CheckConformity(vtkUnstructuredGrid* ug, int lastStep, bool r
   return std::string();
 }
 
+/**
+ * Conformity of a flow volume whose folded prisms were left out
+ * (DropFoldedPrisms), against the same run with them kept: kept conforms
+ * (CheckConformity, inverted tets allowed); dropped has the same points, a
+ * subset of kept's tets, all of positive volume, no face held by more than
+ * two, and every boundary face that kept does not have is a face of a tet
+ * left out (it borders the hole of a folded prism). Returns an empty string
+ * when all holds, else what failed.
+ */
+inline std::string CheckConformityWithFolds(
+  vtkUnstructuredGrid* dropped, vtkUnstructuredGrid* kept, int lastStep)
+{
+  std::string e = CheckConformity(kept, lastStep, false);
+  if (!e.empty())
+  {
+    return "with the folded prisms: " + e;
+  }
+  if (dropped->GetNumberOfPoints() != kept->GetNumberOfPoints())
+  {
+    return "the points differ";
+  }
+  for (vtkIdType i = 0; i < dropped->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    dropped->GetPoint(i, p);
+    kept->GetPoint(i, q);
+    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+    {
+      return "point " + std::to_string(i) + " differs";
+    }
+  }
+  auto tetsOf = [](vtkUnstructuredGrid* ug)
+  {
+    std::set<std::array<vtkIdType, 4>> tets;
+    const vtkIdType* ids;
+    vtkIdType n;
+    for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c)
+    {
+      ug->GetCells()->GetCellAtId(c, n, ids);
+      std::array<vtkIdType, 4> t = { ids[0], ids[1], ids[2], ids[3] };
+      std::sort(t.begin(), t.end());
+      tets.insert(t);
+    }
+    return tets;
+  };
+  const auto some = tetsOf(dropped), all = tetsOf(kept);
+  std::set<TetFace> holes;
+  for (const auto& t : all)
+  {
+    if (!some.count(t))
+    {
+      static const int fi[4][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } };
+      for (const auto& f : fi)
+      {
+        holes.insert({ t[f[0]], t[f[1]], t[f[2]] });
+      }
+    }
+  }
+  for (const auto& t : some)
+  {
+    if (!all.count(t))
+    {
+      return "a tet that the mesh with the folded prisms does not have";
+    }
+  }
+  std::map<TetFace, int> faces, keptFaces;
+  int nonPositive = 0, keptNonPositive = 0;
+  e = CountTetFaces(dropped, faces, nonPositive);
+  if (e.empty())
+  {
+    e = CountTetFaces(kept, keptFaces, keptNonPositive);
+  }
+  if (!e.empty())
+  {
+    return e;
+  }
+  if (nonPositive)
+  {
+    return std::to_string(nonPositive) + " tets with non-positive volume";
+  }
+  int bad = 0;
+  for (const auto& kv : faces)
+  {
+    if (kv.second > 2)
+    {
+      return "a face is shared by more than two tets";
+    }
+    if (kv.second == 1 && keptFaces[kv.first] != 1 && !holes.count(kv.first))
+    {
+      ++bad;
+    }
+  }
+  return bad ? std::to_string(bad) + " new boundary faces border no tet left out" : std::string();
+}
+
+/**
+ * Conformity of the output of a vtkFlowVolumeFilter fv that is up to date:
+ * CheckConformity, or, where folded prisms were left out (the field-data
+ * count FoldedTets), CheckConformityWithFolds against a run with
+ * DropFoldedPrisms off (fv is updated again, with and then without it: its
+ * output ends as it was). A template so that this header needs no filter.
+ */
+template <typename Filter>
+std::string CheckFilterConformity(Filter* fv, int lastStep, bool requirePositive)
+{
+  vtkUnstructuredGrid* out = fv->GetOutput();
+  if (!(Count(out, "FoldedTets") > 0))
+  {
+    return CheckConformity(out, lastStep, requirePositive);
+  }
+  auto dropped = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  dropped->DeepCopy(out);
+  const auto drop = fv->GetDropFoldedPrisms();
+  fv->SetDropFoldedPrisms(0);
+  fv->Update();
+  auto kept = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  kept->DeepCopy(fv->GetOutput());
+  fv->SetDropFoldedPrisms(drop);
+  fv->Update();
+  return CheckConformityWithFolds(dropped, kept, lastStep);
+}
+
 } // namespace fvtest
 
 #endif

@@ -322,7 +322,7 @@ int TestVertexCap()
   FV_CHECK(obs->Errors == 0 && obs->Warnings >= 1, "cap: no warning");
   FV_CHECK(fvtest::Count(out, "SplitsRefusedByCap") > 0, "cap: not reached");
   FV_CHECK(largest <= 400, "cap: a surface has %lld vertices", static_cast<long long>(largest));
-  const std::string conf = fvtest::CheckConformity(out, 30, false);
+  const std::string conf = fvtest::CheckFilterConformity(fv.GetPointer(), 30, false);
   FV_CHECK(conf.empty(), "cap: %s", conf.c_str());
   return EXIT_SUCCESS;
 }

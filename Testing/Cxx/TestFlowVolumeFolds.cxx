@@ -162,98 +162,6 @@ void Volumes(vtkUnstructuredGrid* ug, double& total, double& inverted, double& n
   }
 }
 
-using TetKey = std::array<vtkIdType, 4>;
-
-std::set<TetKey> Tets(vtkUnstructuredGrid* ug)
-{
-  std::set<TetKey> tets;
-  const vtkIdType* ids;
-  vtkIdType n;
-  for (vtkIdType c = 0; c < ug->GetNumberOfCells(); ++c)
-  {
-    ug->GetCells()->GetCellAtId(c, n, ids);
-    TetKey t = { ids[0], ids[1], ids[2], ids[3] };
-    std::sort(t.begin(), t.end());
-    tets.insert(t);
-  }
-  return tets;
-}
-
-/**
- * The mesh with folded prisms left out (drop) against the one with them
- * (keep, conforming by CheckConformity): the same points, a subset of its
- * tets, all positive, no face held by more than two, and every boundary face
- * that keep does not have is a face of a tet left out. Returns "" or what
- * failed.
- */
-std::string CheckDropped(vtkUnstructuredGrid* drop, vtkUnstructuredGrid* keep)
-{
-  if (drop->GetNumberOfPoints() != keep->GetNumberOfPoints() ||
-    fvtest::MaxDistance(drop, keep) != HUGE_VAL)
-  {
-    // (MaxDistance is HUGE_VAL when the cell counts differ: they must.)
-    return "the points differ, or no tet was left out";
-  }
-  for (vtkIdType i = 0; i < drop->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    drop->GetPoint(i, p);
-    keep->GetPoint(i, q);
-    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
-    {
-      return "point " + std::to_string(i) + " differs";
-    }
-  }
-  const std::set<TetKey> kept = Tets(drop), all = Tets(keep);
-  std::map<fvtest::TetFace, int> leftOutFaces;
-  for (const TetKey& t : all)
-  {
-    if (!kept.count(t))
-    {
-      static const int fi[4][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } };
-      for (const auto& f : fi)
-      {
-        leftOutFaces[{ t[f[0]], t[f[1]], t[f[2]] }]++;
-      }
-    }
-  }
-  for (const TetKey& t : kept)
-  {
-    if (!all.count(t))
-    {
-      return "a tet that the mesh with folds does not have";
-    }
-  }
-  std::map<fvtest::TetFace, int> faces, keepFaces;
-  int nonPositive = 0, keepNonPositive = 0;
-  std::string e = fvtest::CountTetFaces(drop, faces, nonPositive);
-  if (e.empty())
-  {
-    e = fvtest::CountTetFaces(keep, keepFaces, keepNonPositive);
-  }
-  if (!e.empty())
-  {
-    return e;
-  }
-  if (nonPositive)
-  {
-    return std::to_string(nonPositive) + " tets with non-positive volume";
-  }
-  int bad = 0;
-  for (const auto& kv : faces)
-  {
-    if (kv.second > 2)
-    {
-      return "a face is shared by more than two tets";
-    }
-    if (kv.second == 1 && keepFaces[kv.first] != 1 && !leftOutFaces.count(kv.first))
-    {
-      ++bad;
-    }
-  }
-  return bad ? std::to_string(bad) + " new boundary faces border no tet left out" : std::string();
-}
-
 /// Every value of the output's volume and density arrays is finite and
 /// positive, every point finite.
 bool FiniteArrays(const fv::BuilderOutput& o)
@@ -296,23 +204,22 @@ int CheckFolding(const Case& k)
     static_cast<long long>(keepOut.Counters.InvertedTets), 100.0 * ki / kt, kt,
     static_cast<long long>(dropOut.GetNumberOfTets()), static_cast<long long>(c.InvertedTets),
     100.0 * di / dt, static_cast<long long>(c.FoldedPrisms), static_cast<long long>(c.FoldedTets),
-    c.FoldedVolume, 100.0 * c.FoldedVolume / kn, dropMsg.c_str());
-  // Today's mesh (the folded prisms kept) breaks the bound; it is conforming.
+    c.FoldedVolume, 100.0 * c.FoldedVolume / kt, dropMsg.c_str());
+  // Today's mesh (the folded prisms kept) breaks the bound.
   FV_CHECK(ki > 0.01 * kt, "%s: the case does not fold (%g of %g inverted)", k.Name, ki, kt);
   FV_CHECK(keepOut.Counters.FoldedPrisms == 0 && keepOut.Counters.InvertedTets > 0, "%s", k.Name);
-  std::string conf = fvtest::CheckConformity(keep, k.Steps, false);
-  FV_CHECK(conf.empty(), "%s (folds kept): %s", k.Name, conf.c_str());
-  // The bound, and the counts.
+  // The bound, the counts, conformity (the mesh with the folds conforming,
+  // the one without them a subset with every new boundary face on a hole).
   FV_CHECK(di < 0.01 * dt && c.InvertedTets == 0, "%s: %g of %g inverted (%lld tets)", k.Name, di,
     dt, static_cast<long long>(c.InvertedTets));
   FV_CHECK(c.FoldedPrisms > 0 && c.FoldedTets >= c.FoldedPrisms, "%s", k.Name);
   FV_CHECK(c.FoldedTets == keepOut.GetNumberOfTets() - dropOut.GetNumberOfTets(),
     "%s: %lld tets counted as left out, %lld missing", k.Name, static_cast<long long>(c.FoldedTets),
     static_cast<long long>(keepOut.GetNumberOfTets() - dropOut.GetNumberOfTets()));
-  FV_CHECK(std::abs(kn - dn - c.FoldedVolume) <= 1e-9 * kt, "%s: volume left out %g, counted %g",
-    k.Name, kn - dn, c.FoldedVolume);
+  FV_CHECK(std::abs(kt - dt - c.FoldedVolume) <= 1e-9 * kt, "%s: volume left out %g, counted %g",
+    k.Name, kt - dt, c.FoldedVolume);
   FV_CHECK(std::abs(c.WrittenVolume - dt) <= 1e-9 * dt, "%s: written volume", k.Name);
-  conf = CheckDropped(drop, keep);
+  const std::string conf = fvtest::CheckConformityWithFolds(drop, keep, k.Steps);
   FV_CHECK(conf.empty(), "%s: %s", k.Name, conf.c_str());
   FV_CHECK(FiniteArrays(dropOut), "%s: a non-finite or non-positive value", k.Name);
   // The warning names the folds, how much is left out and what helps.

@@ -42,11 +42,12 @@ int Check(const char* name, vtkDataObject* field, const char* array, const doubl
   fv->Update();
   vtkUnstructuredGrid* out = fv->GetOutput();
   std::printf("%s: %lld tets, %lld points, %g splits, %g stopped, %g inverted, %g dropped, "
-              "%d errors, %d warnings %s\n",
+              "%g in folded prisms, %d errors, %d warnings %s\n",
     name, static_cast<long long>(out->GetNumberOfCells()),
     static_cast<long long>(out->GetNumberOfPoints()), fvtest::Count(out, "Splits"),
     fvtest::Count(out, "FrozenVertices"), fvtest::Count(out, "InvertedTets"),
-    fvtest::Count(out, "DroppedTets"), obs->Errors, obs->Warnings, obs->Text.c_str());
+    fvtest::Count(out, "DroppedTets"), std::max(0.0, fvtest::Count(out, "FoldedTets")), obs->Errors,
+    obs->Warnings, obs->Text.c_str());
   FV_CHECK(obs->Errors == 0, "%s: %s", name, obs->Text.c_str());
   FV_CHECK(out->GetNumberOfCells() > 1000, "%s: %lld tets", name,
     static_cast<long long>(out->GetNumberOfCells()));
@@ -68,7 +69,7 @@ int Check(const char* name, vtkDataObject* field, const char* array, const doubl
         b[2 * k + 1] <= fb[2 * k + 1] + 1e-9 * (fb[2 * k + 1] - fb[2 * k]),
       "%s: output leaves the field's bounds", name);
   }
-  const std::string conf = fvtest::CheckConformity(out, steps, false);
+  const std::string conf = fvtest::CheckFilterConformity(fv.GetPointer(), steps, false);
   FV_CHECK(conf.empty(), "%s: %s", name, conf.c_str());
   return EXIT_SUCCESS;
 }

@@ -117,7 +117,8 @@ bool Run(const char* name, vtkDataObject* field,
   }
   if (conforming && out->GetNumberOfCells() > 0)
   {
-    const std::string conf = fvtest::CheckConformity(out, fv->GetNumberOfSteps(), false);
+    const std::string conf =
+      fvtest::CheckFilterConformity(fv.GetPointer(), fv->GetNumberOfSteps(), false);
     if (!conf.empty())
     {
       std::printf("FAILED %s: %s\n", name, conf.c_str());

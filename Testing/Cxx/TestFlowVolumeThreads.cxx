@@ -63,7 +63,8 @@ int TestFlowVolumeThreads(int, char*[])
       SameArray(out[0]->GetCellData()->GetArray(name), out[1]->GetCellData()->GetArray(name)),
       "cell array %s", name);
   }
-  for (const char* name : { "VelocityEvaluations", "Splits", "RejectedSubSteps", "InvertedTets" })
+  for (const char* name :
+    { "VelocityEvaluations", "Splits", "RejectedSubSteps", "InvertedTets", "FoldedTets" })
   {
     FV_CHECK(fvtest::Count(out[0], name) == fvtest::Count(out[1], name), "count %s", name);
   }
