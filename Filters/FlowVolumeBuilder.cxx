@@ -53,15 +53,18 @@ const char* const FoldAdvice =
 /// 1% of the tets.
 void FoldWarnings(const BuilderCounters& counters, std::int64_t nTets, std::ostringstream& w)
 {
-  const double all = counters.WrittenVolume + counters.FoldedVolume;
-  const double share = all > 0.0 ? 100.0 * counters.FoldedVolume / all : 0.0;
+  // How much smaller the flow volume is without them: their signed volume
+  // (inverted tets cancel the overlaps) against the volume with them.
+  const double all = counters.WrittenVolume + counters.FoldedNetVolume;
+  const double share = all > 0.0 ? 100.0 * std::max(0.0, counters.FoldedNetVolume) / all : 0.0;
   if (counters.FoldedTets > 0 &&
     ((counters.FoldedTets * 100 > nTets + counters.FoldedTets) || share > 1.0))
   {
     std::ostringstream percent;
     percent << std::setprecision(2) << share;
-    w << counters.FoldedPrisms << " prisms (" << counters.FoldedTets << " tetrahedra, "
-      << percent.str() << "% of the volume) folded over and were left out: " << FoldAdvice
+    w << counters.FoldedPrisms << " prisms (" << counters.FoldedTets
+      << " tetrahedra) folded over and were left out, and the flow volume is " << percent.str()
+      << "% smaller without them: " << FoldAdvice
       << "; DropFoldedPrisms off keeps them, as inverted tetrahedra\n";
   }
   if (nTets > 0 && counters.InvertedTets * 100 > nTets)

@@ -30,6 +30,11 @@
  *  4. Vertices that leave the domain or meet a non-finite velocity stop at the
  *     crossing (see FlowVolumeIntegrator.h) and keep one output point; cells
  *     that collapse on them have zero volume and are dropped.
+ *  5. A prism with an inverted tet folds over; with
+ *     BuilderOptions::DropFoldedPrisms (the default) it is left out whole,
+ *     counted. Where a seed straddles a stagnation line its surface wraps
+ *     the obstacle and comes to lie almost along the flow, and straight
+ *     prisms fold at any time step (docs/stability.md, "Folds").
  */
 #ifndef FlowVolumeBuilder_h
 #define FlowVolumeBuilder_h

@@ -81,6 +81,9 @@ struct BuilderCounters
   /// The volume of those tets, |volume| each (as the cell array Volume and
   /// the smoke would have taken them).
   double FoldedVolume = 0.0;
+  /// Their signed volume: how much smaller the flow volume is without them
+  /// (overlaps and inverted tets cancel); not an output count.
+  double FoldedNetVolume = 0.0;
   /// The volume of the tets written (|volume| each); not an output count.
   double WrittenVolume = 0.0;
   std::int64_t DegenerateSeedTriangles = 0; ///< seed triangles the builder cannot use

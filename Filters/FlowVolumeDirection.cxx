@@ -49,6 +49,7 @@ void AddCounters(BuilderCounters& a, const BuilderCounters& b)
   a.FoldedPrisms += b.FoldedPrisms;
   a.FoldedTets += b.FoldedTets;
   a.FoldedVolume += b.FoldedVolume;
+  a.FoldedNetVolume += b.FoldedNetVolume;
   a.WrittenVolume += b.WrittenVolume;
   // The seed is the same in both directions: its counts once.
   a.DegenerateSeedTriangles = std::max(a.DegenerateSeedTriangles, b.DegenerateSeedTriangles);

@@ -323,6 +323,7 @@ void Layer::DropFolded()
         this->TetFlag[k] = 4;
         ++this->Out.Counters.FoldedTets;
         this->Out.Counters.FoldedVolume += std::abs(this->TetVolume6[k]) / 6.0;
+        this->Out.Counters.FoldedNetVolume += this->TetVolume6[k] / 6.0;
       }
     }
   }

@@ -398,7 +398,9 @@ public:
 
   ///@{
   /**
-   * Store the cell array "Volume". Default: on.
+   * Store the cell array "Volume": each tet's |volume| (never negative, so
+   * it cannot show an inverted tet: the field-data count InvertedTets does;
+   * with DropFoldedPrisms on none is written). Default: on.
    */
   vtkSetMacro(ComputeVolume, vtkTypeBool);
   vtkGetMacro(ComputeVolume, vtkTypeBool);

@@ -205,7 +205,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ComputeVolume" command="SetComputeVolume" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Store the cell array Volume.</Documentation>
+        <Documentation>Store the cell array Volume: each tetrahedron's |volume| (never negative, so it cannot show an inverted tetrahedron; the field data InvertedTets counts them, and Mesh Quality with Tet Quality Measure Volume gives the signed volume).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeSeedPoints" command="SetComputeSeedPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -199,12 +199,13 @@ int CheckFolding(const Case& k)
   const fv::BuilderCounters& c = dropOut.Counters;
   std::printf("%s, dt %g x %d: folded prisms kept: %lld tets, %lld inverted, inverted volume "
               "%.2f%% of %.4g; dropped: %lld tets, %lld inverted (%.2f%%), %lld prisms (%lld "
-              "tets) left out, volume left out %.4g = %.2f%% of the volume with them\n  %s",
+              "tets) left out, |volume| %.4g = %.2f%% of the |volume| with them, net volume "
+              "%.2f%% of it\n  %s",
     k.Name, k.TimeStep, k.Steps, static_cast<long long>(keepOut.GetNumberOfTets()),
     static_cast<long long>(keepOut.Counters.InvertedTets), 100.0 * ki / kt, kt,
     static_cast<long long>(dropOut.GetNumberOfTets()), static_cast<long long>(c.InvertedTets),
     100.0 * di / dt, static_cast<long long>(c.FoldedPrisms), static_cast<long long>(c.FoldedTets),
-    c.FoldedVolume, 100.0 * c.FoldedVolume / kt, dropMsg.c_str());
+    c.FoldedVolume, 100.0 * c.FoldedVolume / kt, 100.0 * (kn - dn) / kn, dropMsg.c_str());
   // Today's mesh (the folded prisms kept) breaks the bound.
   FV_CHECK(ki > 0.01 * kt, "%s: the case does not fold (%g of %g inverted)", k.Name, ki, kt);
   FV_CHECK(keepOut.Counters.FoldedPrisms == 0 && keepOut.Counters.InvertedTets > 0, "%s", k.Name);
@@ -219,12 +220,14 @@ int CheckFolding(const Case& k)
   FV_CHECK(std::abs(kt - dt - c.FoldedVolume) <= 1e-9 * kt, "%s: volume left out %g, counted %g",
     k.Name, kt - dt, c.FoldedVolume);
   FV_CHECK(std::abs(c.WrittenVolume - dt) <= 1e-9 * dt, "%s: written volume", k.Name);
+  FV_CHECK(std::abs(kn - dn - c.FoldedNetVolume) <= 1e-9 * kt, "%s: net volume left out %g, %g",
+    k.Name, kn - dn, c.FoldedNetVolume);
   const std::string conf = fvtest::CheckConformityWithFolds(drop, keep, k.Steps);
   FV_CHECK(conf.empty(), "%s: %s", k.Name, conf.c_str());
   FV_CHECK(FiniteArrays(dropOut), "%s: a non-finite or non-positive value", k.Name);
   // The warning names the folds, how much is left out and what helps.
-  for (const char* word : { "folded over and were left out", "% of the volume", "stagnation line",
-         "seed moved off", "DropFoldedPrisms" })
+  for (const char* word : { "folded over and were left out", "% smaller without them",
+         "stagnation line", "seed moved off", "DropFoldedPrisms" })
   {
     FV_CHECK(dropMsg.find(word) != std::string::npos, "%s: warning without \"%s\": %s", k.Name,
       word, dropMsg.c_str());
