@@ -435,12 +435,8 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
       std::to_string(ctx.Info.Vectors) + " vectors of '" + ctx.Info.ArrayName +
       "' are NaN or infinite; vertices that reach them stop there.");
   }
-  const std::string named =
-    fv::VectorNameWarning(input, this->GetInputArrayInformation(0), ctx.Info.ArrayName);
-  if (!named.empty() && ctx.Speak)
-  {
-    this->Warn(named);
-  }
+  this->Warn(
+    ctx.Speak, fv::VectorNameWarning(input, this->GetInputArrayInformation(0), ctx.Info.ArrayName));
   this->InputField->WarnAboutInput(
     this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
   ctx.Field->GetBounds(ctx.Bounds);
@@ -461,11 +457,9 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
       : this->SeedCenter[k];
     options.Normal[k] = this->SeedNormal[k];
   }
-  const std::string moved =
-    this->MoveSeedIntoFlow ? fv::MoveIntoFlow(*ctx.Field, options.Center) : "";
-  if (!moved.empty() && ctx.Speak)
+  if (this->MoveSeedIntoFlow)
   {
-    this->Warn(moved);
+    this->Warn(ctx.Speak, fv::MoveIntoFlow(*ctx.Field, options.Center));
   }
   options.Radius = this->SeedRadius;
   options.NumberOfSides = this->NumberOfSides;
@@ -513,11 +507,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
     io.AbsoluteTolerance = 1e-15 * scale; // both zero: as tight as doubles allow
   }
   io.LengthScale = scale;
-  const std::string tiny = fv::TinySeedWarning(io, fv::LongestEdge(ctx.Seed));
-  if (!tiny.empty() && ctx.Speak)
-  {
-    this->Warn(tiny);
-  }
+  this->Warn(ctx.Speak, fv::TinySeedWarning(io, fv::LongestEdge(ctx.Seed)));
   for (int k = 0; k < 3; ++k)
   {
     io.Center[k] = 0.5 * (ctx.Bounds[2 * k] + ctx.Bounds[2 * k + 1]);
@@ -534,6 +524,7 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   ro.Midpoints = this->MidpointMethod == READVECT ? fv::RefinementOptions::Readvect
                                                   : fv::RefinementOptions::Estimate;
   ro.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
+  opt.DropFoldedPrisms = this->DropFoldedPrisms != 0;
   opt.ComputeDensityScale = this->ComputeDensityScale != 0;
   opt.ComputeVolume = this->ComputeVolume != 0;
   opt.ComputeSeedPoints = this->ComputeSeedPoints != 0;
@@ -588,12 +579,8 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     }
   }
   const fv::SlabInfo& slab = this->InputField->GetSlab();
-  const std::string thin =
-    fv::ThinFieldWarning(ctx.Bounds, ctx.Seed.Points, out.Counters.SeedVerticesOutside, slab);
-  if (!thin.empty() && ctx.Speak)
-  {
-    this->Warn(thin);
-  }
+  this->Warn(ctx.Speak,
+    fv::ThinFieldWarning(ctx.Bounds, ctx.Seed.Points, out.Counters.SeedVerticesOutside, slab));
   ctx.Phase = "writing the output";
   // Collective: this rank's contiguous share of the tets (layer order).
   if (ctx.Collective)
@@ -624,6 +611,15 @@ void vtkFlowVolumeFilter::Warn(const std::string& text)
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::Warn(bool speak, const std::string& text)
+{
+  if (speak && !text.empty())
+  {
+    this->Warn(text);
+  }
+}
+
+//------------------------------------------------------------------------------
 std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
 {
   std::ostringstream s;
@@ -638,7 +634,7 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
     << ' ' << this->MaximumAngle << ' ' << this->MidpointMethod << ' '
     << this->MaximumNumberOfVertices << ' ' << this->ComputeDensityScale << ' '
     << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
-    << this->UseAnalyticField << ' ' << this->SlabThickness << ' '
+    << this->UseAnalyticField << ' ' << this->SlabThickness << ' ' << this->DropFoldedPrisms << ' '
     << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
@@ -690,6 +686,7 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MidpointMethod: " << (this->MidpointMethod == READVECT ? "Readvect" : "Estimate")
      << "\n";
   os << indent << "MaximumNumberOfVertices: " << this->MaximumNumberOfVertices << "\n";
+  os << indent << "DropFoldedPrisms: " << (this->DropFoldedPrisms ? "On" : "Off") << "\n";
   os << indent << "ComputeDensityScale: " << (this->ComputeDensityScale ? "On" : "Off") << "\n";
   os << indent << "ComputeVolume: " << (this->ComputeVolume ? "On" : "Off") << "\n";
   os << indent << "ComputeSeedPoints: " << (this->ComputeSeedPoints ? "On" : "Off") << "\n";

@@ -423,6 +423,21 @@ public:
 
   ///@{
   /**
+   * Leave out the prisms that fold over (one of their tets is inverted):
+   * where the surfaces lie almost along the flow, as where a seed straddles
+   * a stagnation line and its surface wraps an obstacle, straight prisms
+   * cannot follow them at any time step. Their tets are counted in the field
+   * data (FoldedPrisms, FoldedTets, and FoldedVolume, the volume left out;
+   * written only when some folded) and the mesh stays conforming. Off: they
+   * are written, and InvertedTets counts their inverted tets. Default: on.
+   */
+  vtkSetMacro(DropFoldedPrisms, vtkTypeBool);
+  vtkGetMacro(DropFoldedPrisms, vtkTypeBool);
+  vtkBooleanMacro(DropFoldedPrisms, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Compute the cell array "DensityScale" (pre-image volumes). Default: on.
    */
   vtkSetMacro(ComputeDensityScale, vtkTypeBool);
@@ -432,7 +447,9 @@ public:
 
   ///@{
   /**
-   * Store the cell array "Volume". Default: on.
+   * Store the cell array "Volume": each tet's |volume| (never negative, so
+   * it cannot show an inverted tet: the field-data count InvertedTets does;
+   * with DropFoldedPrisms on none is written). Default: on.
    */
   vtkSetMacro(ComputeVolume, vtkTypeBool);
   vtkGetMacro(ComputeVolume, vtkTypeBool);
@@ -524,6 +541,7 @@ protected:
   double MaximumAngle = 10.0;
   int MidpointMethod = ESTIMATE;
   vtkIdType MaximumNumberOfVertices = 20000;
+  vtkTypeBool DropFoldedPrisms = 1;
   vtkTypeBool ComputeDensityScale = 1;
   vtkTypeBool ComputeVolume = 1;
   vtkTypeBool ComputeSeedPoints = 0;
@@ -548,6 +566,8 @@ private:
   /// Says a warning unless one of its kind (its text without its numbers)
   /// was said since the settings last changed (see the class description).
   void Warn(const std::string& text);
+  /// Warn(text) when speak (this rank speaks for the run) and text is not empty.
+  void Warn(bool speak, const std::string& text);
   /// The settings that re-arm the warnings: every parameter but the seed's
   /// placement, the input and its modification time.
   std::string WarningSettings(vtkDataObject* input) const;
