@@ -14,6 +14,8 @@ set(shader_files
   glsl/vtkFlowVolumeResolveFS.glsl
   glsl/vtkFlowVolumeFrontDepthFS.glsl
   glsl/vtkFlowVolumeSplitFS.glsl
+  glsl/vtkFlowVolumeCopyDepthFS.glsl
+  glsl/vtkFlowVolumeInterleaveFS.glsl
   glsl/vtkFlowVolumeTau.glsl
   glsl/vtkFlowVolumeRayInTet.glsl)
 set(shader_sources)
@@ -38,7 +40,8 @@ set(sources
   vtkFlowVolumeMeshBuffers.cxx
   vtkFlowVolumePeelingSplit.cxx
   vtkFlowVolumeSmokeProgram.cxx
-  vtkFlowVolumeTetMesh.cxx)
+  vtkFlowVolumeTetMesh.cxx
+  vtkFlowVolumeTranslucentProps.cxx)
 set(private_headers
   vtkFlowVolumeCompositor.h
   vtkFlowVolumeHostBudget.h
@@ -46,7 +49,8 @@ set(private_headers
   vtkFlowVolumeMeshBuffers.h
   vtkFlowVolumePeelingSplit.h
   vtkFlowVolumeSmokeProgram.h
-  vtkFlowVolumeTetMesh.h)
+  vtkFlowVolumeTetMesh.h
+  vtkFlowVolumeTranslucentProps.h)
 
 vtk_module_add_module(FlowVolumes::Rendering
   CLASSES ${classes}

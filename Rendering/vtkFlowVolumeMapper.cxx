@@ -369,14 +369,12 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // drawn once, in the peeling's first volume call
   }
-  const bool peeling = stage != vtkFlowVolumePeelingSplit::NotPeeling;
-  if (!peeling)
-  {
-    in.Peeling.WarnIfTranslucent(this, ren, vol);
-  }
+  // Split at the nearest translucent depth, inside the peeling or after
+  // the translucent geometry.
+  const bool split = stage != vtkFlowVolumePeelingSplit::NotPeeling;
   int w, h, x0, y0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (peeling)
+  if (split && stage != vtkFlowVolumePeelingSplit::AfterTranslucent)
   {
     x0 = y0 = 0; // the peeling's targets are the renderer's size
   }
@@ -397,12 +395,12 @@ void vtkFlowVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Report("cannot compile the smoke shaders.", true);
     return;
   }
-  if (!peeling)
+  if (!split)
   {
     this->DrawSmoke(renWin, cam, prog, x0, y0, w, h, tau);
     return;
   }
-  const std::string error = in.Peeling.Draw(renWin, in.Compositor, stage, w, h,
+  const std::string error = in.Peeling.Draw(renWin, ren, in.Compositor, stage, x0, y0, w, h,
     [&]()
     {
       renWin->GetShaderCache()->ReadyShaderProgram(prog);

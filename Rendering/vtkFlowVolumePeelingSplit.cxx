@@ -2,7 +2,9 @@
 #include "vtkFlowVolumePeelingSplit.h"
 
 #include "vtkFlowVolumeCompositor.h"
+#include "vtkFlowVolumeCopyDepthFS.h"
 #include "vtkFlowVolumeFrontDepthFS.h"
+#include "vtkFlowVolumeInterleaveFS.h"
 #include "vtkFlowVolumeSplitFS.h"
 
 #include <vtkAbstractMapper.h>
@@ -15,8 +17,6 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
-#include <vtkProp3D.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
@@ -95,10 +95,14 @@ vtkFlowVolumePeelingSplit::Stage vtkFlowVolumePeelingSplit::Detect(
   vtkAbstractMapper* mapper, vtkRenderer* ren, vtkVolume* volume)
 {
   this->Pass = nullptr;
+  // Outside the peeling of volumes, VTK has drawn the translucent geometry
+  // already.
+  auto outside = [&]()
+  { return this->Translucent.Collect(ren, volume) ? AfterTranslucent : NotPeeling; };
   vtkInformation* info = volume->GetPropertyKeys();
   if (!info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
-    return NotPeeling;
+    return outside();
   }
   const int n = info->Length(vtkOpenGLRenderPass::RenderPasses());
   for (int i = 0; i < n; ++i)
@@ -137,23 +141,31 @@ vtkFlowVolumePeelingSplit::Stage vtkFlowVolumePeelingSplit::Detect(
     this->DrawnFrame = this->Frame;
     return Unrecognised;
   }
-  return NotPeeling;
+  return outside();
 }
 
 //------------------------------------------------------------------------------
-std::string vtkFlowVolumePeelingSplit::Draw(vtkOpenGLRenderWindow* renWin,
-  vtkFlowVolumeCompositor& compositor, Stage stage, int w, int h,
+std::string vtkFlowVolumePeelingSplit::Draw(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren,
+  vtkFlowVolumeCompositor& compositor, Stage stage, int x0, int y0, int w, int h,
   const std::function<void()>& drawSmoke)
 {
   // Front: the smoke clipped at the nearest translucent depth; whole: all
-  // of it; then front and the rest to the peeling's front and back buffers.
+  // of it; then front and the rest to the peeling's front and back buffers,
+  // or (after the translucent geometry) composited with it into the frame.
   // Unrecognised: an empty front, the whole smoke behind.
-  const bool split = stage == OutsidePeels;
-  if (!this->MakeFrontDepth(renWin, w, h, split ? compositor.GetSceneDepth() : nullptr))
-  {
-    return "cannot compile the depth peeling shaders.";
-  }
+  const std::string noShader = "cannot compile the translucent-geometry shaders.";
+  const bool after = stage == AfterTranslucent;
+  const bool split = stage == OutsidePeels || after;
+  vtkTextureObject* opaque = compositor.GetSceneDepth();
+  // The targets are the viewport's size at (0, 0): no scissor.
   vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  if (!(after ? this->MakeTranslucentDepth(renWin, ren, w, h, opaque)
+              : this->MakeFrontDepth(renWin, w, h, split ? opaque : nullptr)))
+  {
+    return noShader;
+  }
   GLint equation = GL_FUNC_ADD;
   glGetIntegerv(GL_BLEND_EQUATION_RGB, &equation);
   ostate->vtkglBlendEquation(GL_FUNC_ADD);
@@ -168,33 +180,18 @@ std::string vtkFlowVolumePeelingSplit::Draw(vtkOpenGLRenderWindow* renWin,
     this->EndLayer(renWin);
   }
   compositor.SetClipDepth(nullptr);
+  bool done = true;
+  if (after)
+  {
+    this->MakeTranslucentColor(renWin, ren, w, h, opaque);
+    done = this->Interleave(renWin, x0, y0, w, h);
+  }
+  else
+  {
+    done = this->Split(renWin, w, h);
+  }
   ostate->vtkglBlendEquation(static_cast<GLenum>(equation));
-  return this->Split(renWin, w, h) ? std::string() : "cannot compile the depth peeling shaders.";
-}
-
-//------------------------------------------------------------------------------
-void vtkFlowVolumePeelingSplit::WarnIfTranslucent(
-  vtkObject* mapper, vtkRenderer* ren, vtkVolume* vol)
-{
-  bool translucent = false;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* p = props->GetNextProp(it))
-  {
-    // Only 3D geometry matters (not text, not other volumes).
-    translucent = translucent ||
-      (p != vol && p->GetVisibility() && vtkProp3D::SafeDownCast(p) &&
-        !vtkVolume::SafeDownCast(p) && p->HasTranslucentPolygonalGeometry());
-  }
-  if (translucent && !this->WarnedTranslucent)
-  {
-    vtkWarningWithObjectMacro(mapper,
-      "The scene has translucent geometry: the smoke is composited after it, so translucent "
-      "surfaces in front of the smoke appear behind it (turn on depth peeling and depth "
-      "peeling for volumes to interleave them by depth).");
-  }
-  this->WarnedTranslucent = translucent;
+  return done ? std::string() : noShader;
 }
 
 //------------------------------------------------------------------------------
@@ -235,16 +232,7 @@ bool vtkFlowVolumePeelingSplit::MakeFrontDepth(
   {
     return true; // the textures only (no split)
   }
-  if (!this->FrontDepthPass)
-  {
-    this->FrontDepthPass.reset(
-      new vtkOpenGLQuadHelper(renWin, nullptr, vtkFlowVolumeFrontDepthFS, ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(this->FrontDepthPass->Program);
-  }
-  vtkShaderProgram* program = this->FrontDepthPass->Program;
+  vtkShaderProgram* program = ReadyPass(renWin, this->FrontDepthPass, vtkFlowVolumeFrontDepthFS);
   if (!program)
   {
     return false;
@@ -294,15 +282,7 @@ void vtkFlowVolumePeelingSplit::EndLayer(vtkOpenGLRenderWindow* renWin)
 //------------------------------------------------------------------------------
 bool vtkFlowVolumePeelingSplit::Split(vtkOpenGLRenderWindow* renWin, int w, int h)
 {
-  if (!this->SplitPass)
-  {
-    this->SplitPass.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkFlowVolumeSplitFS, ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(this->SplitPass->Program);
-  }
-  vtkShaderProgram* program = this->SplitPass->Program;
+  vtkShaderProgram* program = ReadyPass(renWin, this->SplitPass, vtkFlowVolumeSplitFS);
   if (!program)
   {
     return false;
@@ -328,6 +308,142 @@ bool vtkFlowVolumePeelingSplit::Split(vtkOpenGLRenderWindow* renWin, int w, int 
 }
 
 //------------------------------------------------------------------------------
+vtkShaderProgram* vtkFlowVolumePeelingSplit::ReadyPass(
+  vtkOpenGLRenderWindow* renWin, std::unique_ptr<vtkOpenGLQuadHelper>& pass, const char* fs)
+{
+  if (!pass)
+  {
+    pass.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs, ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(pass->Program);
+  }
+  return pass->Program;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumePeelingSplit::MakeTranslucentDepth(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int w, int h, vtkTextureObject* opaque)
+{
+  // The opaque depth, then the translucent props' with depth writes on:
+  // min(opaque, nearest translucent) per pixel.
+  this->MakeFrontDepth(renWin, w, h, nullptr);
+  vtkShaderProgram* program = ReadyPass(renWin, this->CopyDepthPass, vtkFlowVolumeCopyDepthFS);
+  if (!program)
+  {
+    return false;
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  this->FrontDepthFBO->Bind();
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglDepthFunc funcSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglColorMask colorSaver(ostate);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  ostate->vtkglViewport(0, 0, w, h);
+  opaque->Activate();
+  program->SetUniformi("opaqueDepth", opaque->GetTextureUnit());
+  this->CopyDepthPass->Render();
+  opaque->Deactivate();
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  this->Translucent.Render(ren, true);
+  ostate->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumePeelingSplit::MakeTranslucentColor(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int w, int h, vtkTextureObject* opaque)
+{
+  // T over nothing, premultiplied (colour SRC_ALPHA, ONE_MINUS_SRC_ALPHA;
+  // alpha ONE, ONE_MINUS_SRC_ALPHA), depth-tested against the opaque depth
+  // and not writing it, as VTK draws translucent geometry.
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (this->TranslucentColor->GetWidth() != static_cast<unsigned int>(w) ||
+    this->TranslucentColor->GetHeight() != static_cast<unsigned int>(h) ||
+    !this->TranslucentColor->GetHandle())
+  {
+    this->TranslucentColor->SetContext(renWin);
+    this->TranslucentColor->Allocate2D(w, h, 4, VTK_FLOAT);
+    this->TranslucentColor->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->TranslucentColor->SetMagnificationFilter(vtkTextureObject::Nearest);
+  }
+  ostate->PushFramebufferBindings();
+  this->TranslucentFBO->SetContext(renWin);
+  this->TranslucentFBO->Bind();
+  this->TranslucentFBO->AddColorAttachment(0U, this->TranslucentColor);
+  this->TranslucentFBO->AddDepthAttachment(opaque);
+  this->TranslucentFBO->ActivateDrawBuffer(0U);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglDepthFunc funcSaver(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglColorMask colorSaver(ostate);
+  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->Translucent.Render(ren, false);
+  this->TranslucentFBO->RemoveDepthAttachment();
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumePeelingSplit::Interleave(
+  vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h)
+{
+  vtkShaderProgram* program = ReadyPass(renWin, this->InterleavePass, vtkFlowVolumeInterleaveFS);
+  if (!program)
+  {
+    return false;
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglViewport(x0, y0, w, h);
+  vtkTextureObject* textures[3] = { this->Layers[0], this->Layers[1], this->TranslucentColor };
+  const char* names[3] = { "frontLayer", "wholeLayer", "translucentLayer" };
+  for (int k = 0; k < 3; ++k)
+  {
+    textures[k]->Activate();
+    program->SetUniformi(names[k], textures[k]->GetTextureUnit());
+  }
+  this->InterleavePass->Render();
+  for (int k = 2; k >= 0; --k)
+  {
+    textures[k]->Deactivate();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkFlowVolumePeelingSplit::Release(vtkWindow* win)
 {
   this->FrontDepth->ReleaseGraphicsResources(win);
@@ -337,7 +453,10 @@ void vtkFlowVolumePeelingSplit::Release(vtkWindow* win)
     this->Layers[k]->ReleaseGraphicsResources(win);
     this->LayerFBOs[k]->ReleaseGraphicsResources(win);
   }
-  for (auto* pass : { &this->FrontDepthPass, &this->SplitPass })
+  this->TranslucentColor->ReleaseGraphicsResources(win);
+  this->TranslucentFBO->ReleaseGraphicsResources(win);
+  for (auto* pass :
+    { &this->FrontDepthPass, &this->SplitPass, &this->CopyDepthPass, &this->InterleavePass })
   {
     if (*pass)
     {

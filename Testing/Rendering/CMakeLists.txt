@@ -68,10 +68,11 @@ foreach (scene IN LISTS scenes)
   list(APPEND rendering_tests FlowVolumes.Rendering.Scene.${scene})
 endforeach ()
 # A translucent plane crossing the smoke, per mode, with ParaView's default
-# depth peeling (+ peeling for volumes) and without peeling, against the
-# exact reference; Exact + peeling also against a baseline.
+# depth peeling (+ peeling for volumes), without peeling, and with peeling
+# but not for volumes, against the exact interleaved reference; Exact +
+# peeling also against a baseline.
 foreach (mode IN ITEMS exact exptexture linearalpha)
-  foreach (peel IN ITEMS peel plain)
+  foreach (peel IN ITEMS peel plain novolumes)
     set(name FlowVolumes.Rendering.Translucent.${mode}.${peel})
     set(extra)
     if (mode STREQUAL "exact" AND peel STREQUAL "peel")

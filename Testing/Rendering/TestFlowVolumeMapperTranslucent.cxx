@@ -3,18 +3,22 @@
 // against an independent reference: the exact optical depth
 // (vtkFlowVolumeRayIntegrator) clipped at the plane, in front (Df) and
 // behind (Db), composited per pixel by depth in double precision:
-//   peel:  smoke(Df) over (plane over (smoke(Db) over background))
-//   plain: smoke(Df + Db) over (plane over background)  (the known limit:
-//          without depth peeling for volumes the smoke is composited after
-//          every translucent surface)
-// "peel" is ParaView's default (depth peeling + depth peeling for volumes).
+//   smoke(Df) over (plane over (smoke(Db) over background))
+// in each setting of the renderer:
+//   peel:      depth peeling + depth peeling for volumes (ParaView's
+//              default): the smoke split inside VTK's dual depth peeling;
+//   plain:     no depth peeling (VTK's order-independent translucency pass);
+//   novolumes: depth peeling, no depth peeling for volumes;
+// in the last two VTK draws the volume after the translucent geometry and
+// the mapper draws the plane again to composite the smoke with it.
 // Pixels next to the smoke's silhouette or the plane's edge are left out.
-// Bounds: Exact 2/255 (the peeling's accumulation buffers are 8-bit: one
-// level for each of the two parts); ExpTexture and LinearAlpha: their own
-// error against the exact integral without the plane (same view, measured
-// here) plus 2 levels.
-// Usage: TestFlowVolumeMapperTranslucent exact|exptexture|linearalpha peel|plain
-//          [fxaa|msaa] [-V baseline.png -T dir]
+// Bounds: Exact 2/255 (one 8-bit rounding of each of the two parts inside
+// the peeling; after the translucent geometry, the 8-bit frame's own
+// rounding and the final one); ExpTexture and LinearAlpha, and with
+// antialiasing: their own error against the exact integral without the
+// plane (same view, measured here) plus 2 levels.
+// Usage: TestFlowVolumeMapperTranslucent exact|exptexture|linearalpha
+//          peel|plain|novolumes [fxaa|msaa] [-V baseline.png -T dir]
 #include "vtkFlowVolumePeelingSplit.h"
 
 #include "FlowVolumeRenderingTestUtilities.h"
@@ -66,7 +70,7 @@ double Over(double front, double alpha, double back)
 /// The per-pixel reference (RGB, 8-bit rounded) from Df, Db and the plane's
 /// coverage.
 void Reference(vtkDoubleArray* front, vtkDoubleArray* back, const std::vector<char>& covered,
-  bool peel, vtkUnsignedCharArray* rgb)
+  vtkUnsignedCharArray* rgb)
 {
   const vtkIdType n = front->GetNumberOfTuples();
   rgb->SetNumberOfComponents(3);
@@ -81,16 +85,11 @@ void Reference(vtkDoubleArray* front, vtkDoubleArray* back, const std::vector<ch
       {
         v = Over(SmokeColor[k], 1.0 - std::exp(-(df + db)), v);
       }
-      else if (peel)
+      else
       {
         v = Over(SmokeColor[k], 1.0 - std::exp(-db), v);
         v = Over(PlaneColor[k], PlaneOpacity, v);
         v = Over(SmokeColor[k], 1.0 - std::exp(-df), v);
-      }
-      else
-      {
-        v = Over(PlaneColor[k], PlaneOpacity, v);
-        v = Over(SmokeColor[k], 1.0 - std::exp(-(df + db)), v);
       }
       rgb->SetValue(3 * i + k, static_cast<unsigned char>(std::lround(255.0 * v)));
     }
@@ -149,7 +148,14 @@ fvrtest::Stats CompareAway(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, vtk
 int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
 {
   const std::string mode = argc > 1 ? argv[1] : "exact";
-  const bool peel = !(argc > 2 && std::string(argv[2]) == "plain");
+  const std::string setting = argc > 2 ? argv[2] : "peel";
+  if (setting != "peel" && setting != "plain" && setting != "novolumes")
+  {
+    std::printf("unknown setting %s\n", setting.c_str());
+    return EXIT_FAILURE;
+  }
+  const bool peel = setting != "plain";
+  const bool peelVolumes = setting == "peel";
   // Optional third argument: fxaa (the renderer's FXAA) or msaa (an 8-sample
   // window), as ParaView's view settings can turn on.
   const std::string antialias = argc > 3 && argv[3][0] != '-' ? argv[3] : "";
@@ -202,7 +208,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   ren->AddVolume(volume);
   ren->AddActor(planeActor);
   ren->SetUseDepthPeeling(peel);
-  ren->SetUseDepthPeelingForVolumes(peel);
+  ren->SetUseDepthPeelingForVolumes(peelVolumes);
   ren->SetMaximumNumberOfPeels(4);
   ren->SetOcclusionRatio(0.0);
   ren->SetUseFXAA(antialias == "fxaa");
@@ -269,7 +275,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   ray->RemoveClipPlane();
   ray->ComputeOpticalDepth(tets, ren, whole);
   vtkNew<vtkUnsignedCharArray> reference;
-  Reference(front, back, covered, peel, reference);
+  Reference(front, back, covered, reference);
 
   rw->Render();
   auto image = fvrtest::Pixels(rw);
@@ -279,26 +285,28 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   {
     coveredPixels += c;
   }
-  // Exact: the peeling's 8-bit buffers round each part once (2 levels); the
-  // 8-bit modes and antialiasing: their own error on the smoke alone, plus 2.
+  // Exact: 2 levels of 8-bit rounding (see the top); the 8-bit modes and
+  // antialiasing: their own error on the smoke alone, plus 2.
   const int bound = mode == "exact" && antialias.empty() ? 2 : alone.Max + 2;
+  const char* settingName = setting == "peel" ? "depth peeling + peeling for volumes"
+    : setting == "plain"                      ? "no depth peeling"
+                                              : "depth peeling, no peeling for volumes";
   std::printf("%s, %s: smoke alone vs exact: max %d/255; with the plane (%ld pixels covered) vs "
               "the reference: max %d/255, mean %.3f/255 over %ld pixels (bound %d/255); %d "
               "warnings\n",
-    (mode + (antialias.empty() ? "" : " + " + antialias)).c_str(),
-    peel ? "depth peeling + peeling for volumes" : "no depth peeling", alone.Max, coveredPixels,
-    st.Max, st.Mean, st.Pixels, bound, messages->Warnings);
+    (mode + (antialias.empty() ? "" : " + " + antialias)).c_str(), settingName, alone.Max,
+    coveredPixels, st.Max, st.Mean, st.Pixels, bound, messages->Warnings);
   int result = EXIT_SUCCESS;
   if (st.Max > bound || coveredPixels < w * h / 10)
   {
     std::printf("FAILED: the image differs from the reference beyond the bound\n");
     result = EXIT_FAILURE;
   }
-  // Without peeling for volumes the mapper says once that the smoke is
-  // drawn over the translucent geometry; with it, nothing to say.
-  if (messages->Warnings != (peel ? 0 : 1))
+  // Interleaved in every setting: nothing to warn about.
+  if (messages->Warnings != 0 || messages->Errors != 0)
   {
-    std::printf("FAILED: %d warnings (expected %d)\n", messages->Warnings, peel ? 0 : 1);
+    std::printf(
+      "FAILED: %d warnings, %d errors (expected none)\n", messages->Warnings, messages->Errors);
     result = EXIT_FAILURE;
   }
   for (int i = 1; i < argc; ++i)
