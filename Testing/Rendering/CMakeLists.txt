@@ -90,6 +90,13 @@ foreach (mode IN ITEMS exact exptexture linearalpha)
     add_test(NAME ${name}.msaa
       COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} msaa)
     list(APPEND rendering_tests ${name}.msaa)
+    # And with the plane inside a vtkProp handing it its keys, as widget
+    # representations do.
+    if (mode STREQUAL "exact")
+      add_test(NAME ${name}.wrapped
+        COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperTranslucent ${mode} ${peel} wrapped)
+      list(APPEND rendering_tests ${name}.wrapped)
+    endif ()
   endforeach ()
 endforeach ()
 foreach (t IN LISTS rendering_tests)

@@ -17,13 +17,17 @@
 // rounding and the final one); ExpTexture and LinearAlpha, and with
 // antialiasing: their own error against the exact integral without the
 // plane (same view, measured here) plus 2 levels.
+// Variants: fxaa (the renderer's FXAA), msaa (an 8-sample window), wrapped
+// (the plane drawn by a vtkProp that is not a vtkProp3D and hands its keys
+// to the actor inside it, as VTK's widget representations do).
 // Usage: TestFlowVolumeMapperTranslucent exact|exptexture|linearalpha
-//          peel|plain|novolumes [fxaa|msaa] [-V baseline.png -T dir]
+//          peel|plain|novolumes [fxaa|msaa|wrapped] [-V baseline.png -T dir]
 #include "vtkFlowVolumePeelingSplit.h"
 
 #include "FlowVolumeRenderingTestUtilities.h"
 
 #include <vtkActor.h>
+#include <vtkObjectFactory.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -42,6 +46,37 @@ const double SmokeColor[3] = { 1.0, 0.55, 0.15 };
 const double PlaneColor[3] = { 0.2, 0.4, 1.0 };
 const double PlaneOpacity = 0.5;
 const double Background[3] = { 0.1, 0.1, 0.14 };
+
+/// A vtkProp (not a vtkProp3D) drawing an actor inside it, which it hands
+/// its keys when it draws its opaque geometry, as VTK's widget
+/// representations do (vtkImplicitPlaneRepresentation::BuildRepresentation).
+class WrapperProp : public vtkProp
+{
+public:
+  static WrapperProp* New();
+  vtkTypeMacro(WrapperProp, vtkProp);
+  vtkActor* GetInner() { return this->Inner; }
+  void GetActors(vtkPropCollection* pc) override { this->Inner->GetActors(pc); }
+  double* GetBounds() override { return this->Inner->GetBounds(); }
+  vtkTypeBool HasTranslucentPolygonalGeometry() override
+  {
+    return this->Inner->HasTranslucentPolygonalGeometry();
+  }
+  int RenderOpaqueGeometry(vtkViewport* v) override
+  {
+    this->Inner->SetPropertyKeys(this->GetPropertyKeys());
+    return this->Inner->RenderOpaqueGeometry(v);
+  }
+  int RenderTranslucentPolygonalGeometry(vtkViewport* v) override
+  {
+    return this->Inner->RenderTranslucentPolygonalGeometry(v);
+  }
+  void ReleaseGraphicsResources(vtkWindow* w) override { this->Inner->ReleaseGraphicsResources(w); }
+
+private:
+  vtkNew<vtkActor> Inner;
+};
+vtkStandardNewMacro(WrapperProp);
 
 /// Stage recognition of VTK 9.2's code, and the fallback for other code.
 bool ClassifyStages()
@@ -157,8 +192,9 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   const bool peel = setting != "plain";
   const bool peelVolumes = setting == "peel";
   // Optional third argument: fxaa (the renderer's FXAA) or msaa (an 8-sample
-  // window), as ParaView's view settings can turn on.
-  const std::string antialias = argc > 3 && argv[3][0] != '-' ? argv[3] : "";
+  // window), as ParaView's view settings can turn on, or wrapped.
+  const std::string variant = argc > 3 && argv[3][0] != '-' ? argv[3] : "";
+  const std::string antialias = variant == "wrapped" ? "" : variant;
   if (!ClassifyStages())
   {
     return EXIT_FAILURE;
@@ -198,7 +234,10 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   plane->SetPoint2(b[0] - 0.1, centre[1], b[5] + 0.1);
   vtkNew<vtkPolyDataMapper> planeMapper;
   planeMapper->SetInputConnection(plane->GetOutputPort());
-  vtkNew<vtkActor> planeActor;
+  vtkNew<WrapperProp> wrapper;
+  vtkNew<vtkActor> actor;
+  vtkActor* planeActor = variant == "wrapped" ? wrapper->GetInner() : actor.GetPointer();
+  vtkProp* planeProp = variant == "wrapped" ? static_cast<vtkProp*>(wrapper) : actor;
   planeActor->SetMapper(planeMapper);
   planeActor->GetProperty()->SetColor(PlaneColor[0], PlaneColor[1], PlaneColor[2]);
   planeActor->GetProperty()->SetOpacity(PlaneOpacity);
@@ -206,7 +245,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(Background[0], Background[1], Background[2]);
   ren->AddVolume(volume);
-  ren->AddActor(planeActor);
+  ren->AddViewProp(planeProp);
   ren->SetUseDepthPeeling(peel);
   ren->SetUseDepthPeelingForVolumes(peelVolumes);
   ren->SetMaximumNumberOfPeels(4);
@@ -255,7 +294,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
     return 125;
   }
   // The smoke alone, against the exact integral: this mode's own error.
-  planeActor->VisibilityOff();
+  planeProp->VisibilityOff();
   rw->Render();
   vtkNew<vtkFlowVolumeRayIntegrator> ray;
   ray->SetTau(12.0);
@@ -264,7 +303,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
-  planeActor->VisibilityOn();
+  planeProp->VisibilityOn();
   // The exact parts in front of and behind the plane.
   vtkNew<vtkDoubleArray> front, back, whole;
   const double towards[3] = { 0.0, 1.0, 0.0 }, away[3] = { 0.0, -1.0, 0.0 };
@@ -294,7 +333,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   std::printf("%s, %s: smoke alone vs exact: max %d/255; with the plane (%ld pixels covered) vs "
               "the reference: max %d/255, mean %.3f/255 over %ld pixels (bound %d/255); %d "
               "warnings\n",
-    (mode + (antialias.empty() ? "" : " + " + antialias)).c_str(), settingName, alone.Max,
+    (mode + (variant.empty() ? "" : " + " + variant)).c_str(), settingName, alone.Max,
     coveredPixels, st.Max, st.Mean, st.Pixels, bound, messages->Warnings);
   int result = EXIT_SUCCESS;
   if (st.Max > bound || coveredPixels < w * h / 10)
