@@ -1,7 +1,10 @@
-"""Frame time of the smoke beside a translucent plane: ParaView's default
-(depth peeling with peeling for volumes, where the smoke is split at the
-plane: vtkFlowVolumePeelingSplit) against no peeling (the smoke drawn once
-over the plane), with VTK's projected tetrahedra in the same scene and run.
+"""Frame time of the smoke beside a translucent plane in each depth-peeling
+setting: ParaView's default (depth peeling with peeling for volumes, where
+the smoke is split at the plane inside the peeling), depth peeling without
+peeling for volumes, and no peeling (in the last two the mapper draws the
+plane again to interleave the smoke with it: vtkFlowVolumeTranslucentProps);
+the smoke with the plane hidden, no peeling, as the cost of the smoke alone;
+VTK's projected tetrahedra in the same scenes and run.
 
     PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a python3 Benchmarks/bench_translucent.py [--quick]
 
@@ -16,6 +19,10 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 import fvbench
 
 W, H, TAU, COLOR = 800, 600, 4.0, (1.0, 0.6, 0.2)
+
+
+SETTINGS = (("on (+ volumes)", True, True), ("on, not for volumes", True, False),
+            ("off", False, False), ("off, plane hidden", False, False))
 
 
 def scene(grid, peer):
@@ -42,7 +49,7 @@ def scene(grid, peer):
     cam.SetFocalPoint(0, 0, 0)
     cam.SetViewUp(0, 0, 1)
     ren.ResetCamera()
-    return rw, ren
+    return rw, ren, actor
 
 
 def main():
@@ -50,27 +57,28 @@ def main():
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
     print(fvbench.machine())
-    print("| tets | renderer | depth peeling | frame (s) | ratio to the peer (same peeling) |")
+    print("| tets | renderer | depth peeling | frame (s) | ratio to the peer (same setting) |")
     print("|---|---|---|---|---|")
     for n in ((10000,) if args.quick else (10000, 100000, 1000000)):
         grid = fvbench.rotation_volume(n)
         times = {}
         for peer in (False, True):
-            for peel in (True, False):
-                rw, ren = scene(grid, peer)
+            for name, peel, volumes in SETTINGS:
+                rw, ren, actor = scene(grid, peer)
                 ren.SetUseDepthPeeling(peel)
-                ren.SetUseDepthPeelingForVolumes(peel)
+                ren.SetUseDepthPeelingForVolumes(volumes)
+                actor.SetVisibility(not name.endswith("hidden"))
                 rw.Render()
                 frames = 5 if n < 500000 else 3
-                times[(peer, peel)] = fvbench.frame_time(
+                times[(peer, name)] = fvbench.frame_time(
                     rw, ren, lambda: fvbench.pixel_data(rw, W, H).GetValue(0), frames)
         for peer in (False, True):
-            for peel in (True, False):
-                t = times[(peer, peel)]
-                name = "vtkOpenGLProjectedTetrahedraMapper" if peer else "vtkFlowVolumeMapper Exact"
-                ratio = "" if peer else "%.2f" % (times[(True, peel)] / t)
-                print("| %d | %s | %s | %.4f | %s |" % (grid.GetNumberOfCells(), name,
-                                                      "on (+ volumes)" if peel else "off", t, ratio))
+            for name, _, _ in SETTINGS:
+                t = times[(peer, name)]
+                renderer = "vtkOpenGLProjectedTetrahedraMapper" if peer else "vtkFlowVolumeMapper Exact"
+                ratio = "" if peer else "%.2f" % (times[(True, name)] / t)
+                print("| %d | %s | %s | %.4f | %s |" % (grid.GetNumberOfCells(), renderer, name, t,
+                                                      ratio))
 
 
 if __name__ == "__main__":

@@ -131,6 +131,60 @@ void Reference(vtkDoubleArray* front, vtkDoubleArray* back, const std::vector<ch
   }
 }
 
+/// Sets the composite mode named `mode`; false (with a message) for an unknown name.
+bool SetMode(vtkFlowVolumeMapper* mapper, const std::string& mode)
+{
+  if (mode == "exptexture")
+  {
+    mapper->SetCompositeModeToExpTexture();
+  }
+  else if (mode == "linearalpha")
+  {
+    mapper->SetCompositeModeToLinearAlpha();
+  }
+  else if (mode == "exact")
+  {
+    mapper->SetCompositeModeToExact();
+  }
+  else
+  {
+    std::printf("unknown mode %s\n", mode.c_str());
+    return false;
+  }
+  return true;
+}
+
+/// The plane y = centre crossing the smoke (bounds b), larger than it in x and z.
+void MakePlane(vtkActor* actor, const double b[6], const double centre[3])
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(b[0] - 0.1, centre[1], b[4] - 0.1);
+  plane->SetPoint1(b[1] + 0.1, centre[1], b[4] - 0.1);
+  plane->SetPoint2(b[0] - 0.1, centre[1], b[5] + 0.1);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(PlaneColor[0], PlaneColor[1], PlaneColor[2]);
+  actor->GetProperty()->SetOpacity(PlaneOpacity);
+  actor->GetProperty()->LightingOff();
+}
+
+/// The pixels where the plane alone differs from the background.
+std::vector<char> Coverage(vtkUnsignedCharArray* planeOnly)
+{
+  const vtkIdType n = planeOnly->GetNumberOfTuples();
+  std::vector<char> covered(static_cast<std::size_t>(n), 0);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      covered[p] = covered[p] ||
+        std::abs(planeOnly->GetValue(3 * p + k) - std::lround(255 * Background[k])) > 2;
+    }
+  }
+  return covered;
+}
+
 /// Whether the 3x3 neighbourhood of (i, j) is all inside or all outside.
 template <typename Inside>
 bool Uniform(int i, int j, int w, Inside inside)
@@ -205,43 +259,19 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   mapper->SetInputData(tets);
   mapper->SetSmokeColor(SmokeColor[0], SmokeColor[1], SmokeColor[2]);
   mapper->SetTau(12.0);
-  if (mode == "exptexture")
+  if (!SetMode(mapper, mode))
   {
-    mapper->SetCompositeModeToExpTexture();
-  }
-  else if (mode == "linearalpha")
-  {
-    mapper->SetCompositeModeToLinearAlpha();
-  }
-  else if (mode == "exact")
-  {
-    mapper->SetCompositeModeToExact();
-  }
-  else
-  {
-    std::printf("unknown mode %s\n", mode.c_str());
     return EXIT_FAILURE;
   }
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
-  // The plane y = centre crossing the smoke, larger than it in x and z.
   double b[6];
   tets->GetBounds(b);
   const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(b[0] - 0.1, centre[1], b[4] - 0.1);
-  plane->SetPoint1(b[1] + 0.1, centre[1], b[4] - 0.1);
-  plane->SetPoint2(b[0] - 0.1, centre[1], b[5] + 0.1);
-  vtkNew<vtkPolyDataMapper> planeMapper;
-  planeMapper->SetInputConnection(plane->GetOutputPort());
   vtkNew<WrapperProp> wrapper;
   vtkNew<vtkActor> actor;
-  vtkActor* planeActor = variant == "wrapped" ? wrapper->GetInner() : actor.GetPointer();
+  MakePlane(variant == "wrapped" ? wrapper->GetInner() : actor.GetPointer(), b, centre);
   vtkProp* planeProp = variant == "wrapped" ? static_cast<vtkProp*>(wrapper) : actor;
-  planeActor->SetMapper(planeMapper);
-  planeActor->GetProperty()->SetColor(PlaneColor[0], PlaneColor[1], PlaneColor[2]);
-  planeActor->GetProperty()->SetOpacity(PlaneOpacity);
-  planeActor->GetProperty()->LightingOff();
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(Background[0], Background[1], Background[2]);
   ren->AddVolume(volume);
@@ -274,15 +304,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   rw->Render();
   auto planeOnly = fvrtest::Pixels(rw);
   volume->VisibilityOn();
-  std::vector<char> covered(static_cast<std::size_t>(w) * h, 0);
-  for (int p = 0; p < w * h; ++p)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      covered[p] = covered[p] ||
-        std::abs(planeOnly->GetValue(3 * p + k) - std::lround(255 * Background[k])) > 2;
-    }
-  }
+  const std::vector<char> covered = Coverage(planeOnly);
   if (antialias == "msaa" && peel && std::count(covered.begin(), covered.end(), 1) == 0)
   {
     // VTK 9.2's dual depth peeling in a multisampled window draws no
@@ -319,11 +341,7 @@ int TestFlowVolumeMapperTranslucent(int argc, char* argv[])
   rw->Render();
   auto image = fvrtest::Pixels(rw);
   const fvrtest::Stats st = CompareAway(image, reference, whole, covered, w, h);
-  long coveredPixels = 0;
-  for (char c : covered)
-  {
-    coveredPixels += c;
-  }
+  const long coveredPixels = static_cast<long>(std::count(covered.begin(), covered.end(), 1));
   // Exact: 2 levels of 8-bit rounding (see the top); the 8-bit modes and
   // antialiasing: their own error on the smoke alone, plus 2.
   const int bound = mode == "exact" && antialias.empty() ? 2 : alone.Max + 2;
