@@ -7,9 +7,12 @@ the smoke with the plane hidden, no peeling, as the cost of the smoke alone;
 VTK's projected tetrahedra in the same scenes and run.
 
     PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a python3 Benchmarks/bench_translucent.py [--quick]
+        [--mapper-only] [--rounds N]
 
-Median frame time over renders with the camera turned between them; the
-same tets (a flow volume of solid-body rotation), window and plane.
+Median frame time over renders with the camera turned between them (with
+--rounds N: the least of N such medians, the scenes measured in turn, for a
+loaded machine); the same tets (a flow volume of solid-body rotation),
+window and plane. --mapper-only: no projected tetrahedra.
 """
 import argparse
 
@@ -55,28 +58,36 @@ def scene(grid, peer):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--mapper-only", action="store_true")
+    ap.add_argument("--rounds", type=int, default=1)
     args = ap.parse_args()
+    peers = (False,) if args.mapper_only else (False, True)
     print(fvbench.machine())
     print("| tets | renderer | depth peeling | frame (s) | ratio to the peer (same setting) |")
     print("|---|---|---|---|---|")
     for n in ((10000,) if args.quick else (10000, 100000, 1000000)):
         grid = fvbench.rotation_volume(n)
         times = {}
-        for peer in (False, True):
+        scenes = {}
+        for peer in peers:
             for name, peel, volumes in SETTINGS:
                 rw, ren, actor = scene(grid, peer)
                 ren.SetUseDepthPeeling(peel)
                 ren.SetUseDepthPeelingForVolumes(volumes)
                 actor.SetVisibility(not name.endswith("hidden"))
                 rw.Render()
-                frames = 5 if n < 500000 else 3
-                times[(peer, name)] = fvbench.frame_time(
+                scenes[(peer, name)] = (rw, ren)
+        frames = 5 if n < 500000 else 3
+        for _ in range(args.rounds):
+            for key, (rw, ren) in scenes.items():
+                t = fvbench.frame_time(
                     rw, ren, lambda: fvbench.pixel_data(rw, W, H).GetValue(0), frames)
-        for peer in (False, True):
+                times[key] = min(t, times.get(key, t))
+        for peer in peers:
             for name, _, _ in SETTINGS:
                 t = times[(peer, name)]
                 renderer = "vtkOpenGLProjectedTetrahedraMapper" if peer else "vtkFlowVolumeMapper Exact"
-                ratio = "" if peer else "%.2f" % (times[(True, name)] / t)
+                ratio = "" if peer or args.mapper_only else "%.2f" % (times[(True, name)] / t)
                 print("| %d | %s | %s | %.4f | %s |" % (grid.GetNumberOfCells(), renderer, name, t,
                                                       ratio))
 

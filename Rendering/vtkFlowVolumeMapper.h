@@ -51,15 +51,25 @@
  *
  * Depth: the smoke is drawn after opaque geometry, never writes depth, and
  * is clipped per pixel where an opaque surface lies inside a tet.
+ * Translucent geometry (surfaces with opacity < 1, widget representations)
+ * is interleaved with the smoke by depth in every depth-peeling setting
+ * (vtkFlowVolumePeelingSplit): inside VTK's dual depth peeling of volumes,
+ * and after VTK's translucent pass, where the mapper draws the translucent
+ * props again (vtkFlowVolumeTranslucentProps) for their nearest depth and
+ * their colour; the smoke's optical depth is clipped at the nearest
+ * translucent surface as at an opaque one. Exact for one translucent layer
+ * on a ray; smoke between two layers is drawn under both.
  *
  * Implementation (private helpers of this module): vtkFlowVolumeTetMesh
  * prepares an upload on the CPU (validation, oriented tets, face pairing,
  * host buffers; no OpenGL), vtkFlowVolumeMeshBuffers holds it on the GPU,
  * vtkFlowVolumeSmokeProgram picks the shader variant and sets its
  * uniforms, vtkFlowVolumeCompositor copies the scene's depth and runs
- * Exact mode's accumulation and resolve. Render is: upload (only when the
- * input, its arrays or the settings the buffers depend on changed), depth
- * copy, program, uniforms and textures, the draw of the mode, resolve.
+ * Exact mode's accumulation and resolve, vtkFlowVolumePeelingSplit and
+ * vtkFlowVolumeTranslucentProps composite with translucent geometry.
+ * Render is: upload (only when the input, its arrays or the settings the
+ * buffers depend on changed), depth copy, program, uniforms and textures,
+ * the draw of the mode (once, or split in two layers), resolve.
  *
  * @sa vtkFlowVolumeFilter vtkFlowVolumeRayIntegrator vtkProjectedTetrahedraMapper
  */
