@@ -15,8 +15,10 @@
  * The props are every visible prop of the renderer but volumes whose
  * HasTranslucentPolygonalGeometry() is true: actors, assemblies, ParaView's
  * LOD actors and widget representations (vtkProp, not vtkProp3D), which
- * VTK's translucent passes draw too. Drawing them is what VTK's
- * vtkTranslucentPass does (RenderTranslucentPolygonalGeometry on each); for
+ * VTK's translucent passes draw too, taken far to near by their bounding
+ * boxes' centres along the view direction (props without bounds last).
+ * Drawing them is what VTK's vtkTranslucentPass does
+ * (RenderTranslucentPolygonalGeometry on each); for
  * the depth, vtkOpenGLActor::GLDepthMaskOverride() = 1 is set in the keys
  * the props render with (as vtkDualDepthPeelingPass sets it to -1) and put
  * back as it was after. A prop without keys gets an empty vtkInformation
