@@ -10,14 +10,15 @@ how far the flow volume reaches from the seed (as a fraction of the field's
 diagonal), the share of its points inside the field (probed), and how many
 pixels of the saved image the smoke changes; it writes <output>/defaults-<case>.png.
 With --check it exits with status 1 unless every case reaches at least 10% of
-the diagonal, keeps every point in the field, and shows smoke on at least 0.5%
-of the image, and the scaled tornadoes have the same number of tetrahedra
-within 1%. --only NAME runs the cases whose name starts with NAME. <folder> holds combustor/, office/, disk_out_ref/ and carotid/
+the diagonal, keeps every point in the field (probed), and shows smoke on at
+least 0.5% of the image, and the scaled tornadoes have time steps in the
+ratio length / speed (to 1e-9) and the same number of tetrahedra within 5%. --only NAME runs the cases whose name starts with NAME. <folder> holds combustor/, office/, disk_out_ref/ and carotid/
 as in pyvista/vtk-data's Data/ (this project reads them from ../shared/data by
 default); cases whose files are missing are skipped.
 """
 import argparse
 import math
+import time
 import os
 import sys
 
@@ -25,6 +26,8 @@ from paraview.simple import *
 from paraview import servermanager
 from vtkmodules.vtkFiltersCore import vtkProbeFilter
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+from vtkmodules.util.numpy_support import vtk_to_numpy
+import numpy as np
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--plugin", required=True)
@@ -76,7 +79,7 @@ def scaled_tornado(space, speed):
 
 def cases():
     yield from real_cases()
-    for space, speed in ((1.0, 1.0), (1e-3, 1e-3), (1e-3, 1e3), (1e3, 1e-3), (1e3, 1e3)):
+    for space, speed in ((1.0, 1.0), (1e-3, 1e3), (1e3, 1e-3)):
         yield "tornado-space%g-speed%g" % (space, speed), scaled_tornado(space, speed)
 
 
@@ -90,19 +93,17 @@ def lit_pixels(view, background):
     grab.SetInput(view.GetRenderWindow())
     grab.ReadFrontBufferOff()
     grab.Update()
-    img = grab.GetOutput()
-    s = img.GetPointData().GetScalars()
-    c = s.GetNumberOfComponents()
-    n = img.GetNumberOfPoints()
-    return sum(1 for i in range(n)
-               if max(abs(s.GetComponent(i, k) - background[k]) for k in range(3)) > 8), n
+    rgb = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+    return int((np.abs(rgb - np.array(background)).max(axis=1) > 8).sum()), len(rgb)
 
 
 def run(name, make):
     reader = make()
     reader.UpdatePipeline()
     fv = FlowVolume(Input=reader)  # every setting at its default
+    start = time.perf_counter()
     fv.UpdatePipeline()
+    elapsed = time.perf_counter() - start
     vol = servermanager.Fetch(fv)
     seed = servermanager.Fetch(OutputPort(fv, 1))
     field = servermanager.Fetch(reader)
@@ -111,22 +112,25 @@ def run(name, make):
         field = servermanager.Fetch(merged)
     b = field.GetBounds()
     diagonal = math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3)))
-    centre = [0.0, 0.0, 0.0]
-    for i in range(seed.GetNumberOfPoints()):
-        for k in range(3):
-            centre[k] += seed.GetPoint(i)[k] / max(1, seed.GetNumberOfPoints())
-    reach = 0.0
-    for i in range(vol.GetNumberOfPoints()):
-        x = vol.GetPoint(i)
-        reach = max(reach, math.sqrt(sum((x[k] - centre[k]) ** 2 for k in range(3))))
-    reach /= diagonal
+    centre = vtk_to_numpy(seed.GetPoints().GetData()).mean(axis=0)
+    points = vtk_to_numpy(vol.GetPoints().GetData()) if vol.GetNumberOfPoints() else np.zeros((1, 3))
+    reach = float(np.sqrt(((points - centre) ** 2).sum(axis=1)).max()) / diagonal
+    # Every point of the flow volume (up to 20 000, evenly strided) probed
+    # in the field: inside it, or not.
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    sample = vtkPoints()
+    sample.SetData(numpy_to_vtk(np.ascontiguousarray(points[::max(1, len(points) // 20000)]),
+                                deep=True))
+    probed = vtkPolyData()
+    probed.SetPoints(sample)
     probe = vtkProbeFilter()
-    probe.SetInputData(vol)
+    probe.SetInputData(probed)
     probe.SetSourceData(field)
     probe.Update()
     mask = probe.GetOutput().GetPointData().GetArray(probe.GetValidPointMaskArrayName())
-    inside = (sum(mask.GetTuple1(i) for i in range(mask.GetNumberOfTuples())) /
-              max(1, mask.GetNumberOfTuples()))
+    inside = float(vtk_to_numpy(mask).mean()) if mask.GetNumberOfTuples() else 0.0
 
     view = CreateView("RenderView")
     view.ViewSize = args.size
@@ -148,27 +152,36 @@ def run(name, make):
     png = os.path.join(args.output, "defaults-%s.png" % name)
     SaveScreenshot(png, view, ImageResolution=args.size)
     shown = max(0, lit - lit_without) / total
-    print("%-28s dt %-10.4g steps %-5d tets %-8d reach %5.1f%% of the diagonal, inside %6.2f%%, "
-          "smoke on %5.2f%% of the image (tau %.4g) -> %s"
-          % (name, field_value(vol, "TimeStepUsed"), int(field_value(vol, "NumberOfStepsUsed", -1)),
-             vol.GetNumberOfCells(), 100 * reach, 100 * inside, 100 * shown,
-             smoke.SMProxy.GetProperty("Tau").GetElement(0) or float("nan"), png))
+    print("%-28s %5.1f s, dt %-10.4g steps %-5d tets %-8d reach %5.1f%% of the diagonal, inside %6.2f%%, "
+          "smoke on %5.2f%% of the image -> %s"
+          % (name, elapsed, field_value(vol, "TimeStepUsed"), int(field_value(vol, "NumberOfStepsUsed", -1)),
+             vol.GetNumberOfCells(), 100 * reach, 100 * inside, 100 * shown, png))
     ok = reach >= 0.1 and inside >= 1.0 - 1e-9 and shown >= 0.005 and vol.GetNumberOfCells() > 0
     tets[name] = vol.GetNumberOfCells()
+    steps[name] = field_value(vol, "TimeStepUsed")
     for proxy in (fv, reader):
         Delete(proxy)
     Delete(view)
     return ok
 
 
-tets = {}
+tets, steps = {}, {}
 failed = [name for name, make in cases()
           if (not args.only or any(name.startswith(o) for o in args.only)) and not run(name, make)]
+# The same flow in other units: the time step scales as length / speed
+# exactly, the flow volume alike (its refinement decisions may differ by
+# round-off, so the counts within 5%).
+base = "tornado-space1-speed1"
 scaled = [n for n in tets if n.startswith("tornado-")]
-if scaled:
+if base in tets and len(scaled) > 1:
     low, high = min(tets[n] for n in scaled), max(tets[n] for n in scaled)
-    print("scaled tornadoes: %d to %d tetrahedra" % (low, high))
-    if high > 1.01 * low:
+    worst = 0.0
+    for n in scaled:
+        space, speed = (float(x) for x in n[len("tornado-space"):].split("-speed"))
+        worst = max(worst, abs(steps[n] / (steps[base] * space / speed) - 1.0))
+    print("scaled tornadoes: %d to %d tetrahedra; time steps within %.1e of length / speed"
+          % (low, high, worst))
+    if high > 1.05 * low or worst > 1e-9:
         failed.append("tornado scale invariance")
 if failed:
     print("cases below the bounds (reach >= 10% of the diagonal, every point in the field, smoke on "

@@ -118,9 +118,18 @@ FieldSurvey SurveyField(const Field& field, int n)
       survey.Speeds.push_back(s);
     }
   }
-  if (!survey.Speeds.empty())
+  // The percentile of the moving samples: a field mostly at rest (vessels
+  // in an image of the body, a room) has its scale where it flows.
+  std::vector<double> sorted;
+  for (double s : survey.Speeds)
   {
-    std::vector<double> sorted = survey.Speeds;
+    if (s > 0.0)
+    {
+      sorted.push_back(s);
+    }
+  }
+  if (!sorted.empty())
+  {
     const std::size_t at = (sorted.size() - 1) * 9 / 10;
     std::nth_element(sorted.begin(), sorted.begin() + at, sorted.end());
     survey.Speed90 = sorted[at];

@@ -20,7 +20,7 @@
  *    at that speed (1 / StepFraction with an automatic dt).
  *
  * A field survey (a lattice over the bounds) gives the field's speed scale
- * (its 90th percentile) and the candidates for a seed centre in the flow
+ * (the 90th percentile of its non-zero speeds) and the candidates for a seed centre in the flow
  * (PlaceInFlow). Everything here samples the field with the same calls on
  * every rank, so collective fields work. VTK-free; not wrapped.
  */
@@ -43,7 +43,7 @@ struct FieldSurvey
 {
   std::vector<double> Points; ///< xyz of the lattice points inside the field, finite v
   std::vector<double> Speeds; ///< |v| there
-  double Speed90 = 0.0;       ///< the 90th percentile of Speeds; 0 without any
+  double Speed90 = 0.0;       ///< the 90th percentile of the non-zero Speeds; 0 without any
 };
 
 /// The field sampled at the n^3 cell centres of a lattice over its bounds

@@ -7,6 +7,7 @@
 #include "FlowVolumeSeed.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -178,6 +179,7 @@ private:
   Front Surface;
   Layer Layers;
   bool Projected = false; ///< the budget's early warning was given
+  std::chrono::steady_clock::time_point Started = std::chrono::steady_clock::now();
 };
 
 //------------------------------------------------------------------------------
@@ -310,12 +312,15 @@ bool Build::WithinBudget(int n, std::int64_t tetsBefore)
   {
     this->Projected = true;
     const double left = layer > 0.0 ? (static_cast<double>(budget) - tets) / layer : 0.0;
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Started).count();
     std::ostringstream w;
     w.precision(3);
     w << "at " << tets << " tetrahedra after step " << n + 1 << " of " << nSteps << ", growing by "
       << static_cast<std::int64_t>(layer) << " a step, the flow volume would reach about "
       << projected << " tetrahedra, past the work budget MaximumNumberOfTets (" << budget
-      << "): it will end near step " << n + 1 + static_cast<int>(std::ceil(left));
+      << "): it will end near step " << n + 1 + static_cast<int>(std::ceil(left)) << ", in about "
+      << std::max(1.0, std::round(seconds / (n + 1) * (n + 1 + std::ceil(left)))) << " s";
     this->Options.Notify(w.str());
   }
   return true;

@@ -226,7 +226,7 @@ public:
   /**
    * Move the built-in polygon's centre into the flow when it is outside the
    * field, or where the speed is under 1% of the field's typical speed (the
-   * 90th percentile of |v| on a 24^3 lattice of its bounds: solid, still
+   * 90th percentile of the non-zero |v| on a 24^3 lattice of its bounds: solid, still
    * air): to the nearest lattice point in the flow, with a warning. A centre
    * in the flow is kept as it is. Default: off (on in ParaView).
    */

@@ -29,6 +29,10 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKPython.py")
   flowvolumes_add_python_test(FlowVolumes.Python.BadInput "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py")
+  # The scales from the field (automatic time step and steps, the seed moved
+  # into the flow, the work budget) against closed-form answers.
+  flowvolumes_add_python_test(FlowVolumes.Python.Automatic "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestAutomatic.py")
   # Backward and both-direction flow volumes against independent answers.
   flowvolumes_add_python_test(FlowVolumes.Python.Direction "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestDirection.py")
@@ -66,6 +70,15 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVFieldInput "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFieldInput.py" "$<TARGET_FILE:FlowVolumes>"
     "${FLOWVOLUMES_DATA_DIR}")
+  # The first Apply: every default, on the real datasets (those present) and
+  # on a field scaled by 1e-3 and 1e3 in space and speed: each flow volume
+  # reaches 10% of the diagonal, stays in the field, shows as smoke; the
+  # scaled ones alike.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.Defaults "FlowVolumes;Python;ParaView"
+    "${PROJECT_SOURCE_DIR}/Examples/defaults.py" --plugin "$<TARGET_FILE:FlowVolumes>"
+    --data "${FLOWVOLUMES_DATA_DIR_PY}" --output "${CMAKE_CURRENT_BINARY_DIR}/defaults"
+    --size 320 240 --check)
+  set_tests_properties(FlowVolumes.Python.Defaults PROPERTIES TIMEOUT 900)
   # A failed run draws nothing; the next good run draws its own smoke.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.FailedRun "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVFailedRun.py" "$<TARGET_FILE:FlowVolumes>")
