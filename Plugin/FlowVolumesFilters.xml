@@ -22,7 +22,7 @@
           <DataType value="vtkDataSet"/>
           <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="3"/>
+        <InputArrayDomain name="input_array" attribute_type="any-except-field" number_of_components="3"/>
         <Documentation>The vector field: any dataset or composite dataset with 3-component point or cell vectors.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Vectors" command="SetInputArrayToProcess"

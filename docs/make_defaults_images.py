@@ -5,7 +5,8 @@ and with today's (every setting at its default).
 
     pvbatch docs/make_defaults_images.py --plugin <FlowVolumes.so> [--data <folder>]
 
-writes docs/images/defaults-before.png and docs/images/defaults-after.png.
+writes docs/images/defaults-before.png, docs/images/defaults-after.png and the two
+side by side, docs/images/defaults-before-after.png (needs PIL).
 """
 import argparse
 import os
@@ -51,3 +52,13 @@ before = FlowVolume(Input=office, TimeStep=0.05, NumberOfSteps=20, MoveSeedIntoF
 shoot("defaults-before.png", before, tau=1.0)
 after = FlowVolume(Input=office)
 shoot("defaults-after.png", after)
+
+# Side by side for the README and the user guide.
+from PIL import Image  # noqa: E402
+
+left, right = (Image.open(os.path.join(here, "images", n)) for n in
+               ("defaults-before.png", "defaults-after.png"))
+both = Image.new("RGB", (left.width + right.width + 8, left.height), (255, 255, 255))
+both.paste(left, (0, 0))
+both.paste(right, (left.width + 8, 0))
+both.save(os.path.join(here, "images", "defaults-before-after.png"))

@@ -3,6 +3,7 @@
 
 #include "vtkFlowVolumeVectorNames.h"
 
+#include <vtkDataObject.h>
 #include <vtkObjectFactory.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMStringVectorProperty.h>
@@ -29,13 +30,25 @@ int vtkSMFlowVolumeVectorsDomain::SetDefaultValues(vtkSMProperty* prop, bool use
     return set;
   }
   // The superclass's pick, and its kind.
+  // Field-data arrays (the counts and SeedNormal of an upstream flow volume)
+  // are no field: never picked, and a pick of one is replaced.
+  auto sampled = [](int association)
+  {
+    return association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+      association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  };
   const char* picked = set ? helper.GetAsString(nameIndex) : nullptr;
   const std::string pickedName = picked ? picked : "";
-  int bestKind = set ? vtkFlowVolumeVectorNames::Classify(pickedName.c_str())
-                     : vtkFlowVolumeVectorNames::NOT_VELOCITY + 1;
+  const bool pickedSampled = nameIndex != 4 || sampled(helper.GetAsInt(3));
+  int bestKind = set && pickedSampled ? vtkFlowVolumeVectorNames::Classify(pickedName.c_str())
+                                      : vtkFlowVolumeVectorNames::NOT_VELOCITY + 1;
   int best = -1;
   for (unsigned int i = 0; i < n; ++i)
   {
+    if (!sampled(this->GetFieldAssociation(i)))
+    {
+      continue;
+    }
     const char* name = this->GetString(i);
     const int kind = vtkFlowVolumeVectorNames::Classify(name);
     if (kind < bestKind)

@@ -70,6 +70,14 @@ out2 = servermanager.Fetch(fv)
 if out2.GetNumberOfCells() == 0 or out2.GetPoints().GetBounds() == out.GetPoints().GetBounds():
     fail("the filter did not re-execute")
 
+# A flow volume made while another is the active source: its default vectors
+# are its input's, never a field-data array (SeedNormal) of the active one.
+SetActiveSource(fv)
+other = FlowVolume(Input=src)
+if list(other.Vectors) != ["POINTS", "Velocity"]:
+    fail("a second flow volume's default vectors: %s" % list(other.Vectors))
+Delete(other)
+
 # A seed source from the list (a plane) instead of the built-in polygon.
 fv2 = FlowVolume(Input=src, Vectors=["POINTS", "Velocity"], TimeStep=0.05)
 fv2.SeedType = "Source"
