@@ -68,16 +68,9 @@ def digest(fv):
             digest_array(h, o.GetPolys().GetConnectivityArray())
         for attrs in (o.GetPointData(), o.GetCellData(), o.GetFieldData()):
             for i in range(attrs.GetNumberOfArrays()):
-                if attrs.GetArrayName(i) not in ADDED_FIELD_DATA:
-                    digest_array(h, attrs.GetArray(i))
+                digest_array(h, attrs.GetArray(i))
         hashes.append(h.hexdigest()[:16])
     return " ".join(hashes), out.GetNumberOfCells(), out.GetNumberOfPoints()
-
-
-# Field-data arrays added after the reference was made (their values are
-# checked by tests): left out so that the rest can still be compared.
-ADDED_FIELD_DATA = {"SeedTrianglesOutside", "TetBudgetReachedAtStep", "TimeStepUsed", "NumberOfStepsUsed",
-                    "ProbeSpeed", "SeedDiameter"}
 
 
 def analytic(flow, n=24):
