@@ -63,7 +63,7 @@ void ProbePath(const Field& field, const double x0[3], double h, int steps, doub
     }
     if (i > 0)
     {
-      speeds.push_back(s); // x0 itself is one of the seed's samples
+      speeds.push_back(s); // x0 is the seed's centre: the seed's points speak for it
     }
     for (int k = 0; k < 3; ++k)
     {
@@ -186,11 +186,17 @@ std::string MoveIntoFlow(const Field& field, double centre[3])
     return std::string();
   }
   std::ostringstream w;
-  w << "The seed centre (" << centre[0] << ", " << centre[1] << ", " << centre[2] << ") is "
-    << (speed < 0.0 ? "outside the field (or where the velocity is zero or not finite)"
-                    : "in still flow (speed " + std::to_string(speed) +
-             ", under 1% of the field's typical speed " + std::to_string(survey.Speed90) + ")")
-    << ": the seed starts at (" << placed[0] << ", " << placed[1] << ", " << placed[2]
+  w << "The seed centre (" << centre[0] << ", " << centre[1] << ", " << centre[2] << ") is ";
+  if (speed < 0.0)
+  {
+    w << "outside the field (or where the velocity is zero or not finite)";
+  }
+  else
+  {
+    w << "in still flow (speed " << speed << ", under 1% of the field's typical speed "
+      << survey.Speed90 << ")";
+  }
+  w << ": the seed starts at (" << placed[0] << ", " << placed[1] << ", " << placed[2]
     << "), the nearest point in the flow (MoveSeedIntoFlow off keeps it where it is).";
   std::copy(placed, placed + 3, centre);
   return w.str();
@@ -203,7 +209,7 @@ double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3
   std::vector<double> speeds;
   // The seed's points, evenly strided (one SampleMany call).
   const std::size_t np = seed.Points.size() / 3;
-  const std::size_t stride = std::max<std::size_t>(1, np / 4096);
+  const std::size_t stride = std::max<std::size_t>(1, (np + 4095) / 4096);
   std::vector<double> xs;
   for (std::size_t i = 0; i < np; i += stride)
   {
@@ -256,8 +262,9 @@ std::string ChooseScales(const Field& field, const SeedSurface& seed, const doub
     ProbeSpeed(field, seed, x0, 0.25 * fraction * diagonal, 40, direction, scales.Samples);
   if (!(scales.Speed > 0.0) || !std::isfinite(scales.Speed))
   {
-    return "cannot choose the time step automatically: the velocity is zero or not finite at "
-           "every point sampled near the seed; move the seed into the flow or set TimeStep";
+    return "cannot choose the time scale automatically: the velocity is zero or not finite at "
+           "every point sampled near the seed; move the seed into the flow, or set TimeStep and "
+           "NumberOfSteps";
   }
   if (!(scales.TimeStep > 0.0))
   {

@@ -308,7 +308,8 @@ bool Build::WithinBudget(int n, std::int64_t tetsBefore)
   }
   const double layer = static_cast<double>(tets - tetsBefore);
   const double projected = static_cast<double>(tets) + layer * (nSteps - n - 1);
-  if (!this->Projected && projected > static_cast<double>(budget) && this->Options.Notify)
+  if (!this->Projected && n + 1 < nSteps && projected > static_cast<double>(budget) &&
+    this->Options.Notify)
   {
     this->Projected = true;
     const double left = layer > 0.0 ? (static_cast<double>(budget) - tets) / layer : 0.0;
@@ -320,7 +321,7 @@ bool Build::WithinBudget(int n, std::int64_t tetsBefore)
       << static_cast<std::int64_t>(layer) << " a step, the flow volume would reach about "
       << projected << " tetrahedra, past the work budget MaximumNumberOfTets (" << budget
       << "): it will end near step " << n + 1 + static_cast<int>(std::ceil(left)) << ", in about "
-      << std::max(1.0, std::round(seconds / (n + 1) * (n + 1 + std::ceil(left)))) << " s";
+      << std::max(1.0, std::round(seconds / (n + 1) * (n + 1 + std::ceil(left)))) << " s in all";
     this->Options.Notify(w.str());
   }
   return true;

@@ -66,8 +66,16 @@ void Layer::Reserve(const Front& front, int numberOfSteps)
 {
   const std::size_t nt = front.GetTriangles().size();
   const std::size_t nv = static_cast<std::size_t>(front.GetNumberOfVertices());
-  const std::size_t tets = 3 * nt * static_cast<std::size_t>(numberOfSteps);
-  const std::size_t pts = nv * static_cast<std::size_t>(numberOfSteps + 1);
+  std::size_t tets = 3 * nt * static_cast<std::size_t>(numberOfSteps);
+  std::size_t pts = nv * static_cast<std::size_t>(numberOfSteps + 1);
+  // The work budget ends the run at most one layer past it: no more.
+  const std::int64_t budget = this->Options.MaximumNumberOfTets;
+  if (budget > 0 && nt > 0)
+  {
+    const std::size_t layers = static_cast<std::size_t>(budget) / (3 * nt) + 2;
+    tets = std::min(tets, 3 * nt * layers);
+    pts = std::min(pts, nv * (layers + 1));
+  }
   this->Out.Points.reserve(3 * pts);
   this->Out.PointTime.reserve(pts);
   this->Out.PointStep.reserve(pts);

@@ -489,8 +489,8 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   opt.TimeStep = ctx.Scales.TimeStep;
   opt.NumberOfSteps = ctx.Scales.NumberOfSteps;
   // The budget of the whole output: half for each of both directions.
-  opt.MaximumNumberOfTets = this->IntegrationDirection == BOTH ? (this->MaximumNumberOfTets + 1) / 2
-                                                               : this->MaximumNumberOfTets;
+  const vtkIdType budget = this->MaximumNumberOfTets;
+  opt.MaximumNumberOfTets = this->IntegrationDirection == BOTH ? budget / 2 + budget % 2 : budget;
   if (ctx.Speak)
   {
     opt.Notify = [this](const std::string& text) { this->Warn("Flow volume: " + text + "."); };

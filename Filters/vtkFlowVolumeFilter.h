@@ -291,7 +291,9 @@ public:
    * The work budget: no layer is started once the flow volume has this many
    * tetrahedra (it then ends there, with a warning and the field-data count
    * "TetBudgetReachedAtStep"); a warning comes early, as soon as the growth
-   * of the layers projects past it. 0: no limit. Negative is an error.
+   * of the layers projects past it. With IntegrationDirection BOTH each
+   * direction gets half (the warnings give that half). 0: no limit.
+   * Negative is an error.
    * Default: 1000000.
    */
   vtkSetMacro(MaximumNumberOfTets, vtkIdType);
