@@ -239,25 +239,7 @@ bool vtkFlowVolumePeelingSplit::MakeFrontDepth(
   }
   // The peeling's inner depth texture is active: the pass names its unit.
   this->Pass->SetShaderParameters(program, this->Mapper, this->Volume, nullptr);
-  ostate->PushFramebufferBindings();
-  this->FrontDepthFBO->Bind();
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-  vtkOpenGLState::ScopedglDepthFunc funcSaver(ostate);
-  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
-  ostate->vtkglEnable(GL_DEPTH_TEST);
-  ostate->vtkglDepthFunc(GL_ALWAYS);
-  ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_CULL_FACE);
-  ostate->vtkglViewport(0, 0, w, h);
-  opaque->Activate();
-  program->SetUniformi("opaqueDepth", opaque->GetTextureUnit());
-  this->FrontDepthPass->Render();
-  opaque->Deactivate();
-  ostate->PopFramebufferBindings();
+  this->DrawFrontDepth(renWin, *this->FrontDepthPass, program, opaque, w, h, nullptr);
   return true;
 }
 
@@ -334,6 +316,20 @@ bool vtkFlowVolumePeelingSplit::MakeTranslucentDepth(
   {
     return false;
   }
+  this->DrawFrontDepth(renWin, *this->CopyDepthPass, program, opaque, w, h,
+    [&]()
+    {
+      renWin->GetState()->vtkglDepthFunc(GL_LEQUAL);
+      this->Translucent.Render(ren, true);
+    });
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumePeelingSplit::DrawFrontDepth(vtkOpenGLRenderWindow* renWin,
+  vtkOpenGLQuadHelper& pass, vtkShaderProgram* program, vtkTextureObject* opaque, int w, int h,
+  const std::function<void()>& then)
+{
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
   this->FrontDepthFBO->Bind();
@@ -353,12 +349,13 @@ bool vtkFlowVolumePeelingSplit::MakeTranslucentDepth(
   ostate->vtkglViewport(0, 0, w, h);
   opaque->Activate();
   program->SetUniformi("opaqueDepth", opaque->GetTextureUnit());
-  this->CopyDepthPass->Render();
+  pass.Render();
   opaque->Deactivate();
-  ostate->vtkglDepthFunc(GL_LEQUAL);
-  this->Translucent.Render(ren, true);
+  if (then)
+  {
+    then();
+  }
   ostate->PopFramebufferBindings();
-  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -152,6 +152,14 @@ private:
   /// AfterTranslucent: the layers composited into the frame at (x0, y0, w, h).
   bool Interleave(vtkOpenGLRenderWindow* renWin, int x0, int y0, int w, int h);
   /// Binds a quad pass's program (created on first use); nullptr when it does not compile.
+  /**
+   * Into FrontDepth (w x h, colour and blending off, depth always written):
+   * the full-screen `pass` (its `program` ready, reading `opaque` as
+   * "opaqueDepth"), then `then` (optional) in the same state.
+   */
+  void DrawFrontDepth(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper& pass,
+    vtkShaderProgram* program, vtkTextureObject* opaque, int w, int h,
+    const std::function<void()>& then);
   static vtkShaderProgram* ReadyPass(
     vtkOpenGLRenderWindow* renWin, std::unique_ptr<vtkOpenGLQuadHelper>& pass, const char* fs);
 
