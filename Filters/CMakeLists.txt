@@ -52,6 +52,7 @@ set(private_headers
   FlowVolumeDataSetField.h
   FlowVolumeDataSetFieldInternals.h
   FlowVolumeField.h
+  FlowVolumeForEachDataSet.h
   FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h

@@ -2,6 +2,7 @@
 #include "FlowVolumePreparedField.h"
 
 #include "FlowVolumeAnalyticFlows.h"
+#include "FlowVolumeForEachDataSet.h"
 
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
@@ -44,29 +45,6 @@ std::unique_ptr<Field> MakeAnalyticField(
   return std::make_unique<FunctionField>([params](const double x[3], double v[3])
     { flows::Evaluate(params.data(), x, v); },
     image->GetBounds());
-}
-
-/// Calls f on every dataset of input (a dataset or the leaves of a composite).
-template <typename F>
-void ForEachDataSet(vtkDataObject* input, F&& f)
-{
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        f(ds);
-      }
-    }
-    return;
-  }
-  if (auto* ds = vtkDataSet::SafeDownCast(input))
-  {
-    f(ds);
-  }
 }
 
 /// Whether input has a dataset with points and cells: something to sample.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FlowVolumeVectorChoice.h"
 
+#include "FlowVolumeForEachDataSet.h"
 #include "vtkFlowVolumeVectorNames.h"
 
 #include <vtkCellData.h>
@@ -37,28 +38,6 @@ struct Candidate
   }
 };
 
-/// Calls f on every leaf dataset of input.
-template <typename F>
-void ForEachLeaf(vtkDataObject* input, F&& f)
-{
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        f(ds);
-      }
-    }
-  }
-  else if (auto* ds = vtkDataSet::SafeDownCast(input))
-  {
-    f(ds);
-  }
-}
-
 /// The named 3-component numeric arrays of input, each (name, association)
 /// once. The active vectors are those the constructor's selection takes:
 /// the point vectors, else the cell vectors.
@@ -66,7 +45,7 @@ std::vector<Candidate> Candidates(vtkDataObject* input)
 {
   std::vector<Candidate> all;
   int order = 0;
-  ForEachLeaf(input,
+  ForEachDataSet(input,
     [&](vtkDataSet* ds)
     {
       vtkDataSetAttributes* attributes[2] = { ds->GetPointData(), ds->GetCellData() };
