@@ -32,7 +32,7 @@ double Median(std::vector<double>& values)
 double SpeedAt(const Field& field, FieldCache& cache, const double x[3], double u[3])
 {
   double v[3];
-  if (field.Sample(x, v, cache) != SampleStatus::Ok)
+  if (field.Sample(x, 0.0, v, cache) != SampleStatus::Ok)
   {
     return -1.0;
   }
@@ -107,7 +107,7 @@ FieldSurvey SurveyField(const Field& field, int n)
     }
   }
   auto cache = field.NewCache();
-  field.SampleMany(count, xs.data(), vs.data(), status.data(), *cache);
+  field.SampleMany(count, xs.data(), nullptr, vs.data(), status.data(), *cache);
   FieldSurvey survey;
   for (std::size_t q = 0; q < count; ++q)
   {
@@ -219,7 +219,7 @@ double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3
   std::vector<double> vs(3 * n);
   std::vector<SampleStatus> status(n);
   auto cache = field.NewCache();
-  field.SampleMany(n, xs.data(), vs.data(), status.data(), *cache);
+  field.SampleMany(n, xs.data(), nullptr, vs.data(), status.data(), *cache);
   for (std::size_t i = 0; i < n; ++i)
   {
     const double s = Norm(&vs[3 * i]);

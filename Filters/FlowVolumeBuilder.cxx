@@ -33,11 +33,12 @@ void ClearOutput(BuilderOutput& out)
   out.Counters = BuilderCounters();
 }
 
-/// The integrator's options: the builder's, with its time step.
+/// The integrator's options: the builder's, with its time step and start time.
 IntegratorOptions IntegratorOptionsOf(const BuilderOptions& options)
 {
   IntegratorOptions integrator = options.Integrator;
   integrator.TimeStep = options.TimeStep;
+  integrator.StartTime = options.StartTime;
   return integrator;
 }
 
@@ -282,7 +283,7 @@ void Build::RenewMidpoints(double tNext, bool dead, const std::vector<int>& spli
   {
     if (this->Options.ComputeDensityScale)
     {
-      this->Pool.Advect(readvect, this->Options.TimeStep);
+      this->Pool.Advect(readvect, this->Options.StartTime + this->Options.TimeStep);
       this->Pool.StoreImages(readvect);
     }
     this->Pool.Advect(readvect, tNext);
@@ -343,7 +344,7 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
   for (int n = 0; n < nSteps; ++n)
   {
     const std::int64_t tetsBefore = this->Out.GetNumberOfTets();
-    const double tNext = (n + 1) * this->Options.TimeStep;
+    const double tNext = this->Options.StartTime + (n + 1) * this->Options.TimeStep;
     // 1. Advect every live particle (vertices and midpoints) to t_n+1.
     this->AdvectSurface(n, tNext);
     // 2. Points of S_n+1: moving vertices and those that stopped in this layer.
@@ -391,6 +392,14 @@ std::string CheckBuilderOptions(const BuilderOptions& options)
   if (options.NumberOfSteps < 1)
   {
     return "NumberOfSteps must be at least 1 (it is " + std::to_string(options.NumberOfSteps) + ")";
+  }
+  if (!std::isfinite(options.StartTime) ||
+    !std::isfinite(options.StartTime + options.NumberOfSteps * options.TimeStep))
+  {
+    std::ostringstream e;
+    e << "StartTime must be finite, and so must its last surface's time (it is "
+      << options.StartTime << ")";
+    return e.str();
   }
   return std::string();
 }

@@ -44,7 +44,11 @@ struct RefinementOptions
 struct BuilderOptions
 {
   double TimeStep = DefaultTimeStep; ///< dt between surfaces (time units), > 0
-  int NumberOfSteps = 10;            ///< layers (surfaces after S0), >= 1
+  /// t0: the time S0 is released at (finite); S_n is the seed carried to
+  /// t0 + n dt. A steady field gives the same flow volume at every t0; an
+  /// unsteady one gives its path volume from t0.
+  double StartTime = 0.0;
+  int NumberOfSteps = 10; ///< layers (surfaces after S0), >= 1
   IntegratorOptions Integrator;
   RefinementOptions Refinement;
   bool ComputeDensityScale = true; ///< pre-image volumes and the cell array DensityScale

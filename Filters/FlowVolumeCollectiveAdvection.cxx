@@ -23,6 +23,7 @@ struct ReplaySlot
   bool Resuming = false;              ///< the next BeginStep starts the replayed step
   bool Waiting = false;               ///< the particle waits for PendingPoint
   double PendingPoint[3] = { 0, 0, 0 };
+  double PendingTime = 0.0; ///< the time of PendingPoint
   AdvanceState State;
   Particle Work;
 };
@@ -62,7 +63,7 @@ public:
     : Source(field)
   {
   }
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& cache) const override
   {
     ReplaySlot& s = *static_cast<ReplayCache&>(cache).Slot;
     if (s.Consumed < s.Statuses.size())
@@ -71,6 +72,7 @@ public:
       return s.Statuses[s.Consumed++];
     }
     std::copy(x, x + 3, s.PendingPoint);
+    s.PendingTime = t;
     s.Waiting = true;
     return SampleStatus::Pending;
   }
@@ -99,7 +101,7 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
     active[i] = static_cast<int>(i);
   }
   const ReplayField replay(field);
-  std::vector<double> x, v;
+  std::vector<double> x, times, v;
   std::vector<SampleStatus> status;
   std::vector<long long> hints;
   std::vector<int> pieces;
@@ -128,6 +130,7 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
     // the same on every rank).
     std::size_t w = 0;
     x.clear();
+    times.clear();
     hints.clear();
     pieces.clear();
     for (int i : active)
@@ -136,6 +139,7 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
       {
         active[w++] = i;
         x.insert(x.end(), slots[i].PendingPoint, slots[i].PendingPoint + 3);
+        times.push_back(slots[i].PendingTime);
         hints.push_back(slots[i].Work.CellHint);
         pieces.push_back(slots[i].Work.Piece);
       }
@@ -158,7 +162,8 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
     // Each particle keeps its own last cell (this rank's cell ids: a hint
     // for speed that never changes an answer) and the rank that answered it
     // (the same on every rank: it is tried first next time).
-    field.SampleMany(w, x.data(), v.data(), status.data(), fieldCache, hints.data(), pieces.data());
+    field.SampleMany(
+      w, x.data(), times.data(), v.data(), status.data(), fieldCache, hints.data(), pieces.data());
     for (std::size_t k = 0; k < w; ++k)
     {
       ReplaySlot& s = slots[active[k]];

@@ -24,16 +24,17 @@ std::unique_ptr<FieldCache> CollectiveField::NewCache() const
   return this->Local ? this->Local->NewCache() : std::make_unique<FieldCache>();
 }
 
-SampleStatus CollectiveField::Sample(const double x[3], double v[3], FieldCache& cache) const
+SampleStatus CollectiveField::Sample(
+  const double x[3], double t, double v[3], FieldCache& cache) const
 {
   SampleStatus s;
-  this->SampleMany(1, x, v, &s, cache, nullptr, nullptr);
+  this->SampleMany(1, x, &t, v, &s, cache, nullptr, nullptr);
   return s;
 }
 
 void CollectiveField::SampleLocal(const std::vector<std::size_t>& ids, const double* x,
-  std::vector<double>& v, std::vector<SampleStatus>& status, std::vector<double>& claim,
-  FieldCache& cache, long long* hints) const
+  const double* t, std::vector<double>& v, std::vector<SampleStatus>& status,
+  std::vector<double>& claim, FieldCache& cache, long long* hints) const
 {
   const std::size_t n = ids.size();
   v.assign(3 * n, 0.0);
@@ -53,7 +54,7 @@ void CollectiveField::SampleLocal(const std::vector<std::size_t>& ids, const dou
       {
         c.Hint = hints[i]; // this rank's own cell ids: speed only
       }
-      status[k] = this->Local->Sample(x + 3 * i, &v[3 * k], c);
+      status[k] = this->Local->Sample(x + 3 * i, t ? t[i] : 0.0, &v[3 * k], c);
       if (hints)
       {
         hints[i] = c.Hint;
@@ -79,8 +80,8 @@ void CollectiveField::SampleLocal(const std::vector<std::size_t>& ids, const dou
     });
 }
 
-void CollectiveField::SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
-  FieldCache& cache, long long* hints, int* pieces) const
+void CollectiveField::SampleMany(std::size_t n, const double* x, const double* t, double* v,
+  SampleStatus* status, FieldCache& cache, long long* hints, int* pieces) const
 {
   const int rank = this->Comm.GetRank();
   std::vector<std::size_t> ids;
@@ -100,7 +101,7 @@ void CollectiveField::SampleMany(std::size_t n, const double* x, double* v, Samp
         ids.push_back(i);
       }
     }
-    this->SampleLocal(ids, x, lv, ls, claim, cache, hints);
+    this->SampleLocal(ids, x, t, lv, ls, claim, cache, hints);
     std::vector<double> buf(4 * n, 0.0);
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
@@ -143,7 +144,7 @@ void CollectiveField::SampleMany(std::size_t n, const double* x, double* v, Samp
   const std::size_t m = open.size();
   if (m > 0)
   {
-    this->SampleLocal(open, x, lv, ls, claim, cache, hints);
+    this->SampleLocal(open, x, t, lv, ls, claim, cache, hints);
     std::vector<double> best(claim);
     this->Comm.AllReduceMin(best.data(), m);
     std::vector<int> owner(m);

@@ -62,9 +62,9 @@ public:
 
   std::unique_ptr<FieldCache> NewCache() const override;
   /// Collective: SampleMany of one point.
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override;
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& cache) const override;
   /// Collective: every rank calls it with the same points.
-  void SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
+  void SampleMany(std::size_t n, const double* x, const double* t, double* v, SampleStatus* status,
     FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const override;
   bool IsCollective() const override { return true; }
   void GetBounds(double bounds[6]) const override;
@@ -72,10 +72,10 @@ public:
   const CollectiveCounters& GetCounters() const { return this->Counters; }
 
 private:
-  /// Sample x[ids] in the local piece (threaded); claims per point.
-  void SampleLocal(const std::vector<std::size_t>& ids, const double* x, std::vector<double>& v,
-    std::vector<SampleStatus>& status, std::vector<double>& claim, FieldCache& cache,
-    long long* hints) const;
+  /// Sample x[ids] at t[ids] in the local piece (threaded); claims per point.
+  void SampleLocal(const std::vector<std::size_t>& ids, const double* x, const double* t,
+    std::vector<double>& v, std::vector<SampleStatus>& status, std::vector<double>& claim,
+    FieldCache& cache, long long* hints) const;
 
   const Field* Local;
   Communicator& Comm;

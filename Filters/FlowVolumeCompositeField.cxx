@@ -8,6 +8,11 @@
 
 namespace flowvolumes
 {
+namespace
+{
+/// The leaves are blocks of one time of a dataset: steady, any time will do.
+constexpr double LeafTime = 0.0;
+}
 namespace datasetfield
 {
 
@@ -70,7 +75,8 @@ std::unique_ptr<FieldCache> CompositeField::NewCache() const
   return c;
 }
 
-SampleStatus CompositeField::Sample(const double x[3], double v[3], FieldCache& base) const
+SampleStatus CompositeField::Sample(
+  const double x[3], double /*t*/, double v[3], FieldCache& base) const
 {
   CompositeCache& c = static_cast<CompositeCache&>(base);
   const int n = static_cast<int>(this->Blocks.size());
@@ -172,7 +178,7 @@ CompositeField::Answer CompositeField::Ask(int b, const double x[3], CompositeCa
 {
   Answer a;
   FieldCache& sub = *c.Leaves[b];
-  a.Status = this->Blocks[b].LeafField->Sample(x, a.V, sub);
+  a.Status = this->Blocks[b].LeafField->Sample(x, LeafTime, a.V, sub);
   if (a.Status == SampleStatus::Outside)
   {
     return a;
@@ -247,9 +253,9 @@ bool CompositeField::Disagree(const Block& a, const Block& b, bool& shared)
       x[k] = lo + (hi - lo) * (ijk[k] + 0.5) / 3.0;
     }
     double va[3], vb[3];
-    if (a.LeafField->Sample(x, va, *ca) != SampleStatus::Ok ||
-      b.LeafField->Sample(x, vb, *cb) != SampleStatus::Ok || a.LeafField->Flagged(x, *ca) ||
-      b.LeafField->Flagged(x, *cb))
+    if (a.LeafField->Sample(x, LeafTime, va, *ca) != SampleStatus::Ok ||
+      b.LeafField->Sample(x, LeafTime, vb, *cb) != SampleStatus::Ok ||
+      a.LeafField->Flagged(x, *ca) || b.LeafField->Flagged(x, *cb))
     {
       continue;
     }

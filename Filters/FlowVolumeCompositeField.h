@@ -46,7 +46,7 @@ public:
   explicit CompositeField(std::vector<Block>&& blocks);
 
   std::unique_ptr<FieldCache> NewCache() const override;
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& base) const override;
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& base) const override;
   void GetBounds(double b[6]) const override;
 
   /// Pairs of blocks of one level whose domains overlap (with a volume), and

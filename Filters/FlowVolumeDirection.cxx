@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace flowvolumes
 {
@@ -61,9 +62,10 @@ void AddCounters(BuilderCounters& a, const BuilderCounters& b)
 } // namespace
 
 //------------------------------------------------------------------------------
-SampleStatus ReversedField::Sample(const double x[3], double v[3], FieldCache& cache) const
+SampleStatus ReversedField::Sample(
+  const double x[3], double t, double v[3], FieldCache& cache) const
 {
-  const SampleStatus s = this->Forward.Sample(x, v, cache);
+  const SampleStatus s = this->Forward.Sample(x, this->ForwardTime(t), v, cache);
   v[0] = -v[0];
   v[1] = -v[1];
   v[2] = -v[2];
@@ -71,10 +73,23 @@ SampleStatus ReversedField::Sample(const double x[3], double v[3], FieldCache& c
 }
 
 //------------------------------------------------------------------------------
-void ReversedField::SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
-  FieldCache& cache, long long* hints, int* pieces) const
+void ReversedField::SampleMany(std::size_t n, const double* x, const double* t, double* v,
+  SampleStatus* status, FieldCache& cache, long long* hints, int* pieces) const
 {
-  this->Forward.SampleMany(n, x, v, status, cache, hints, pieces);
+  if (this->Forward.IsSteady())
+  {
+    // No time to mirror: a steady field ignores it.
+    this->Forward.SampleMany(n, x, t, v, status, cache, hints, pieces);
+  }
+  else
+  {
+    std::vector<double> forward(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      forward[i] = this->ForwardTime(t ? t[i] : 0.0);
+    }
+    this->Forward.SampleMany(n, x, forward.data(), v, status, cache, hints, pieces);
+  }
   for (std::size_t i = 0; i < 3 * n; ++i)
   {
     v[i] = -v[i];

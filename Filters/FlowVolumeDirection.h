@@ -5,12 +5,12 @@
  * directions joined.
  *
  * A flow volume upstream of the seed is the region the smoke came from:
- * the seed advected in negative time, dx/dt = v(x) for t from 0 to -T. It is
- * built as the flow volume of the reversed field -v(x) forward in time (the
- * same integrator, refinement and tetrahedra), and its point times and step
- * indices are then given negative signs: a point of S_n upstream has time
- * -n dt and step index -n. Both directions join the two volumes at S0 (the
- * seed's points appear in each).
+ * the seed advected in negative time, dx/dt = v(x, t) for t from t0 down to
+ * t0 - T. It is built as the flow volume of the reversed field
+ * -v(x, 2 t0 - s) forward in s from t0 (the same integrator, refinement and
+ * tetrahedra), and its point times and step indices are then given negative
+ * signs: a point of S_n upstream has time -n dt and step index -n. Both
+ * directions join the two volumes at S0 (the seed's points appear in each).
  */
 #ifndef FlowVolumeDirection_h
 #define FlowVolumeDirection_h
@@ -23,27 +23,35 @@ namespace flowvolumes
 
 /**
  * @class ReversedField
- * @brief The field -v(x) of a field v: integrating it forward in time is
- * integrating v backward. Every call goes to the forward field (its caches,
- * its collective sampling, its bounds); only the velocities change sign.
+ * @brief The field -v(x, 2 t0 - s) of a field v(x, t): integrating it
+ * forward in s from t0 is integrating v backward in t from t0 (the mirror
+ * time). Every call goes to the forward field (its caches, its collective
+ * sampling, its bounds); the velocities change sign and the times are
+ * mirrored at t0.
  */
 class ReversedField : public Field
 {
 public:
-  /// forward must outlive this field.
-  explicit ReversedField(const Field& forward)
+  /// forward must outlive this field; mirror: t0, where both times meet.
+  explicit ReversedField(const Field& forward, double mirror = 0.0)
     : Forward(forward)
+    , Mirror(mirror)
   {
   }
   std::unique_ptr<FieldCache> NewCache() const override { return this->Forward.NewCache(); }
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override;
-  void SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& cache) const override;
+  void SampleMany(std::size_t n, const double* x, const double* t, double* v, SampleStatus* status,
     FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const override;
   bool IsCollective() const override { return this->Forward.IsCollective(); }
+  bool IsSteady() const override { return this->Forward.IsSteady(); }
   void GetBounds(double bounds[6]) const override { this->Forward.GetBounds(bounds); }
 
 private:
+  /// The forward field's time of the reversed field's time s.
+  double ForwardTime(double s) const { return 2.0 * this->Mirror - s; }
+
   const Field& Forward;
+  double Mirror;
 };
 
 /// The output of a build in the reversed field as the upstream flow volume:

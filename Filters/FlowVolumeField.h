@@ -3,15 +3,16 @@
  * @file FlowVolumeField.h
  * @brief The velocity-field interface of the FlowVolumes core.
  *
- * The core (integrator and front builder) sees a steady vector field only
- * through flowvolumes::Field: sample v(x), with a per-thread cache object the
- * field creates (for example the last cell found). No VTK type appears here,
- * so the core can be driven by an analytic function in unit tests and by a
- * vtkDataSet in the filter.
+ * The core (integrator and front builder) sees a vector field only through
+ * flowvolumes::Field: sample v(x, t), with a per-thread cache object the
+ * field creates (for example the last cell found). A steady field ignores t
+ * (IsSteady). No VTK type appears here, so the core can be driven by an
+ * analytic function in unit tests and by a vtkDataSet in the filter.
  */
 #ifndef FlowVolumeField_h
 #define FlowVolumeField_h
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -52,7 +53,7 @@ struct FieldCache
   virtual void BeginStep() {}
 };
 
-/// A steady vector field v(x).
+/// A vector field v(x, t); a steady one (IsSteady) does not depend on t.
 class Field
 {
 public:
@@ -61,17 +62,26 @@ public:
   /// A fresh cache for one thread.
   virtual std::unique_ptr<FieldCache> NewCache() const { return std::make_unique<FieldCache>(); }
 
-  /// Sample v at x. Must be thread-safe when each thread uses its own cache.
-  virtual SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const = 0;
+  /// Sample v at x and time t. Must be thread-safe when each thread uses its
+  /// own cache. A steady field ignores t.
+  virtual SampleStatus Sample(
+    const double x[3], double t, double v[3], FieldCache& cache) const = 0;
 
-  /// Sample n points x[3 n] into v[3 n] and status[n]. hints (optional):
+  /// True when v does not depend on t (the default). Every field made from
+  /// one time of a dataset is steady; a field interpolated between time
+  /// steps, or an unsteady analytic flow, is not.
+  virtual bool IsSteady() const { return true; }
+
+  /// Sample n points x[3 n] at the times t[n] into v[3 n] and status[n]
+  /// (t: nullptr samples every point at time 0). hints (optional):
   /// the FieldCache::Hint of each point, in and out (a particle's last
   /// cell). pieces (optional): per point, the piece (rank) that answered it
   /// last, in and out (-1: none); fields of one piece ignore it. The default
   /// samples the points one by one; a collective field fetches them all in
   /// one exchange.
-  virtual void SampleMany(std::size_t n, const double* x, double* v, SampleStatus* status,
-    FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const
+  virtual void SampleMany(std::size_t n, const double* x, const double* t, double* v,
+    SampleStatus* status, FieldCache& cache, long long* hints = nullptr,
+    int* pieces = nullptr) const
   {
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -79,7 +89,7 @@ public:
       {
         cache.Hint = hints[i];
       }
-      status[i] = this->Sample(x + 3 * i, v + 3 * i, cache);
+      status[i] = this->Sample(x + 3 * i, t ? t[i] : 0.0, v + 3 * i, cache);
       if (hints)
       {
         hints[i] = cache.Hint;
@@ -96,22 +106,29 @@ public:
   virtual void GetBounds(double bounds[6]) const = 0;
 };
 
-/// A field given by a function, defined inside an axis-aligned box.
+/// A field given by a function, defined inside an axis-aligned box: steady
+/// v(x) or unsteady v(x, t).
 class FunctionField : public Field
 {
 public:
   using Function = std::function<void(const double x[3], double v[3])>;
+  using UnsteadyFunction = std::function<void(const double x[3], double t, double v[3])>;
 
   FunctionField(Function f, const double bounds[6])
     : F(std::move(f))
   {
-    for (int i = 0; i < 6; ++i)
-    {
-      this->Bounds[i] = bounds[i];
-    }
+    std::copy(bounds, bounds + 6, this->Bounds);
   }
 
-  SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
+  FunctionField(UnsteadyFunction f, const double bounds[6])
+    : G(std::move(f))
+  {
+    std::copy(bounds, bounds + 6, this->Bounds);
+  }
+
+  bool IsSteady() const override { return !this->G; }
+
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache&) const override
   {
     for (int i = 0; i < 3; ++i)
     {
@@ -120,7 +137,14 @@ public:
         return SampleStatus::Outside;
       }
     }
-    this->F(x, v);
+    if (this->G)
+    {
+      this->G(x, t, v);
+    }
+    else
+    {
+      this->F(x, v);
+    }
     for (int i = 0; i < 3; ++i)
     {
       if (!(v[i] - v[i] == 0.0))
@@ -141,6 +165,7 @@ public:
 
 private:
   Function F;
+  UnsteadyFunction G;
   double Bounds[6];
 };
 

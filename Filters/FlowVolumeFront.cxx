@@ -176,7 +176,7 @@ void Front::MakeMidpoint(FrontEdge& e, double tNow, std::vector<int>* readvect)
   }
   if (readvect)
   {
-    e.Midpoint = this->Pool.New(seed, 0.0, seed);
+    e.Midpoint = this->Pool.New(seed, this->Pool.GetStartTime(), seed);
     readvect->push_back(e.Midpoint);
     return;
   }

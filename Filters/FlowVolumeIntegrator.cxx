@@ -35,42 +35,46 @@ public:
   {
   }
 
-  SampleStatus Eval(const double x[3], double v[3])
+  SampleStatus Eval(const double x[3], double t, double v[3])
   {
     ++this->Count.Evaluations;
     if (!Finite3(x))
     {
       return SampleStatus::Invalid;
     }
-    return this->F.Sample(x, v, this->Cache);
+    return this->F.Sample(x, t, v, this->Cache);
   }
 
-  // Classical RK4. v0 = v(x0). The end point is sampled too, so a successful
-  // step always ends inside the domain at a finite velocity.
-  void RK4(const double x0[3], const double v0[3], double h, StepResult& r)
+  // Classical RK4 from (x0, t0), v0 = v(x0, t0), to t1 = t0 + h (given, so
+  // a landing step ends at exactly its end time). The end point is sampled
+  // too, so a successful step always ends inside the domain at a finite
+  // velocity.
+  void RK4(const double x0[3], const double v0[3], double t0, double h, double t1, StepResult& r)
   {
     double k2[3], k3[3], k4[3], y[3];
+    const double tHalf = t0 + 0.5 * h;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + 0.5 * h * v0[i];
-    if ((r.Status = this->Eval(y, k2)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, tHalf, k2)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + 0.5 * h * k2[i];
-    if ((r.Status = this->Eval(y, k3)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, tHalf, k3)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * k3[i];
-    if ((r.Status = this->Eval(y, k4)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t1, k4)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       r.X[i] = x0[i] + h / 6.0 * (v0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    r.Status = this->Eval(r.X, r.V);
+    r.Status = this->Eval(r.X, t1, r.V);
   }
 
   // Dormand-Prince 5(4) (Hairer, Norsett, Wanner, Solving ODEs I, II.5),
-  // first-same-as-last: r.V = k7 = v(r.X).
-  void DOPRI5(const double x0[3], const double k1[3], double h, StepResult& r)
+  // first-same-as-last: r.V = k7 = v(r.X, t1); the stages at t0 + c_i h.
+  void DOPRI5(const double x0[3], const double k1[3], double t0, double h, double t1, StepResult& r)
   {
+    static constexpr double c2 = 1.0 / 5.0, c3 = 3.0 / 10.0, c4 = 4.0 / 5.0, c5 = 8.0 / 9.0;
     static constexpr double a21 = 1.0 / 5.0;
     static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
@@ -85,27 +89,27 @@ public:
     double k2[3], k3[3], k4[3], k5[3], k6[3], y[3];
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * a21 * k1[i];
-    if ((r.Status = this->Eval(y, k2)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t0 + c2 * h, k2)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * (a31 * k1[i] + a32 * k2[i]);
-    if ((r.Status = this->Eval(y, k3)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t0 + c3 * h, k3)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-    if ((r.Status = this->Eval(y, k4)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t0 + c4 * h, k4)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-    if ((r.Status = this->Eval(y, k5)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t0 + c5 * h, k5)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       y[i] = x0[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-    if ((r.Status = this->Eval(y, k6)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(y, t1, k6)) != SampleStatus::Ok)
       return;
     for (int i = 0; i < 3; ++i)
       r.X[i] = x0[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-    if ((r.Status = this->Eval(r.X, r.V)) != SampleStatus::Ok)
+    if ((r.Status = this->Eval(r.X, t1, r.V)) != SampleStatus::Ok)
       return;
     double sum = 0.0;
     for (int i = 0; i < 3; ++i)
@@ -171,7 +175,7 @@ StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOp
   if (!p.HasV)
   {
     cache.BeginStep();
-    const SampleStatus s = stepper.Eval(p.X, p.V);
+    const SampleStatus s = stepper.Eval(p.X, p.T, p.V);
     if (s == SampleStatus::Pending)
     {
       return StartResult::Pending;
@@ -367,13 +371,14 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
 
     cache.BeginStep();
+    const double tNext = landing ? tEnd : p.T + h;
     if (opt.Method == IntegratorOptions::RK4)
     {
-      stepper.RK4(p.X, p.V, h, r);
+      stepper.RK4(p.X, p.V, p.T, h, tNext, r);
     }
     else
     {
-      stepper.DOPRI5(p.X, p.V, h, r);
+      stepper.DOPRI5(p.X, p.V, p.T, h, tNext, r);
     }
 
     if (r.Status == SampleStatus::Pending)
@@ -406,7 +411,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     {
       failAt -= h;
     }
-    p.T = landing ? tEnd : p.T + h;
+    p.T = tNext;
   }
   if (opt.Method == IntegratorOptions::DOPRI5)
   {

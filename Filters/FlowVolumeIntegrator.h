@@ -92,6 +92,10 @@ struct IntegratorOptions
   /// sub-step options above count per layer of this length. <= 0: one layer
   /// is the whole advance.
   double TimeStep = DefaultTimeStep;
+  /// The release time t0 of S0 (the builder sets it to
+  /// BuilderOptions::StartTime): particles start there, and the images of
+  /// the density scale are taken at t0 + TimeStep.
+  double StartTime = 0.0;
   /// Size of the field (its diagonal), length units; > 0: a boundary crossing
   /// counts as found only once the failing step is also short in space
   /// (below 1e-9 of it), not only in time. 0: in time only.

@@ -28,7 +28,7 @@ Layer::Id Layer::EmitPoint(int particle, int step)
   x[0] = p.X[0];
   x[1] = p.X[1];
   x[2] = p.X[2];
-  this->Out.PointTime.push_back(p.T);
+  this->Out.PointTime.push_back(p.T - this->Pool.GetStartTime());
   this->Out.PointStep.push_back(step);
   this->Out.PointState.push_back(static_cast<unsigned char>(p.State));
   if (this->Options.ComputeSeedPoints)

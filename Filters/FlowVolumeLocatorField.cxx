@@ -170,7 +170,7 @@ public:
     return c;
   }
 
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& base) const override
+  SampleStatus Sample(const double x[3], double /*t*/, double v[3], FieldCache& base) const override
   {
     if (!(x[0] >= this->Bounds[0] && x[0] <= this->Bounds[1] && x[1] >= this->Bounds[2] &&
           x[1] <= this->Bounds[3] && x[2] >= this->Bounds[4] && x[2] <= this->Bounds[5]))

@@ -234,13 +234,14 @@ void ParticlePool::CheckProgress(double done)
 std::vector<SampleStatus> ParticlePool::SampleVelocities(const std::vector<int>& ids)
 {
   const std::size_t n = ids.size();
-  std::vector<double> xs(3 * n), vs(3 * n);
+  std::vector<double> xs(3 * n), ts(n), vs(3 * n);
   std::vector<SampleStatus> ss(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     std::copy(this->X(ids[i]), this->X(ids[i]) + 3, &xs[3 * i]);
+    ts[i] = this->Particles[ids[i]].T;
   }
-  this->Source.SampleMany(n, xs.data(), vs.data(), ss.data(), *this->Cache);
+  this->Source.SampleMany(n, xs.data(), ts.data(), vs.data(), ss.data(), *this->Cache);
   for (std::size_t i = 0; i < n; ++i)
   {
     std::copy(&vs[3 * i], &vs[3 * i] + 3, this->Particles[ids[i]].V);
@@ -303,11 +304,11 @@ void ParticlePool::ComputeImages(const std::vector<int>& ids)
     {
       q.X[k] = this->Seeds[lacking[i]][k];
     }
-    q.T = 0.0;
+    q.T = this->Options.StartTime;
     copies[i] = q;
     index[i] = static_cast<int>(i);
   }
-  this->AdvectList(copies, index, this->Options.TimeStep);
+  this->AdvectList(copies, index, this->Options.StartTime + this->Options.TimeStep);
   for (std::size_t i = 0; i < lacking.size(); ++i)
   {
     for (int k = 0; k < 3; ++k)

@@ -56,9 +56,11 @@ public:
   const Particle& Get(int id) const { return this->Particles[id]; }
   /// Its position.
   const double* X(int id) const { return this->Particles[id].X; }
+  /// The release time t0 of S0 (IntegratorOptions::StartTime).
+  double GetStartTime() const { return this->Options.StartTime; }
   /// Its pre-image on S0.
   const double* Seed(int id) const { return this->Seeds[id].data(); }
-  /// The image of its pre-image at t = dt (keepImages only).
+  /// The image of its pre-image at t0 + dt (keepImages only).
   const double* Image(int id) const { return this->Images[id].data(); }
   /// Ids handed out so far (free ones included).
   int Size() const { return static_cast<int>(this->Particles.size()); }
@@ -70,12 +72,12 @@ public:
   /// Sample the velocity at the particles ids at once (one exchange in a
   /// parallel run) into their V, counted; their statuses.
   std::vector<SampleStatus> SampleVelocities(const std::vector<int>& ids);
-  /// Store the current position of each particle ids as its image at t = dt.
+  /// Store the current position of each particle ids as its image at t0 + dt.
   void StoreImages(const std::vector<int>& ids);
   /// Store the current position of every particle in use as its image.
   void StoreAllImages();
   /// Compute the images of the particles ids lacking one, by advecting
-  /// copies of their pre-images from t = 0 to dt.
+  /// copies of their pre-images from t0 to t0 + dt.
   void ComputeImages(const std::vector<int>& ids);
 
   /// The caller's progress function (may be empty): called with the

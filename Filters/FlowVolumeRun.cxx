@@ -60,7 +60,7 @@ Builder::Result RunBuild(const Field& field, const SeedSurface& seed, const Buil
     return result;
   }
   // Upstream: the reversed field forward in time, then negative times.
-  const ReversedField reversed(field);
+  const ReversedField reversed(field, options.StartTime);
   BuilderOutput upstream;
   std::string upstreamMessage;
   BuilderOutput& target = both ? upstream : out;

@@ -154,7 +154,7 @@ void OrientAlongFlow(
 {
   auto position = [&](int v) { return pool.X(vertexParticles[v]); };
   const std::size_t ntri = triangles.size();
-  std::vector<double> xs(3 * ntri), vs(3 * ntri);
+  std::vector<double> xs(3 * ntri), ts(ntri, pool.GetStartTime()), vs(3 * ntri);
   std::vector<SampleStatus> ss(ntri);
   for (std::size_t i = 0; i < ntri; ++i)
   {
@@ -164,7 +164,7 @@ void OrientAlongFlow(
       xs[3 * i + k] = (position(t[0])[k] + position(t[1])[k] + position(t[2])[k]) / 3.0;
     }
   }
-  pool.GetField().SampleMany(ntri, xs.data(), vs.data(), ss.data(), pool.GetCache());
+  pool.GetField().SampleMany(ntri, xs.data(), ts.data(), vs.data(), ss.data(), pool.GetCache());
   for (std::size_t i = 0; i < ntri; ++i)
   {
     Triangle& tri = triangles[i];
@@ -221,7 +221,7 @@ std::string SetUpSeed(const SeedSurface& seed, ParticlePool& pool,
   for (int v = 0; v < nv; ++v)
   {
     const double* x = &usable.Points[3 * v];
-    vertexParticles.push_back(pool.New(x, 0.0, x));
+    vertexParticles.push_back(pool.New(x, pool.GetStartTime(), x));
   }
   // Velocity at every seed vertex; those outside the field stop right away.
   std::int64_t inside = 0;
@@ -338,7 +338,7 @@ std::string MakeDiskSeed(const Field& field, const DiskSeedOptions& options, Dis
   {
     auto sampleCache = field.NewCache();
     double v[3];
-    const SampleStatus s = field.Sample(c, v, *sampleCache);
+    const SampleStatus s = field.Sample(c, options.StartTime, v, *sampleCache);
     const double speed = ScaledNorm(v);
     if (s == SampleStatus::Ok && speed > 0.0 && std::isfinite(speed))
     {

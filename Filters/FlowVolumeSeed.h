@@ -51,6 +51,8 @@ struct DiskSeedOptions
   double Radius = 0.1;
   int NumberOfSides = 24;
   bool AlignWithFlow = true;
+  /// The time of the velocity AlignWithFlow aligns with (the release time t0).
+  double StartTime = 0.0;
   /// The vertex cap of the builder: the disk gets fewer rings to stay below it.
   std::int64_t MaximumNumberOfVertices = 20000;
 };

@@ -113,7 +113,8 @@ public:
     return Check(v);
   }
 
-  SampleStatus Sample(const double x[3], double v[3], FieldCache& cache) const override
+  SampleStatus Sample(
+    const double x[3], double /*t*/, double v[3], FieldCache& cache) const override
   {
     if (this->Fast)
     {
@@ -202,7 +203,7 @@ public:
     grid->GetBounds(this->Bounds);
   }
 
-  SampleStatus Sample(const double x[3], double v[3], FieldCache&) const override
+  SampleStatus Sample(const double x[3], double /*t*/, double v[3], FieldCache&) const override
   {
     int i[3];
     double f[3];

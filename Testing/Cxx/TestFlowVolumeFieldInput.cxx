@@ -192,9 +192,9 @@ int TestOverlaps()
     auto cache = f->NewCache();
     const double only1[3] = { k.X1 + 0.45, 0.5, 0.5 }, both[3] = { 0.45, 0.5, 0.5 };
     double v[3];
-    FV_CHECK(f->Sample(only1, v, *cache) == flowvolumes::SampleStatus::Ok && v[0] == k.U1,
+    FV_CHECK(f->Sample(only1, 0.0, v, *cache) == flowvolumes::SampleStatus::Ok && v[0] == k.U1,
       "block 1 alone: %g", v[0]);
-    FV_CHECK(f->Sample(both, v, *cache) == flowvolumes::SampleStatus::Ok && v[0] == 1.0,
+    FV_CHECK(f->Sample(both, 0.0, v, *cache) == flowvolumes::SampleStatus::Ok && v[0] == 1.0,
       "overlap with block 1 as hint: u_x %g, not block 0's", v[0]);
   }
   return EXIT_SUCCESS;

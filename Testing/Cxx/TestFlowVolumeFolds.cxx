@@ -46,7 +46,8 @@ public:
     const double sph[6] = { -3, 3, -3, 3, -4, 4 };
     std::copy(sphere ? sph : cyl, (sphere ? sph : cyl) + 6, this->Bounds);
   }
-  fv::SampleStatus Sample(const double x[3], double v[3], fv::FieldCache&) const override
+  fv::SampleStatus Sample(
+    const double x[3], double /*t*/, double v[3], fv::FieldCache&) const override
   {
     for (int i = 0; i < 3; ++i)
     {
@@ -85,7 +86,8 @@ private:
 class WallField : public fv::Field
 {
 public:
-  fv::SampleStatus Sample(const double x[3], double v[3], fv::FieldCache&) const override
+  fv::SampleStatus Sample(
+    const double x[3], double /*t*/, double v[3], fv::FieldCache&) const override
   {
     const double b[6] = { -2, 0, -3, 3, -1.5, 1.5 };
     for (int i = 0; i < 3; ++i)

@@ -113,7 +113,7 @@ double ProbeError(vtkDataObject* ds, const Flow& flow = LinearAt, int n = 2000)
   for (int i = 0; i < n; ++i)
   {
     double x[3] = { u(rng), u(rng), u(rng) }, v[3], e[3];
-    if (f->Sample(x, v, *cache) != flowvolumes::SampleStatus::Ok)
+    if (f->Sample(x, 0.0, v, *cache) != flowvolumes::SampleStatus::Ok)
     {
       return HUGE_VAL;
     }
@@ -242,7 +242,7 @@ double CellProbe(
       continue; // not in within's own idea of the cell
     }
     ++used;
-    if (f.Sample(x, v, *cache) != flowvolumes::SampleStatus::Ok)
+    if (f.Sample(x, 0.0, v, *cache) != flowvolumes::SampleStatus::Ok)
     {
       return HUGE_VAL;
     }
