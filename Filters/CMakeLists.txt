@@ -35,6 +35,7 @@ set(sources
   FlowVolumeSeedPolyData.cxx
   FlowVolumeSlab.cxx
   FlowVolumeStructuredFields.cxx
+  FlowVolumeTemporalField.cxx
   FlowVolumeVectorChoice.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
@@ -70,6 +71,7 @@ set(private_headers
   FlowVolumeSeedPolyData.h
   FlowVolumeSlab.h
   FlowVolumeStructuredFields.h
+  FlowVolumeTemporalField.h
   FlowVolumeVectorChoice.h)
 
 vtk_module_add_module(FlowVolumes::Filters

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -163,7 +164,17 @@ public:
     this->Pool.SetProgress(progress);
   }
 
-  Builder::Result Run(const SeedSurface& seed, std::string& message);
+  /// The options checked and S0 made (Failure: message says why).
+  Builder::Result Begin(const SeedSurface& seed, std::string& message);
+  /// The layers whose top surface is at most until, and every live
+  /// particle carried to until (Builder::Run: until = +inf).
+  Builder::Result RunUntil(double until);
+  /// Why vertices stopped; the warnings (into message).
+  void End(std::string& message);
+  /// No layer left to build (all built, the front stopped, or the budget).
+  bool IsDone() const { return this->Stopped || this->Next >= this->Options.NumberOfSteps; }
+  int GetLayersDone() const { return this->Next; }
+  double GetTime() const { return this->Now; }
 
 private:
   std::string Start(const SeedSurface& seed);
@@ -180,6 +191,9 @@ private:
   Front Surface;
   Layer Layers;
   bool Projected = false; ///< the budget's early warning was given
+  int Next = 0;           ///< the next layer to build
+  bool Stopped = false;   ///< the front stopped, or the budget ended the run
+  double Now = 0.0;       ///< the time every live particle stands at
   std::chrono::steady_clock::time_point Started = std::chrono::steady_clock::now();
 };
 
@@ -254,7 +268,25 @@ std::vector<int> Build::RefineSurface(int step)
   splits = this->Surface.ChooseSplits(step);
   this->Surface.Split(splits);
   this->Layers.Bisect(this->Surface, splits, step);
-  if (this->Options.ComputeDensityScale)
+  if (this->Options.ComputeDensityScale && this->Options.Windowed)
+  {
+    // No history: the image of a new vertex is estimated from the split
+    // edge's ends.
+    for (int v = this->Surface.GetFirstNewVertex(); v < this->Surface.GetNumberOfVertices(); ++v)
+    {
+      const int p = this->Surface.VertexParticle(v);
+      if (!this->Pool.HasImageOf(p))
+      {
+        const std::array<int, 2>& ends = this->Surface.GetParents(v);
+        const double* a = this->Pool.Image(this->Surface.VertexParticle(ends[0]));
+        const double* b = this->Pool.Image(this->Surface.VertexParticle(ends[1]));
+        const double x[3] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+        this->Pool.SetImage(p, x);
+        ++this->Out.Counters.EstimatedImages;
+      }
+    }
+  }
+  else if (this->Options.ComputeDensityScale)
   {
     std::vector<int> fresh;
     for (int v = this->Surface.GetFirstNewVertex(); v < this->Surface.GetNumberOfVertices(); ++v)
@@ -277,8 +309,13 @@ void Build::RenewMidpoints(double tNext, bool dead, const std::vector<int>& spli
     return;
   }
   std::vector<int> readvect;
-  const bool exact = this->Options.Refinement.Midpoints == RefinementOptions::Readvect;
-  this->Surface.BuildEdges(tNext, exact ? &readvect : nullptr);
+  const bool asked = this->Options.Refinement.Midpoints == RefinementOptions::Readvect;
+  const bool exact = asked && !this->Options.Windowed; // no history to re-advect from
+  const int made = this->Surface.BuildEdges(tNext, exact ? &readvect : nullptr);
+  if (asked && !exact)
+  {
+    this->Out.Counters.EstimatedMidpoints += made;
+  }
   if (exact && !readvect.empty())
   {
     if (this->Options.ComputeDensityScale)
@@ -329,24 +366,49 @@ bool Build::WithinBudget(int n, std::int64_t tetsBefore)
 }
 
 //------------------------------------------------------------------------------
-Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
+Builder::Result Build::Begin(const SeedSurface& seed, std::string& message)
 {
   message = CheckBuilderOptions(this->Options);
   if (message.empty())
   {
     message = this->Start(seed);
   }
-  if (!message.empty())
-  {
-    return Builder::Failure;
-  }
+  this->Now = this->Options.StartTime;
+  return message.empty() ? Builder::Success : Builder::Failure;
+}
+
+//------------------------------------------------------------------------------
+Builder::Result Build::RunUntil(double until)
+{
   const int nSteps = this->Options.NumberOfSteps;
-  for (int n = 0; n < nSteps; ++n)
+  while (!this->IsDone())
   {
+    const int n = this->Next;
     const std::int64_t tetsBefore = this->Out.GetNumberOfTets();
     const double tNext = this->Options.StartTime + (n + 1) * this->Options.TimeStep;
+    if (tNext > until)
+    {
+      // The field answers only up to until: the particles go that far, the
+      // layer is finished later.
+      if (until > this->Now)
+      {
+        std::vector<int> active;
+        for (int i = 0; i < this->Pool.Size(); ++i)
+        {
+          if (this->Pool.IsAlive(i) && this->Pool.Get(i).State == ParticleState::Active)
+          {
+            active.push_back(i);
+          }
+        }
+        this->Pool.SetProgressRange(static_cast<double>(n) / nSteps, (n + 0.9) / nSteps);
+        this->Pool.Advect(active, until);
+        this->Now = until;
+      }
+      return Builder::Success;
+    }
     // 1. Advect every live particle (vertices and midpoints) to t_n+1.
     this->AdvectSurface(n, tNext);
+    this->Now = tNext;
     // 2. Points of S_n+1: moving vertices and those that stopped in this layer.
     this->Layers.EmitSurface(this->Surface, n + 1);
     // 3. Prisms of layer n, three tets each.
@@ -359,23 +421,61 @@ Builder::Result Build::Run(const SeedSurface& seed, std::string& message)
     // 6. The next front: children of the triangles that still move.
     const bool dead = this->Surface.Advance(this->Layers.GetDeadPrisms());
     this->RenewMidpoints(tNext, dead, splits);
+    this->Next = n + 1;
     if (this->Progress && !this->Progress(static_cast<double>(n + 1) / nSteps))
     {
       return Builder::Aborted;
     }
-    if (this->Surface.GetTriangles().empty())
-    {
-      break; // everything stopped
-    }
-    if (!this->WithinBudget(n, tetsBefore))
-    {
-      break;
-    }
+    // Everything stopped, or the work budget ends the flow volume here.
+    this->Stopped = this->Surface.GetTriangles().empty() || !this->WithinBudget(n, tetsBefore);
   }
+  return Builder::Success;
+}
+
+//------------------------------------------------------------------------------
+void Build::End(std::string& message)
+{
   // Why vertices stopped; what to tell the user.
   this->Surface.CountStoppedVertices(this->Out.Counters);
   message = WarningReport(this->Out.Counters, this->Options, this->Out.GetNumberOfTets());
-  return Builder::Success;
+}
+
+/// A failed or aborted run leaves its counters alone in out.
+void KeepCountersOnly(BuilderOutput& out)
+{
+  const BuilderCounters keep = out.Counters;
+  ClearOutput(out);
+  out.Counters = keep;
+}
+
+/// Runs step() with the builder's failure modes as results.
+template <typename Step>
+Builder::Result Guarded(BuilderOutput& out, std::string& message, Step step)
+{
+  Builder::Result r;
+  try
+  {
+    r = step();
+  }
+  catch (const AbortSignal&)
+  {
+    r = Builder::Aborted;
+  }
+  catch (const std::bad_alloc&)
+  {
+    message = "out of memory";
+    r = Builder::Failure;
+  }
+  catch (const std::overflow_error& e)
+  {
+    message = e.what();
+    r = Builder::Failure;
+  }
+  if (r != Builder::Success)
+  {
+    KeepCountersOnly(out);
+  }
+  return r;
 }
 
 } // namespace
@@ -411,32 +511,113 @@ Builder::Result Builder::Run(const Field& field, const SeedSurface& seed,
 {
   ClearOutput(out);
   message.clear();
-  Result r;
-  try
+  return Guarded(out, message,
+    [&]
+    {
+      Build build(field, options, out, progress);
+      Result r = build.Begin(seed, message);
+      if (r == Success)
+      {
+        r = build.RunUntil(HUGE_VAL);
+      }
+      if (r == Success)
+      {
+        build.End(message);
+      }
+      return r;
+    });
+}
+
+//------------------------------------------------------------------------------
+struct BuildSession::Internals
+{
+  Internals(const BuilderOptions& options, const Builder::ProgressFunction& progress)
+    : Options(options)
+    , Progress(progress)
   {
-    Build build(field, options, out, progress);
-    r = build.Run(seed, message);
   }
-  catch (const AbortSignal&)
+  const BuilderOptions Options;
+  const Builder::ProgressFunction Progress;
+  std::unique_ptr<Build> Run;
+  bool Failed = false;
+};
+
+//------------------------------------------------------------------------------
+BuildSession::BuildSession(const Field& field, const BuilderOptions& options, BuilderOutput& out,
+  const Builder::ProgressFunction& progress)
+  : Field_(field)
+  , Out(out)
+  , P(new Internals(options, progress))
+{
+}
+
+//------------------------------------------------------------------------------
+BuildSession::~BuildSession() = default;
+
+//------------------------------------------------------------------------------
+Builder::Result BuildSession::Start(const SeedSurface& seed, std::string& message)
+{
+  ClearOutput(this->Out);
+  message.clear();
+  const Builder::Result r = Guarded(this->Out, message,
+    [&]
+    {
+      this->P->Run = std::make_unique<Build>(this->Field_, this->P->Options, this->Out, this->P->Progress);
+      return this->P->Run->Begin(seed, message);
+    });
+  this->P->Failed = r != Builder::Success;
+  return r;
+}
+
+//------------------------------------------------------------------------------
+Builder::Result BuildSession::RunUntil(double time, std::string& message)
+{
+  message.clear();
+  if (!this->P->Run || this->P->Failed)
   {
-    r = Aborted;
+    message = "the build was not started, or has failed";
+    return Builder::Failure;
   }
-  catch (const std::bad_alloc&)
+  const Builder::Result r =
+    Guarded(this->Out, message, [&] { return this->P->Run->RunUntil(time); });
+  this->P->Failed = r != Builder::Success;
+  return r;
+}
+
+//------------------------------------------------------------------------------
+bool BuildSession::IsDone() const
+{
+  return !this->P->Run || this->P->Failed || this->P->Run->IsDone();
+}
+
+//------------------------------------------------------------------------------
+int BuildSession::GetLayersDone() const
+{
+  return this->P->Run ? this->P->Run->GetLayersDone() : 0;
+}
+
+//------------------------------------------------------------------------------
+double BuildSession::GetTime() const
+{
+  return this->P->Run ? this->P->Run->GetTime() : this->P->Options.StartTime;
+}
+
+//------------------------------------------------------------------------------
+Builder::Result BuildSession::Finish(std::string& message)
+{
+  message.clear();
+  if (!this->P->Run || this->P->Failed)
   {
-    message = "out of memory";
-    r = Failure;
+    message = "the build was not started, or has failed";
+    return Builder::Failure;
   }
-  catch (const std::overflow_error& e)
-  {
-    message = e.what();
-    r = Failure;
-  }
-  if (r != Success)
-  {
-    const BuilderCounters keep = out.Counters;
-    ClearOutput(out);
-    out.Counters = keep;
-  }
+  const Builder::Result r = Guarded(this->Out, message,
+    [&]
+    {
+      this->P->Run->End(message);
+      return Builder::Success;
+    });
+  this->P->Run.reset();
   return r;
 }
 

@@ -45,6 +45,7 @@
 #include "FlowVolumesFiltersModule.h" // for export macro
 
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace flowvolumes
@@ -74,6 +75,51 @@ public:
   /// out holds nothing; on Success Message may carry warnings (one per line).
   static Result Run(const Field& field, const SeedSurface& seed, const BuilderOptions& options,
     BuilderOutput& out, std::string& message, const ProgressFunction& progress = nullptr);
+};
+
+/**
+ * @class BuildSession
+ * @brief A build that stops and goes on: Start, RunUntil(time) each time the
+ * field reaches further in time, Finish. Builder::Run is Start,
+ * RunUntil(+inf), Finish, with the same arithmetic.
+ *
+ * RunUntil(T) builds every layer whose top surface S_n+1 (at t0 + (n+1) dt)
+ * is at most T and carries every live particle to T, so the field must
+ * answer on [GetTime(), T] only; the layer in progress is finished by a
+ * later call. A time series walked step by step (the filter's path volume)
+ * calls it once per time step with BuilderOptions::Windowed set. field,
+ * out and the session outlive every call; options and progress are copied.
+ * On Failure or Aborted out keeps only its counters and the session is
+ * over (Failure: message says why).
+ */
+class FLOWVOLUMESFILTERS_EXPORT BuildSession
+{
+public:
+  BuildSession(const Field& field, const BuilderOptions& options, BuilderOutput& out,
+    const Builder::ProgressFunction& progress = nullptr);
+  ~BuildSession();
+
+  /// Check the options and make S0 (its points are written).
+  Builder::Result Start(const SeedSurface& seed, std::string& message);
+  /// The layers up to time, and the particles carried to time (above).
+  Builder::Result RunUntil(double time, std::string& message);
+  /// No layer left: all built, the front stopped, the budget reached, or failed.
+  bool IsDone() const;
+  /// Layers built so far; the time the live particles stand at.
+  int GetLayersDone() const;
+  double GetTime() const;
+  /// Count the stopped vertices; the warnings of the run into message (as
+  /// Builder::Run's). The output then stays as it is.
+  Builder::Result Finish(std::string& message);
+
+private:
+  struct Internals;
+  const Field& Field_;
+  BuilderOutput& Out;
+  std::unique_ptr<Internals> P;
+
+  BuildSession(const BuildSession&) = delete;
+  void operator=(const BuildSession&) = delete;
 };
 
 } // namespace flowvolumes

@@ -75,6 +75,14 @@ struct BuilderOptions
   /// (docs/stability.md); dropping them keeps the mesh conforming and free of
   /// overlaps. false: they are written, inverted tets and all.
   bool DropFoldedPrisms = true;
+  /// The field answers only in a window of time moving forward (a time
+  /// series walked step by step, FlowVolumeTemporalField.h): nothing is
+  /// re-advected from S0. Midpoints asked for as Readvect are estimated
+  /// (Counters.EstimatedMidpoints), and so are the density-scale images of
+  /// vertices made after the first layer (Counters.EstimatedImages: the
+  /// mean of the images of the split edge's ends). false (the default): the
+  /// field answers at every time, as a steady or analytic field does.
+  bool Windowed = false;
 };
 
 /// Counts of everything that happened (all failure modes included).
@@ -103,6 +111,10 @@ struct BuilderCounters
   std::int64_t DegenerateSeedTriangles = 0; ///< seed triangles the builder cannot use
   std::int64_t SeedVerticesOutside = 0;     ///< seed vertices outside the field
   std::int64_t SeedTrianglesOutside = 0;    ///< seed triangles dropped: a vertex outside
+  /// Windowed builds: midpoints estimated where Readvect was asked for, and
+  /// density-scale images estimated (see BuilderOptions::Windowed).
+  std::int64_t EstimatedMidpoints = 0;
+  std::int64_t EstimatedImages = 0;
   /// All stopped vertices.
   std::int64_t FrozenVertices() const
   {

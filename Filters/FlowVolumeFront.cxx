@@ -104,8 +104,9 @@ void Front::GetSurface(SeedSurface& surface) const
 }
 
 //------------------------------------------------------------------------------
-void Front::BuildEdges(double tNow, std::vector<int>* readvect)
+int Front::BuildEdges(double tNow, std::vector<int>* readvect)
 {
+  int made = 0;
   std::vector<FrontEdge> edges;
   std::unordered_map<std::uint64_t, int> index;
   edges.reserve(this->Triangles.size() * 3 / 2 + 16);
@@ -158,10 +159,12 @@ void Front::BuildEdges(double tNow, std::vector<int>* readvect)
     if (e.Midpoint < 0)
     {
       this->MakeMidpoint(e, tNow, readvect);
+      ++made;
     }
   }
   this->Edges.swap(edges);
   this->EdgeIndex.swap(index);
+  return made;
 }
 
 //------------------------------------------------------------------------------

@@ -70,6 +70,11 @@ public:
   const double* X(int v) const { return this->Pool.X(this->VertexParticles[v]); }
   /// The first vertex made by the last Split.
   int GetFirstNewVertex() const { return this->FirstNewVertex; }
+  /// The two ends of the edge the new vertex v (>= GetFirstNewVertex()) split.
+  const std::array<int, 2>& GetParents(int v) const
+  {
+    return this->NewVertexParents[v - this->FirstNewVertex];
+  }
   /// The triangles of the current surface (vertex ids).
   const std::vector<Triangle>& GetTriangles() const { return this->Triangles; }
   /// Its edges, each with its midpoint particle and adjacent triangles.
@@ -82,7 +87,8 @@ public:
   /// tNow: re-advected from S0 when readvect is given (the particles to
   /// advect are appended to it, at t = 0), else estimated (a parabola along
   /// edges split in the last Split, the straight midpoint otherwise).
-  void BuildEdges(double tNow, std::vector<int>* readvect);
+  /// Returns the number of new midpoints made.
+  int BuildEdges(double tNow, std::vector<int>* readvect);
   /// The edges to split on S_step: longer than the length limit or bent at
   /// their midpoint beyond the angle limit, longest first (ties by vertex
   /// ids), at most as many as the vertex cap leaves room for.

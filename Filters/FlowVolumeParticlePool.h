@@ -79,6 +79,17 @@ public:
   /// Compute the images of the particles ids lacking one, by advecting
   /// copies of their pre-images from t0 to t0 + dt.
   void ComputeImages(const std::vector<int>& ids);
+  /// Whether id has its image (keepImages only).
+  bool HasImageOf(int id) const { return this->HasImage[id] != 0; }
+  /// Set the image of id (an estimate, when its history is gone).
+  void SetImage(int id, const double x[3])
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Images[id][k] = x[k];
+    }
+    this->HasImage[id] = 1;
+  }
 
   /// The caller's progress function (may be empty): called with the
   /// fraction of the whole run done; false aborts.

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowVolumeTemporalField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace flowvolumes
+{
+namespace
+{
+std::atomic<int> LiveSnapshots{ 0 };
+std::atomic<std::uint64_t> NextSnapshotId{ 1 };
+
+/// One cache per snapshot, renewed when the snapshot it served is gone.
+struct TemporalCache : FieldCache
+{
+  struct Sub
+  {
+    std::uint64_t Id = 0;
+    std::unique_ptr<FieldCache> Cache;
+  };
+  Sub Subs[TemporalField::MaximumCapacity];
+
+  FieldCache& For(std::uint64_t id, const Field& f)
+  {
+    for (Sub& s : this->Subs)
+    {
+      if (s.Id == id)
+      {
+        return *s.Cache;
+      }
+    }
+    // Replace the cache of the oldest snapshot (the lowest id).
+    Sub* oldest = &this->Subs[0];
+    for (Sub& s : this->Subs)
+    {
+      if (s.Id < oldest->Id)
+      {
+        oldest = &s;
+      }
+    }
+    oldest->Id = id;
+    oldest->Cache = f.NewCache();
+    return *oldest->Cache;
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+TemporalField::TemporalField(int capacity)
+  : Capacity(std::min(std::max(capacity, 2), MaximumCapacity))
+{
+}
+
+//------------------------------------------------------------------------------
+TemporalField::~TemporalField()
+{
+  LiveSnapshots -= static_cast<int>(this->Snapshots.size());
+}
+
+//------------------------------------------------------------------------------
+int TemporalField::GetLiveSnapshots()
+{
+  return LiveSnapshots.load();
+}
+
+//------------------------------------------------------------------------------
+std::string TemporalField::Add(double t, std::shared_ptr<const Field> snapshot)
+{
+  std::ostringstream e;
+  e.precision(17);
+  if (!snapshot)
+  {
+    return "the time step's field is empty";
+  }
+  if (!snapshot->IsSteady() || snapshot->IsCollective())
+  {
+    return "a time step's field must be steady and local";
+  }
+  if (!std::isfinite(t) || (!this->Snapshots.empty() && !(t > this->Snapshots.back().Time)))
+  {
+    e << "time steps must be finite and increasing (time " << t << " after "
+      << (this->Snapshots.empty() ? 0.0 : this->Snapshots.back().Time) << ")";
+    return e.str();
+  }
+  if (this->Snapshots.empty() && this->Added == 0)
+  {
+    snapshot->GetBounds(this->Bounds);
+  }
+  while (static_cast<int>(this->Snapshots.size()) >= this->Capacity)
+  {
+    this->Snapshots.erase(this->Snapshots.begin());
+    --LiveSnapshots;
+  }
+  this->Snapshots.push_back({ t, std::move(snapshot), NextSnapshotId++ });
+  ++LiveSnapshots;
+  ++this->Added;
+  this->Peak = std::max(this->Peak, static_cast<int>(this->Snapshots.size()));
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+double TemporalField::GetFirstTime() const
+{
+  return this->Snapshots.empty() ? 0.0 : this->Snapshots.front().Time;
+}
+
+//------------------------------------------------------------------------------
+double TemporalField::GetLastTime() const
+{
+  return this->Snapshots.empty() ? 0.0 : this->Snapshots.back().Time;
+}
+
+//------------------------------------------------------------------------------
+std::unique_ptr<FieldCache> TemporalField::NewCache() const
+{
+  return std::make_unique<TemporalCache>();
+}
+
+//------------------------------------------------------------------------------
+void TemporalField::GetBounds(double bounds[6]) const
+{
+  std::copy(this->Bounds, this->Bounds + 6, bounds);
+}
+
+//------------------------------------------------------------------------------
+SampleStatus TemporalField::Sample(
+  const double x[3], double t, double v[3], FieldCache& cache) const
+{
+  const std::size_t n = this->Snapshots.size();
+  if (n == 0)
+  {
+    return SampleStatus::Outside;
+  }
+  auto& temporal = static_cast<TemporalCache&>(cache);
+  // The interval [a, a + 1] holding t; outside the held times: the nearest
+  // snapshot, counted.
+  std::size_t a = 0;
+  while (a + 2 < n && t > this->Snapshots[a + 1].Time)
+  {
+    ++a;
+  }
+  const Snapshot& sa = this->Snapshots[a];
+  auto one = [&](const Snapshot& s, double* out)
+  {
+    FieldCache& sub = temporal.For(s.Id, *s.F);
+    sub.Hint = cache.Hint;
+    const SampleStatus status = s.F->Sample(x, s.Time, out, sub);
+    cache.Hint = sub.Hint;
+    cache.Claim = sub.Claim;
+    return status;
+  };
+  const Snapshot& first = this->Snapshots.front();
+  const Snapshot& last = this->Snapshots.back();
+  if (t <= first.Time || t >= last.Time)
+  {
+    const bool early = t <= first.Time;
+    if (early ? t < first.Time : t > last.Time)
+    {
+      ++this->Outside;
+    }
+    return one(early ? first : last, v);
+  }
+  const Snapshot& sb = this->Snapshots[a + 1];
+  double vb[3];
+  const SampleStatus statusA = one(sa, v);
+  if (statusA != SampleStatus::Ok)
+  {
+    return statusA;
+  }
+  const long long hint = cache.Hint;
+  const double claim = cache.Claim;
+  const SampleStatus statusB = one(sb, vb);
+  cache.Hint = hint; // the first snapshot's cell and claim answer for the point
+  cache.Claim = std::max(claim, cache.Claim);
+  if (statusB != SampleStatus::Ok)
+  {
+    return statusB;
+  }
+  const double s = (t - sa.Time) / (sb.Time - sa.Time);
+  for (int k = 0; k < 3; ++k)
+  {
+    v[k] = (1.0 - s) * v[k] + s * vb[k];
+  }
+  return SampleStatus::Ok;
+}
+
+} // namespace flowvolumes
