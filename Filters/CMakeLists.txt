@@ -20,6 +20,8 @@ set(sources
   FlowVolumeCompositeField.cxx
   FlowVolumeDirection.cxx
   FlowVolumeDataSetField.cxx
+  FlowVolumeFilterChecks.cxx
+  FlowVolumeFilterTime.cxx
   FlowVolumeFront.cxx
   FlowVolumeGeometryChecks.cxx
   FlowVolumeIntegrator.cxx
@@ -36,6 +38,7 @@ set(sources
   FlowVolumeSlab.cxx
   FlowVolumeStructuredFields.cxx
   FlowVolumeTemporalField.cxx
+  FlowVolumeTimeWalk.cxx
   FlowVolumeVectorChoice.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
@@ -54,6 +57,7 @@ set(private_headers
   FlowVolumeDataSetFieldInternals.h
   FlowVolumeField.h
   FlowVolumeForEachDataSet.h
+  FlowVolumeFilterRunContext.h
   FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h
@@ -72,6 +76,7 @@ set(private_headers
   FlowVolumeSlab.h
   FlowVolumeStructuredFields.h
   FlowVolumeTemporalField.h
+  FlowVolumeTimeWalk.h
   FlowVolumeVectorChoice.h)
 
 vtk_module_add_module(FlowVolumes::Filters

@@ -12,9 +12,11 @@
 namespace flowvolumes
 {
 
-CollectiveField::CollectiveField(const Field* local, Communicator& comm, const double bounds[6])
+CollectiveField::CollectiveField(
+  const Field* local, Communicator& comm, const double bounds[6], bool steady)
   : Local(local)
   , Comm(comm)
+  , Steady(steady)
 {
   std::copy(bounds, bounds + 6, this->Bounds);
 }

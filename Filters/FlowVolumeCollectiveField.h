@@ -57,8 +57,12 @@ struct CollectiveCounters
 class FLOWVOLUMESFILTERS_EXPORT CollectiveField : public Field
 {
 public:
-  /// local: this rank's piece (nullptr: none); bounds: of the whole field.
-  CollectiveField(const Field* local, Communicator& comm, const double bounds[6]);
+  /// local: this rank's piece (nullptr: none); bounds: of the whole field;
+  /// steady: whether the whole field is steady, the same on every rank (an
+  /// unsteady piece anywhere makes it unsteady: ParallelContext::
+  /// SampleCollectively agrees on it).
+  CollectiveField(
+    const Field* local, Communicator& comm, const double bounds[6], bool steady = true);
 
   std::unique_ptr<FieldCache> NewCache() const override;
   /// Collective: SampleMany of one point.
@@ -67,6 +71,8 @@ public:
   void SampleMany(std::size_t n, const double* x, const double* t, double* v, SampleStatus* status,
     FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const override;
   bool IsCollective() const override { return true; }
+  /// As agreed at construction: the same answer on every rank.
+  bool IsSteady() const override { return this->Steady; }
   void GetBounds(double bounds[6]) const override;
 
   const CollectiveCounters& GetCounters() const { return this->Counters; }
@@ -80,6 +86,7 @@ private:
   const Field* Local;
   Communicator& Comm;
   double Bounds[6];
+  bool Steady;
   mutable CollectiveCounters Counters;
 };
 

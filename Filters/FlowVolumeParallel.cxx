@@ -237,7 +237,9 @@ std::unique_ptr<CollectiveField> ParallelContext::SampleCollectively(const Field
   double lo[6], hi[6];
   this->AllMinMax(b, 6, lo, hi); // the least minimum, the largest maximum
   const double bounds[6] = { lo[0], hi[1], lo[2], hi[3], lo[4], hi[5] };
-  return std::make_unique<CollectiveField>(piece, this->Communicator, bounds);
+  // Steady only when every piece is (a rank without one counts as steady).
+  const bool steady = !this->Any(piece && !piece->IsSteady());
+  return std::make_unique<CollectiveField>(piece, this->Communicator, bounds, steady);
 }
 
 void ParallelContext::AllMinMax(const double* values, int n, double* lo, double* hi) const

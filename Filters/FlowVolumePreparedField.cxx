@@ -190,8 +190,8 @@ void PreparedField::WarnAboutInput(vtkObject* filter, vtkInformation* inInfo, vt
       : 0.0;
     vtkWarningWithObjectMacro(filter,
       "The input has " << nTimes << " time steps: the field at time " << t
-                       << " is taken as steady (flow volumes follow a steady "
-                          "field; unsteady advection is not supported).");
+                       << " is taken as steady (Volume Type FLOW_VOLUME); Volume Type "
+                          "PATH_VOLUME follows the field through its time steps.");
     this->WarnedTimes = nTimes;
     this->WarnedInput = input;
   }

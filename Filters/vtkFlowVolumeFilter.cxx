@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeFilter.h"
 
-#include "FlowVolumeAutomatic.h"
-#include "FlowVolumeBuilder.h"
-#include "FlowVolumeCollectiveField.h"
 #include "FlowVolumeDirection.h"
+#include "FlowVolumeFilterRunContext.h"
 #include "FlowVolumeOutput.h"
-#include "FlowVolumeParallel.h"
-#include "FlowVolumePreparedField.h"
 #include "FlowVolumeRun.h"
 #include "FlowVolumeSeed.h"
 #include "FlowVolumeSeedPolyData.h"
 #include "FlowVolumeSlab.h"
+#include "FlowVolumeTimeWalk.h"
 #include "FlowVolumeVectorChoice.h"
 #include "FlowVolumeWarnOnce.h"
 
@@ -45,6 +42,7 @@ vtkFlowVolumeFilter::~vtkFlowVolumeFilter() = default;
 vtkFlowVolumeFilter::vtkFlowVolumeFilter()
   : InputField(new fv::PreparedField)
   , Warnings(new fv::WarnOnce)
+  , Time(new fv::TimeWalk)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -101,48 +99,19 @@ int vtkFlowVolumeFilter::RequestUpdateExtent(
     seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
     seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   }
+  // The field's time: a path volume walks the time steps (FlowVolumeFilterTime.cxx).
+  this->RequestTimeStep(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
 //------------------------------------------------------------------------------
-/// What one execution carries from step to step.
-struct vtkFlowVolumeFilter::RunContext
-{
-  explicit RunContext(vtkMultiProcessController* controller)
-    : Parallel(controller)
-  {
-  }
-  /// The ranks, and the collective questions asked of them all (it
-  /// outlives CollectiveField, which exchanges through it).
-  fv::ParallelContext Parallel;
-  bool Collective = false; ///< several ranks hold pieces: sampled collectively
-  bool Idle = false;       ///< another rank holds the whole field and works alone
-  int Rank = 0;            ///< this rank's share of the tets: its rank in a collective run; 0 else
-  int Ranks = 1;           ///< the shares: the ranks in a collective run; 1 else
-  bool Speak = true;       ///< warnings about the whole run: once (rank 0)
-  std::string Phase;       ///< what is being done (for an out-of-memory error)
-  fv::SeedSurface Seed;    ///< the seed as read or made (the builder checks it)
-  std::int64_t SkippedCells = 0;      ///< seed-source cells with fewer than 3 points
-  double NormalUsed[3] = { 0, 0, 0 }; ///< the disk's normal (field data "SeedNormal")
-  fv::Field* Field = nullptr;         ///< the field the builder samples (local or collective)
-  std::unique_ptr<fv::CollectiveField> CollectiveField; ///< in a collective run
-  fv::DataSetFieldInfo Info; ///< what the field adapter found (whole field when collective)
-  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< the field's bounds (whole field)
-  double Diagonal = 0.0;                   ///< their diagonal, the length scale of the checks
-  fv::AutomaticScales Scales;              ///< the time step and steps used
-
-  /// In a collective run, the first rank's error on every rank (the ranks
-  /// must not part before a collective step); else error as it is.
-  std::string Agree(const std::string& error) const
-  {
-    return this->Collective ? this->Parallel.AgreeOnError(error) : error;
-  }
-};
-
-//------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->WalksTimeSteps())
+  {
+    return this->RequestPathVolume(request, inputVector, outputVector); // FlowVolumeFilterTime.cxx
+  }
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* seedOutput = vtkPolyData::GetData(outputVector, 1);
@@ -152,6 +121,7 @@ int vtkFlowVolumeFilter::RequestData(
     seedOutput->Initialize();
   }
   RunContext ctx(vtkMultiProcessController::GetGlobalController());
+  ctx.Prepared = this->InputField.get();
   const std::string settings = this->WarningSettings(input);
   this->Warnings->Rearm(settings);
 
@@ -161,7 +131,7 @@ int vtkFlowVolumeFilter::RequestData(
   bool hasPiece = false;
   if (error.empty())
   {
-    error = input ? this->PrepareField(input, hasPiece) : "no input field";
+    error = input ? this->PrepareField(input, hasPiece, *this->InputField) : "no input field";
   }
   if (error.empty() && this->SeedType == SOURCE)
   {
@@ -197,107 +167,8 @@ int vtkFlowVolumeFilter::RequestData(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkFlowVolumeFilter::CheckParameters() const
-{
-  std::ostringstream e;
-  auto finite = [&e](const char* name, double v, double low, bool lowOpen)
-  {
-    if (!std::isfinite(v) || v < low || (lowOpen && v == low))
-    {
-      e << name << " must be finite and " << (lowOpen ? "above " : "at least ") << low << " (it is "
-        << v << ")";
-      return false;
-    }
-    return true;
-  };
-  if (!finite("TimeStep", this->TimeStep, 0.0, false))
-  {
-    return e.str() + "; 0 chooses it from the field";
-  }
-  if (this->NumberOfSteps < 0)
-  {
-    return "NumberOfSteps must be at least 1, or 0 to choose it from the field (it is " +
-      std::to_string(this->NumberOfSteps) + ")";
-  }
-  if (!std::isfinite(this->StepFraction) || !(this->StepFraction > 0.0) || this->StepFraction > 1.0)
-  {
-    return "StepFraction must be above 0 and at most 1 (it is " +
-      std::to_string(this->StepFraction) + ")";
-  }
-  if (this->MaximumNumberOfTets < 0)
-  {
-    return "MaximumNumberOfTets must be 0 (no limit) or more (it is " +
-      std::to_string(this->MaximumNumberOfTets) + ")";
-  }
-  if (!finite("AbsoluteTolerance", this->AbsoluteTolerance, 0.0, false) ||
-    !finite("RelativeTolerance", this->RelativeTolerance, 0.0, false) ||
-    !finite("MinimumStepSize", this->MinimumStepSize, 0.0, false) ||
-    !finite("MaximumStepSize", this->MaximumStepSize, 0.0, false) ||
-    !finite("MaximumAngle", this->MaximumAngle, 0.0, false) ||
-    !finite("SlabThickness", this->SlabThickness, 0.0, false))
-  {
-    return e.str();
-  }
-  if (this->MaximumAngle > 180.0)
-  {
-    return "MaximumAngle must be at most 180 degrees (it is " + std::to_string(this->MaximumAngle) +
-      ")";
-  }
-  struct Count
-  {
-    const char* Name;
-    long long Value, Least;
-  };
-  const Count counts[] = { { "NumberOfSubSteps", this->NumberOfSubSteps, 1 },
-    { "MaximumNumberOfSubSteps", this->MaximumNumberOfSubSteps, 1 },
-    { "MaximumNumberOfVertices", this->MaximumNumberOfVertices, 3 } };
-  for (const Count& c : counts)
-  {
-    if (c.Value < c.Least)
-    {
-      return std::string(c.Name) + " must be at least " + std::to_string(c.Least) + " (it is " +
-        std::to_string(c.Value) + ")";
-    }
-  }
-  if (this->NumberOfThreads < 0)
-  {
-    return "NumberOfThreads must be 0 (all cores) or more (it is " +
-      std::to_string(this->NumberOfThreads) + ")";
-  }
-  if (std::isnan(this->MaximumEdgeLength))
-  {
-    return "MaximumEdgeLength is NaN (0: the seed's longest edge; < 0: no length criterion)";
-  }
-  if (this->SeedType == POLYGON)
-  {
-    if (!finite("SeedRadius", this->SeedRadius, 0.0, true))
-    {
-      return e.str();
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      if (!std::isfinite(this->SeedCenter[k]) || !std::isfinite(this->SeedNormal[k]))
-      {
-        return std::string(std::isfinite(this->SeedCenter[k]) ? "SeedNormal" : "SeedCenter") +
-          " is not finite";
-      }
-    }
-    if (this->NumberOfSides < 3)
-    {
-      return "NumberOfSides must be at least 3 (it is " + std::to_string(this->NumberOfSides) + ")";
-    }
-    if (this->NumberOfSides > this->MaximumNumberOfVertices - 1)
-    {
-      return "NumberOfSides (" + std::to_string(this->NumberOfSides) +
-        ") exceeds MaximumNumberOfVertices - 1 (" +
-        std::to_string(this->MaximumNumberOfVertices - 1) + ")";
-    }
-  }
-  return std::string();
-}
-
-//------------------------------------------------------------------------------
-std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPiece)
+std::string vtkFlowVolumeFilter::PrepareField(
+  vtkDataObject* input, bool& hasPiece, fv::PreparedField& into)
 {
   // The default selection prefers an array named as a velocity
   // (FlowVolumeVectorChoice.h); a selection by name is taken as given.
@@ -307,8 +178,8 @@ std::string vtkFlowVolumeFilter::PrepareField(vtkDataObject* input, bool& hasPie
     vtkDataArray* chosen = fv::SelectChosenVectors(ds, choice, association);
     return chosen ? chosen : this->GetInputArrayToProcess(0, ds, association);
   };
-  return this->InputField->Prepare(input, select, this->GetInputArrayInformation(0),
-    this->UseAnalyticField != 0, hasPiece, this->SlabThickness);
+  return into.Prepare(input, select, this->GetInputArrayInformation(0), this->UseAnalyticField != 0,
+    hasPiece, this->SlabThickness);
 }
 
 //------------------------------------------------------------------------------
@@ -398,7 +269,7 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
       return error;
     }
     ctx.Phase = "building the flow volume";
-    return this->BuildAndWrite(ctx, output, seedOutput);
+    return ctx.Windowed ? this->StartSession(ctx) : this->BuildAndWrite(ctx, output, seedOutput);
   }
   catch (const std::bad_alloc&)
   {
@@ -414,9 +285,10 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
 std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, RunContext& ctx)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  const fv::PreparedField& prepared = *this->InputField;
+  fv::PreparedField& prepared = *ctx.Prepared;
   ctx.Info = prepared.GetInfo();
   ctx.Field = prepared.GetField();
+  ctx.Slab = prepared.GetSlab();
   if (ctx.Collective)
   {
     // Counts and bounds of the whole field, and the field that samples it
@@ -437,8 +309,12 @@ std::string vtkFlowVolumeFilter::SetUpField(vtkInformationVector** inputVector, 
   }
   this->Warn(
     ctx.Speak, fv::VectorNameWarning(input, this->GetInputArrayInformation(0), ctx.Info.ArrayName));
-  this->InputField->WarnAboutInput(
-    this, inputVector[0]->GetInformationObject(0), input, ctx.Info, ctx.Speak);
+  // The time steps: taken as steady by a flow volume only (warned).
+  prepared.WarnAboutInput(this,
+    this->VolumeType == FLOW_VOLUME ? inputVector[0]->GetInformationObject(0) : nullptr, input,
+    ctx.Info, ctx.Speak);
+  this->SetUpTime(input, ctx); // t0, and an unsteady field at the input's time
+
   ctx.Field->GetBounds(ctx.Bounds);
   const double* b = ctx.Bounds;
   ctx.Diagonal = std::sqrt(
@@ -487,6 +363,8 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
 void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions& opt)
 {
   opt.TimeStep = ctx.Scales.TimeStep;
+  opt.StartTime = ctx.StartTime;
+  opt.Windowed = ctx.Windowed;
   opt.NumberOfSteps = ctx.Scales.NumberOfSteps;
   // The budget of the whole output: half for each of both directions.
   const vtkIdType budget = this->MaximumNumberOfTets;
@@ -565,6 +443,14 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     output->Initialize();
     return std::string();
   }
+  return this->WriteResult(ctx, opt, out, message, output, seedOutput);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::WriteResult(RunContext& ctx, const fv::BuilderOptions& opt,
+  fv::BuilderOutput& out, const std::string& message, vtkUnstructuredGrid* output,
+  vtkPolyData* seedOutput)
+{
   if (ctx.SkippedCells > 0 && ctx.Speak)
   {
     this->Warn(
@@ -578,7 +464,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
       this->Warn("Flow volume: " + line + ".");
     }
   }
-  const fv::SlabInfo& slab = this->InputField->GetSlab();
+  const fv::SlabInfo& slab = ctx.Slab;
   this->Warn(ctx.Speak,
     fv::ThinFieldWarning(ctx.Bounds, ctx.Seed.Points, out.Counters.SeedVerticesOutside, slab));
   ctx.Phase = "writing the output";
@@ -598,6 +484,7 @@ std::string vtkFlowVolumeFilter::BuildAndWrite(
     this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
   fv::WriteScales(ctx.Scales, fv::SeedExtent(out.Seed), output);
   fv::WriteSlab(slab, output);
+  this->WriteTimeCounts(ctx, out, output); // FlowVolumeFilterTime.cxx
   return std::string();
 }
 
@@ -635,7 +522,8 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
     << this->MaximumNumberOfVertices << ' ' << this->ComputeDensityScale << ' '
     << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
     << this->UseAnalyticField << ' ' << this->SlabThickness << ' ' << this->DropFoldedPrisms << ' '
-    << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
+    << this->VolumeType << ' ' << this->StartTime << ' ' << static_cast<const void*>(input) << ' '
+    << (input ? input->GetMTime() : 0);
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
   {
@@ -693,4 +581,11 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseAnalyticField: " << (this->UseAnalyticField ? "On" : "Off") << "\n";
   os << indent << "SlabThickness: " << this->SlabThickness << "\n";
+  os << indent << "VolumeType: "
+     << (this->VolumeType == FLOW_VOLUME
+            ? "FLOW_VOLUME"
+            : (this->VolumeType == PATH_VOLUME ? "PATH_VOLUME" : "STREAK_VOLUME"))
+     << "\n";
+  os << indent << "StartTime: " << this->StartTime << "\n";
+  this->Time->PrintSelf(os, indent);
 }

@@ -114,7 +114,9 @@ class vtkPolyData;
 namespace flowvolumes
 {
 struct BuilderOptions;
+struct BuilderOutput;
 class PreparedField;
+class TimeWalk;
 class WarnOnce;
 }
 
@@ -139,6 +141,12 @@ public:
   {
     ESTIMATE = 0,
     READVECT = 1
+  };
+  enum VolumeTypes
+  {
+    FLOW_VOLUME = 0,
+    PATH_VOLUME = 1,
+    STREAK_VOLUME = 2
   };
   enum IntegrationDirections
   {
@@ -508,6 +516,52 @@ public:
   vtkGetMacro(SlabThickness, double);
   ///@}
 
+  ///@{
+  /**
+   * What the smoke shows in a time-varying field.
+   *
+   * FLOW_VOLUME (the default): the field at one time, taken as steady: an
+   * input with time steps is sampled at the time ParaView asks for (warned
+   * once), and the output follows the animation as today.
+   *
+   * PATH_VOLUME: the seed released once at StartTime, S_n the seed carried
+   * to StartTime + n TimeStep through the unsteady field. An input with
+   * time steps (TIME_STEPS: a time series, a PVD/series file) is walked
+   * step by step: the filter asks its input for the steps from the one at
+   * or before StartTime to the first at or after the last surface's time,
+   * one per pass (CONTINUE_EXECUTING, as vtkParticleTracerBase), samples
+   * v(x, t) linearly interpolated in time between the two steps held
+   * (flowvolumes::TemporalField; at most two held at once) and builds each
+   * layer as the steps reach it. Refinement midpoints and density-scale
+   * images of later vertices are then estimated (field data
+   * EstimatedMidpoints, EstimatedImages). A StartTime outside [first,
+   * last) time step is an error naming it; a path volume that runs past
+   * the last time step ends there, warned and counted (field data
+   * PathEndTime, PathStepsMissing). The result does not depend on the view
+   * time: playing the animation reuses it (no new walk) until a setting or
+   * the input changes. Only FORWARD integration walks time steps
+   * (BACKWARD and BOTH: an error). With UseAnalyticField the closed form
+   * of an unsteady analytic source is sampled at any time (exact, nothing
+   * estimated). A steady input (no time steps) gives its flow volume, bit
+   * for bit.
+   *
+   * STREAK_VOLUME: continuous release from StartTime on; not available yet
+   * (an error saying so).
+   */
+  vtkSetClampMacro(VolumeType, int, FLOW_VOLUME, STREAK_VOLUME);
+  vtkGetMacro(VolumeType, int);
+  ///@}
+
+  ///@{
+  /**
+   * t0, the time the seed is released at (PATH_VOLUME; the first release
+   * of a STREAK_VOLUME), in the input's time units. Ignored by FLOW_VOLUME
+   * and by steady fields. NaN or infinite: an error naming it. Default: 0.
+   */
+  vtkSetMacro(StartTime, double);
+  vtkGetMacro(StartTime, double);
+  ///@}
+
 protected:
   vtkFlowVolumeFilter();
   ~vtkFlowVolumeFilter() override;
@@ -517,6 +571,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The whole seed on every rank (as vtkStreamTracer asks for its source).
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The input's time steps (a path volume walks them); the output keeps them.
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SeedType = POLYGON;
   double SeedCenter[3] = { 0.0, 0.0, 0.0 };
@@ -550,12 +606,14 @@ protected:
   int NumberOfThreads = 0;
   vtkTypeBool UseAnalyticField = 0;
   double SlabThickness = 0.0;
+  int VolumeType = FLOW_VOLUME;
+  double StartTime = 0.0;
 
 private:
   // RequestData's steps (see there); each returns an error, "" when none.
   struct RunContext;
   std::string CheckParameters() const;
-  std::string PrepareField(vtkDataObject* input, bool& hasPiece);
+  std::string PrepareField(vtkDataObject* input, bool& hasPiece, flowvolumes::PreparedField& into);
   std::string ReadSeedSource(vtkInformationVector* seedInput, RunContext& ctx);
   std::string DecideRanks(bool hasPiece, RunContext& ctx);
   std::string Execute(vtkInformationVector** inputVector, RunContext& ctx,
@@ -564,6 +622,29 @@ private:
   std::string MakeDiskSeed(RunContext& ctx);
   void SetUpOptions(const RunContext& ctx, flowvolumes::BuilderOptions& opt);
   std::string BuildAndWrite(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  std::string WriteResult(RunContext& ctx, const flowvolumes::BuilderOptions& opt,
+    flowvolumes::BuilderOutput& out, const std::string& message, vtkUnstructuredGrid* output,
+    vtkPolyData* seedOutput);
+
+  // Time (FlowVolumeFilterTime.cxx).
+  std::string CheckTimeParameters() const;
+  /// Whether this run walks the input's time steps (a path volume of a time series).
+  bool WalksTimeSteps() const;
+  /// t0 of the build; an unsteady field taken at the input's time (flow volume).
+  void SetUpTime(vtkDataObject* input, RunContext& ctx);
+  /// The field-data arrays of a path volume.
+  void WriteTimeCounts(
+    const RunContext& ctx, const flowvolumes::BuilderOutput& out, vtkUnstructuredGrid* output);
+  /// One pass of the walk over the time steps (RequestData of a path volume).
+  int RequestPathVolume(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  std::string StartWalk(vtkInformationVector** inputVector, vtkDataObject* input);
+  std::string AddTimeStep(vtkDataObject* input, bool first);
+  std::string FinishWalk(vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  /// The build of a walk started once its field and seed are set up.
+  std::string StartSession(RunContext& ctx);
+  /// The time the walk asks its input for (RequestUpdateExtent).
+  void RequestTimeStep(vtkInformation* inInfo);
+  std::unique_ptr<RunContext> Walk; ///< the walk in progress (between passes)
 
   /// Says a warning unless one of its kind (its text without its numbers)
   /// was said since the settings last changed (see the class description).
@@ -579,6 +660,8 @@ private:
   // runs and rebuilt only when the input or the selected array changes, so
   // moving the seed costs only the advection.
   std::unique_ptr<flowvolumes::PreparedField> InputField;
+  /// The input's time steps, the walk's position, the last path volume.
+  std::unique_ptr<flowvolumes::TimeWalk> Time;
 
   vtkFlowVolumeFilter(const vtkFlowVolumeFilter&) = delete;
   void operator=(const vtkFlowVolumeFilter&) = delete;

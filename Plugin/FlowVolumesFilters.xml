@@ -140,6 +140,20 @@
         </EnumerationDomain>
         <Documentation>Forward: the flow volume downstream of the seed (t = 0 to Number Of Steps x Time Step). Backward: upstream, where the smoke came from (negative times; Time and StepIndex are negative). Both: the two joined at the seed. As Stream Tracer's Integration Direction.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="VolumeType" command="SetVolumeType" number_of_elements="1" default_values="0" label="Volume Type">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="FLOW_VOLUME"/>
+          <Entry value="1" text="PATH_VOLUME"/>
+          <Entry value="2" text="STREAK_VOLUME"/>
+        </EnumerationDomain>
+        <Documentation>What the smoke shows in a time-varying field. FLOW_VOLUME: the field at the animation's time, taken as steady (as before). PATH_VOLUME: the seed released once at Start Time and carried through the unsteady field; an input with time steps (a time series, a .pvd or .series file) is read step by step from Start Time on, the field linearly interpolated in time between the two steps held, and playing the animation reuses the result. A steady input gives its flow volume. STREAK_VOLUME: not available yet (an error).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StartTime" command="SetStartTime" number_of_elements="1" default_values="0" label="Start Time">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeType" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>The time the seed is released at (Path Volume), in the input's time units: from the first time step to before the last.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Integrator" command="SetIntegrator" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Runge-Kutta 4"/>
@@ -267,6 +281,8 @@
         <Property name="NumberOfSteps"/>
         <Property name="MaximumNumberOfTets"/>
         <Property name="IntegrationDirection"/>
+        <Property name="VolumeType"/>
+        <Property name="StartTime"/>
         <Property name="Integrator"/>
         <Property name="NumberOfSubSteps"/>
         <Property name="AbsoluteTolerance"/>

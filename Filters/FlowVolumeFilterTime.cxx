@@ -1,0 +1,428 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkFlowVolumeFilter and time (a room of vtkFlowVolumeFilter.cxx): the
+// volume type and start time, the time steps asked of the input, and the
+// walk of a path volume over them, one time step per pass
+// (FlowVolumeTimeWalk.h).
+#include "vtkFlowVolumeFilter.h"
+
+#include "FlowVolumeFilterRunContext.h"
+#include "FlowVolumeTimeWalk.h"
+#include "FlowVolumeWarnOnce.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+namespace fv = flowvolumes;
+
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+/// The output's time: the one asked for downstream (the path volume does not
+/// depend on it), so the executive does not run the filter again for it.
+void SetOutputTime(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    vtkDataObject* out = outInfo->Get(vtkDataObject::DATA_OBJECT());
+    if (out && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      out->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+        outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+    }
+  }
+}
+
+std::string StepName(int k, double t)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "time step " << k << " (t = " << t << ")";
+  return s.str();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::CheckTimeParameters() const
+{
+  if (!std::isfinite(this->StartTime))
+  {
+    std::ostringstream e;
+    e << "StartTime must be finite (it is " << this->StartTime << ")";
+    return e.str();
+  }
+  if (this->VolumeType == STREAK_VOLUME)
+  {
+    return "VolumeType STREAK_VOLUME (streak volumes) is not available yet: use FLOW_VOLUME or "
+           "PATH_VOLUME";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeFilter::WalksTimeSteps() const
+{
+  return this->VolumeType == PATH_VOLUME && this->Time->HasTimeSteps() && !this->UseAnalyticField;
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The output keeps the input's TIME_STEPS and TIME_RANGE (the executive's
+  // default copy), so ParaView's animation follows the input.
+  this->Time->ReadTimeSteps(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::RequestTimeStep(vtkInformation* inInfo)
+{
+  if (!inInfo || !this->WalksTimeSteps())
+  {
+    return; // the time asked for downstream (the executive's default copy)
+  }
+  fv::TimeWalk& walk = *this->Time;
+  double t = 0.0;
+  int k = 0;
+  if (walk.Phase != fv::TimeWalk::Idle)
+  {
+    t = walk.NextTime();
+  }
+  else if (walk.GetResultFilterTime() == this->GetMTime())
+  {
+    t = walk.GetLastTime(); // the input as it is: the last path volume may be reused
+  }
+  else if (walk.FindFirstStep("StartTime", this->StartTime, k).empty())
+  {
+    t = walk.GetTimes()[k];
+  }
+  else
+  {
+    return; // RequestData says why
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), t);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::SetUpTime(vtkDataObject* input, RunContext& ctx)
+{
+  ctx.StartTime = 0.0; // a steady field: the same flow volume at every t0, bit for bit
+  if (ctx.Windowed)
+  {
+    ctx.StartTime = this->StartTime;
+    ctx.PathVolume = true;
+  }
+  else if (!ctx.Field->IsSteady() && this->VolumeType == PATH_VOLUME)
+  {
+    ctx.StartTime = this->StartTime; // a field that answers at every time (analytic)
+    ctx.PathVolume = true;
+  }
+  else if (!ctx.Field->IsSteady())
+  {
+    // A flow volume: the field at the input's time, taken as steady.
+    const double t = input && input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
+      ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+      : 0.0;
+    ctx.Frozen = std::make_unique<fv::FrozenField>(*ctx.Field, t);
+    ctx.Field = ctx.Frozen.get();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::WriteTimeCounts(
+  const RunContext& ctx, const fv::BuilderOutput& out, vtkUnstructuredGrid* output)
+{
+  if (this->VolumeType == FLOW_VOLUME)
+  {
+    return; // no new arrays: flow volumes as before
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkIntArray> type;
+  type->SetName("VolumeType");
+  type->InsertNextValue(ctx.PathVolume ? PATH_VOLUME : FLOW_VOLUME); // steady: a flow volume
+  fd->AddArray(type);
+  AddValue(fd, "StartTime", ctx.StartTime);
+  if (!ctx.Windowed)
+  {
+    return;
+  }
+  const fv::BuilderOptions& opt = *ctx.Options;
+  const int layers = ctx.LayersDone;
+  AddValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));
+  AddValue(fd, "TimeStepsHeld", ctx.Temporal ? ctx.Temporal->GetPeakSnapshots() : 0);
+  AddValue(fd, "OutsideTimeSamples",
+    ctx.Temporal ? static_cast<double>(ctx.Temporal->GetOutsideSamples()) : 0.0);
+  AddValue(fd, "EstimatedMidpoints", static_cast<double>(out.Counters.EstimatedMidpoints));
+  AddValue(fd, "EstimatedImages", static_cast<double>(out.Counters.EstimatedImages));
+  AddValue(fd, "PathEndTime", opt.StartTime + layers * opt.TimeStep);
+  AddValue(fd, "PathStepsMissing", ctx.SeriesEnded ? opt.NumberOfSteps - layers : 0);
+}
+
+//------------------------------------------------------------------------------
+int vtkFlowVolumeFilter::RequestPathVolume(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* seedOutput = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  if (seedOutput)
+  {
+    seedOutput->Initialize();
+  }
+  fv::TimeWalk& walk = *this->Time;
+  const fv::ParallelContext ranks(vtkMultiProcessController::GetGlobalController());
+  std::string error;
+  if (walk.Phase == fv::TimeWalk::Idle)
+  {
+    // Only the view time changed (every rank alike): the last path volume.
+    if (!ranks.Any(!walk.Reusable(this->GetMTime(), input)))
+    {
+      walk.Restore(output, seedOutput);
+      SetOutputTime(outputVector);
+      return 1;
+    }
+    walk.Forget();
+    this->Warnings->Rearm(this->WarningSettings(input));
+    error = input ? this->CheckParameters() : "no input field";
+    if (error.empty() && this->IntegrationDirection != FORWARD)
+    {
+      error = "a path volume walked over the input's time steps integrates forward only (set "
+              "IntegrationDirection to FORWARD)";
+    }
+    if (error.empty())
+    {
+      error = walk.Begin("StartTime", this->StartTime);
+    }
+  }
+  bool more = false;
+  ++walk.Passes;
+  if (error.empty() && walk.TooManyPasses())
+  {
+    error = "the input does not deliver the time step asked for (" +
+      StepName(walk.Next, walk.NextTime()) + ")";
+  }
+  if (error.empty() && ranks.Any(!walk.Delivered(input)))
+  {
+    more = true; // the step asked for comes with the next pass
+  }
+  else if (error.empty())
+  {
+    const bool first = walk.Phase == fv::TimeWalk::Starting;
+    error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
+    error = ranks.AgreeOnError(error); // before the build samples collectively
+    RunContext* ctx = this->Walk.get();
+    std::string message;
+    if (error.empty() && ctx->Session && !first)
+    {
+      ctx->Phase = "building the path volume";
+      fv::Builder::Result r =
+        ctx->Started ? fv::Builder::Success : ctx->Session->Start(ctx->Seed, message);
+      ctx->Started = true;
+      if (r == fv::Builder::Success)
+      {
+        r = ctx->Session->RunUntil(walk.NextTime(), message);
+      }
+      error = r == fv::Builder::Failure ? "Cannot build the flow volume: " + message + "." : "";
+      ctx->Aborted = r == fv::Builder::Aborted;
+    }
+    const bool going = error.empty() && ctx && !ctx->Aborted && ctx->Session &&
+      (!ctx->Started || !ctx->Session->IsDone()) &&
+      walk.Next + 1 < static_cast<int>(walk.GetTimes().size());
+    more = ranks.Any(going);
+    if (error.empty() && more)
+    {
+      ++walk.Next;
+    }
+    else if (error.empty())
+    {
+      error = this->FinishWalk(output, seedOutput);
+    }
+  }
+  error = ranks.AgreeOnError(error);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+  }
+  if (!more || !error.empty())
+  {
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    if (error.empty() && this->Walk && !this->Walk->Aborted)
+    {
+      walk.Keep(this->GetMTime(), input, output, seedOutput);
+    }
+    else
+    {
+      output->Initialize();
+      if (seedOutput)
+      {
+        seedOutput->Initialize();
+      }
+    }
+    walk.Reset();
+    this->Walk.reset();
+    SetOutputTime(outputVector);
+    return error.empty() ? 1 : 0;
+  }
+  request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::StartWalk(vtkInformationVector** inputVector, vtkDataObject* input)
+{
+  this->Walk = std::make_unique<RunContext>(vtkMultiProcessController::GetGlobalController());
+  RunContext& ctx = *this->Walk;
+  ctx.Windowed = true;
+  this->Time->Phase = fv::TimeWalk::Running;
+  std::string error = this->AddTimeStep(input, true);
+  if (error.empty() && this->SeedType == SOURCE)
+  {
+    error = this->ReadSeedSource(inputVector[1], ctx);
+  }
+  error = ctx.Parallel.AgreeOnError(error);
+  if (error.empty())
+  {
+    error = this->DecideRanks(ctx.HasPiece, ctx);
+  }
+  if (error.empty() && !ctx.Idle)
+  {
+    // The seed and the scales from the first step's field; the build starts.
+    error = this->Execute(inputVector, ctx, nullptr, nullptr);
+  }
+  ctx.FirstStep.reset(); // held by the temporal field while it is in its window
+  return error;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::StartSession(RunContext& ctx)
+{
+  ctx.Options = std::make_unique<fv::BuilderOptions>();
+  this->SetUpOptions(ctx, *ctx.Options);
+  // The build samples the time steps interpolated (collectively when the
+  // field is split over the ranks).
+  fv::Field* field = ctx.HasPiece ? ctx.Temporal.get() : nullptr;
+  if (ctx.Collective)
+  {
+    ctx.CollectiveField = ctx.Parallel.SampleCollectively(field);
+    field = ctx.CollectiveField.get();
+  }
+  ctx.Field = field;
+  const fv::ParallelContext& ranks = ctx.Parallel;
+  const bool collective = ctx.Collective;
+  auto progress = [this, &ranks, collective](double f)
+  {
+    this->UpdateProgress(f);
+    const bool abort = this->CheckAbort();
+    return !(collective ? ranks.Any(abort) : abort); // every rank stops together
+  };
+  // Started with the second step, when the field answers at t0 (the seed is
+  // oriented along the flow there).
+  ctx.Session = std::make_unique<fv::BuildSession>(*field, *ctx.Options, ctx.Out, progress);
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::AddTimeStep(vtkDataObject* input, bool first)
+{
+  RunContext& ctx = *this->Walk;
+  fv::TimeWalk& walk = *this->Time;
+  const double t = walk.NextTime();
+  const std::string step = StepName(walk.Next, t);
+  if (!input)
+  {
+    return "no input field at " + step;
+  }
+  // A shallow copy: the input's data object is refilled by the next step.
+  auto field = std::make_shared<fv::TimeStepField>();
+  field->Copy.TakeReference(input->NewInstance());
+  field->Copy->ShallowCopy(input);
+  bool hasPiece = false;
+  std::string error = this->PrepareField(field->Copy, hasPiece, field->Prepared);
+  if (!error.empty())
+  {
+    return first ? error : "At " + step + ": " + error;
+  }
+  ++walk.Read;
+  const fv::DataSetFieldInfo& info = field->Prepared.GetInfo();
+  vtkIdType points = 0, cells = 0;
+  fv::CountPointsAndCells(field->Copy, points, cells);
+  if (first)
+  {
+    ctx.HasPiece = hasPiece;
+    ctx.FirstStep = field;
+    ctx.Prepared = &field->Prepared;
+    ctx.Temporal = std::make_unique<fv::TemporalField>(2);
+    walk.ArrayName = info.ArrayName;
+    walk.Vectors = info.Vectors;
+    walk.Points = points;
+    walk.Cells = cells;
+  }
+  else if (hasPiece != ctx.HasPiece || points != walk.Points || cells != walk.Cells)
+  {
+    return "The time steps differ: " + step + " has " + std::to_string(points) + " points and " +
+      std::to_string(cells) + " cells where the first step read had " +
+      std::to_string(walk.Points) + " and " + std::to_string(walk.Cells) +
+      " (a path volume follows one mesh through its time steps).";
+  }
+  else if (hasPiece && (info.ArrayName != walk.ArrayName || info.Vectors != walk.Vectors))
+  {
+    return "The time steps differ: " + step + " has the vectors '" + info.ArrayName + "' (" +
+      std::to_string(info.Vectors) + " values) where the first step read had '" + walk.ArrayName +
+      "' (" + std::to_string(walk.Vectors) + ").";
+  }
+  if (hasPiece)
+  {
+    // The field shares the step's ownership: it lives while it is held.
+    error =
+      ctx.Temporal->Add(t, std::shared_ptr<const fv::Field>(field, field->Prepared.GetField()));
+  }
+  return error.empty() ? error : "At " + step + ": " + error + ".";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::FinishWalk(vtkUnstructuredGrid* output, vtkPolyData* seedOutput)
+{
+  RunContext& ctx = *this->Walk;
+  if (ctx.Idle || !ctx.Session || ctx.Aborted)
+  {
+    return std::string(); // another rank holds the whole field (or aborted: nothing)
+  }
+  ctx.SeriesEnded = !ctx.Session->IsDone();
+  ctx.LayersDone = ctx.Session->GetLayersDone();
+  std::string message;
+  if (ctx.Session->Finish(message) == fv::Builder::Failure)
+  {
+    return "Cannot build the flow volume: " + message + ".";
+  }
+  if (ctx.SeriesEnded && ctx.Speak)
+  {
+    std::ostringstream w;
+    w << "Flow volume: the path volume runs past the input's last time step (t = "
+      << this->Time->NextTime() << "): it ends there, at step " << ctx.LayersDone << " of "
+      << ctx.Options->NumberOfSteps
+      << " (field data PathStepsMissing; lower NumberOfSteps or TimeStep, or an earlier "
+         "StartTime).";
+    this->Warn(w.str());
+  }
+  ctx.Phase = "writing the output";
+  return this->WriteResult(ctx, *ctx.Options, ctx.Out, message, output, seedOutput);
+}
