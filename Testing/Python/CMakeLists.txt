@@ -43,6 +43,10 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # Fields without thickness: the errors, and SlabThickness against closed forms.
   flowvolumes_add_python_test(FlowVolumes.Python.FlatFields "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestFlatFields.py")
+  # Path volumes of time series: the closed form of a rotation whose rate is
+  # linear in time, the steps asked for, the reuse, the errors.
+  flowvolumes_add_python_test(FlowVolumes.Python.TimeSeries "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestTimeSeries.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
