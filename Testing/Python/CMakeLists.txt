@@ -90,6 +90,11 @@ if (FLOWVOLUMES_PVPYTHON)
   # threshold draws the same smoke.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.Interaction "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVInteraction.py" "$<TARGET_FILE:FlowVolumes>")
+  # A time series on disk (.pvd and .series) read by ParaView's readers: the
+  # path volume against the closed form, the two files alike.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVTimeSeries "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVTimeSeries.py" "$<TARGET_FILE:FlowVolumes>"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-time-series")
   # The shipped state file loads.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
