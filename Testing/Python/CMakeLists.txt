@@ -109,6 +109,11 @@ if (FLOWVOLUMES_PVPYTHON)
         "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}
         "${FLOWVOLUMES_DATA_DIR}")
     endforeach ()
+    # A path volume of a .pvd time series on 2 ranks equals the serial one.
+    flowvolumes_add_python_test(FlowVolumes.Python.MPI.TimeSeries "FlowVolumes;Python;ParaView;MPI"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestMPITimeSeries.py" "${FLOWVOLUMES_PVBATCH}"
+      "${FLOWVOLUMES_MPIRUN}" "$<TARGET_FILE:FlowVolumes>"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-time-series")
     # Bad input on 2 ranks: every rank returns the same error, within a time limit.
     flowvolumes_add_python_test(FlowVolumes.Python.MPI.BadInput "FlowVolumes;Python;ParaView;MPI"
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIBadInput.py" "${FLOWVOLUMES_PVBATCH}"
