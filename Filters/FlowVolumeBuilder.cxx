@@ -562,7 +562,8 @@ Builder::Result BuildSession::Start(const SeedSurface& seed, std::string& messag
   const Builder::Result r = Guarded(this->Out, message,
     [&]
     {
-      this->P->Run = std::make_unique<Build>(this->Field_, this->P->Options, this->Out, this->P->Progress);
+      this->P->Run =
+        std::make_unique<Build>(this->Field_, this->P->Options, this->Out, this->P->Progress);
       return this->P->Run->Begin(seed, message);
     });
   this->P->Failed = r != Builder::Success;
