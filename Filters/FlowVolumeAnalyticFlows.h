@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file FlowVolumeAnalyticFlows.h
- * @brief Analytic steady flows: demo fields and flows with exact answers.
+ * @brief Analytic flows, steady v(x) and unsteady v(x, t): demo fields and
+ * flows with exact answers.
  *
  * Used by vtkAnalyticFlowSource (sampled on image data) and, unsampled, by
- * the tests and benchmarks.
+ * the tests and benchmarks. The unsteady ones (UnsteadyRotation,
+ * UnsteadyStrain, DoubleGyre3D, UnsteadyABC) are divergence-free; the two
+ * linear ones have closed-form flow maps phi(x0, t0 -> t) beside them.
  */
 #ifndef FlowVolumeAnalyticFlows_h
 #define FlowVolumeAnalyticFlows_h
@@ -100,16 +103,151 @@ inline void Hill(const double p[3], double v[3], double U = 1.0, double a = 1.0)
   v[2] = uz;
 }
 
+/// Integral of sin(f s) over s from t0 to t, without cancellation for small
+/// f (t - t0): 2 sin(f m) sin(f h) / f with m the midpoint, h the half span.
+inline double SinIntegral(double f, double t0, double t)
+{
+  const double h = 0.5 * (t - t0), m = 0.5 * (t + t0);
+  const double u = f * h;
+  const double sinc = std::abs(u) < 1e-8 ? 1.0 - u * u / 6.0 : std::sin(u) / u;
+  return std::sin(f * m) * 2.0 * h * sinc;
+}
+
+/// Integral of cos(f s) over s from t0 to t (as SinIntegral).
+inline double CosIntegral(double f, double t0, double t)
+{
+  const double h = 0.5 * (t - t0), m = 0.5 * (t + t0);
+  const double u = f * h;
+  const double sinc = std::abs(u) < 1e-8 ? 1.0 - u * u / 6.0 : std::sin(u) / u;
+  return std::cos(f * m) * 2.0 * h * sinc;
+}
+
+/**
+ * Rotation about z at a varying rate with a varying axial speed:
+ * v = omega(t) (-y, x, 0) + (0, 0, w(t)), omega(t) = Omega (1 + eps sin(f t)),
+ * w(t) = W (1 + eps cos(f t)). Divergence-free; the flow map is a rigid
+ * motion (UnsteadyRotationMap).
+ */
+inline void UnsteadyRotation(
+  const double p[3], double t, double v[3], double omega, double eps, double f, double axial)
+{
+  const double rate = omega * (1.0 + eps * std::sin(f * t));
+  v[0] = -rate * p[1];
+  v[1] = rate * p[0];
+  v[2] = axial * (1.0 + eps * std::cos(f * t));
+}
+
+/**
+ * The flow map of UnsteadyRotation from (x0, t0) to time t: the rotation by
+ * the angle Omega ((t - t0) + eps int sin(f s) ds) about z and the lift
+ * W ((t - t0) + eps int cos(f s) ds) along it (integrals over [t0, t]).
+ */
+inline void UnsteadyRotationMap(const double x0[3], double t0, double t, double x[3], double omega,
+  double eps, double f, double axial)
+{
+  const double angle = omega * ((t - t0) + eps * SinIntegral(f, t0, t));
+  const double lift = axial * ((t - t0) + eps * CosIntegral(f, t0, t));
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double x1 = c * x0[0] - s * x0[1];
+  const double y1 = s * x0[0] + c * x0[1];
+  x[0] = x1;
+  x[1] = y1;
+  x[2] = x0[2] + lift;
+}
+
+/**
+ * A plane strain at a varying rate: v = s(t) (x, -y, 0),
+ * s(t) = S (1 + eps sin(f t)). Divergence-free (the flow map has
+ * determinant 1: UnsteadyStrainMap).
+ */
+inline void UnsteadyStrain(
+  const double p[3], double t, double v[3], double rate, double eps, double f)
+{
+  const double s = rate * (1.0 + eps * std::sin(f * t));
+  v[0] = s * p[0];
+  v[1] = -s * p[1];
+  v[2] = 0.0;
+}
+
+/**
+ * The flow map of UnsteadyStrain from (x0, t0) to t: x = x0 exp(I),
+ * y = y0 exp(-I), z = z0, with I = S ((t - t0) + eps int sin(f s) ds).
+ */
+inline void UnsteadyStrainMap(
+  const double x0[3], double t0, double t, double x[3], double rate, double eps, double f)
+{
+  const double integral = rate * ((t - t0) + eps * SinIntegral(f, t0, t));
+  x[0] = x0[0] * std::exp(integral);
+  x[1] = x0[1] * std::exp(-integral);
+  x[2] = x0[2];
+}
+
+/**
+ * A time-periodic double gyre in 3D on [0, 2] x [0, 1] x [0, 1]: Shadden's
+ * double gyre in x-y (stream function psi = A sin(pi f1(x, t)) sin(pi y),
+ * f1 = eps sin(w t) x^2 + (1 - 2 eps sin(w t)) x) plus a second one in x-z,
+ * a quarter period behind (phi = B sin(pi f2(x, t)) sin(pi z),
+ * f2 = eps cos(w t) x^2 + (1 - 2 eps cos(w t)) x, B = A / 2):
+ *
+ *   v = (-dpsi/dy - dphi/dz, dpsi/dx, dphi/dx).
+ *
+ * Divergence-free (each part is), and truly 3D: both gyres move x, so y and
+ * z motions are coupled through it. No flow crosses the box's faces
+ * (f1, f2 are 0 at x = 0 and 2 at x = 2), so particles stay inside. No
+ * closed-form flow map. Shadden's values are A = 0.1, eps = 0.25,
+ * w = 2 pi / 10.
+ */
+inline void DoubleGyre3D(const double p[3], double t, double v[3], double A, double eps, double w)
+{
+  const double pi = 3.14159265358979323846;
+  const double x = p[0];
+  const double a1 = eps * std::sin(w * t), a2 = eps * std::cos(w * t);
+  const double f1 = a1 * x * x + (1.0 - 2.0 * a1) * x, df1 = 2.0 * a1 * x + 1.0 - 2.0 * a1;
+  const double f2 = a2 * x * x + (1.0 - 2.0 * a2) * x, df2 = 2.0 * a2 * x + 1.0 - 2.0 * a2;
+  const double B = 0.5 * A;
+  v[0] = -pi * A * std::sin(pi * f1) * std::cos(pi * p[1]) -
+    pi * B * std::sin(pi * f2) * std::cos(pi * p[2]);
+  v[1] = pi * A * std::cos(pi * f1) * std::sin(pi * p[1]) * df1;
+  v[2] = pi * B * std::cos(pi * f2) * std::sin(pi * p[2]) * df2;
+}
+
+/// The ABC flow with A(t) = sqrt(3) (1 + eps sin(f t)), B = sqrt(2), C = 1:
+/// divergence-free at every t (no component depends on its own coordinate).
+inline void UnsteadyABC(const double p[3], double t, double v[3], double eps, double f)
+{
+  ABC(p, v, std::sqrt(3.0) * (1.0 + eps * std::sin(f * t)));
+}
+
 /**
  * The parameters of one analytic flow as a flat list, the layout of the
  * field-data array "AnalyticFlow" that vtkAnalyticFlowSource attaches to its
- * output: type (0 tornado, 1 rotation, 2 linear, 3 ABC, 4 Hill, 5 uniform),
- * tornado time, omega, the 3x3 matrix (row-major), the uniform vector.
+ * output: type (0 tornado, 1 rotation, 2 linear, 3 ABC, 4 Hill, 5 uniform,
+ * 6 unsteady rotation, 7 unsteady strain, 8 3D double gyre, 9 unsteady ABC),
+ * tornado time, omega, the 3x3 matrix (row-major), the uniform vector, 0:
+ * NumberOfParameters values for a steady flow. An unsteady flow (type 6 to
+ * 9) has NumberOfUnsteadyParameters: those, then amplitude eps, frequency f,
+ * axial speed W, strain rate S, gyre amplitude A, the time the samples were
+ * taken at (for information: the closed form answers at any time), 0, 0.
  */
 constexpr int NumberOfParameters = 16;
+constexpr int NumberOfUnsteadyParameters = 24;
 
-/// v(x) of the flow described by `params` (see NumberOfParameters).
-inline void Evaluate(const double params[NumberOfParameters], const double p[3], double v[3])
+/// Whether the flow type (params[0]) is unsteady: v depends on t.
+inline bool IsUnsteady(double type)
+{
+  return type >= 6.0 && type <= 9.0;
+}
+
+/// The number of parameters of the flow type: NumberOfParameters, or
+/// NumberOfUnsteadyParameters for an unsteady one.
+inline int ParameterCount(double type)
+{
+  return IsUnsteady(type) ? NumberOfUnsteadyParameters : NumberOfParameters;
+}
+
+/// v(x, t) of the flow described by `params` (ParameterCount(params[0])
+/// values; see NumberOfParameters). A steady flow ignores t.
+inline void EvaluateAt(const double* params, const double p[3], double t, double v[3])
 {
   switch (static_cast<int>(params[0]))
   {
@@ -128,12 +266,31 @@ inline void Evaluate(const double params[NumberOfParameters], const double p[3],
     case 4:
       Hill(p, v);
       break;
+    case 6:
+      UnsteadyRotation(p, t, v, params[2], params[16], params[17], params[18]);
+      break;
+    case 7:
+      UnsteadyStrain(p, t, v, params[19], params[16], params[17]);
+      break;
+    case 8:
+      DoubleGyre3D(p, t, v, params[20], params[16], params[17]);
+      break;
+    case 9:
+      UnsteadyABC(p, t, v, params[16], params[17]);
+      break;
     default:
       v[0] = params[12];
       v[1] = params[13];
       v[2] = params[14];
       break;
   }
+}
+
+/// v(x) of the flow described by `params` (see NumberOfParameters); an
+/// unsteady flow (its NumberOfUnsteadyParameters values) at t = 0.
+inline void Evaluate(const double* params, const double p[3], double v[3])
+{
+  EvaluateAt(params, p, 0.0, v);
 }
 
 /**

@@ -29,10 +29,10 @@ double Median(std::vector<double>& values)
 
 /// |v| at x, or -1 where the field does not hold x or v is zero or not finite;
 /// the unit velocity into u.
-double SpeedAt(const Field& field, FieldCache& cache, const double x[3], double u[3])
+double SpeedAt(const Field& field, FieldCache& cache, const double x[3], double u[3], double time)
 {
   double v[3];
-  if (field.Sample(x, 0.0, v, cache) != SampleStatus::Ok)
+  if (field.Sample(x, time, v, cache) != SampleStatus::Ok)
   {
     return -1.0;
   }
@@ -50,13 +50,13 @@ double SpeedAt(const Field& field, FieldCache& cache, const double x[3], double 
 
 /// The speeds along one probe path from x0 (sign +1 downstream, -1 upstream).
 void ProbePath(const Field& field, const double x0[3], double h, int steps, double sign,
-  std::vector<double>& speeds)
+  double time, std::vector<double>& speeds)
 {
   auto cache = field.NewCache();
   double x[3] = { x0[0], x0[1], x0[2] }, u[3], um[3], xm[3];
   for (int i = 0; i < steps; ++i)
   {
-    const double s = SpeedAt(field, *cache, x, u);
+    const double s = SpeedAt(field, *cache, x, u, time);
     if (s < 0.0)
     {
       return;
@@ -69,7 +69,7 @@ void ProbePath(const Field& field, const double x0[3], double h, int steps, doub
     {
       xm[k] = x[k] + 0.5 * h * sign * u[k];
     }
-    const double sm = SpeedAt(field, *cache, xm, um);
+    const double sm = SpeedAt(field, *cache, xm, um, time);
     if (sm < 0.0)
     {
       return;
@@ -81,10 +81,22 @@ void ProbePath(const Field& field, const double x0[3], double h, int steps, doub
     }
   }
 }
+
+/// n times `time` for SampleMany, or none (nullptr: all at 0) at time 0, the
+/// call made before fields had a time.
+const double* Times(std::vector<double>& times, std::size_t n, double time)
+{
+  if (time == 0.0)
+  {
+    return nullptr;
+  }
+  times.assign(n, time);
+  return times.data();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
-FieldSurvey SurveyField(const Field& field, int n)
+FieldSurvey SurveyField(const Field& field, int n, double time)
 {
   double b[6];
   field.GetBounds(b);
@@ -107,7 +119,8 @@ FieldSurvey SurveyField(const Field& field, int n)
     }
   }
   auto cache = field.NewCache();
-  field.SampleMany(count, xs.data(), nullptr, vs.data(), status.data(), *cache);
+  std::vector<double> times;
+  field.SampleMany(count, xs.data(), Times(times, count, time), vs.data(), status.data(), *cache);
   FieldSurvey survey;
   for (std::size_t q = 0; q < count; ++q)
   {
@@ -138,21 +151,21 @@ FieldSurvey SurveyField(const Field& field, int n)
 }
 
 //------------------------------------------------------------------------------
-bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& speed)
+bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& speed, double time)
 {
   auto cache = field.NewCache();
   double u[3];
-  speed = SpeedAt(field, *cache, x, u);
+  speed = SpeedAt(field, *cache, x, u, time);
   return speed >= 0.0 && speed >= minimumSpeed;
 }
 
 //------------------------------------------------------------------------------
 bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double centre[3],
-  double minimumSpeed, double placed[3])
+  double minimumSpeed, double placed[3], double time)
 {
   double speed;
   std::copy(centre, centre + 3, placed);
-  if (InFlow(field, centre, minimumSpeed, speed))
+  if (InFlow(field, centre, minimumSpeed, speed, time))
   {
     return true;
   }
@@ -176,12 +189,13 @@ bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double cen
 }
 
 //------------------------------------------------------------------------------
-std::string MoveIntoFlow(const Field& field, double centre[3])
+std::string MoveIntoFlow(const Field& field, double centre[3], double time)
 {
-  const FieldSurvey survey = SurveyField(field, 24);
+  const FieldSurvey survey = SurveyField(field, 24, time);
   const double still = 0.01 * survey.Speed90;
   double placed[3], speed = 0.0;
-  if (InFlow(field, centre, still, speed) || !PlaceInFlow(field, survey, centre, still, placed))
+  if (InFlow(field, centre, still, speed, time) ||
+    !PlaceInFlow(field, survey, centre, still, placed, time))
   {
     return std::string();
   }
@@ -204,7 +218,7 @@ std::string MoveIntoFlow(const Field& field, double centre[3])
 
 //------------------------------------------------------------------------------
 double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3], double h,
-  int steps, Direction direction, int& samples)
+  int steps, Direction direction, int& samples, double time)
 {
   std::vector<double> speeds;
   // The seed's points, evenly strided (one SampleMany call).
@@ -219,7 +233,8 @@ double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3
   std::vector<double> vs(3 * n);
   std::vector<SampleStatus> status(n);
   auto cache = field.NewCache();
-  field.SampleMany(n, xs.data(), nullptr, vs.data(), status.data(), *cache);
+  std::vector<double> times;
+  field.SampleMany(n, xs.data(), Times(times, n, time), vs.data(), status.data(), *cache);
   for (std::size_t i = 0; i < n; ++i)
   {
     const double s = Norm(&vs[3 * i]);
@@ -230,11 +245,11 @@ double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3
   }
   if (direction != Direction::Backward)
   {
-    ProbePath(field, x0, h, steps, 1.0, speeds);
+    ProbePath(field, x0, h, steps, 1.0, time, speeds);
   }
   if (direction != Direction::Forward)
   {
-    ProbePath(field, x0, h, steps, -1.0, speeds);
+    ProbePath(field, x0, h, steps, -1.0, time, speeds);
   }
   samples = static_cast<int>(speeds.size());
   return Median(speeds);
@@ -242,7 +257,7 @@ double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3
 
 //------------------------------------------------------------------------------
 std::string ChooseScales(const Field& field, const SeedSurface& seed, const double fallback[3],
-  double diagonal, double fraction, Direction direction, AutomaticScales& scales)
+  double diagonal, double fraction, Direction direction, AutomaticScales& scales, double time)
 {
   if (scales.TimeStep > 0.0 && scales.NumberOfSteps > 0)
   {
@@ -259,7 +274,7 @@ std::string ChooseScales(const Field& field, const SeedSurface& seed, const doub
            "TimeStep and NumberOfSteps";
   }
   scales.Speed =
-    ProbeSpeed(field, seed, x0, 0.25 * fraction * diagonal, 40, direction, scales.Samples);
+    ProbeSpeed(field, seed, x0, 0.25 * fraction * diagonal, 40, direction, scales.Samples, time);
   if (!(scales.Speed > 0.0) || !std::isfinite(scales.Speed))
   {
     return "cannot choose the time scale automatically: the velocity is zero or not finite at "

@@ -22,7 +22,11 @@
  * A field survey (a lattice over the bounds) gives the field's speed scale
  * (the 90th percentile of its non-zero speeds) and the candidates for a seed centre in the flow
  * (PlaceInFlow). Everything here samples the field with the same calls on
- * every rank, so collective fields work. VTK-free; not wrapped.
+ * every rank, so collective fields work. Every function samples at one
+ * time, its `time` argument (default 0): an unsteady field is surveyed and
+ * probed at the start time t0 of the flow volume (BuilderOptions::StartTime);
+ * a steady field ignores it (time 0 makes the very calls made before time
+ * existed). VTK-free; not wrapped.
  */
 #ifndef FlowVolumeAutomatic_h
 #define FlowVolumeAutomatic_h
@@ -47,12 +51,13 @@ struct FieldSurvey
 };
 
 /// The field sampled at the n^3 cell centres of a lattice over its bounds
-/// (one SampleMany call).
-FieldSurvey SurveyField(const Field& field, int n);
+/// at `time` (one SampleMany call).
+FieldSurvey SurveyField(const Field& field, int n, double time = 0.0);
 
-/// Whether the field holds x with a speed of at least minimumSpeed (and
-/// the speed found there).
-bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& speed);
+/// Whether the field holds x at `time` with a speed of at least
+/// minimumSpeed (and the speed found there).
+bool InFlow(
+  const Field& field, const double x[3], double minimumSpeed, double& speed, double time = 0.0);
 
 /**
  * The centre for a seed asked at `centre`: itself when the field holds it
@@ -60,7 +65,7 @@ bool InFlow(const Field& field, const double x[3], double minimumSpeed, double& 
  * does (ties: the first in lattice order). False when none does.
  */
 bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double centre[3],
-  double minimumSpeed, double placed[3]);
+  double minimumSpeed, double placed[3], double time = 0.0);
 
 /**
  * The filter's MoveSeedIntoFlow: when `centre` is outside the field or
@@ -69,7 +74,7 @@ bool PlaceInFlow(const Field& field, const FieldSurvey& survey, const double cen
  * (PlaceInFlow) and the warning that says so is returned; "" when it stays
  * (in the flow, or nowhere to go: the seed then says why it fails).
  */
-std::string MoveIntoFlow(const Field& field, double centre[3]);
+std::string MoveIntoFlow(const Field& field, double centre[3], double time = 0.0);
 
 /**
  * The median speed at the seed's points (at most 4096 of them, evenly
@@ -80,7 +85,7 @@ std::string MoveIntoFlow(const Field& field, double centre[3]);
  * samples: how many speeds the median is of. 0 when there are none.
  */
 double ProbeSpeed(const Field& field, const SeedSurface& seed, const double x0[3], double h,
-  int steps, Direction direction, int& samples);
+  int steps, Direction direction, int& samples, double time = 0.0);
 
 /// What the automatic scales chose.
 struct AutomaticScales
@@ -102,7 +107,8 @@ constexpr int MaximumAutomaticSteps = 10000;
  * near the seed), "" else.
  */
 std::string ChooseScales(const Field& field, const SeedSurface& seed, const double fallback[3],
-  double diagonal, double fraction, Direction direction, AutomaticScales& scales);
+  double diagonal, double fraction, Direction direction, AutomaticScales& scales,
+  double time = 0.0);
 
 /**
  * A seed tiny against the field: the DOPRI5 tolerances (scaled by the

@@ -240,18 +240,21 @@ std::unique_ptr<Field> MakeCompositeField(
 } // namespace
 } // namespace datasetfield
 
-bool ReadAnalyticMarker(vtkImageData* image, double params[16], std::string& error)
+bool ReadAnalyticMarker(
+  vtkImageData* image, double params[flows::NumberOfUnsteadyParameters], std::string& error)
 {
   vtkFieldData* fd = image ? image->GetFieldData() : nullptr;
   vtkDataArray* flow = fd ? fd->GetArray("AnalyticFlow") : nullptr;
+  const vtkIdType n = flow ? flow->GetNumberOfTuples() : 0;
   if (!flow || flow->GetNumberOfComponents() != 1 ||
-    flow->GetNumberOfTuples() != flows::NumberOfParameters)
+    (n != flows::NumberOfParameters && n != flows::NumberOfUnsteadyParameters))
   {
     error = "UseAnalyticField needs the output of vtkAnalyticFlowSource (image data with the "
             "field-data array 'AnalyticFlow')";
     return false;
   }
-  for (int i = 0; i < flows::NumberOfParameters; ++i)
+  std::fill(params, params + flows::NumberOfUnsteadyParameters, 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
   {
     params[i] = flow->GetComponent(i, 0);
     if (!std::isfinite(params[i]))
@@ -259,6 +262,13 @@ bool ReadAnalyticMarker(vtkImageData* image, double params[16], std::string& err
       error = "the 'AnalyticFlow' parameters are not finite";
       return false;
     }
+  }
+  if (flows::ParameterCount(params[0]) != n)
+  {
+    error = "the 'AnalyticFlow' parameters (" + std::to_string(n) +
+      " values) do not fit its flow type " + std::to_string(params[0]) + " (" +
+      std::to_string(flows::ParameterCount(params[0])) + " values)";
+    return false;
   }
   vtkDataArray* geometry = fd->GetArray("AnalyticFlowGeometry");
   if (!geometry || geometry->GetNumberOfComponents() != 1 ||

@@ -105,13 +105,15 @@ FLOWVOLUMESFILTERS_EXPORT std::unique_ptr<Field> MakeDataSetField(
 FLOWVOLUMESFILTERS_EXPORT bool CheckFieldCells(vtkDataSet* ds, std::string& why);
 
 /// The closed form of vtkAnalyticFlowSource carried by image (field-data
-/// arrays "AnalyticFlow" and "AnalyticFlowGeometry") into params. False (and
-/// why) when it carries none, when it is not finite, when the image's
+/// arrays "AnalyticFlow" and "AnalyticFlowGeometry") into params (a steady
+/// flow's 16 values, zeros after them, or an unsteady flow's 24: see
+/// flows::NumberOfParameters). False (and why) when it carries none, when
+/// it is not finite or its length does not fit its flow type, when the image's
 /// origin, spacing or direction differ from those it was sampled on or its
 /// extent lies outside that whole extent (the image was moved: the closed
 /// form would be evaluated at moved points), or when the image is flat.
 FLOWVOLUMESFILTERS_EXPORT bool ReadAnalyticMarker(
-  vtkImageData* image, double params[16], std::string& error);
+  vtkImageData* image, double params[24], std::string& error);
 
 } // namespace flowvolumes
 

@@ -27,13 +27,14 @@ namespace
 {
 /// The closed form carried by vtkAnalyticFlowSource's output (field-data
 /// arrays "AnalyticFlow" and "AnalyticFlowGeometry"), defined inside the
-/// image's bounds; nullptr (and why) when the input does not carry one or
-/// was moved since it was sampled.
+/// image's bounds: steady v(x), or for an unsteady flow v(x, t) at any t (a
+/// field that is not IsSteady); nullptr (and why) when the input does not
+/// carry one or was moved since it was sampled.
 std::unique_ptr<Field> MakeAnalyticField(
   vtkDataObject* input, DataSetFieldInfo& info, std::string& error)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(input);
-  std::array<double, flows::NumberOfParameters> params;
+  std::array<double, flows::NumberOfUnsteadyParameters> params;
   if (!ReadAnalyticMarker(image, params.data(), error))
   {
     return nullptr;
@@ -42,8 +43,16 @@ std::unique_ptr<Field> MakeAnalyticField(
   info.Blocks = 1;
   info.Vectors = 1;
   info.ArrayName = "AnalyticFlow";
-  return std::make_unique<FunctionField>([params](const double x[3], double v[3])
-    { flows::Evaluate(params.data(), x, v); },
+  if (flows::IsUnsteady(params[0]))
+  {
+    return std::make_unique<FunctionField>(
+      FunctionField::UnsteadyFunction([params](const double x[3], double t, double v[3])
+        { flows::EvaluateAt(params.data(), x, t, v); }),
+      image->GetBounds());
+  }
+  return std::make_unique<FunctionField>(
+    FunctionField::Function(
+      [params](const double x[3], double v[3]) { flows::Evaluate(params.data(), x, v); }),
     image->GetBounds());
 }
 

@@ -39,6 +39,14 @@ const char* FlowName(int t)
       return "ABC";
     case vtkAnalyticFlowSource::HILL:
       return "Hill";
+    case vtkAnalyticFlowSource::UNSTEADY_ROTATION:
+      return "UnsteadyRotation";
+    case vtkAnalyticFlowSource::UNSTEADY_STRAIN:
+      return "UnsteadyStrain";
+    case vtkAnalyticFlowSource::DOUBLE_GYRE_3D:
+      return "DoubleGyre3D";
+    case vtkAnalyticFlowSource::UNSTEADY_ABC:
+      return "UnsteadyABC";
     default:
       return "Uniform";
   }
@@ -69,7 +77,10 @@ bool vtkAnalyticFlowSource::CheckProperties(std::string& why) const
     const double* Values;
     int Count;
   } props[] = { { "TornadoTime", &this->TornadoTime, 1 }, { "Omega", &this->Omega, 1 },
-    { "Matrix", this->Matrix, 9 }, { "UniformVector", this->UniformVector, 3 } };
+    { "Matrix", this->Matrix, 9 }, { "UniformVector", this->UniformVector, 3 },
+    { "Amplitude", &this->Amplitude, 1 }, { "Frequency", &this->Frequency, 1 },
+    { "AxialSpeed", &this->AxialSpeed, 1 }, { "StrainRate", &this->StrainRate, 1 },
+    { "GyreAmplitude", &this->GyreAmplitude, 1 }, { "TimeInterval", this->TimeInterval, 2 } };
   for (const Named& p : props)
   {
     for (int k = 0; k < p.Count; ++k)
@@ -77,6 +88,27 @@ bool vtkAnalyticFlowSource::CheckProperties(std::string& why) const
       if (!std::isfinite(p.Values[k]))
       {
         why = std::string(p.Name) + " is not finite";
+        return false;
+      }
+    }
+  }
+  if (this->IsUnsteady())
+  {
+    const double t0 = this->TimeInterval[0], t1 = this->TimeInterval[1];
+    if (t0 > t1 || (t0 == t1 && this->NumberOfTimeSteps > 1))
+    {
+      why = "TimeInterval " + std::to_string(t0) + " .. " + std::to_string(t1) +
+        (t0 > t1 ? " has min > max" : " is empty") + " for " +
+        std::to_string(this->NumberOfTimeSteps) + " time steps";
+      return false;
+    }
+    const std::vector<double> times = this->GetTimeSteps();
+    for (std::size_t i = 1; i < times.size(); ++i)
+    {
+      if (!(times[i] > times[i - 1]))
+      {
+        why = "TimeInterval " + std::to_string(t0) + " .. " + std::to_string(t1) +
+          " is too short for " + std::to_string(this->NumberOfTimeSteps) + " distinct time steps";
         return false;
       }
     }
@@ -110,9 +142,47 @@ vtkAnalyticFlowSource::vtkAnalyticFlowSource()
 //------------------------------------------------------------------------------
 void vtkAnalyticFlowSource::Evaluate(const double x[3], double v[3]) const
 {
-  double params[flowvolumes::flows::NumberOfParameters];
+  this->Evaluate(x, 0.0, v);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnalyticFlowSource::Evaluate(const double x[3], double t, double v[3]) const
+{
+  double params[flowvolumes::flows::NumberOfUnsteadyParameters];
+  this->GetUnsteadyParameters(params, t);
+  flowvolumes::flows::EvaluateAt(params, x, t, v);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnalyticFlowSource::GetUnsteadyParameters(double params[24], double time) const
+{
   this->GetParameters(params);
-  flowvolumes::flows::Evaluate(params, x, v);
+  params[16] = this->Amplitude;
+  params[17] = this->Frequency;
+  params[18] = this->AxialSpeed;
+  params[19] = this->StrainRate;
+  params[20] = this->GyreAmplitude;
+  params[21] = time;
+  params[22] = params[23] = 0.0;
+}
+
+//------------------------------------------------------------------------------
+std::vector<double> vtkAnalyticFlowSource::GetTimeSteps() const
+{
+  std::vector<double> times;
+  if (!this->IsUnsteady())
+  {
+    return times;
+  }
+  const int n = std::max(1, this->NumberOfTimeSteps);
+  const double t0 = this->TimeInterval[0], t1 = this->TimeInterval[1];
+  times.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    // The last is t1 itself, not t0 + (n - 1) h rounded.
+    times[i] = i == n - 1 && n > 1 ? t1 : t0 + (t1 - t0) * i / (n - 1);
+  }
+  return times;
 }
 
 //------------------------------------------------------------------------------
@@ -131,6 +201,10 @@ int vtkAnalyticFlowSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // Time steps: an unsteady flow's only (a steady flow advertises none, and
+  // none stays from an unsteady flow chosen before).
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   std::string why;
   if (!this->CheckProperties(why))
   {
@@ -156,6 +230,14 @@ int vtkAnalyticFlowSource::RequestInformation(
   // Any sub-extent can be produced: in parallel, each rank computes its own
   // piece of the image.
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  const std::vector<double> times = this->GetTimeSteps();
+  if (!times.empty())
+  {
+    outInfo->Set(
+      vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+    const double range[2] = { times.front(), times.back() };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
@@ -206,8 +288,22 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   vel->SetName("Velocity");
   speed->SetName("Speed");
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
-  double params[flowvolumes::flows::NumberOfParameters];
-  this->GetParameters(params);
+  // An unsteady flow at exactly the time asked for (no snapping to a time
+  // step); without a request, at the start of TimeInterval.
+  const bool unsteady = this->IsUnsteady();
+  const double time = unsteady && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : this->TimeInterval[0];
+  if (!std::isfinite(time))
+  {
+    img->Initialize();
+    vtkErrorMacro("Cannot sample the flow: the time requested (" << time << ") is not finite.");
+    return;
+  }
+  const int nParams = unsteady ? flowvolumes::flows::NumberOfUnsteadyParameters
+                               : flowvolumes::flows::NumberOfParameters;
+  double params[flowvolumes::flows::NumberOfUnsteadyParameters];
+  this->GetUnsteadyParameters(params, time);
   double* v = vbuf;
   double* s = sbuf;
   vtkSMPTools::For(0, n,
@@ -220,7 +316,7 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
           ext[4] + static_cast<int>(id / (static_cast<vtkIdType>(nx) * ny)) };
         double x[3];
         img->TransformIndexToPhysicalPoint(ijk, x);
-        flowvolumes::flows::Evaluate(params, x, v + 3 * id);
+        flowvolumes::flows::EvaluateAt(params, x, time, v + 3 * id);
         s[id] = std::sqrt(
           v[3 * id] * v[3 * id] + v[3 * id + 1] * v[3 * id + 1] + v[3 * id + 2] * v[3 * id + 2]);
       }
@@ -233,9 +329,13 @@ void vtkAnalyticFlowSource::ExecuteDataWithInformation(
   // field data, so the consumer compares the geometry before trusting it.
   vtkNew<vtkDoubleArray> flow;
   flow->SetName("AnalyticFlow");
-  flow->SetNumberOfTuples(flowvolumes::flows::NumberOfParameters);
-  std::copy(params, params + flowvolumes::flows::NumberOfParameters, flow->GetPointer(0));
+  flow->SetNumberOfTuples(nParams);
+  std::copy(params, params + nParams, flow->GetPointer(0));
   img->GetFieldData()->AddArray(flow);
+  if (unsteady)
+  {
+    img->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  }
   int whole[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   vtkNew<vtkDoubleArray> geometry;
@@ -268,4 +368,11 @@ void vtkAnalyticFlowSource::PrintSelf(ostream& os, vtkIndent indent)
   os << "\n"
      << indent << "UniformVector: " << this->UniformVector[0] << " " << this->UniformVector[1]
      << " " << this->UniformVector[2] << "\n";
+  os << indent << "Amplitude: " << this->Amplitude << "\n";
+  os << indent << "Frequency: " << this->Frequency << "\n";
+  os << indent << "AxialSpeed: " << this->AxialSpeed << "\n";
+  os << indent << "StrainRate: " << this->StrainRate << "\n";
+  os << indent << "GyreAmplitude: " << this->GyreAmplitude << "\n";
+  os << indent << "TimeInterval: " << this->TimeInterval[0] << " " << this->TimeInterval[1] << "\n";
+  os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
 }

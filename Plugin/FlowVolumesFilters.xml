@@ -355,9 +355,9 @@
   <ProxyGroup name="sources">
     <SourceProxy name="AnalyticFlow" class="vtkAnalyticFlowSource" label="Analytic Flow">
       <Documentation
-        long_help="Samples an analytic steady flow (Crawfis' tornado, solid-body rotation, linear, ABC, Hill's vortex, uniform) on image data."
+        long_help="Samples an analytic flow on image data: steady (Crawfis' tornado, solid-body rotation, linear, ABC, Hill's vortex, uniform) or unsteady (rotation with a varying rate and axial speed, a varying strain, a 3D double gyre, an unsteady ABC flow), the unsteady ones with time steps."
         short_help="Analytic vector field on image data.">
-        Point vectors "Velocity" and their magnitude "Speed" on a grid covering Model Bounds.
+        Point vectors "Velocity" and their magnitude "Speed" on a grid covering Model Bounds. An unsteady flow advertises Number Of Time Steps times over Time Interval (the animation shows them) and is sampled at exactly the time asked for.
       </Documentation>
       <IntVectorProperty name="FlowType" command="SetFlowType" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -367,8 +367,12 @@
           <Entry value="3" text="ABC"/>
           <Entry value="4" text="Hill Vortex"/>
           <Entry value="5" text="Uniform"/>
+          <Entry value="6" text="Unsteady Rotation"/>
+          <Entry value="7" text="Unsteady Strain"/>
+          <Entry value="8" text="Double Gyre 3D"/>
+          <Entry value="9" text="Unsteady ABC"/>
         </EnumerationDomain>
-        <Documentation>The flow: Crawfis' tornado (unit cube), solid-body rotation about z, v = A x, the ABC flow, Hill's spherical vortex (radius 1), or a uniform vector.</Documentation>
+        <Documentation>The flow: Crawfis' tornado (unit cube), solid-body rotation about z, v = A x, the ABC flow, Hill's spherical vortex (radius 1), a uniform vector; unsteady: rotation about z at Omega (1 + Amplitude sin(Frequency t)) with the axial speed Axial Speed (1 + Amplitude cos(Frequency t)), the strain Strain Rate (1 + Amplitude sin(Frequency t)) (x, -y, 0), Shadden's double gyre with a second gyre in x-z on [0, 2] x [0, 1] x [0, 1], the ABC flow with A = sqrt(3) (1 + Amplitude sin(Frequency t)).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3" default_values="32 32 32">
         <IntRangeDomain name="range" min="2 2 2"/>
@@ -388,6 +392,32 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="UniformVector" command="SetUniformVector" number_of_elements="3" default_values="1 0 0" panel_visibility="advanced">
         <Documentation>Uniform: the constant vector.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Amplitude" command="SetAmplitude" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <Documentation>Unsteady flows: the relative amplitude of the modulation in time (and the double gyre's epsilon).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Frequency" command="SetFrequency" number_of_elements="1" default_values="6.283185307179586" panel_visibility="advanced">
+        <Documentation>Unsteady flows: the angular frequency of the modulation (period 2 pi / Frequency; the default gives period 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AxialSpeed" command="SetAxialSpeed" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <Documentation>Unsteady Rotation: the mean speed along z.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StrainRate" command="SetStrainRate" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <Documentation>Unsteady Strain: the mean strain rate.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GyreAmplitude" command="SetGyreAmplitude" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <Documentation>Double Gyre 3D: the amplitude of the x-y gyre's stream function (the x-z gyre has half of it; 0.1 is Shadden's).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeInterval" command="SetTimeInterval" number_of_elements="2" default_values="0 1">
+        <Documentation>Unsteady flows: the first and last time step advertised (steady flows advertise none).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps" number_of_elements="1" default_values="21">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Unsteady flows: how many time steps are advertised, evenly spread over Time Interval. Any time in between can be asked for too: the flow is sampled at exactly the time requested.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The time steps advertised (none for a steady flow).</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Flow Volumes"/>
