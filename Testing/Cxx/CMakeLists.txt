@@ -17,7 +17,9 @@ set(tests
   TestFlowVolumeHigherOrderCells
   TestFlowVolumeBadCells
   TestFlowVolumeFilterFuzz
-  TestFlowVolumePathVolume)
+  TestFlowVolumePathVolume
+  TestFlowVolumeUnsteadySource
+  TestFlowVolumeTimeSampling)
 
 set(test_sources)
 foreach (t IN LISTS tests)
