@@ -410,10 +410,16 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeInterval" command="SetTimeInterval" number_of_elements="2" default_values="0 1">
         <Documentation>Unsteady flows: the first and last time step advertised (steady flows advertise none).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowType" values="6 7 8 9"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps" number_of_elements="1" default_values="21">
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Unsteady flows: how many time steps are advertised, evenly spread over Time Interval. Any time in between can be asked for too: the flow is sampled at exactly the time requested.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FlowType" values="6 7 8 9"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>

@@ -305,8 +305,10 @@ int TestFlowVolumeTimeSampling(int argc, char* argv[])
         return EXIT_FAILURE;
       }
       char buf[512];
+      std::snprintf(buf, sizeof(buf), "%g", tol);
       json += std::string(first ? "" : ", ") + "{\"name\": \"" + flow.Name +
-        "\", \"order\": " + std::to_string(rows.back().Error) +
+        "\", \"tolerance\": " + std::string(buf) +
+        ", \"order\": " + std::to_string(rows.back().Error) +
         ", \"M\": " + std::to_string(rows.back().Bound) +
         ", \"L\": " + std::to_string(rows.back().Min) + ", \"rows\": [";
       for (std::size_t i = 0; i + 1 < rows.size(); ++i)
