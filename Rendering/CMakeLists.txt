@@ -6,6 +6,11 @@ set(classes
 set(shader_files
   glsl/vtkFlowVolumeFaceFS.glsl
   glsl/vtkFlowVolumeFaceVS.glsl
+  glsl/vtkFlowVolumeFrontGS.glsl
+  glsl/vtkFlowVolumeFrontVS.glsl
+  glsl/vtkFlowVolumeGrowthClip.glsl
+  glsl/vtkFlowVolumeGrowthCut.glsl
+  glsl/vtkFlowVolumeJumpGS.glsl
   glsl/vtkFlowVolumeJumpFS.glsl
   glsl/vtkFlowVolumeJumpVS.glsl
   glsl/vtkFlowVolumeTetVS.glsl

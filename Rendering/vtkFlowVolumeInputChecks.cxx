@@ -4,9 +4,13 @@
 #include "vtkFlowVolumeHostBudget.h"
 
 #include <vtkCellData.h>
+#include <vtkPointData.h>
 #include <vtkDataArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
 
 //------------------------------------------------------------------------------
 std::string vtkFlowVolumeInputChecks::IndexProblem(vtkUnstructuredGridBase* input)
@@ -42,23 +46,64 @@ std::string vtkFlowVolumeInputChecks::TexelProblem(vtkIdType cells, vtkIdType li
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkFlowVolumeInputChecks::CellArray(vtkUnstructuredGridBase* input, const char* name,
-  const char* property, const char* fallback, std::string& problem)
+vtkDataArray* vtkFlowVolumeInputChecks::InputArray(vtkUnstructuredGridBase* input, bool points,
+  const char* name, const char* property, const char* fallback, std::string& problem)
 {
-  vtkDataArray* a = name ? input->GetCellData()->GetArray(name) : nullptr;
-  const std::string what = std::string(property) + ": the cell array '" + (name ? name : "") + "'";
+  vtkDataSetAttributes* data = points ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+                                      : static_cast<vtkDataSetAttributes*>(input->GetCellData());
+  vtkDataArray* a = name ? data->GetArray(name) : nullptr;
+  const std::string what = std::string(property) + ": the " + (points ? "point" : "cell") +
+    " array '" + (name ? name : "") + "'";
   if (!a)
   {
     problem = what + " is missing; " + fallback + ".";
     return nullptr;
   }
-  if (a->GetNumberOfTuples() < input->GetNumberOfCells())
+  const vtkIdType n = points ? input->GetNumberOfPoints() : input->GetNumberOfCells();
+  if (a->GetNumberOfTuples() < n)
   {
     problem = what + " has " + std::to_string(a->GetNumberOfTuples()) + " values for " +
-      std::to_string(input->GetNumberOfCells()) + " cells: ignored; " + fallback + ".";
+      std::to_string(n) + (points ? " points" : " cells") + ": ignored; " + fallback + ".";
     return nullptr;
   }
   return a;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeInputChecks::NothingToDraw(const std::string& invalid, vtkIdType degenerate)
+{
+  std::string msg = "nothing to draw: ";
+  if (!invalid.empty())
+  {
+    return msg + invalid +
+      (degenerate ? " The other " + std::to_string(degenerate) +
+            " tetrahedra are degenerate (zero volume)."
+                  : std::string());
+  }
+  return msg + "all " + std::to_string(degenerate) + " tetrahedra are degenerate (zero volume).";
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeInputChecks::FiniteBounds(vtkUnstructuredGridBase* input, double r[6])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    r[2 * k] = VTK_DOUBLE_MAX;
+    r[2 * k + 1] = -VTK_DOUBLE_MAX;
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        r[2 * k] = std::min(r[2 * k], x[k]);
+        r[2 * k + 1] = std::max(r[2 * k + 1], x[k]);
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -36,12 +36,25 @@ public:
   static std::string TexelProblem(vtkIdType cells, vtkIdType limit);
 
   /**
-   * The cell array `name` of input that property (Compressible, Puffs) uses,
-   * or nullptr, with `problem` saying why and that `fallback` applies, when
-   * it is missing or has fewer values than cells.
+   * The cell array (or with `points` the point array) `name` of input that
+   * property (Compressible, Puffs, Growth) uses, or nullptr, with `problem`
+   * saying why and that `fallback` applies, when it is missing or has fewer
+   * values than cells (points).
    */
-  static vtkDataArray* CellArray(vtkUnstructuredGridBase* input, const char* name,
+  static vtkDataArray* InputArray(vtkUnstructuredGridBase* input, bool points, const char* name,
     const char* property, const char* fallback, std::string& problem);
+
+  /**
+   * The message when no tet is left to draw: `invalid` (the invalid cells'
+   * message, or "") and the number of degenerate tets dropped.
+   */
+  static std::string NothingToDraw(const std::string& invalid, vtkIdType degenerate);
+
+  /**
+   * The bounds of the input's finite points (min > max when it has none):
+   * a NaN or Inf point would make a prop's bounds useless.
+   */
+  static void FiniteBounds(vtkUnstructuredGridBase* input, double bounds[6]);
 
   /**
    * The error when preparing `cells` cells ran out of host memory (`what`:

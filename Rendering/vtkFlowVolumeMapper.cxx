@@ -57,6 +57,7 @@ vtkFlowVolumeMapper::vtkFlowVolumeMapper()
 {
   this->SetDensityArrayName("DensityScale");
   this->SetStepArrayName("StepIndex");
+  this->SetTimeArrayName("Time");
 }
 
 //------------------------------------------------------------------------------
@@ -64,6 +65,7 @@ vtkFlowVolumeMapper::~vtkFlowVolumeMapper()
 {
   this->SetDensityArrayName(nullptr);
   this->SetStepArrayName(nullptr);
+  this->SetTimeArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -128,10 +130,10 @@ void vtkFlowVolumeMapper::Report(const std::string& msg, bool error)
 
 //------------------------------------------------------------------------------
 vtkIdType vtkFlowVolumeMapper::EstimateHostBytes(
-  vtkIdType points, vtkIdType tets, int mode, bool cellData)
+  vtkIdType points, vtkIdType tets, int mode, bool cellData, bool growth)
 {
   return vtkFlowVolumeTetMesh::EstimateHostBytes(
-    points, tets, mode == EXACT, mode == EXP_TEXTURE, cellData);
+    points, tets, mode == EXACT, mode == EXP_TEXTURE, cellData, growth);
 }
 
 //------------------------------------------------------------------------------
@@ -158,23 +160,11 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
   // Drawable tets, oriented. Exact mode keeps only their faces (paired by
   // sorting); the other modes keep their vertex ids.
   const bool exact = this->CompositeMode == EXACT;
-  const vtkIdType degenerate = mesh.Orient(exact, needCellData);
+  const vtkIdType degenerate = mesh.Orient(exact, needCellData, this->Growth != 0);
   const vtkIdType tets = mesh.GetNumberOfTets();
   if (tets == 0)
   {
-    std::string msg = "nothing to draw: ";
-    if (!invalid.empty())
-    {
-      msg += invalid +
-        (degenerate ? " The other " + std::to_string(degenerate) +
-              " tetrahedra are degenerate (zero volume)."
-                    : std::string());
-    }
-    else
-    {
-      msg += "all " + std::to_string(degenerate) + " tetrahedra are degenerate (zero volume).";
-    }
-    this->Report(msg, !invalid.empty());
+    this->Report(vtkFlowVolumeInputChecks::NothingToDraw(invalid, degenerate), !invalid.empty());
     return false;
   }
   if (!invalid.empty())
@@ -183,10 +173,8 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
   }
   ++this->NumberOfUploads;
   std::string error;
-  const bool ok = exact
-    ? in.Buffers.UploadJumpFaces(renWin, mesh, needCellData, error)
-    : in.Buffers.UploadTets(renWin, mesh, this->CompositeMode != LINEAR_ALPHA, error);
-  if (!ok || (needCellData && !in.Buffers.UploadCellValues(renWin, mesh, error)))
+  if (!in.Buffers.UploadMesh(
+        renWin, mesh, this->CompositeMode, needCellData, this->Growth != 0, error))
   {
     this->Report(error, true);
     return false;
@@ -198,15 +186,16 @@ bool vtkFlowVolumeMapper::UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowV
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkFlowVolumeMapper::CellArray(vtkUnstructuredGridBase* input, bool used,
-  const char* name, const char* property, const char* fallback)
+vtkDataArray* vtkFlowVolumeMapper::InputArray(vtkUnstructuredGridBase* input, bool used,
+  bool points, const char* name, const char* property, const char* fallback)
 {
   if (!used)
   {
     return nullptr;
   }
   std::string problem;
-  vtkDataArray* a = vtkFlowVolumeInputChecks::CellArray(input, name, property, fallback, problem);
+  vtkDataArray* a =
+    vtkFlowVolumeInputChecks::InputArray(input, points, name, property, fallback, problem);
   if (!problem.empty())
   {
     this->Report(problem, false);
@@ -253,11 +242,13 @@ bool vtkFlowVolumeMapper::PrepareAndUpload(
   {
     return false;
   }
-  vtkDataArray* density = this->CellArray(
-    input, this->Compressible, this->DensityArrayName, "Compressible", "a scale of 1 is used");
-  vtkDataArray* step =
-    this->CellArray(input, this->Puffs, this->StepArrayName, "Puffs", "every tet is in layer 0");
+  vtkDataArray* density = this->InputArray(input, this->Compressible, false,
+    this->DensityArrayName, "Compressible", "a scale of 1 is used");
+  vtkDataArray* step = this->InputArray(
+    input, this->Puffs, false, this->StepArrayName, "Puffs", "every tet is in layer 0");
   vtkFlowVolumeTetMesh mesh(input, density, step, this->MaximumHostBytes);
+  mesh.SetTime(this->InputArray(
+    input, this->Growth, true, this->TimeArrayName, "Growth", "every vertex is at time 0"));
   try
   {
     return this->UploadGeometry(renWin, mesh);
@@ -265,8 +256,8 @@ bool vtkFlowVolumeMapper::PrepareAndUpload(
   catch (const std::exception& e) // std::bad_alloc, std::length_error
   {
     const vtkIdType nCells = input->GetNumberOfCells();
-    const vtkIdType estimate = EstimateHostBytes(
-      input->GetNumberOfPoints(), nCells, this->CompositeMode, this->Compressible || this->Puffs);
+    const vtkIdType estimate = EstimateHostBytes(input->GetNumberOfPoints(), nCells,
+      this->CompositeMode, this->Compressible || this->Puffs, this->Growth != 0);
     this->Report(vtkFlowVolumeInputChecks::OutOfHostMemory(
                    nCells, e.what(), mesh.GetBudget(), estimate, this->MaximumHostBytes),
       true);
@@ -284,7 +275,8 @@ bool vtkFlowVolumeMapper::UpdateUpload(vtkOpenGLRenderWindow* renWin)
   vtkUnstructuredGridBase* input = this->GetInput();
   const std::string key = std::string(this->Compressible ? "C" : "") +
     (this->DensityArrayName ? this->DensityArrayName : "") + "|" + (this->Puffs ? "P" : "") +
-    (this->StepArrayName ? this->StepArrayName : "") + "|" + std::to_string(this->CompositeMode) +
+    (this->StepArrayName ? this->StepArrayName : "") + "|" + (this->Growth ? "G" : "") +
+    (this->TimeArrayName ? this->TimeArrayName : "") + "|" + std::to_string(this->CompositeMode) +
     "|" + std::to_string(this->MaximumHostBytes) + "|" +
     std::to_string(this->MaximumTextureBufferTexels);
   if (!input)
@@ -463,7 +455,7 @@ void vtkFlowVolumeMapper::DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCame
   bool drawn = true;
   if (this->CompositeMode == EXACT)
   {
-    drawn = this->DrawExact(renWin, prog, x0, y0, w, h, tau);
+    drawn = this->DrawExact(renWin, cam, prog, x0, y0, w, h, tau);
   }
   else
   {
@@ -491,8 +483,8 @@ void vtkFlowVolumeMapper::DrawDirect(
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMapper::DrawExact(
-  vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau)
+bool vtkFlowVolumeMapper::DrawExact(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam,
+  vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau)
 {
   // Optical depth, additively, in a 32-bit float target; resolved once as
   // C (1 - exp(-tau D)) over the scene.
@@ -501,8 +493,15 @@ bool vtkFlowVolumeMapper::DrawExact(
   prog->SetUniform2f("viewportOrigin", origin);
   in.Compositor.BeginAccumulation(renWin, w, h);
   in.Buffers.Draw(EXACT);
-  in.Compositor.EndAccumulation(renWin);
   in.Smoke.DeactivateTextures(this, in.Buffers, in.Compositor);
+  const bool fronts = !this->Growth ||
+    in.Smoke.DrawFronts(renWin, this, cam, in.Buffers, in.Compositor, w, h); // growth fronts
+  in.Compositor.EndAccumulation(renWin);
+  if (!fronts)
+  {
+    this->Report("cannot compile the growth-front shaders.", true);
+    return false;
+  }
   if (!in.Compositor.Resolve(renWin, x0, y0, w, h, this->SmokeColor, tau))
   {
     this->Report("cannot compile the resolve shader.", true);
@@ -522,21 +521,8 @@ double* vtkFlowVolumeMapper::GetBounds()
   {
     return b;
   }
-  double r[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX };
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    input->GetPoint(i, x);
-    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        r[2 * k] = std::min(r[2 * k], x[k]);
-        r[2 * k + 1] = std::max(r[2 * k + 1], x[k]);
-      }
-    }
-  }
+  double r[6];
+  vtkFlowVolumeInputChecks::FiniteBounds(input, r);
   std::copy(r, r + 6, this->Bounds);
   if (r[0] > r[1])
   {
@@ -659,6 +645,20 @@ void vtkFlowVolumeMapper::SetPuffPhase(double phase)
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeMapper::SetGrowthTime(double time)
+{
+  if (std::isnan(time) && this->Refuse("GrowthTime", time, "it must be a number"))
+  {
+    return;
+  }
+  if (this->GrowthTime != time)
+  {
+    this->GrowthTime = time; // beyond the float range: clamped when drawn
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -676,6 +676,10 @@ void vtkFlowVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PuffDutyCycle: " << this->PuffDutyCycle << "\n";
   os << indent << "PuffPhase: " << this->PuffPhase << "\n";
   os << indent << "StepArrayName: " << (this->StepArrayName ? this->StepArrayName : "(none)")
+     << "\n";
+  os << indent << "Growth: " << (this->Growth ? "On" : "Off") << "\n";
+  os << indent << "GrowthTime: " << this->GrowthTime << "\n";
+  os << indent << "TimeArrayName: " << (this->TimeArrayName ? this->TimeArrayName : "(none)")
      << "\n";
   os << indent << "NumberOfUploadedTets: " << this->NumberOfUploadedTets << "\n";
   os << indent << "NumberOfUploads: " << this->NumberOfUploads << "\n";

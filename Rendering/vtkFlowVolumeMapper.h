@@ -21,7 +21,8 @@
  * the smoke colour (SmokeColor) and the differential opacity Tau, per unit
  * length, are the mapper's own properties (the vtkVolumeProperty is not
  * used). Optional cell arrays: the density scale (DensityArrayName, used when
- * Compressible is on) and the layer index (StepArrayName, used by Puffs).
+ * Compressible is on) and the layer index (StepArrayName, used by Puffs);
+ * optional point array: the release time (TimeArrayName, used by Growth).
  *
  * Rendering: the geometry is uploaded once (and again only when the data
  * change): points as floats relative to the data's centre, per tet its four
@@ -48,6 +49,16 @@
  *    a 32-bit float target (g is the optical depth over tau, so it cannot
  *    overflow whatever tau is) and resolved once as C (1 - exp(-tau g)) over
  *    the scene: exact up to float precision and one final 8-bit rounding.
+ *
+ * Growing smoke (Growth): only the part of each tet where the linear
+ * interpolation of its vertices' |Time| is <= GrowthTime is drawn, a
+ * half-space of the tet (the growth front is the plane where the time
+ * crosses GrowthTime). EXACT: the jump faces are clipped per fragment and
+ * the fronts inside the tets are drawn as extra faces (a geometry shader
+ * cuts each tet at the growth time), so the optical depth is exact; the
+ * other modes clip each fragment's segment exactly and apply their own
+ * approximation to the clipped length. Changing GrowthTime only changes a
+ * uniform: no upload.
  *
  * Depth: the smoke is drawn after opaque geometry, never writes depth, and
  * is clipped per pixel where an opaque surface lies inside a tet.
@@ -176,6 +187,29 @@ public:
 
   ///@{
   /**
+   * Growing smoke: only the part of the flow volume whose release time,
+   * the absolute value of the point array TimeArrayName (the filter's
+   * "Time": the time since the vertex left the seed; negative upstream,
+   * hence the absolute value), linear inside each tet, is <= GrowthTime is
+   * drawn. Combines with Puffs and Compressible. Changing GrowthTime only
+   * changes a uniform: no upload. Defaults: off, GrowthTime 0 (in the
+   * Time array's units), array "Time". A NaN GrowthTime is refused with an
+   * error (the value stays); +-Inf and values beyond the float range draw
+   * everything or nothing. A missing Time array is a warning: every vertex
+   * is taken at time 0. Cells using a point whose time is not finite are
+   * not drawn (counted in the invalid-cells warning).
+   */
+  vtkSetMacro(Growth, vtkTypeBool);
+  vtkGetMacro(Growth, vtkTypeBool);
+  vtkBooleanMacro(Growth, vtkTypeBool);
+  void SetGrowthTime(double time);
+  vtkGetMacro(GrowthTime, double);
+  vtkSetStringMacro(TimeArrayName);
+  vtkGetStringMacro(TimeArrayName);
+  ///@}
+
+  ///@{
+  /**
    * Draw no smoke during interactive renders (the render window's
    * DesiredUpdateRate above 1 frame/s, as VTK's interactors and ParaView set
    * it while the camera or a widget moves), as the paper offers for faster
@@ -202,7 +236,7 @@ public:
 
   /**
    * How many times geometry was uploaded to the GPU so far (camera moves,
-   * colour, tau and puff phase changes do not upload).
+   * colour, tau, puff phase and growth time changes do not upload).
    */
   vtkGetMacro(NumberOfUploads, int);
 
@@ -231,12 +265,14 @@ public:
   /**
    * Upper bound of the host memory (bytes) the mapper's buffers take at
    * once while uploading `tets` cells over `points` points in `mode`
-   * (`cellData`: Compressible or Puffs), besides the input itself. Exact
-   * mode: 64 bytes per tet plus 44 per face where tau jumps (at most 4 per
-   * tet); the other modes: 16 per tet plus the largest of 12 per point and
-   * (ExpTexture) 64 per tet; cell data: 4 more per tet.
+   * (`cellData`: Compressible or Puffs; `growth`: Growth), besides the
+   * input itself. Exact mode: 64 bytes per tet plus 44 per face where tau
+   * jumps (at most 4 per tet); the other modes: 16 per tet plus the largest
+   * of 12 per point and (ExpTexture) 64 per tet; cell data: 4 more per tet;
+   * growth: the time planes (16 per tet) and in Exact mode 16 more per tet.
    */
-  static vtkIdType EstimateHostBytes(vtkIdType points, vtkIdType tets, int mode, bool cellData);
+  static vtkIdType EstimateHostBytes(
+    vtkIdType points, vtkIdType tets, int mode, bool cellData, bool growth = false);
 
   ///@{
   /**
@@ -274,6 +310,9 @@ protected:
   double PuffDutyCycle = 0.5;
   double PuffPhase = 0.0;
   char* StepArrayName = nullptr;
+  vtkTypeBool Growth = 0;
+  double GrowthTime = 0.0;
+  char* TimeArrayName = nullptr;
   vtkIdType NumberOfUploadedTets = 0;
   int NumberOfUploads = 0;
   vtkTypeBool SuspendWhileInteracting = 0;
@@ -293,8 +332,8 @@ private:
   // something is uploaded to draw.
   bool UpdateUpload(vtkOpenGLRenderWindow* renWin);
   bool FitsLimits(vtkUnstructuredGridBase* input);
-  vtkDataArray* CellArray(vtkUnstructuredGridBase* input, bool used, const char* name,
-    const char* property, const char* fallback);
+  vtkDataArray* InputArray(vtkUnstructuredGridBase* input, bool used, bool points,
+    const char* name, const char* property, const char* fallback);
   bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
   // The steps of a render besides the upload.
@@ -302,8 +341,8 @@ private:
   void DrawSmoke(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
     int x0, int y0, int w, int h, float tau);
   void DrawDirect(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0);
-  bool DrawExact(
-    vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, int x0, int y0, int w, int h, float tau);
+  bool DrawExact(vtkOpenGLRenderWindow* renWin, vtkOpenGLCamera* cam, vtkShaderProgram* prog,
+    int x0, int y0, int w, int h, float tau);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 

@@ -18,7 +18,7 @@ namespace
 // Sets `buffer` up as the vertexMC attribute of `vao` for `prog`, once per
 // program (`bound` remembers the program the VAO was set up for).
 void BindVertexArray(vtkOpenGLVertexArrayObject* vao, vtkOpenGLBufferObject* buffer,
-  vtkShaderProgram* prog, vtkShaderProgram*& bound)
+  vtkShaderProgram* prog, vtkShaderProgram*& bound, vtkOpenGLBufferObject* times = nullptr)
 {
   if (!prog || bound == prog)
   {
@@ -28,6 +28,10 @@ void BindVertexArray(vtkOpenGLVertexArrayObject* vao, vtkOpenGLBufferObject* buf
   vao->ReleaseGraphicsResources();
   vao->Bind();
   vao->AddAttributeArray(prog, buffer, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  if (times)
+  {
+    vao->AddAttributeArray(prog, times, "vertexTime", 0, sizeof(float), VTK_FLOAT, 1, false);
+  }
   bound = prog;
 }
 }
@@ -55,6 +59,11 @@ void vtkFlowVolumeMeshBuffers::Release(vtkWindow* win)
   this->JumpFaces = 0;
   this->CellBuffer->ReleaseGraphicsResources();
   this->CellTexture->ReleaseGraphicsResources(win);
+  this->TimePlaneBuffer->ReleaseGraphicsResources();
+  this->TimePlaneTexture->ReleaseGraphicsResources(win);
+  this->JumpTimes->ReleaseGraphicsResources();
+  this->PointTimes->ReleaseGraphicsResources();
+  this->Growth = false;
   this->ForgetPrograms();
   this->Tets = 0;
 }
@@ -65,6 +74,7 @@ void vtkFlowVolumeMeshBuffers::ForgetPrograms()
   this->TetProgram = nullptr;
   this->FaceProgram = nullptr;
   this->JumpProgram = nullptr;
+  this->FrontProgram = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -137,14 +147,23 @@ bool vtkFlowVolumeMeshBuffers::UploadJumpFaces(
   vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, bool everyFace, std::string& error)
 {
   this->Tets = mesh.GetNumberOfTets();
-  std::vector<float> jv, jt;
-  this->JumpFaces = mesh.JumpFaces(everyFace, jv, jt);
+  std::vector<float> jv, jt, times;
+  this->JumpFaces = mesh.JumpFaces(everyFace, jv, jt, this->Growth ? &times : nullptr);
   if (!this->Upload(this->JumpVertices, jv.data(), jv.size() * sizeof(float),
         vtkOpenGLBufferObject::ArrayBuffer, error))
   {
     return false;
   }
   mesh.GetBudget().Free(jv);
+  if (this->Growth)
+  {
+    if (!this->Upload(this->JumpTimes, times.data(), times.size() * sizeof(float),
+          vtkOpenGLBufferObject::ArrayBuffer, error))
+    {
+      return false;
+    }
+    mesh.GetBudget().Free(times);
+  }
   if (!this->Upload(this->JumpTetBuffer, jt.data(), jt.size() * sizeof(float),
         vtkOpenGLBufferObject::TextureBuffer, error))
   {
@@ -174,6 +193,70 @@ bool vtkFlowVolumeMeshBuffers::UploadCellValues(
 }
 
 //------------------------------------------------------------------------------
+bool vtkFlowVolumeMeshBuffers::UploadTimePlanes(
+  vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, std::string& error)
+{
+  std::vector<float> planes;
+  mesh.TimePlanes(planes);
+  if (!this->Upload(this->TimePlaneBuffer, planes.data(), planes.size() * sizeof(float),
+        vtkOpenGLBufferObject::TextureBuffer, error))
+  {
+    return false;
+  }
+  mesh.GetBudget().Free(planes);
+  this->TimePlaneTexture->SetContext(renWin);
+  this->TimePlaneTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(this->Tets), 4, VTK_FLOAT, this->TimePlaneBuffer);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeMeshBuffers::UploadMesh(vtkOpenGLRenderWindow* renWin,
+  vtkFlowVolumeTetMesh& mesh, int mode, bool cellData, bool growth, std::string& error)
+{
+  this->Growth = growth;
+  bool ok = true;
+  if (mode == vtkFlowVolumeMapper::EXACT)
+  {
+    // With growth the vertices' times, and the tets: the fronts are drawn
+    // per tet.
+    ok = this->UploadJumpFaces(renWin, mesh, cellData, error) &&
+      (!growth || this->UploadTets(renWin, mesh, false, error));
+    if (ok && growth)
+    {
+      std::vector<float> times;
+      mesh.PointTimes(times);
+      ok = this->Upload(this->PointTimes, times.data(), times.size() * sizeof(float),
+        vtkOpenGLBufferObject::ArrayBuffer, error);
+      mesh.GetBudget().Free(times);
+    }
+  }
+  else
+  {
+    ok = this->UploadTets(renWin, mesh, mode != vtkFlowVolumeMapper::LINEAR_ALPHA, error) &&
+      (!growth || this->UploadTimePlanes(renWin, mesh, error));
+  }
+  return ok && (!cellData || this->UploadCellValues(renWin, mesh, error));
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMeshBuffers::BindFrontVertices(vtkShaderProgram* program)
+{
+  BindVertexArray(this->TetVAO, this->Points, program, this->FrontProgram, this->PointTimes);
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeMeshBuffers::DrawFronts()
+{
+  this->TetVAO->Bind();
+  this->Indices->Bind();
+  glDrawElements(
+    GL_LINES_ADJACENCY, static_cast<GLsizei>(4 * this->Tets), GL_UNSIGNED_INT, nullptr);
+  this->Indices->Release();
+  this->TetVAO->Release();
+}
+
+//------------------------------------------------------------------------------
 void vtkFlowVolumeMeshBuffers::BindVertices(int mode, vtkShaderProgram* program)
 {
   if (mode == vtkFlowVolumeMapper::LINEAR_ALPHA)
@@ -182,7 +265,8 @@ void vtkFlowVolumeMeshBuffers::BindVertices(int mode, vtkShaderProgram* program)
   }
   else if (mode == vtkFlowVolumeMapper::EXACT)
   {
-    BindVertexArray(this->JumpVAO, this->JumpVertices, program, this->JumpProgram);
+    BindVertexArray(this->JumpVAO, this->JumpVertices, program, this->JumpProgram,
+      this->Growth ? this->JumpTimes.GetPointer() : nullptr);
   }
   else
   {

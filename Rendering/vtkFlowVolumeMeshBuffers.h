@@ -13,7 +13,12 @@
  *  - EXACT: only the faces where tau can jump, 3 vertices each, and per face
  *    its two tets (a texture buffer; see vtkFlowVolumeJumpVS.glsl).
  * With cell data (Compressible or Puffs), a texture buffer of 2 values per
- * tet (density scale, layer index). The host buffers are freed through the
+ * tet (density scale, layer index). With growing smoke: LINEAR_ALPHA and
+ * EXP_TEXTURE, a texture buffer of one time plane per tet (the linear
+ * |Time| of the tet: gradient, offset); EXACT, the |Time| of each jump-face
+ * vertex (attribute vertexTime), and the points with their |Time| and 4
+ * vertex ids per tet, drawn as GL_LINES_ADJACENCY by the growth-front
+ * program (DrawFronts()). The host buffers are freed through the
  * mesh's budget as soon as they are uploaded, in the order that keeps the
  * peak at vtkFlowVolumeMapper::EstimateHostBytes.
  */
@@ -55,7 +60,18 @@ public:
     vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, bool everyFace, std::string& error);
   bool UploadCellValues(
     vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, std::string& error);
+  bool UploadTimePlanes(
+    vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, std::string& error);
   ///@}
+
+  /**
+   * Everything `mode` (a vtkFlowVolumeMapper::CompositeModes) draws, in the
+   * order that keeps the host peak at the estimate: the tets or the jump
+   * faces, with `cellData` the cell values, with `growth` the time planes
+   * (and in Exact mode the tets for the fronts).
+   */
+  bool UploadMesh(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh, int mode,
+    bool cellData, bool growth, std::string& error);
 
   /// Frees everything uploaded (also the vertex arrays' programs).
   void Release(vtkWindow* win);
@@ -68,9 +84,13 @@ public:
    * up as the vertexMC attribute of `program`, once per program.
    */
   void BindVertices(int mode, vtkShaderProgram* program);
+  /// The same for the growth-front program (Exact mode with growth).
+  void BindFrontVertices(vtkShaderProgram* program);
 
   /// Draws the uploaded geometry of `mode` with the bound program.
   void Draw(int mode);
+  /// Draws every tet once (lines_adjacency) for the growth-front program.
+  void DrawFronts();
 
   /// Tets uploaded (0 after Release).
   vtkIdType GetNumberOfTets() const { return this->Tets; }
@@ -81,6 +101,7 @@ public:
   vtkTextureObject* GetPlaneTexture() { return this->PlaneTexture; }
   vtkTextureObject* GetJumpTetTexture() { return this->JumpTetTexture; }
   vtkTextureObject* GetCellTexture() { return this->CellTexture; }
+  vtkTextureObject* GetTimePlaneTexture() { return this->TimePlaneTexture; }
   ///@}
 
 private:
@@ -101,10 +122,16 @@ private:
   vtkNew<vtkOpenGLVertexArrayObject> JumpVAO;
   vtkNew<vtkOpenGLBufferObject> CellBuffer;
   vtkNew<vtkTextureObject> CellTexture;
+  vtkNew<vtkOpenGLBufferObject> TimePlaneBuffer; // growth: 1 time plane per tet
+  vtkNew<vtkTextureObject> TimePlaneTexture;
+  vtkNew<vtkOpenGLBufferObject> JumpTimes;  // growth, Exact: |Time| per jump vertex
+  vtkNew<vtkOpenGLBufferObject> PointTimes; // growth, Exact: |Time| per point
+  bool Growth = false;                      // what the last UploadMesh() was for
   // The programs the vertex arrays were set up for.
   vtkShaderProgram* TetProgram = nullptr;
   vtkShaderProgram* FaceProgram = nullptr;
   vtkShaderProgram* JumpProgram = nullptr;
+  vtkShaderProgram* FrontProgram = nullptr;
   vtkIdType Tets = 0;
   vtkIdType JumpFaces = 0;
 };

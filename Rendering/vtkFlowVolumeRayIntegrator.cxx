@@ -10,6 +10,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
@@ -21,9 +22,16 @@
 vtkStandardNewMacro(vtkFlowVolumeRayIntegrator);
 
 //------------------------------------------------------------------------------
+vtkFlowVolumeRayIntegrator::vtkFlowVolumeRayIntegrator()
+{
+  this->SetTimeArrayName("Time");
+}
+
+//------------------------------------------------------------------------------
 vtkFlowVolumeRayIntegrator::~vtkFlowVolumeRayIntegrator()
 {
   this->SetScaleArrayName(nullptr);
+  this->SetTimeArrayName(nullptr);
   if (this->HitCounts)
   {
     this->HitCounts->Delete();
@@ -164,6 +172,43 @@ void ProjectCorners(vtkUnstructuredGrid* grid, vtkIdType c, vtkIdList* ids,
   }
 }
 
+/// The half-space n . x <= d of tet (corner ids `ids`) where the linear
+/// interpolation of the corners' |time| is <= growth: n the time's
+/// gradient, d = growth - (time - n . x). False for a degenerate tet.
+bool GrowthHalfSpace(
+  const Tetrahedron& tet, vtkDataArray* time, vtkIdList* ids, double growth, double clip[4])
+{
+  const double(*p)[3] = tet.Corners;
+  double T[4], e[3][3];
+  for (int k = 0; k < 4; ++k)
+  {
+    T[k] = std::abs(time->GetComponent(ids->GetId(k), 0));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      e[k][d] = p[k + 1][d] - p[0][d];
+    }
+  }
+  // (p_k - p_0) . n = T_k - T_0, by Cramer's rule.
+  auto cross = [&](int a, int b, int d)
+  { return e[a][(d + 1) % 3] * e[b][(d + 2) % 3] - e[a][(d + 2) % 3] * e[b][(d + 1) % 3]; };
+  const double det = e[0][0] * cross(1, 2, 0) + e[0][1] * cross(1, 2, 1) + e[0][2] * cross(1, 2, 2);
+  if (!(det != 0.0))
+  {
+    return false;
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    clip[d] = ((T[1] - T[0]) * cross(1, 2, d) + (T[2] - T[0]) * cross(2, 0, d) +
+                (T[3] - T[0]) * cross(0, 1, d)) /
+      det;
+  }
+  clip[3] = growth - T[0] + clip[0] * p[0][0] + clip[1] * p[0][1] + clip[2] * p[0][2];
+  return true;
+}
+
 /// The outward face planes of tet; false when a face is degenerate (zero
 /// normal), in which case the tet is not drawn.
 bool ComputeFacePlanes(Tetrahedron& tet)
@@ -297,9 +342,10 @@ bool ClipToHalfSpace(
 }
 
 /// Adds tau times the chord length of tet to the depth of every pixel of box
-/// whose ray crosses it, and counts the hit.
+/// whose ray crosses it, and counts the hit; only the part of the chord in
+/// the half-spaces clip and grown (n . x <= d), where given.
 void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& rays,
-  const PixelBox& box, const double* clip, double* depth, int* hits)
+  const PixelBox& box, const double* clip, const double* grown, double* depth, int* hits)
 {
   const int w = rays.Width;
   for (int j = box.J0; j <= box.J1; ++j)
@@ -309,7 +355,8 @@ void AccumulateTetrahedron(const Tetrahedron& tet, double tau, const PixelRays& 
       const std::size_t q = 3 * (static_cast<std::size_t>(j) * w + i);
       double tin, tout;
       if (ClipRay(tet, &rays.Origins[q], &rays.Directions[q], tin, tout) &&
-        (!clip || ClipToHalfSpace(clip, &rays.Origins[q], &rays.Directions[q], tin, tout)))
+        (!clip || ClipToHalfSpace(clip, &rays.Origins[q], &rays.Directions[q], tin, tout)) &&
+        (!grown || ClipToHalfSpace(grown, &rays.Origins[q], &rays.Directions[q], tin, tout)))
       {
         depth[static_cast<std::size_t>(j) * w + i] += tau * (tout - tin);
         ++hits[static_cast<std::size_t>(j) * w + i];
@@ -332,6 +379,14 @@ void vtkFlowVolumeRayIntegrator::SetClipPlane(const double origin[3], const doub
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeRayIntegrator::SetGrowthTime(double time)
+{
+  this->UseGrowth = true;
+  this->GrowthTime = time;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
   vtkUnstructuredGrid* grid, vtkRenderer* ren, vtkDoubleArray* out)
 {
@@ -343,7 +398,10 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
   vtkIntArray* hitCounts = this->GetHitCounts();
   hitCounts->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   hitCounts->Fill(0);
-  if (!AllTetrahedra(grid))
+  vtkDataArray* time = this->UseGrowth && this->TimeArrayName
+    ? grid->GetPointData()->GetArray(this->TimeArrayName)
+    : nullptr;
+  if (!AllTetrahedra(grid) || (this->UseGrowth && !time))
   {
     return false;
   }
@@ -373,8 +431,13 @@ bool vtkFlowVolumeRayIntegrator::ComputeOpticalDepth(
       continue;
     }
     tet.OnPlane = OnPlaneDistance(tet);
+    double grown[4];
+    if (time && !GrowthHalfSpace(tet, time, ids, this->GrowthTime, grown))
+    {
+      continue;
+    }
     AccumulateTetrahedron(tet, tau, rays, ScreenBox(tet, w, h),
-      this->UseClipPlane ? this->ClipPlane : nullptr, depth, hits);
+      this->UseClipPlane ? this->ClipPlane : nullptr, time ? grown : nullptr, depth, hits);
   }
   return true;
 }
@@ -415,4 +478,15 @@ void vtkFlowVolumeRayIntegrator::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << "(none)\n";
   }
+  os << indent << "GrowthTime: ";
+  if (this->UseGrowth)
+  {
+    os << this->GrowthTime << "\n";
+  }
+  else
+  {
+    os << "(no growth)\n";
+  }
+  os << indent << "TimeArrayName: " << (this->TimeArrayName ? this->TimeArrayName : "(none)")
+     << "\n";
 }

@@ -59,9 +59,26 @@ public:
   void RemoveClipPlane() { this->UseClipPlane = false; }
 
   /**
+   * Growing smoke: integrates only the part of each tet where the linear
+   * interpolation of its vertices' |time| (the point array TimeArrayName)
+   * is <= `time`, a half-space of the tet (computed in double, as
+   * vtkFlowVolumeMapper's Growth draws it). Default: no growth (whole
+   * tets). With growth, a grid without the point array is refused.
+   */
+  void SetGrowthTime(double time);
+  /// Whole tets again (the default).
+  void RemoveGrowth() { this->UseGrowth = false; }
+  ///@{
+  /// The point array of release times for SetGrowthTime(). Default: "Time".
+  vtkSetStringMacro(TimeArrayName);
+  vtkGetStringMacro(TimeArrayName);
+  ///@}
+
+  /**
    * Optical depth of every pixel of ren's viewport (width x height values,
    * row by row from the bottom) for the tetrahedra of grid. Returns false
-   * when the grid has cells other than tetrahedra.
+   * when the grid has cells other than tetrahedra, or lacks the time array
+   * with growth.
    */
   bool ComputeOpticalDepth(vtkUnstructuredGrid* grid, vtkRenderer* ren, vtkDoubleArray* depth);
 
@@ -79,7 +96,7 @@ public:
     vtkUnsignedCharArray* rgb);
 
 protected:
-  vtkFlowVolumeRayIntegrator() = default;
+  vtkFlowVolumeRayIntegrator();
   ~vtkFlowVolumeRayIntegrator() override;
 
   double Tau = 1.0;
@@ -87,6 +104,9 @@ protected:
   vtkIntArray* HitCounts = nullptr;
   bool UseClipPlane = false;
   double ClipPlane[4] = { 0.0, 0.0, 0.0, 0.0 }; // normal, normal . origin
+  bool UseGrowth = false;
+  double GrowthTime = 0.0;
+  char* TimeArrayName = nullptr;
 
 private:
   vtkFlowVolumeRayIntegrator(const vtkFlowVolumeRayIntegrator&) = delete;

@@ -4,6 +4,11 @@
 #include "vtkFlowVolumeCompositor.h"
 #include "vtkFlowVolumeFaceFS.h"
 #include "vtkFlowVolumeFaceVS.h"
+#include "vtkFlowVolumeFrontGS.h"
+#include "vtkFlowVolumeFrontVS.h"
+#include "vtkFlowVolumeGrowthClip.h"
+#include "vtkFlowVolumeGrowthCut.h"
+#include "vtkFlowVolumeJumpGS.h"
 #include "vtkFlowVolumeJumpFS.h"
 #include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeMapper.h"
@@ -23,6 +28,8 @@
 #include <vtkTextureObject.h>
 #include <vtkVolume.h>
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <string>
 
@@ -39,7 +46,8 @@ void vtkFlowVolumeSmokeProgram::SetView(
   // Fresh matrices each render (Invert leaves a singular matrix's output as it was).
   for (vtkMatrix4x4* m : { this->Model.GetPointer(), this->ModelToWorld.GetPointer(),
          this->ModelToView.GetPointer(), this->ModelToDisplay.GetPointer(),
-         this->DisplayToView.GetPointer(), this->DisplayToModel.GetPointer() })
+         this->DisplayToView.GetPointer(), this->DisplayToModel.GetPointer(),
+         this->ViewToModel.GetPointer() })
   {
     m->Identity();
   }
@@ -59,7 +67,70 @@ void vtkFlowVolumeSmokeProgram::SetView(
   vtkMatrix4x4::Multiply4x4(this->ModelToView, this->ViewToDisplay, this->ModelToDisplay);
   vtkMatrix4x4::Invert(this->ViewToDisplay, this->DisplayToView);
   vtkMatrix4x4::Invert(this->ModelToDisplay, this->DisplayToModel);
+  vtkMatrix4x4::Invert(this->ModelToView, this->ViewToModel);
   this->Mirrored = this->Model->Determinant() < 0.0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeSmokeProgram::Defines(vtkFlowVolumeMapper* mapper)
+{
+  std::string defines;
+  if (mapper->GetCompressible() || mapper->GetPuffs())
+  {
+    defines += "#define FV_CELL_DATA\n";
+  }
+  if (mapper->GetCompositeMode() == vtkFlowVolumeMapper::EXP_TEXTURE)
+  {
+    defines += "#define FV_EXP_TABLE\n";
+  }
+  if (mapper->GetGrowth())
+  {
+    defines += "#define FV_GROWTH\n";
+  }
+  if (mapper->GetGrowth() && mapper->GetCompositeMode() != vtkFlowVolumeMapper::EXACT)
+  {
+    defines += "#define FV_TIME_PLANES\n";
+  }
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeSmokeProgram::GrowthGeometryShader(
+  const char* source, const std::string& defines)
+{
+  std::string code = source;
+  vtkShaderProgram::Substitute(code, "//FV::Defines", defines);
+  vtkShaderProgram::Substitute(code, "//FV::Tau", vtkFlowVolumeTau);
+  vtkShaderProgram::Substitute(code, "//FV::GrowthCut", vtkFlowVolumeGrowthCut);
+  return code;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFlowVolumeSmokeProgram::DrawFronts(vtkOpenGLRenderWindow* renWin,
+  vtkFlowVolumeMapper* mapper, vtkOpenGLCamera* cam, vtkFlowVolumeMeshBuffers& mesh,
+  vtkFlowVolumeCompositor& compositor, int w, int h)
+{
+  // The growth fronts of Exact mode: their own program (one tet per
+  // primitive, the front cut in the geometry shader), the jump faces'
+  // fragment shader, into the same accumulation.
+  const std::string gsCode = GrowthGeometryShader(vtkFlowVolumeFrontGS, Defines(mapper));
+  vtkShaderProgram* main = this->Program;
+  vtkShaderProgram* front = renWin->GetShaderCache()->ReadyShaderProgram(
+    vtkFlowVolumeFrontVS, vtkFlowVolumeJumpFS, gsCode.c_str());
+  if (!front)
+  {
+    return false;
+  }
+  mesh.BindFrontVertices(front);
+  this->Program = front;
+  this->SetUniforms(mapper, cam, 1.0f, w, h);
+  const float origin[2] = { 0.0f, 0.0f };
+  front->SetUniform2f("viewportOrigin", origin);
+  this->ActivateTextures(renWin, mapper, mesh, compositor);
+  mesh.DrawFronts();
+  this->DeactivateTextures(mapper, mesh, compositor);
+  this->Program = main;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -67,15 +138,7 @@ vtkShaderProgram* vtkFlowVolumeSmokeProgram::Ready(
   vtkOpenGLRenderWindow* renWin, vtkFlowVolumeMapper* mapper, vtkFlowVolumeMeshBuffers& mesh)
 {
   const int mode = mapper->GetCompositeMode();
-  std::string defines;
-  if (mapper->GetCompressible() || mapper->GetPuffs())
-  {
-    defines += "#define FV_CELL_DATA\n";
-  }
-  if (mode == vtkFlowVolumeMapper::EXP_TEXTURE)
-  {
-    defines += "#define FV_EXP_TABLE\n";
-  }
+  const std::string defines = Defines(mapper);
   vtkShaderProgram* prog = nullptr;
   if (mode == vtkFlowVolumeMapper::LINEAR_ALPHA)
   {
@@ -86,6 +149,7 @@ vtkShaderProgram* vtkFlowVolumeSmokeProgram::Ready(
     vtkShaderProgram::Substitute(gsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
     vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
     vtkShaderProgram::Substitute(fsCode, "//FV::RayInTet", vtkFlowVolumeRayInTet);
+    vtkShaderProgram::Substitute(fsCode, "//FV::GrowthClip", vtkFlowVolumeGrowthClip);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(
       vtkFlowVolumeTetVS, fsCode.c_str(), gsCode.c_str());
   }
@@ -93,10 +157,18 @@ vtkShaderProgram* vtkFlowVolumeSmokeProgram::Ready(
   {
     // Only the faces where tau jumps: the optical depth is a signed sum of
     // their distances along the ray (see vtkFlowVolumeJumpVS.glsl).
-    std::string vsCode = vtkFlowVolumeJumpVS;
+    // With growth, the faces are clipped at the growth time in a geometry
+    // shader (vtkFlowVolumeJumpGS does the vertex shader's work).
+    std::string vsCode = vtkFlowVolumeJumpVS, gsCode;
     vtkShaderProgram::Substitute(vsCode, "//FV::Defines", defines);
     vtkShaderProgram::Substitute(vsCode, "//FV::Tau", vtkFlowVolumeTau);
-    prog = renWin->GetShaderCache()->ReadyShaderProgram(vsCode.c_str(), vtkFlowVolumeJumpFS, "");
+    if (mapper->GetGrowth())
+    {
+      vsCode = vtkFlowVolumeFrontVS;
+      gsCode = GrowthGeometryShader(vtkFlowVolumeJumpGS, defines);
+    }
+    prog = renWin->GetShaderCache()->ReadyShaderProgram(
+      vsCode.c_str(), vtkFlowVolumeJumpFS, gsCode.c_str());
   }
   else
   {
@@ -104,6 +176,7 @@ vtkShaderProgram* vtkFlowVolumeSmokeProgram::Ready(
     std::string fsCode = vtkFlowVolumeFaceFS;
     vtkShaderProgram::Substitute(fsCode, "//FV::Defines", defines);
     vtkShaderProgram::Substitute(fsCode, "//FV::Tau", vtkFlowVolumeTau);
+    vtkShaderProgram::Substitute(fsCode, "//FV::GrowthClip", vtkFlowVolumeGrowthClip);
     prog = renWin->GetShaderCache()->ReadyShaderProgram(vtkFlowVolumeFaceVS, fsCode.c_str(), "");
   }
   mesh.BindVertices(mode, prog);
@@ -135,8 +208,16 @@ void vtkFlowVolumeSmokeProgram::SetUniforms(
   prog->SetUniform3f("smokeColor", mapper->GetSmokeColor());
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
   prog->SetUniform2f("viewportSize", size);
+  if (mapper->GetGrowth())
+  {
+    // +-Inf and values beyond the float range: everything or nothing drawn.
+    const double g = std::min(static_cast<double>(FLT_MAX),
+      std::max(-static_cast<double>(FLT_MAX), mapper->GetGrowthTime()));
+    prog->SetUniformf("growthTime", static_cast<float>(g));
+  }
   if (mode == vtkFlowVolumeMapper::LINEAR_ALPHA)
   {
+    prog->SetUniformMatrix("VCMC", this->ViewToModel);
     prog->SetUniformMatrix("MCVC", this->ModelToView);
     prog->SetUniformMatrix("VCDC", this->ViewToDisplay);
     prog->SetUniformMatrix("DCVC", this->DisplayToView);
@@ -205,6 +286,11 @@ void vtkFlowVolumeSmokeProgram::ActivateTextures(vtkOpenGLRenderWindow* renWin,
     mesh.GetCellTexture()->Activate();
     prog->SetUniformi("cellData", mesh.GetCellTexture()->GetTextureUnit());
   }
+  if (mapper->GetGrowth() && mode != vtkFlowVolumeMapper::EXACT)
+  {
+    mesh.GetTimePlaneTexture()->Activate();
+    prog->SetUniformi("timePlanes", mesh.GetTimePlaneTexture()->GetTextureUnit());
+  }
   if (mode == vtkFlowVolumeMapper::EXP_TEXTURE)
   {
     vtkTextureObject* table = compositor.ReadyExpTable(renWin);
@@ -223,6 +309,10 @@ void vtkFlowVolumeSmokeProgram::DeactivateTextures(
   if (mapper->GetCompressible() || mapper->GetPuffs())
   {
     mesh.GetCellTexture()->Deactivate();
+  }
+  if (mapper->GetGrowth() && mode != vtkFlowVolumeMapper::EXACT)
+  {
+    mesh.GetTimePlaneTexture()->Deactivate();
   }
   if (mode == vtkFlowVolumeMapper::EXACT)
   {

@@ -11,6 +11,12 @@
  *    planes, alpha from the exponential table;
  *  - EXACT: vtkFlowVolumeJumpVS/FS, only the faces where tau jumps, their
  *    signed distances summed into the float target.
+ * Growing smoke (FV_GROWTH) clips each tet at the growth time: the
+ * segment per fragment in LINEAR_ALPHA and EXP_TEXTURE; in EXACT the jump
+ * faces in geometry (vtkFlowVolumeFrontVS + vtkFlowVolumeJumpGS instead of
+ * vtkFlowVolumeJumpVS), plus a second program (vtkFlowVolumeFrontVS/GS
+ * with the jump fragment shader, DrawFronts()) for the fronts inside the
+ * tets.
  * Only the samplers a variant uses are declared (FV_CELL_DATA with
  * Compressible or Puffs, FV_EXP_TABLE in ExpTexture): two samplers of
  * different types on one texture unit make draws invalid. Per render:
@@ -21,6 +27,8 @@
 #define vtkFlowVolumeSmokeProgram_h
 
 #include <vtkNew.h> // for vtkNew
+
+#include <string> // for std::string
 
 class vtkFlowVolumeCompositor;
 class vtkFlowVolumeMapper;
@@ -63,6 +71,17 @@ public:
    */
   void SetUniforms(vtkFlowVolumeMapper* mapper, vtkOpenGLCamera* cam, float tau, int w, int h);
 
+  /**
+   * Exact mode with growth, between the jump faces' draw and the end of the
+   * accumulation: draws the growth fronts with their own program (the
+   * uniforms and textures of SetUniforms() and ActivateTextures()), then
+   * makes the program Ready() bound current again for this object (the
+   * caller binds it before its next draw). False when it cannot compile.
+   */
+  bool DrawFronts(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeMapper* mapper,
+    vtkOpenGLCamera* cam, vtkFlowVolumeMeshBuffers& mesh, vtkFlowVolumeCompositor& compositor,
+    int w, int h);
+
   ///@{
   /**
    * Binds the textures the variant reads (face planes or jump faces' tets,
@@ -76,6 +95,8 @@ public:
   ///@}
 
 private:
+  static std::string Defines(vtkFlowVolumeMapper* mapper);
+  static std::string GrowthGeometryShader(const char* source, const std::string& defines);
   void SetModelUniforms(vtkFlowVolumeMapper* mapper, vtkOpenGLCamera* cam);
 
   vtkShaderProgram* Program = nullptr; // the one Ready() bound
@@ -88,6 +109,7 @@ private:
   vtkNew<vtkMatrix4x4> ModelToDisplay;
   vtkNew<vtkMatrix4x4> DisplayToView;
   vtkNew<vtkMatrix4x4> DisplayToModel;
+  vtkNew<vtkMatrix4x4> ViewToModel; // LinearAlpha's growth clip
   bool Mirrored = false;
 };
 

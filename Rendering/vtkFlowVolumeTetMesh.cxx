@@ -49,8 +49,8 @@ struct CellReader
 };
 
 // Why cell c cannot be drawn (a Validation counter), or nullptr.
-vtkIdType* CellProblem(
-  CellReader& r, vtkIdType c, vtkDataArray* density, vtkDataArray* step, Validation& v)
+vtkIdType* CellProblem(CellReader& r, vtkIdType c, vtkDataArray* density, vtkDataArray* step,
+  vtkDataArray* time, Validation& v)
 {
   if (r.Type(c) != VTK_TETRA)
   {
@@ -93,13 +93,20 @@ vtkIdType* CellProblem(
   {
     return &v.BadStep;
   }
+  for (int k = 0; time && k < 4; ++k)
+  {
+    if (!std::isfinite(time->GetComponent(ids[k], 0)))
+    {
+      return &v.BadTime;
+    }
+  }
   return nullptr;
 }
 
 // The one validation pass: every point (finite; bounds) and every cell
 // (type, size, point ids in range, finite points, density and step values).
 void ValidateInput(vtkUnstructuredGridBase* input, vtkDataArray* density, vtkDataArray* step,
-  Validation& v, vtkFlowVolumeHostBudget& budget)
+  vtkDataArray* time, Validation& v, vtkFlowVolumeHostBudget& budget)
 {
   v.Points = input->GetNumberOfPoints();
   v.Cells = input->GetNumberOfCells();
@@ -125,7 +132,7 @@ void ValidateInput(vtkUnstructuredGridBase* input, vtkDataArray* density, vtkDat
   CellReader reader(input);
   for (vtkIdType c = 0; c < v.Cells; ++c)
   {
-    if (vtkIdType* why = CellProblem(reader, c, density, step, v))
+    if (vtkIdType* why = CellProblem(reader, c, density, step, time, v))
     {
       if (v.Invalid() == 0)
       {
@@ -220,7 +227,7 @@ vtkFlowVolumeTetMesh::vtkFlowVolumeTetMesh(
 //------------------------------------------------------------------------------
 void vtkFlowVolumeTetMesh::Validate()
 {
-  ValidateInput(this->Input, this->Density, this->Step, this->Checked, this->Budget);
+  ValidateInput(this->Input, this->Density, this->Step, this->Time, this->Checked, this->Budget);
 }
 
 //------------------------------------------------------------------------------
@@ -248,6 +255,7 @@ std::string vtkFlowVolumeTetMesh::InvalidCellsMessage(
       " such points)");
   add(v.BadDensity, std::string("with a negative or non-finite '") + densityName + "'");
   add(v.BadStep, std::string("with a non-finite '") + stepName + "'");
+  add(v.BadTime, "using a point whose release time (growth) is not finite");
   return std::to_string(v.Invalid()) + " of " + std::to_string(v.Cells) +
     " cells are not drawn: " + causes + ".";
 }
@@ -280,7 +288,7 @@ double vtkFlowVolumeTetMesh::GetMaximumDensityScale() const
 }
 
 //------------------------------------------------------------------------------
-vtkIdType vtkFlowVolumeTetMesh::Orient(bool faces, bool cells)
+vtkIdType vtkFlowVolumeTetMesh::Orient(bool faces, bool cells, bool vertices)
 {
   const Validation& val = this->Checked;
   const vtkIdType candidates = val.Cells - val.Invalid();
@@ -293,8 +301,19 @@ vtkIdType vtkFlowVolumeTetMesh::Orient(bool faces, bool cells)
   if (faces)
   {
     this->Budget.Reserve(this->Faces, 4 * candidates);
-    degenerate = OrientedTets(
-      this->Input, val, this->Shift, cellOf, [&](const unsigned int v[4]) { this->AddFaces(v); });
+    if (vertices)
+    {
+      this->Budget.Reserve(this->Vertices, 4 * candidates);
+    }
+    degenerate = OrientedTets(this->Input, val, this->Shift, cellOf,
+      [&](const unsigned int v[4])
+      {
+        this->AddFaces(v);
+        if (vertices)
+        {
+          this->Vertices.insert(this->Vertices.end(), v, v + 4);
+        }
+      });
     this->Tets = static_cast<vtkIdType>(this->Faces.size() / 4);
   }
   else
@@ -407,7 +426,7 @@ void vtkFlowVolumeTetMesh::FacePlanes(std::vector<float>& planes)
 
 //------------------------------------------------------------------------------
 vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
-  bool everyFace, std::vector<float>& jv, std::vector<float>& jt)
+  bool everyFace, std::vector<float>& jv, std::vector<float>& jt, std::vector<float>* times)
 {
   std::vector<FaceRef>& refs = this->Faces;
   // Faces of the tet mesh, paired by sorting: a face of one tet is on the
@@ -443,6 +462,10 @@ vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
   forEachJump([&](const FaceRef&, const FaceRef*, bool) { ++jumps; });
   this->Budget.Reserve(jv, 9 * std::max<vtkIdType>(jumps, 1));
   this->Budget.Reserve(jt, 2 * std::max<vtkIdType>(jumps, 1));
+  if (times)
+  {
+    this->Budget.Reserve(*times, 3 * std::max<vtkIdType>(jumps, 1));
+  }
   forEachJump(
     [&](const FaceRef& r, const FaceRef* r1, bool fold)
     {
@@ -461,6 +484,10 @@ vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
         {
           jv.push_back(static_cast<float>(q[d] - this->Shift[d]));
         }
+        if (times)
+        {
+          times->push_back(static_cast<float>(this->TimeOf(id)));
+        }
       }
       jt.push_back(static_cast<float>(r.Tet()));
       jt.push_back(r1 ? static_cast<float>(r1->Tet() + 1) * (fold ? -1.0f : 1.0f) : 0.0f);
@@ -470,6 +497,10 @@ vtkIdType vtkFlowVolumeTetMesh::JumpFaces(
   {
     jv.assign(9, 0.0f);
     jt.assign(2, 0.0f);
+    if (times)
+    {
+      times->assign(3, 0.0f);
+    }
   }
   return jumps;
 }
@@ -490,22 +521,87 @@ void vtkFlowVolumeTetMesh::CellValues(std::vector<float>& cd)
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeTetMesh::PointTimes(std::vector<float>& times)
+{
+  const vtkIdType nPts = this->Input->GetNumberOfPoints();
+  this->Budget.Reserve(times, nPts);
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    times.push_back(static_cast<float>(this->TimeOf(i)));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeTetMesh::TimePlanes(std::vector<float>& planes)
+{
+  const std::vector<unsigned int>& ids = this->Vertices;
+  this->Budget.Reserve(planes, static_cast<vtkIdType>(ids.size()));
+  for (std::size_t t = 0; t < ids.size(); t += 4)
+  {
+    double p[4][3], T[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      this->Input->GetPoint(ids[t + k], p[k]);
+      for (int d = 0; d < 3; ++d)
+      {
+        p[k][d] -= this->Shift[d];
+      }
+      T[k] = this->TimeOf(ids[t + k]);
+    }
+    // g solves (p_k - p_0) . g = T_k - T_0 (k = 1..3), by Cramer's rule:
+    // g = sum_k (T_k - T_0) (e_k+1 x e_k+2) / (e_1 . (e_2 x e_3)).
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        e[k][d] = p[k + 1][d] - p[0][d];
+      }
+    }
+    double g[3] = { 0.0, 0.0, 0.0 };
+    const auto cross = [&](int a, int b, int d)
+    { return e[a][(d + 1) % 3] * e[b][(d + 2) % 3] - e[a][(d + 2) % 3] * e[b][(d + 1) % 3]; };
+    double det = 0.0;
+    for (int d = 0; d < 3; ++d)
+    {
+      det += e[0][d] * cross(1, 2, d);
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      g[d] = ((T[1] - T[0]) * cross(1, 2, d) + (T[2] - T[0]) * cross(2, 0, d) +
+               (T[3] - T[0]) * cross(0, 1, d)) /
+        det; // Orient() dropped the degenerate tets: det != 0
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      planes.push_back(static_cast<float>(g[d]));
+    }
+    planes.push_back(static_cast<float>(T[0] - (g[0] * p[0][0] + g[1] * p[0][1] + g[2] * p[0][2])));
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkFlowVolumeTetMesh::EstimateHostBytes(
-  vtkIdType points, vtkIdType tets, bool exact, bool expTexture, bool cellData)
+  vtkIdType points, vtkIdType tets, bool exact, bool expTexture, bool cellData, bool growth)
 {
   // The peak of the buffers an upload holds at once (in the order
   // vtkFlowVolumeMeshBuffers fills and frees them), with the worst case of
-  // 4 jump faces per tet in Exact mode.
+  // 4 jump faces per tet in Exact mode. Growth adds the time planes (16 per
+  // tet; Exact: the vertex ids, 16 per tet, the jump vertices' times, 12
+  // per face, and the points and their times, 16 per point).
   const vtkIdType cd = cellData ? 4 * tets : 0; // cell of each tet
   const vtkIdType data = cellData ? 8 * tets : 0;
+  const vtkIdType planes = growth ? 16 * tets : 0;
   if (exact)
   {
-    return cd + std::max<vtkIdType>(64 * tets + 4 * 44 * tets, data);
+    const vtkIdType ids = growth ? 16 * tets : 0;
+    return cd + ids +
+      std::max({ 64 * tets + 4 * (44 + (growth ? 12 : 0)) * tets, data, growth ? 16 * points : 0 });
   }
   const vtkIdType ids = 16 * tets;
   if (expTexture)
   {
-    return cd + ids + std::max({ 12 * points, 48 * tets, 64 * tets, data });
+    return cd + ids + std::max({ 12 * points, 48 * tets, 64 * tets, data, planes });
   }
-  return cd + ids + std::max(12 * points, data);
+  return cd + ids + std::max({ 12 * points, data, planes });
 }

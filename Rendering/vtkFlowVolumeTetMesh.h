@@ -34,7 +34,10 @@
 
 #include <vtkType.h> // for vtkIdType
 
+#include <vtkDataArray.h> // for the time of a point
+
 #include <array>   // for std::array
+#include <cmath>   // for std::abs
 #include <cstddef> // for std::size_t
 #include <string>  // for std::string
 #include <vector>  // for std::vector
@@ -53,6 +56,7 @@ public:
   {
     vtkIdType Cells = 0, Points = 0;
     vtkIdType NotTet = 0, BadSize = 0, BadId = 0, BadPoint = 0, BadDensity = 0, BadStep = 0;
+    vtkIdType BadTime = 0; ///< using a point whose release time is not finite
     vtkIdType NonFinitePoints = 0;
     std::vector<bool> BadPoints; ///< per point, when NonFinitePoints > 0
     std::vector<bool> Skip;      ///< per cell, when Invalid() > 0
@@ -65,7 +69,7 @@ public:
     vtkIdType Invalid() const
     {
       return this->NotTet + this->BadSize + this->BadId + this->BadPoint + this->BadDensity +
-        this->BadStep;
+        this->BadStep + this->BadTime;
     }
   };
 
@@ -76,6 +80,14 @@ public:
    */
   vtkFlowVolumeTetMesh(
     vtkUnstructuredGridBase* input, vtkDataArray* density, vtkDataArray* step, vtkIdType hostLimit);
+
+  /**
+   * The point array of release times (vtkFlowVolumeFilter's "Time") for
+   * growing smoke, before Validate(); nullptr (the default): none. It must
+   * have a value per point. Cells using a point whose time is not finite
+   * are not drawn (BadTime).
+   */
+  void SetTime(vtkDataArray* time) { this->Time = time; }
 
   /// The host allocations so far (limit, bytes held, peak, request under way).
   vtkFlowVolumeHostBudget& GetBudget() { return this->Budget; }
@@ -108,10 +120,12 @@ public:
 
   /**
    * Step 2: the drawable tets, oriented. `faces`: keep their 4 outward faces
-   * (Exact) instead of their vertex ids; `cells`: keep the input cell of
-   * each (for CellValues()). Returns the number of degenerate tets dropped.
+   * (Exact) instead of their vertex ids, and with `vertices` the ids too
+   * (Exact with growth: the growth fronts are drawn per tet); `cells`: keep
+   * the input cell of each (for CellValues()). Returns the number of
+   * degenerate tets dropped.
    */
-  vtkIdType Orient(bool faces, bool cells);
+  vtkIdType Orient(bool faces, bool cells, bool vertices = false);
   /// The number of tets Orient() kept.
   vtkIdType GetNumberOfTets() const { return this->Tets; }
   /// The 4 oriented vertex ids of each tet (Orient() without faces).
@@ -129,16 +143,30 @@ public:
    * faces and the folds, or every face when `everyFace` (tau varies per
    * tet). `vertices`: 3 shifted vertices per face, wound outward from its
    * first tet; `tets`: per face its first tet and the second (tet + 1,
-   * negative for a fold, 0 on the boundary). Frees the faces. Returns the
-   * number of faces (the buffers hold one zero face when it is 0).
+   * negative for a fold, 0 on the boundary); `times` (growth; may be null):
+   * the absolute release time of each of those vertices. Frees the faces.
+   * Returns the number of faces (the buffers hold one zero face when it is 0).
    */
-  vtkIdType JumpFaces(bool everyFace, std::vector<float>& vertices, std::vector<float>& tets);
+  vtkIdType JumpFaces(bool everyFace, std::vector<float>& vertices, std::vector<float>& tets,
+    std::vector<float>* times = nullptr);
+
+  /// The absolute release time |Time| of every point (0 without a time array).
+  void PointTimes(std::vector<float>& times);
 
   /**
    * Per tet (after Orient() with cells) its density scale over GetMaximumDensityScale()
    * (1 without density) and its layer index (0 without step).
    */
   void CellValues(std::vector<float>& values);
+  /**
+   * Per tet (after Orient() with vertex ids) the linear function of model
+   * position (shifted) that interpolates the absolute release times |Time|
+   * of its 4 vertices, as 4 floats: gradient g, offset c (time = g . x + c),
+   * computed in double. All zero without a time array (every vertex at 0).
+   * (LinearAlpha and ExpTexture; Exact draws from the vertices' own times.)
+   */
+  void TimePlanes(std::vector<float>& planes);
+
   /// The number of tets CellValues() gives values for.
   vtkIdType GetNumberOfCellValues() const { return static_cast<vtkIdType>(this->CellOf.size()); }
 
@@ -146,10 +174,10 @@ public:
    * Upper bound of the host bytes held at once while uploading `tets` cells
    * over `points` points (see vtkFlowVolumeMapper::EstimateHostBytes): Exact
    * (`exact`), ExpTexture (`expTexture`) or LinearAlpha (neither), with cell
-   * data or not.
+   * data or not, with growing smoke or not.
    */
-  static vtkIdType EstimateHostBytes(
-    vtkIdType points, vtkIdType tets, bool exact, bool expTexture, bool cellData);
+  static vtkIdType EstimateHostBytes(vtkIdType points, vtkIdType tets, bool exact,
+    bool expTexture, bool cellData, bool growth = false);
 
 private:
   /**
@@ -167,16 +195,21 @@ private:
     bool Odd() const { return (this->TetFace >> 31) != 0; }
   };
   void AddFaces(const unsigned int v[4]);
+  double TimeOf(vtkIdType point) const
+  {
+    return this->Time ? std::abs(this->Time->GetComponent(point, 0)) : 0.0;
+  }
 
   vtkUnstructuredGridBase* Input;
   vtkDataArray* Density;
   vtkDataArray* Step;
+  vtkDataArray* Time = nullptr;
   vtkFlowVolumeHostBudget Budget;
   Validation Checked;
   double Shift[3] = { 0.0, 0.0, 0.0 };
   vtkIdType Tets = 0;
   std::vector<FaceRef> Faces;         // Orient() with faces: 4 per tet
-  std::vector<unsigned int> Vertices; // Orient() without faces: 4 per tet
+  std::vector<unsigned int> Vertices; // Orient() without faces (or with vertices): 4 per tet
   std::vector<unsigned int> CellOf;   // Orient() with cells: the input cell of each tet
 };
 

@@ -4,9 +4,14 @@
 // FlowVolumes, ExpTexture mode: from the back-face point P, march toward the
 // eye to the tet's entry plane (face planes precomputed per tet, model
 // coordinates), clipped by the near plane and the opaque depth; alpha =
-// 1 - exp(-tau l) from the 1D texture.
+// 1 - exp(-tau l) from the 1D texture. Growing smoke (FV_GROWTH): the
+// segment is clipped to where the tet's linear release time is <= the
+// growth time, exactly.
 in vec3 posMC;
 //FV::Tau
+#ifdef FV_GROWTH
+//FV::GrowthClip
+#endif
 
 uniform samplerBuffer planes; // 4 texels per tet: outward unit normal, offset
 uniform int parallelProjection;
@@ -52,6 +57,15 @@ void main()
     vec4 o = DCMC * vec4(ndc, 2.0 * depth - 1.0, 1.0);
     sOut = max(0.0, dot(posMC - o.xyz / o.w, dir));
   }
+#ifdef FV_GROWTH
+  vec4 tp = fvTimePlane(tet);
+  float tIn = dot(tp.xyz, posMC - sIn * dir) + tp.w;
+  float tOut = dot(tp.xyz, posMC - sOut * dir) + tp.w;
+  if (!fvGrowthClip(tIn, tOut, sIn, sOut))
+  {
+    discard;
+  }
+#endif
   float l = sIn - sOut;
   if (!(l > 0.0))
   {

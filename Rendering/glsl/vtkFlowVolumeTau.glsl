@@ -11,6 +11,20 @@ uniform float puffPhase;
 #ifdef FV_CELL_DATA
 uniform samplerBuffer cellData; // per tet: density scale, step index
 #endif
+#ifdef FV_GROWTH
+// Growing smoke: the part of a tet where its linear release time |Time| is
+// <= growthTime is drawn.
+uniform float growthTime;
+#endif
+#ifdef FV_TIME_PLANES
+// LinearAlpha and ExpTexture: the release time of tet is
+// dot(plane.xyz, xMC) + plane.w.
+uniform samplerBuffer timePlanes; // per tet: gradient of |Time| (model units), offset
+vec4 fvTimePlane(int tet)
+{
+  return texelFetch(timePlanes, tet);
+}
+#endif
 float fvTauOf(int tet)
 {
   if (tet < 0)

@@ -4,6 +4,8 @@
 // FlowVolumes, LinearAlpha mode (the paper's untextured method): alpha of
 // the thick vertex, 1 - exp(-tau lmax), scaled by l / lmax, where l is this
 // pixel's exact segment, clipped by the near plane and the opaque depth.
+// Growing smoke (FV_GROWTH): l is the part of the segment where the tet's
+// linear release time is <= the growth time (lmax stays the whole tet's).
 flat in vec4 plane0;
 flat in vec4 plane1;
 flat in vec4 plane2;
@@ -22,6 +24,12 @@ uniform sampler1D expTable;
 uniform float expTableMax;
 #endif
 //FV::RayInTet
+#ifdef FV_GROWTH
+flat in vec4 timePlaneCell;
+uniform mat4 VCMC;
+uniform float growthTime;
+//FV::GrowthClip
+#endif
 
 void main()
 {
@@ -46,6 +54,16 @@ void main()
     s /= s.w;
     tout = min(tout, dot(s.xyz - o, dir));
   }
+#ifdef FV_GROWTH
+  vec4 xIn = VCMC * vec4(o + tin * dir, 1.0);
+  vec4 xOut = VCMC * vec4(o + tout * dir, 1.0);
+  float tIn = dot(timePlaneCell.xyz, xIn.xyz / xIn.w) + timePlaneCell.w;
+  float tOut = dot(timePlaneCell.xyz, xOut.xyz / xOut.w) + timePlaneCell.w;
+  if (!fvGrowthClip(tIn, tOut, tin, tout))
+  {
+    discard;
+  }
+#endif
   float l = tout - tin;
   if (!(l > 0.0))
   {

@@ -21,6 +21,9 @@ flat out vec4 plane2;
 flat out vec4 plane3;
 flat out float tauCell;
 flat out float lmaxCell;
+#ifdef FV_GROWTH
+flat out vec4 timePlaneCell; // the tet's release time, linear in model coordinates
+#endif
 
 vec4 P[4];
 
@@ -133,6 +136,9 @@ void main()
       plane3 = P[3];
       tauCell = t;
       lmaxCell = lmax;
+#ifdef FV_GROWTH
+      timePlaneCell = fvTimePlane(gl_PrimitiveIDIn);
+#endif
       gl_Position = VCDC * vec4(v[F[3 * k + j]], 1.0);
       EmitVertex();
     }

@@ -2,6 +2,7 @@
 # they return 125 (skipped) when the OpenGL context lacks a feature.
 set(tests
   TestFlowVolumeMapperBadInput
+  TestFlowVolumeMapperGrowth
   TestFlowVolumeMapperMemory
   TestFlowVolumeMapperReference
   TestFlowVolumeMapperScenes
@@ -46,7 +47,11 @@ set_tests_properties(FlowVolumes.Rendering.TestFlowVolumeTetMesh PROPERTIES
   LABELS "FlowVolumes;Rendering")
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperReference
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperReference)
-set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs)
+set(scenes exact exptexture linearalpha opaque parallel inside compressible puffs
+  growth-early growth-late growth-puffs)
+# Growing smoke against the exact clipped ray integral, in every mode.
+add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperGrowth
+  COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperGrowth)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperBadInput)
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperStability
@@ -57,6 +62,7 @@ add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperMemory
 add_test(NAME FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
   COMMAND FlowVolumesRenderingTests TestFlowVolumeMapperFuzz 200 1)
 set(rendering_tests FlowVolumes.Rendering.TestFlowVolumeMapperReference
+  FlowVolumes.Rendering.TestFlowVolumeMapperGrowth
   FlowVolumes.Rendering.TestFlowVolumeMapperFuzz
   FlowVolumes.Rendering.TestFlowVolumeMapperBadInput
   FlowVolumes.Rendering.TestFlowVolumeMapperMemory

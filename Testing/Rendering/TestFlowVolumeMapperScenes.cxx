@@ -6,6 +6,9 @@
 //   inside       the camera inside the smoke
 //   compressible tau times DensityScale (a divergent linear flow)
 //   puffs        smoke puffs (period 8 layers, duty 0.5, phase 3)
+//   growth-early growing smoke at time 0.63 (inside layer 10 of 40)
+//   growth-late  growing smoke at time 1.83 (inside layer 30)
+//   growth-puffs growing smoke at time 1.83 with the puffs above
 // Usage: TestFlowVolumeMapperScenes <scene> -V <baseline.png> -T <dir>
 #include "FlowVolumeRenderingTestUtilities.h"
 
@@ -147,6 +150,18 @@ int TestFlowVolumeMapperScenes(int argc, char* argv[])
     mapper->SetPuffPeriod(8);
     mapper->SetPuffDutyCycle(0.5);
     mapper->SetPuffPhase(3);
+  }
+  else if (scene.compare(0, 7, "growth-") == 0)
+  {
+    mapper->GrowthOn();
+    mapper->SetGrowthTime(scene == "growth-early" ? 0.63 : 1.83);
+    if (scene == "growth-puffs")
+    {
+      mapper->PuffsOn();
+      mapper->SetPuffPeriod(8);
+      mapper->SetPuffDutyCycle(0.5);
+      mapper->SetPuffPhase(3);
+    }
   }
   else if (scene != "exact")
   {
