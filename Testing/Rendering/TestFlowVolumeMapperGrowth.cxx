@@ -97,7 +97,7 @@ bool ExactAtSeveralTimes(Scene& s)
         return false;
       }
       auto px = fvrtest::Pixels(s.Window);
-      const int changed = previous ? Differences(previous, px) : 1;
+      const int changed = previous ? Differences(previous, px) : -1; // -1: first
       std::printf("Exact, growth time %g, %s: max error %d/255, mean %.3f/255 over %ld pixels; "
                   "%d values changed from the previous time\n",
         g, persp ? "perspective" : "parallel", st.Max, st.Mean, st.Pixels, changed);
@@ -224,10 +224,10 @@ bool WithPuffsAndCompressible(Scene& s)
   return true;
 }
 
-/// Upstream smoke: Time is negative (0 .. -2.4); growth uses |Time|, so it
-/// starts at the seed too.
-bool Upstream(Scene& s)
+/// One direction of Upstream().
+bool UpstreamDirection(Scene& s, int direction)
 {
+  const char* name = direction == vtkFlowVolumeFilter::BOTH ? "both directions" : "upstream";
   vtkNew<vtkAnalyticFlowSource> src;
   src->SetDimensions(32, 32, 32);
   vtkNew<vtkFlowVolumeFilter> fv;
@@ -236,18 +236,19 @@ bool Upstream(Scene& s)
   fv->SetSeedRadius(0.04);
   fv->SetTimeStep(0.06);
   fv->SetNumberOfSteps(30);
-  fv->SetIntegrationDirection(vtkFlowVolumeFilter::BACKWARD);
+  fv->SetIntegrationDirection(direction);
   fv->SetNumberOfThreads(1);
   fv->Update();
   vtkNew<vtkUnstructuredGrid> up;
   up->ShallowCopy(fv->GetOutput());
   double range[2];
   up->GetPointData()->GetArray("Time")->GetRange(range);
-  std::printf("upstream: %lld tets, Time %g .. %g\n", static_cast<long long>(up->GetNumberOfCells()),
-    range[0], range[1]);
-  if (!(range[0] < -1.0) || range[1] != 0.0)
+  std::printf("%s: %lld tets, Time %g .. %g\n", name,
+    static_cast<long long>(up->GetNumberOfCells()), range[0], range[1]);
+  const bool both = direction == vtkFlowVolumeFilter::BOTH;
+  if (!(range[0] < -1.0) || (both ? !(range[1] > 1.0) : range[1] != 0.0))
   {
-    std::printf("FAILED: the upstream Time is not negative\n");
+    std::printf("FAILED: the %s Time range is not what growth assumes\n", name);
     s.Fail();
   }
   s.Mapper->SetInputData(up);
@@ -259,17 +260,31 @@ bool Upstream(Scene& s)
     {
       return false;
     }
-    std::printf("Exact, upstream, growth time %g: max error %d/255, mean %.3f/255 over %ld "
-                "pixels\n",
-      g, st.Max, st.Mean, st.Pixels);
+    std::printf("Exact, %s, growth time %g: max error %d/255, mean %.3f/255 over %ld pixels\n",
+      name, g, st.Max, st.Mean, st.Pixels);
     if (st.Max > 1 || fvrtest::Blank(s.Window))
     {
-      std::printf("FAILED: upstream growth\n");
+      std::printf("FAILED: %s growth\n", name);
       s.Fail();
     }
   }
   s.Mapper->SetInputData(s.Tets);
   s.ResetCamera();
+  return true;
+}
+
+/// Upstream smoke (BACKWARD, and BOTH: the two halves joined at the seed):
+/// Time is negative upstream (0 .. -1.8); growth uses |Time|, so it starts
+/// at the seed in both halves.
+bool Upstream(Scene& s)
+{
+  for (int direction : { vtkFlowVolumeFilter::BACKWARD, vtkFlowVolumeFilter::BOTH })
+  {
+    if (!UpstreamDirection(s, direction))
+    {
+      return false;
+    }
+  }
   return true;
 }
 
