@@ -84,6 +84,39 @@
         </Hints>
         <Documentation>Layers the puffs advance per unit of animation time (0: still). The default moves them one period (10 layers) over ParaView's default animation (time 0 to 1), with Play, without re-executing the filter.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="GrowSmoke" command="SetGrowSmoke" number_of_elements="1"
+        default_values="0" label="Grow Smoke">
+        <BooleanDomain name="bool"/>
+        <Documentation>Growing smoke: show only the part of the flow volume released at most G = Growth Start + Growth Speed x (animation time) before (the point array Time, absolute: upstream halves grow from the seed too). The front is exact inside each tet in the Exact mode. Changing the time runs no filter and uploads nothing.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GrowthStart" command="SetGrowthStart"
+        number_of_elements="1" default_values="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="GrowSmoke" value="1"/>
+        </Hints>
+        <Documentation>The growth time G at animation time 0, in Growth Units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrowthSpeed" command="SetGrowthSpeed"
+        number_of_elements="1" default_values="1">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="GrowSmoke" value="1"/>
+        </Hints>
+        <Documentation>How much G grows per unit of animation time, in Growth Units. The default (1, in fractions of the largest Time) grows the whole flow volume over ParaView's default animation (time 0 to 1).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GrowthUnits" command="SetGrowthUnits"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Fraction Of Largest Time"/>
+          <Entry value="1" text="Time"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="GrowSmoke" value="1"/>
+        </Hints>
+        <Documentation>Units of Growth Start and Growth Speed: fractions of the largest |Time| of the shown data (in parallel, of each process's part), or the Time array's own units.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SuspendWhileInteracting" command="SetSuspendWhileInteracting"
         number_of_elements="1" default_values="0" label="Suspend Smoke While Interacting"
         panel_visibility="advanced">
@@ -113,6 +146,10 @@
             <Property name="PuffDutyCycle"/>
             <Property name="PuffPhase"/>
             <Property name="PuffSpeed"/>
+            <Property name="GrowSmoke"/>
+            <Property name="GrowthStart"/>
+            <Property name="GrowthSpeed"/>
+            <Property name="GrowthUnits"/>
             <Property name="SuspendWhileInteracting"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

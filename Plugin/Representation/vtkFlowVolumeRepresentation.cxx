@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFlowVolumeRepresentation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vtkFlowVolumeLODVolume.h"
@@ -16,6 +17,7 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVLODVolume.h>
+#include <vtkPointData.h>
 #include <vtkPVRenderView.h>
 #include <vtkPVView.h>
 #include <vtkPolyDataMapper.h>
@@ -114,6 +116,13 @@ FV_FORWARD(SuspendWhileInteracting, int)
 #undef FV_FORWARD
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetGrowSmoke(int on)
+{
+  this->FlowMapper->SetGrowth(on);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 void vtkFlowVolumeRepresentation::SetTau(double tau)
 {
   if (!(tau >= 0.0) || std::isinf(tau))
@@ -204,6 +213,69 @@ void vtkFlowVolumeRepresentation::SetPuffSpeed(double speed)
 }
 
 //------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetGrowthStart(double start)
+{
+  if (!std::isfinite(start))
+  {
+    vtkErrorMacro("GrowthStart " << start << " refused: it must be finite; it stays as it was.");
+    return;
+  }
+  this->GrowthStart = start;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetGrowthSpeed(double speed)
+{
+  if (!std::isfinite(speed))
+  {
+    vtkErrorMacro("GrowthSpeed " << speed << " refused: it must be finite; it stays as it was.");
+    return;
+  }
+  this->GrowthSpeed = speed;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeRepresentation::SetGrowthUnits(int units)
+{
+  if (units != FRACTION && units != TIME)
+  {
+    vtkErrorMacro("GrowthUnits " << units
+                                 << " refused: it must be 0 (fraction of the largest Time) or 1 "
+                                    "(Time units); it stays as it was.");
+    return;
+  }
+  this->GrowthUnits = units;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+double vtkFlowVolumeRepresentation::GetEffectiveGrowthTime()
+{
+  double t = 0.0;
+  if (auto* view = vtkPVView::SafeDownCast(this->GetView()))
+  {
+    t = view->GetViewTime();
+  }
+  double g = this->GrowthStart + this->GrowthSpeed * t;
+  if (this->GrowthUnits == FRACTION)
+  {
+    // The largest |Time| of the rendered data (of this rank's part).
+    double largest = 0.0;
+    auto* ds = vtkDataSet::SafeDownCast(this->GetRenderedDataObject(0));
+    const char* name = this->FlowMapper->GetTimeArrayName();
+    if (vtkDataArray* time = ds && name ? ds->GetPointData()->GetArray(name) : nullptr)
+    {
+      const double* r = time->GetRange(0);
+      largest = std::max(std::abs(r[0]), std::abs(r[1]));
+    }
+    g *= std::isfinite(largest) ? largest : 0.0;
+  }
+  return g;
+}
+
+//------------------------------------------------------------------------------
 int vtkFlowVolumeRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
@@ -213,6 +285,12 @@ int vtkFlowVolumeRepresentation::ProcessViewRequest(
     if (std::isfinite(tau))
     {
       this->FlowMapper->SetTau(tau);
+    }
+    // The smoke grows with the animation: only a uniform changes.
+    const double g = this->GetEffectiveGrowthTime();
+    if (!std::isnan(g))
+    {
+      this->FlowMapper->SetGrowthTime(g);
     }
     // The puffs blow with the animation: only a uniform changes.
     double t = 0.0;
@@ -271,6 +349,11 @@ void vtkFlowVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedOpticalDepth: " << this->SeedOpticalDepth << "\n";
   os << indent << "PuffPhase: " << this->PuffPhase << "\n";
   os << indent << "PuffSpeed: " << this->PuffSpeed << "\n";
+  os << indent << "PhaseOverflowWarned: " << (this->PhaseOverflowWarned ? "yes" : "no") << "\n";
+  os << indent << "GrowthStart: " << this->GrowthStart << "\n";
+  os << indent << "GrowthSpeed: " << this->GrowthSpeed << "\n";
+  os << indent << "GrowthUnits: "
+     << (this->GrowthUnits == FRACTION ? "Fraction Of Largest Time" : "Time") << "\n";
   os << indent << "FlowMapper:\n";
   this->FlowMapper->PrintSelf(os, indent.GetNextIndent());
 }

@@ -9,7 +9,9 @@
  * the proxy asks for. The smoke properties are forwarded to the mapper. With
  * a non-zero PuffSpeed the puff phase follows the view's (animation) time:
  * phase = PuffPhase + PuffSpeed x time, set at each render without
- * re-executing any filter.
+ * re-executing any filter. Growing smoke (GrowSmoke) follows it the same
+ * way: the mapper's growth time is (GrowthStart + GrowthSpeed x time),
+ * times the data's largest |Time| in the default units.
  *
  * A failed update draws nothing. When the pipeline upstream fails (a filter's
  * RequestData returns 0), VTK's executive does not run this representation's
@@ -99,6 +101,35 @@ public:
   vtkGetMacro(PuffSpeed, double);
   ///@}
 
+  ///@{
+  /**
+   * Growing smoke: the smoke shows the part of the flow volume released at
+   * most G = GrowthStart + GrowthSpeed x (view time) before (the point array
+   * "Time", absolute). GrowthUnits 0 (FRACTION, the default): G is a
+   * fraction of the largest |Time| of the rendered data, so ParaView's
+   * default animation (time 0 .. 1) grows the whole flow volume from the
+   * seed; 1 (TIME): G is in the Time array's units. Defaults: off, start 0,
+   * speed 1, FRACTION. A non-finite start or speed, and other units, are
+   * refused with an error (the value stays). Changing the view time only
+   * changes a uniform: no filter runs, no geometry is uploaded.
+   */
+  enum GrowthUnitsType
+  {
+    FRACTION = 0,
+    TIME = 1
+  };
+  void SetGrowSmoke(int on);
+  void SetGrowthStart(double start);
+  vtkGetMacro(GrowthStart, double);
+  void SetGrowthSpeed(double speed);
+  vtkGetMacro(GrowthSpeed, double);
+  void SetGrowthUnits(int units);
+  vtkGetMacro(GrowthUnits, int);
+  ///@}
+
+  /// The growth time given to the mapper at the next render (see GrowSmoke).
+  double GetEffectiveGrowthTime();
+
   /// The mapper that draws the smoke (owned by this representation).
   vtkFlowVolumeMapper* GetFlowVolumeMapper();
 
@@ -129,6 +160,9 @@ protected:
   double PuffPhase = 0.0;
   double PuffSpeed = 0.0;
   bool PhaseOverflowWarned = false;
+  double GrowthStart = 0.0;
+  double GrowthSpeed = 1.0;
+  int GrowthUnits = FRACTION;
 
 private:
   vtkFlowVolumeRepresentation(const vtkFlowVolumeRepresentation&) = delete;

@@ -86,6 +86,10 @@ if (FLOWVOLUMES_PVPYTHON)
   # threshold draws the same smoke.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.Interaction "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVInteraction.py" "$<TARGET_FILE:FlowVolumes>")
+  # Growing smoke follows the view time: no filter run, no upload.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVGrowth "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVGrowth.py" "$<TARGET_FILE:FlowVolumes>"
+    "${flowvolumes_python_dir}")
   # The shipped state file loads.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"
