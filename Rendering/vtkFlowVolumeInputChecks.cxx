@@ -4,8 +4,8 @@
 #include "vtkFlowVolumeHostBudget.h"
 
 #include <vtkCellData.h>
-#include <vtkPointData.h>
 #include <vtkDataArray.h>
+#include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -70,15 +70,16 @@ vtkDataArray* vtkFlowVolumeInputChecks::InputArray(vtkUnstructuredGridBase* inpu
 }
 
 //------------------------------------------------------------------------------
-std::string vtkFlowVolumeInputChecks::NothingToDraw(const std::string& invalid, vtkIdType degenerate)
+std::string vtkFlowVolumeInputChecks::NothingToDraw(
+  const std::string& invalid, vtkIdType degenerate)
 {
   std::string msg = "nothing to draw: ";
   if (!invalid.empty())
   {
     return msg + invalid +
-      (degenerate ? " The other " + std::to_string(degenerate) +
-            " tetrahedra are degenerate (zero volume)."
-                  : std::string());
+      (degenerate
+          ? " The other " + std::to_string(degenerate) + " tetrahedra are degenerate (zero volume)."
+          : std::string());
   }
   return msg + "all " + std::to_string(degenerate) + " tetrahedra are degenerate (zero volume).";
 }

@@ -242,8 +242,8 @@ bool vtkFlowVolumeMapper::PrepareAndUpload(
   {
     return false;
   }
-  vtkDataArray* density = this->InputArray(input, this->Compressible, false,
-    this->DensityArrayName, "Compressible", "a scale of 1 is used");
+  vtkDataArray* density = this->InputArray(input, this->Compressible, false, this->DensityArrayName,
+    "Compressible", "a scale of 1 is used");
   vtkDataArray* step = this->InputArray(
     input, this->Puffs, false, this->StepArrayName, "Puffs", "every tet is in layer 0");
   vtkFlowVolumeTetMesh mesh(input, density, step, this->MaximumHostBytes);

@@ -332,8 +332,8 @@ private:
   // something is uploaded to draw.
   bool UpdateUpload(vtkOpenGLRenderWindow* renWin);
   bool FitsLimits(vtkUnstructuredGridBase* input);
-  vtkDataArray* InputArray(vtkUnstructuredGridBase* input, bool used, bool points,
-    const char* name, const char* property, const char* fallback);
+  vtkDataArray* InputArray(vtkUnstructuredGridBase* input, bool used, bool points, const char* name,
+    const char* property, const char* fallback);
   bool PrepareAndUpload(vtkOpenGLRenderWindow* renWin, vtkUnstructuredGridBase* input);
   bool UploadGeometry(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh);
   // The steps of a render besides the upload.

@@ -139,6 +139,7 @@ bool vtkFlowVolumeMeshBuffers::UploadTets(vtkOpenGLRenderWindow* renWin, vtkFlow
   this->PlaneTexture->SetContext(renWin);
   this->PlaneTexture->CreateTextureBuffer(
     static_cast<unsigned int>(4 * this->Tets), 4, VTK_FLOAT, this->PlaneBuffer);
+  budget.Free(planes); // before the time planes (growth)
   return true;
 }
 
@@ -211,8 +212,8 @@ bool vtkFlowVolumeMeshBuffers::UploadTimePlanes(
 }
 
 //------------------------------------------------------------------------------
-bool vtkFlowVolumeMeshBuffers::UploadMesh(vtkOpenGLRenderWindow* renWin,
-  vtkFlowVolumeTetMesh& mesh, int mode, bool cellData, bool growth, std::string& error)
+bool vtkFlowVolumeMeshBuffers::UploadMesh(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeTetMesh& mesh,
+  int mode, bool cellData, bool growth, std::string& error)
 {
   this->Growth = growth;
   bool ok = true;

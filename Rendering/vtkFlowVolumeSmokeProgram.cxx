@@ -8,8 +8,8 @@
 #include "vtkFlowVolumeFrontVS.h"
 #include "vtkFlowVolumeGrowthClip.h"
 #include "vtkFlowVolumeGrowthCut.h"
-#include "vtkFlowVolumeJumpGS.h"
 #include "vtkFlowVolumeJumpFS.h"
+#include "vtkFlowVolumeJumpGS.h"
 #include "vtkFlowVolumeJumpVS.h"
 #include "vtkFlowVolumeMapper.h"
 #include "vtkFlowVolumeMeshBuffers.h"
@@ -44,10 +44,10 @@ void vtkFlowVolumeSmokeProgram::SetView(
   vtkRenderer* ren, vtkOpenGLCamera* cam, vtkVolume* vol, const double shift[3])
 {
   // Fresh matrices each render (Invert leaves a singular matrix's output as it was).
-  for (vtkMatrix4x4* m : { this->Model.GetPointer(), this->ModelToWorld.GetPointer(),
-         this->ModelToView.GetPointer(), this->ModelToDisplay.GetPointer(),
-         this->DisplayToView.GetPointer(), this->DisplayToModel.GetPointer(),
-         this->ViewToModel.GetPointer() })
+  for (vtkMatrix4x4* m :
+    { this->Model.GetPointer(), this->ModelToWorld.GetPointer(), this->ModelToView.GetPointer(),
+      this->ModelToDisplay.GetPointer(), this->DisplayToView.GetPointer(),
+      this->DisplayToModel.GetPointer(), this->ViewToModel.GetPointer() })
   {
     m->Identity();
   }

@@ -78,9 +78,8 @@ public:
    * makes the program Ready() bound current again for this object (the
    * caller binds it before its next draw). False when it cannot compile.
    */
-  bool DrawFronts(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeMapper* mapper,
-    vtkOpenGLCamera* cam, vtkFlowVolumeMeshBuffers& mesh, vtkFlowVolumeCompositor& compositor,
-    int w, int h);
+  bool DrawFronts(vtkOpenGLRenderWindow* renWin, vtkFlowVolumeMapper* mapper, vtkOpenGLCamera* cam,
+    vtkFlowVolumeMeshBuffers& mesh, vtkFlowVolumeCompositor& compositor, int w, int h);
 
   ///@{
   /**

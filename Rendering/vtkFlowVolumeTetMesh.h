@@ -176,8 +176,8 @@ public:
    * (`exact`), ExpTexture (`expTexture`) or LinearAlpha (neither), with cell
    * data or not, with growing smoke or not.
    */
-  static vtkIdType EstimateHostBytes(vtkIdType points, vtkIdType tets, bool exact,
-    bool expTexture, bool cellData, bool growth = false);
+  static vtkIdType EstimateHostBytes(vtkIdType points, vtkIdType tets, bool exact, bool expTexture,
+    bool cellData, bool growth = false);
 
 private:
   /**

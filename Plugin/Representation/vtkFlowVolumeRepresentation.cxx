@@ -17,9 +17,9 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVLODVolume.h>
-#include <vtkPointData.h>
 #include <vtkPVRenderView.h>
 #include <vtkPVView.h>
+#include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProjectedTetrahedraMapper.h>
 #include <vtkUnstructuredGrid.h>
@@ -352,8 +352,9 @@ void vtkFlowVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PhaseOverflowWarned: " << (this->PhaseOverflowWarned ? "yes" : "no") << "\n";
   os << indent << "GrowthStart: " << this->GrowthStart << "\n";
   os << indent << "GrowthSpeed: " << this->GrowthSpeed << "\n";
-  os << indent << "GrowthUnits: "
-     << (this->GrowthUnits == FRACTION ? "Fraction Of Largest Time" : "Time") << "\n";
+  os << indent
+     << "GrowthUnits: " << (this->GrowthUnits == FRACTION ? "Fraction Of Largest Time" : "Time")
+     << "\n";
   os << indent << "FlowMapper:\n";
   this->FlowMapper->PrintSelf(os, indent.GetNextIndent());
 }

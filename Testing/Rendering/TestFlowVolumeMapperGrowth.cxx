@@ -58,6 +58,21 @@ struct Scene
   }
 };
 
+/// The host peak of the last upload is within EstimateHostBytes with growth.
+void CheckHostPeak(Scene& s)
+{
+  vtkFlowVolumeMapper* m = s.Mapper;
+  const vtkIdType estimate = vtkFlowVolumeMapper::EstimateHostBytes(
+    s.Tets->GetNumberOfPoints(), s.Tets->GetNumberOfCells(), m->GetCompositeMode(), false, true);
+  std::printf("mode %d with growth: host peak %lld bytes, estimate %lld\n", m->GetCompositeMode(),
+    static_cast<long long>(m->GetLastHostPeakBytes()), static_cast<long long>(estimate));
+  if (m->GetLastHostPeakBytes() > estimate || m->GetLastHostPeakBytes() == 0)
+  {
+    std::printf("FAILED: the host peak exceeds the estimate\n");
+    s.Fail();
+  }
+}
+
 int Differences(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b)
 {
   int n = 0;
@@ -81,6 +96,7 @@ bool ExactAtSeveralTimes(Scene& s)
   mapper->GrowthOn();
   s.Window->Render();
   const int uploads = mapper->GetNumberOfUploads();
+  CheckHostPeak(s);
   // 0.63: inside layer 10 (0.60 .. 0.66); 1.2: a layer boundary; 1.83:
   // inside layer 30; 5: past the end (2.4).
   const double times[] = { 0.63, 1.2, 1.83, 5.0 };
@@ -123,8 +139,8 @@ bool ExactAtSeveralTimes(Scene& s)
       }
     }
   }
-  std::printf("uploads: %d with growth on, %d after %d growth times and a camera change\n",
-    uploads, mapper->GetNumberOfUploads(), 8);
+  std::printf("uploads: %d with growth on, %d after %d growth times and a camera change\n", uploads,
+    mapper->GetNumberOfUploads(), 8);
   if (mapper->GetNumberOfUploads() != uploads)
   {
     std::printf("FAILED: a growth time change uploaded geometry\n");
@@ -164,6 +180,10 @@ bool OtherModes(Scene& s)
       std::printf("%s, growth time %g: max error %d/255, mean %.3f/255, (error - 1) / tets <= "
                   "%.3f (without growth: max %d/255, mean %.3f/255)\n",
         name, g, st.Max, st.Mean, st.MaxPerHit, whole.Max, whole.Mean);
+      if (g == 0.63)
+      {
+        CheckHostPeak(s);
+      }
       if (mode == vtkFlowVolumeMapper::EXP_TEXTURE && st.MaxPerHit > 1.0)
       {
         std::printf("FAILED: ExpTexture growth above 1 + (tets crossed) levels\n");
@@ -340,7 +360,8 @@ int TestFlowVolumeMapperGrowth(int, char*[])
   cam->SetViewUp(0, 0, 1);
   s.ResetCamera();
   s.Ray->SetTau(6.0);
-  for (auto test : { BadValues, ExactAtSeveralTimes, OtherModes, WithPuffsAndCompressible, Upstream })
+  for (auto test :
+    { BadValues, ExactAtSeveralTimes, OtherModes, WithPuffsAndCompressible, Upstream })
   {
     if (!test(s))
     {

@@ -24,6 +24,28 @@
 #include <cstdlib>
 #include <string>
 
+namespace
+{
+/// The puffs and growth scenes' settings; false for the other scenes.
+bool PuffsAndGrowth(const std::string& scene, vtkFlowVolumeMapper* mapper)
+{
+  const bool growth = scene.compare(0, 7, "growth-") == 0;
+  if (scene == "puffs" || scene == "growth-puffs")
+  {
+    mapper->PuffsOn();
+    mapper->SetPuffPeriod(8);
+    mapper->SetPuffDutyCycle(0.5);
+    mapper->SetPuffPhase(3);
+  }
+  if (growth)
+  {
+    mapper->GrowthOn();
+    mapper->SetGrowthTime(scene == "growth-early" ? 0.63 : 1.83);
+  }
+  return growth || scene == "puffs";
+}
+}
+
 int TestFlowVolumeMapperScenes(int argc, char* argv[])
 {
   const std::string scene = argc > 1 ? argv[1] : "exact";
@@ -144,26 +166,7 @@ int TestFlowVolumeMapperScenes(int argc, char* argv[])
     cam->SetPosition(0.6, -3.5, 3.0);
     ren->ResetCamera();
   }
-  else if (scene == "puffs")
-  {
-    mapper->PuffsOn();
-    mapper->SetPuffPeriod(8);
-    mapper->SetPuffDutyCycle(0.5);
-    mapper->SetPuffPhase(3);
-  }
-  else if (scene.compare(0, 7, "growth-") == 0)
-  {
-    mapper->GrowthOn();
-    mapper->SetGrowthTime(scene == "growth-early" ? 0.63 : 1.83);
-    if (scene == "growth-puffs")
-    {
-      mapper->PuffsOn();
-      mapper->SetPuffPeriod(8);
-      mapper->SetPuffDutyCycle(0.5);
-      mapper->SetPuffPhase(3);
-    }
-  }
-  else if (scene != "exact")
+  else if (!PuffsAndGrowth(scene, mapper) && scene != "exact")
   {
     std::printf("unknown scene %s\n", scene.c_str());
     return EXIT_FAILURE;
