@@ -39,8 +39,8 @@ void Front::RefineSeed()
   {
     for (int pass = 0; pass < 64; ++pass)
     {
-      // Midpoints at the exact edge midpoints, at the release time t0.
-      this->BuildEdges(this->Pool.GetStartTime(), nullptr);
+      this->BuildEdges(
+        this->Pool.GetStartTime(), nullptr); // midpoints at the exact edge midpoints, at t0
       // Only the length test applies on the flat seed.
       std::vector<int> splits = this->ChooseSplits(0);
       splits.erase(std::remove_if(splits.begin(), splits.end(),

@@ -17,7 +17,10 @@ set(tests
   TestFlowVolumeHigherOrderCells
   TestFlowVolumeBadCells
   TestFlowVolumeFilterFuzz
-  TestFlowVolumeTemporalField)
+  TestFlowVolumeTemporalField
+  TestFlowVolumePathVolume
+  TestFlowVolumeUnsteadySource
+  TestFlowVolumeTimeSampling)
 
 set(test_sources)
 foreach (t IN LISTS tests)

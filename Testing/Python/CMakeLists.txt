@@ -95,6 +95,10 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVTimeSeries "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVTimeSeries.py" "$<TARGET_FILE:FlowVolumes>"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-time-series")
+  # Growing smoke follows the view time: no filter run, no upload.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVGrowth "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVGrowth.py" "$<TARGET_FILE:FlowVolumes>"
+    "${flowvolumes_python_dir}")
   # The shipped state file loads.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.StateFile "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVState.py" "$<TARGET_FILE:FlowVolumes>"

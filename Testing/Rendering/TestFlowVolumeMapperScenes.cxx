@@ -6,6 +6,9 @@
 //   inside       the camera inside the smoke
 //   compressible tau times DensityScale (a divergent linear flow)
 //   puffs        smoke puffs (period 8 layers, duty 0.5, phase 3)
+//   growth-early growing smoke at time 0.63 (inside layer 10 of 40)
+//   growth-late  growing smoke at time 1.83 (inside layer 30)
+//   growth-puffs growing smoke at time 1.83 with the puffs above
 // Usage: TestFlowVolumeMapperScenes <scene> -V <baseline.png> -T <dir>
 #include "FlowVolumeRenderingTestUtilities.h"
 
@@ -20,6 +23,28 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+namespace
+{
+/// The puffs and growth scenes' settings; false for the other scenes.
+bool PuffsAndGrowth(const std::string& scene, vtkFlowVolumeMapper* mapper)
+{
+  const bool growth = scene.compare(0, 7, "growth-") == 0;
+  if (scene == "puffs" || scene == "growth-puffs")
+  {
+    mapper->PuffsOn();
+    mapper->SetPuffPeriod(8);
+    mapper->SetPuffDutyCycle(0.5);
+    mapper->SetPuffPhase(3);
+  }
+  if (growth)
+  {
+    mapper->GrowthOn();
+    mapper->SetGrowthTime(scene == "growth-early" ? 0.63 : 1.83);
+  }
+  return growth || scene == "puffs";
+}
+}
 
 int TestFlowVolumeMapperScenes(int argc, char* argv[])
 {
@@ -141,14 +166,7 @@ int TestFlowVolumeMapperScenes(int argc, char* argv[])
     cam->SetPosition(0.6, -3.5, 3.0);
     ren->ResetCamera();
   }
-  else if (scene == "puffs")
-  {
-    mapper->PuffsOn();
-    mapper->SetPuffPeriod(8);
-    mapper->SetPuffDutyCycle(0.5);
-    mapper->SetPuffPhase(3);
-  }
-  else if (scene != "exact")
+  else if (!PuffsAndGrowth(scene, mapper) && scene != "exact")
   {
     std::printf("unknown scene %s\n", scene.c_str());
     return EXIT_FAILURE;
