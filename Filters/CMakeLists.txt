@@ -34,6 +34,8 @@ set(sources
   FlowVolumeSeed.cxx
   FlowVolumeSeedPolyData.cxx
   FlowVolumeSlab.cxx
+  FlowVolumeStreak.cxx
+  FlowVolumeStreakWrite.cxx
   FlowVolumeStructuredFields.cxx
   FlowVolumeVectorChoice.cxx)
 set(private_headers
@@ -69,6 +71,8 @@ set(private_headers
   FlowVolumeWarnOnce.h
   FlowVolumeSeedPolyData.h
   FlowVolumeSlab.h
+  FlowVolumeStreak.h
+  FlowVolumeStreakInternals.h
   FlowVolumeStructuredFields.h
   FlowVolumeVectorChoice.h)
 

@@ -16,7 +16,8 @@ set(tests
   TestFlowVolumeFieldInput
   TestFlowVolumeHigherOrderCells
   TestFlowVolumeBadCells
-  TestFlowVolumeFilterFuzz)
+  TestFlowVolumeFilterFuzz
+  TestFlowVolumeStreak)
 
 set(test_sources)
 foreach (t IN LISTS tests)

@@ -1,0 +1,593 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Streak volumes (flowvolumes::StreakVolume) in unsteady fields with
+// closed-form flow maps: every vertex against the flow map of its release
+// point and time, each layer's volume against the flux through the seed
+// during its release interval, the density scale against the Jacobian of
+// the flow map, conformity, incremental == from scratch (bit for bit), a
+// steady field against the builder's flow volume, budgets and bad input.
+#include "FlowVolumeBuilder.h"
+#include "FlowVolumeCoreGrid.h"
+#include "FlowVolumeGeometry.h"
+#include "FlowVolumeStreak.h"
+#include "FlowVolumeTestUtilities.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <map>
+
+namespace
+{
+namespace fv = flowvolumes;
+const double Pi = 3.14159265358979323846;
+
+/// An unsteady affine flow with its closed-form flow map x(t) of the
+/// particle at x0 at time ts, the determinant of that map, and the flux
+/// per unit seed area through the seed plane at time t.
+struct Flow
+{
+  const char* Name;
+  std::function<void(const double*, double, double*)> V;
+  std::function<void(const double*, double, double, double*)> Map;
+  std::function<double(double, double)> Jacobian;
+  std::function<double(double, double)> FluxIntegral; ///< over [a, b], per unit area
+  double Center[3], U[3], W[3];                       ///< the seed disk's plane
+  double Box[6];
+};
+
+/// Rotation about z at the rate 0.8 + 0.4 t, axial speed 1 + 0.5 t.
+Flow Rotation()
+{
+  Flow f{ "rotation", nullptr, nullptr, nullptr, nullptr, { 0.3, 0.1, 0.0 }, { 1, 0, 0 },
+    { 0, 1, 0 }, { -5, 5, -5, 5, -1, 30 } };
+  f.V = [](const double* x, double t, double* v)
+  {
+    const double om = 0.8 + 0.4 * t;
+    v[0] = -om * x[1];
+    v[1] = om * x[0];
+    v[2] = 1.0 + 0.5 * t;
+  };
+  f.Map = [](const double* x0, double ts, double t, double* x)
+  {
+    const double th = 0.8 * (t - ts) + 0.2 * (t * t - ts * ts);
+    x[0] = std::cos(th) * x0[0] - std::sin(th) * x0[1];
+    x[1] = std::sin(th) * x0[0] + std::cos(th) * x0[1];
+    x[2] = x0[2] + (t - ts) + 0.25 * (t * t - ts * ts);
+  };
+  f.Jacobian = [](double, double) { return 1.0; };
+  f.FluxIntegral = [](double a, double b) { return (b - a) + 0.25 * (b * b - a * a); };
+  return f;
+}
+
+/// A strain s(t) (x, -y) with s = 0.8 + 0.4 sin 2t, axial speed 1 + 0.3 t:
+/// the surfaces stretch along x (the refinement splits them).
+Flow Strain()
+{
+  Flow f{ "strain", nullptr, nullptr, nullptr, nullptr, { 0.2, 0.1, 0.0 }, { 1, 0, 0 }, { 0, 1, 0 },
+    { -20, 20, -20, 20, -1, 30 } };
+  f.V = [](const double* x, double t, double* v)
+  {
+    const double s = 0.8 + 0.4 * std::sin(2.0 * t);
+    v[0] = s * x[0];
+    v[1] = -s * x[1];
+    v[2] = 1.0 + 0.3 * t;
+  };
+  f.Map = [](const double* x0, double ts, double t, double* x)
+  {
+    const double S = 0.8 * (t - ts) + 0.2 * (std::cos(2.0 * ts) - std::cos(2.0 * t));
+    x[0] = x0[0] * std::exp(S);
+    x[1] = x0[1] * std::exp(-S);
+    x[2] = x0[2] + (t - ts) + 0.15 * (t * t - ts * ts);
+  };
+  f.Jacobian = [](double, double) { return 1.0; };
+  f.FluxIntegral = [](double a, double b) { return (b - a) + 0.15 * (b * b - a * a); };
+  return f;
+}
+
+/// Compressible: a drift plus v_z = g(t) z, g = 0.5 + 0.5 t (the density
+/// scale is 1 / det of the map since the layer was complete).
+Flow Compressible()
+{
+  Flow f{ "compressible", nullptr, nullptr, nullptr, nullptr, { 0.0, 0.0, 1.0 }, { 1, 0, 0 },
+    { 0, 1, 0 }, { -5, 5, -5, 5, 0.1, 100 } };
+  f.V = [](const double* x, double t, double* v)
+  {
+    v[0] = 0.2;
+    v[1] = 0.1 * std::sin(t);
+    v[2] = (0.5 + 0.5 * t) * x[2];
+  };
+  f.Map = [](const double* x0, double ts, double t, double* x)
+  {
+    x[0] = x0[0] + 0.2 * (t - ts);
+    x[1] = x0[1] + 0.1 * (std::cos(ts) - std::cos(t));
+    x[2] = x0[2] * std::exp(0.5 * (t - ts) + 0.25 * (t * t - ts * ts));
+  };
+  f.Jacobian = [](double ts, double t)
+  { return std::exp(0.5 * (t - ts) + 0.25 * (t * t - ts * ts)); };
+  f.FluxIntegral = nullptr; // not divergence-free
+  return f;
+}
+
+fv::SeedSurface SeedOf(const Flow& f, double r, int sides, int rings)
+{
+  fv::SeedSurface s;
+  fv::Disk(f.Center, f.U, f.W, r, sides, rings, s);
+  return s;
+}
+
+fv::BuilderOptions Options()
+{
+  fv::BuilderOptions o;
+  o.TimeStep = 0.1;
+  o.StartTime = 0.05;
+  o.NumberOfSteps = 6;
+  o.Integrator.AbsoluteTolerance = 1e-12;
+  o.Integrator.RelativeTolerance = 1e-12;
+  o.Refinement.MaximumEdgeLength = 0.09;
+  o.Refinement.MaximumAngle = 3.0;
+  o.ComputeSeedPoints = true;
+  return o;
+}
+
+/// Every point against the flow map of its release point (SeedPoints) and
+/// release time (T - Time, on the release grid); the worst distance.
+double WorstVertexError(
+  const Flow& f, const fv::BuilderOutput& out, double T, const fv::BuilderOptions& o, int& offGrid)
+{
+  double worst = 0.0;
+  offGrid = 0;
+  for (std::int64_t i = 0; i < out.GetNumberOfPoints(); ++i)
+  {
+    const double ts = T - out.PointTime[i];
+    const double j = (ts - o.StartTime) / o.TimeStep;
+    if (ts != T && std::abs(j - std::round(j)) > 1e-9)
+    {
+      ++offGrid;
+    }
+    double x[3];
+    f.Map(&out.SeedPoints[3 * i], ts, T, x);
+    worst = std::max(worst, std::sqrt(fv::Dist2(x, &out.Points[3 * i])));
+  }
+  return worst;
+}
+
+/// Per layer (cell StepIndex): the signed volume and the release time of
+/// its younger surface (T - Time of a point of surface k).
+std::vector<std::array<double, 2>> Layers(const fv::BuilderOutput& out, double T)
+{
+  std::vector<std::array<double, 2>> layers;
+  for (std::int64_t c = 0; c < out.GetNumberOfTets(); ++c)
+  {
+    const std::int64_t* id = &out.Connectivity[4 * c];
+    const int k = out.CellStep[c];
+    if (k >= static_cast<int>(layers.size()))
+    {
+      layers.resize(k + 1, { 0.0, 0.0 });
+    }
+    layers[k][0] += fv::Volume6(&out.Points[3 * id[0]], &out.Points[3 * id[1]],
+                      &out.Points[3 * id[2]], &out.Points[3 * id[3]]) /
+      6.0;
+    for (int v = 0; v < 4; ++v)
+    {
+      if (out.PointStep[id[v]] == k)
+      {
+        layers[k][1] = T - out.PointTime[id[v]];
+      }
+    }
+  }
+  return layers;
+}
+
+int CheckClosedForm(const Flow& f, bool history)
+{
+  const fv::FunctionField field(f.V, f.Box);
+  const fv::BuilderOptions o = Options();
+  const int sides = 16;
+  const double r = 0.25;
+  const double area = 0.5 * sides * r * r * std::sin(2.0 * Pi / sides);
+  fv::StreakVolume streak(SeedOf(f, r, sides, 2), o);
+  for (const double T : { 0.05, 0.33, 0.65, 0.97, 1.234 })
+  {
+    const std::string err = streak.AdvanceTo(field, T, history);
+    FV_CHECK(err.empty(), "%s", err.c_str());
+    fv::BuilderOutput out;
+    streak.Write(out);
+    int offGrid = 0;
+    const double worst = WorstVertexError(f, out, T, o, offGrid);
+    const auto& sc = streak.GetStreakCounters();
+    std::printf("%s%s T = %g: %lld points, %lld tets, %lld vertices a surface, %lld splits, "
+                "%lld exact and %lld estimated new particles, worst vertex error %.3g\n",
+      f.Name, history ? "" : " (estimated)", T, static_cast<long long>(out.GetNumberOfPoints()),
+      static_cast<long long>(out.GetNumberOfTets()),
+      static_cast<long long>(streak.GetNumberOfVertices()),
+      static_cast<long long>(out.Counters.Splits), static_cast<long long>(sc.ExactParticles),
+      static_cast<long long>(sc.EstimatedParticles), worst);
+    FV_CHECK(offGrid == 0, "%d points released off the release times", offGrid);
+    FV_CHECK(worst < (history ? 1e-9 : 2e-3), "vertex error %g", worst);
+    const int expectedLayers =
+      std::min(o.NumberOfSteps, static_cast<int>(std::ceil((T - o.StartTime) / o.TimeStep - 1e-9)));
+    const auto layers = Layers(out, T);
+    FV_CHECK(static_cast<int>(layers.size()) == expectedLayers, "%d layers, not %d",
+      static_cast<int>(layers.size()), expectedLayers);
+    if (T == o.StartTime)
+    {
+      FV_CHECK(out.GetNumberOfTets() == 0 && out.GetNumberOfPoints() > 0, "at t0: the seed only");
+      continue;
+    }
+    auto ug = fvtest::ToGrid(out);
+    const std::string conf = fvtest::CheckConformity(ug, static_cast<int>(layers.size()), true);
+    FV_CHECK(conf.empty(), "%s", conf.c_str());
+    FV_CHECK(out.Counters.DroppedTets == 0 && out.Counters.FoldedTets == 0, "dropped %lld",
+      static_cast<long long>(out.Counters.DroppedTets));
+    const double g = (T - o.StartTime) / o.TimeStep;
+    const bool onGrid = std::abs(g - std::round(g)) < 1e-9;
+    for (std::size_t k = 0; k < layers.size(); ++k)
+    {
+      const double young = layers[k][1];
+      // The smoke of layer k was released between its surfaces' release
+      // times: [young - dt, young], or [last release, T] for the partial one.
+      double from = young - o.TimeStep, to = young;
+      if (young == T && !onGrid)
+      {
+        from = o.StartTime + std::floor((T - o.StartTime) / o.TimeStep + 1e-9) * o.TimeStep;
+      }
+      if (f.FluxIntegral)
+      {
+        const double flux = area * f.FluxIntegral(from, to);
+        const double rel = std::abs(layers[k][0] / flux - 1.0);
+        FV_CHECK(rel < 1e-2, "%s layer %d: volume %.12g, flux %.12g (%g)", f.Name,
+          static_cast<int>(k), layers[k][0], flux, rel);
+      }
+    }
+    // The density scale: 1 / det of the flow map since the layer was
+    // complete (the release time of its younger surface); 1 in the partial
+    // layer.
+    double worstDensity = 0.0;
+    for (std::int64_t c = 0; c < out.GetNumberOfTets(); ++c)
+    {
+      const double young = layers[out.CellStep[c]][1];
+      const double expected = young == T ? 1.0 : 1.0 / f.Jacobian(young, T);
+      worstDensity = std::max(worstDensity, std::abs(out.DensityScale[c] / expected - 1.0));
+    }
+    FV_CHECK(worstDensity < (history ? 1e-6 : 5e-2), "density scale off by %g", worstDensity);
+  }
+  return EXIT_SUCCESS;
+}
+
+/// The worst relative difference of a full layer's volume from the flux
+/// through the seed during its release interval, at T = 1.25 with time step
+/// dt and the layers of 0.6 in time.
+double WorstFluxError(const Flow& f, double dt)
+{
+  const fv::FunctionField field(f.V, f.Box);
+  fv::BuilderOptions o = Options();
+  o.TimeStep = dt;
+  o.NumberOfSteps = static_cast<int>(std::lround(0.6 / dt));
+  o.Refinement.Enabled = false;
+  const int sides = 16;
+  const double r = 0.25;
+  const double area = 0.5 * sides * r * r * std::sin(2.0 * Pi / sides);
+  fv::StreakVolume streak(SeedOf(f, r, sides, 2), o);
+  const double T = 1.25;
+  if (!streak.AdvanceTo(field, T, true).empty())
+  {
+    return HUGE_VAL;
+  }
+  fv::BuilderOutput out;
+  streak.Write(out);
+  double worst = 0.0;
+  for (const auto& layer : Layers(out, T))
+  {
+    if (layer[1] < T)
+    {
+      const double flux = area * f.FluxIntegral(layer[1] - dt, layer[1]);
+      worst = std::max(worst, std::abs(layer[0] / flux - 1.0));
+    }
+  }
+  return worst;
+}
+
+/// Volume conservation: the layers' volumes converge to the fluxes. The
+/// straight prisms miss the twisted side wall of the smoke by a tent on each
+/// rim quadrilateral, all leaning the same way (the global vertex order
+/// grows around the rim): O(dt^2) a layer, so the relative error is first
+/// order in dt (and in the rim's edge length).
+int CheckFluxConvergence()
+{
+  for (const Flow& f : { Rotation(), Strain() })
+  {
+    const double e1 = WorstFluxError(f, 0.1), e2 = WorstFluxError(f, 0.05),
+                 e3 = WorstFluxError(f, 0.025);
+    std::printf(
+      "%s: layer volume / flux - 1 at dt 0.1, 0.05, 0.025: %.3g %.3g %.3g\n", f.Name, e1, e2, e3);
+    FV_CHECK(e2 < 0.75 * e1 && e3 < 0.75 * e2 && e3 < 2.5e-3, "no convergence");
+  }
+  return EXIT_SUCCESS;
+}
+
+bool SameOutput(const fv::BuilderOutput& a, const fv::BuilderOutput& b)
+{
+  auto same = [](const auto& x, const auto& y)
+  {
+    return x.size() == y.size() &&
+      (x.size() == 0 || std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0);
+  };
+  return same(a.Points, b.Points) && same(a.PointTime, b.PointTime) &&
+    same(a.PointStep, b.PointStep) && same(a.PointState, b.PointState) &&
+    same(a.Connectivity, b.Connectivity) && same(a.CellStep, b.CellStep) &&
+    same(a.Volume, b.Volume) && same(a.DensityScale, b.DensityScale) &&
+    same(a.SeedPoints, b.SeedPoints);
+}
+
+/// AdvanceTo(T1), AdvanceTo(T2), ... equals a fresh AdvanceTo(T2), bit for
+/// bit, with and without history.
+int CheckIncremental()
+{
+  const Flow f = Strain();
+  const fv::FunctionField field(f.V, f.Box);
+  for (const bool history : { true, false })
+  {
+    fv::StreakVolume a(SeedOf(f, 0.25, 16, 2), Options());
+    const double times[] = { 0.12, 0.3, 0.31, 0.77, 0.95, 1.43 };
+    for (const double T : times)
+    {
+      FV_CHECK(a.AdvanceTo(field, T, history).empty(), "advance to %g", T);
+      fv::StreakVolume b(SeedOf(f, 0.25, 16, 2), Options());
+      FV_CHECK(b.AdvanceTo(field, T, history).empty(), "fresh advance to %g", T);
+      fv::BuilderOutput oa, ob;
+      a.Write(oa);
+      b.Write(ob);
+      FV_CHECK(SameOutput(oa, ob), "incremental != from scratch at %g (history %d)", T, history);
+    }
+    std::printf("incremental == from scratch, bit for bit, at %zu view times (history %d)\n",
+      sizeof(times) / sizeof(times[0]), history);
+  }
+  return EXIT_SUCCESS;
+}
+
+/// A steady field: at t0 + K dt (K >= N) the streak volume is the flow
+/// volume. RK4 with dt a power of two and refinement off: the same arrays,
+/// bit for bit. Refinement on (history, the builder re-advecting): the same
+/// layers, every builder vertex found on its surface of the streak volume
+/// at the same place.
+int CheckSteady()
+{
+  const double box[6] = { -10, 10, -10, 10, -10, 10 };
+  const fv::FunctionField abc(
+    [](const double* x, double* v)
+    {
+      v[0] = std::sin(x[2]) + 0.8 * std::cos(x[1]);
+      v[1] = 0.6 * std::sin(x[0]) + std::cos(x[2]);
+      v[2] = 0.8 * std::sin(x[1]) + 0.6 * std::cos(x[0]);
+    },
+    box);
+  const double c[3] = { 0.5, 0.5, 0.5 }, u[3] = { 1, 0, 0 }, w[3] = { 0, 1, 0 };
+  fv::SeedSurface seed;
+  fv::Disk(c, u, w, 0.3, 16, 2, seed);
+  fv::BuilderOptions o;
+  o.TimeStep = 0.125;
+  o.NumberOfSteps = 8;
+  o.Integrator.Method = fv::IntegratorOptions::RK4;
+  o.Refinement.Enabled = false;
+  o.ComputeSeedPoints = true;
+  fv::BuilderOutput flow, streakOut;
+  std::string msg;
+  FV_CHECK(fv::Builder::Run(abc, seed, o, flow, msg) == fv::Builder::Success, "%s", msg.c_str());
+  fv::StreakVolume streak(seed, o);
+  for (int frame = 0; frame <= 11; ++frame)
+  {
+    FV_CHECK(streak.AdvanceTo(abc, frame * o.TimeStep, false).empty(), "frame %d", frame);
+  }
+  streak.Write(streakOut);
+  FV_CHECK(SameOutput(flow, streakOut), "steady RK4: the streak volume is not the flow volume");
+  std::printf("steady, RK4, no refinement: the streak volume at t0 + 11 dt is the flow volume "
+              "(%lld points, %lld tets), bit for bit\n",
+    static_cast<long long>(flow.GetNumberOfPoints()),
+    static_cast<long long>(flow.GetNumberOfTets()));
+
+  o.Integrator.Method = fv::IntegratorOptions::DOPRI5;
+  o.Integrator.AbsoluteTolerance = 1e-11;
+  o.Integrator.RelativeTolerance = 1e-11;
+  o.Refinement.Enabled = true;
+  o.Refinement.MaximumAngle = 5.0;
+  o.Refinement.MaximumEdgeLength = 0.12;
+  o.Refinement.Midpoints = fv::RefinementOptions::Readvect;
+  FV_CHECK(fv::Builder::Run(abc, seed, o, flow, msg) == fv::Builder::Success, "%s", msg.c_str());
+  fv::StreakVolume refined(seed, o);
+  FV_CHECK(refined.AdvanceTo(abc, 1.25, true).empty(), "refined advance");
+  refined.Write(streakOut);
+  std::map<std::array<double, 4>, const double*> at;
+  for (std::int64_t i = 0; i < streakOut.GetNumberOfPoints(); ++i)
+  {
+    const double* s = &streakOut.SeedPoints[3 * i];
+    at[{ static_cast<double>(streakOut.PointStep[i]), s[0], s[1], s[2] }] =
+      &streakOut.Points[3 * i];
+  }
+  std::int64_t found = 0;
+  double worst = 0.0;
+  for (std::int64_t i = 0; i < flow.GetNumberOfPoints(); ++i)
+  {
+    const double* s = &flow.SeedPoints[3 * i];
+    auto it = at.find({ static_cast<double>(flow.PointStep[i]), s[0], s[1], s[2] });
+    if (it != at.end())
+    {
+      ++found;
+      worst = std::max(worst, std::sqrt(fv::Dist2(it->second, &flow.Points[3 * i])));
+    }
+  }
+  const auto lf = Layers(flow, 0.0), ls = Layers(streakOut, 0.0);
+  FV_CHECK(lf.size() == ls.size(), "%zu layers against %zu", ls.size(), lf.size());
+  double worstVolume = 0.0;
+  for (std::size_t k = 0; k < lf.size(); ++k)
+  {
+    worstVolume = std::max(worstVolume, std::abs(ls[k][0] / lf[k][0] - 1.0));
+  }
+  std::printf("steady, refined: %lld of %lld flow-volume vertices on the streak volume's surfaces "
+              "(worst distance %.3g), %lld vertices a surface (on every one) against %lld on the "
+              "flow volume's last, "
+              "layer volumes within %.3g\n",
+    static_cast<long long>(found), static_cast<long long>(flow.GetNumberOfPoints()), worst,
+    static_cast<long long>(refined.GetNumberOfVertices()),
+    static_cast<long long>(std::count(
+      flow.PointStep.data(), flow.PointStep.data() + flow.PointStep.size(), o.NumberOfSteps)),
+    worstVolume);
+  FV_CHECK(found == flow.GetNumberOfPoints(), "%lld builder vertices not found",
+    static_cast<long long>(flow.GetNumberOfPoints() - found));
+  FV_CHECK(worst < 1e-7, "distance %g", worst);
+  FV_CHECK(worstVolume < 1e-2, "layer volumes differ by %g", worstVolume);
+  const std::string conf =
+    fvtest::CheckConformity(fvtest::ToGrid(streakOut), o.NumberOfSteps, true);
+  FV_CHECK(conf.empty(), "%s", conf.c_str());
+  return EXIT_SUCCESS;
+}
+
+/// The per-frame work is flat: with frames at half the release interval,
+/// a frame either crosses a release (every particle advanced dt, and the
+/// view) or not (the view only: the vertices carried from the last release).
+/// Once the streak volume is full, the particles advanced each release
+/// interval (two frames) are the same, and in a steady rotation so are the
+/// integration steps (within 1%).
+int CheckFlatCost()
+{
+  const Flow f = Rotation();
+  const double box[6] = { -5, 5, -5, 5, -1, 30 };
+  const fv::FunctionField steady(
+    [](const double* x, double* v)
+    {
+      v[0] = -x[1];
+      v[1] = x[0];
+      v[2] = 1.0;
+    },
+    box);
+  const fv::FunctionField unsteady(f.V, f.Box);
+  for (const fv::Field* field :
+    { static_cast<const fv::Field*>(&steady), static_cast<const fv::Field*>(&unsteady) })
+  {
+    fv::BuilderOptions o = Options();
+    fv::StreakVolume s(SeedOf(f, 0.25, 16, 2), o);
+    std::int64_t lo = -1, hi = 0, last = 0, plo = -1, phi = 0, plast = 0;
+    fv::BuilderOutput out;
+    for (int frame = 0; frame <= 60; ++frame)
+    {
+      FV_CHECK(s.AdvanceTo(*field, o.StartTime + 0.05 * frame, false).empty(), "frame %d", frame);
+      s.Write(out);
+      const std::int64_t steps = out.Counters.Integration.Steps;
+      const std::int64_t parts =
+        s.GetStreakCounters().AdvancedParticles + s.GetStreakCounters().ViewParticles;
+      if (frame % 2 == 0 && frame >= 2 * o.NumberOfSteps + 2)
+      {
+        lo = lo < 0 ? steps - last : std::min(lo, steps - last);
+        hi = std::max(hi, steps - last);
+        plo = plo < 0 ? parts - plast : std::min(plo, parts - plast);
+        phi = std::max(phi, parts - plast);
+      }
+      if (frame % 2 == 0)
+      {
+        last = steps;
+        plast = parts;
+      }
+    }
+    std::printf("flat cost (%s): %lld to %lld particles advanced and %lld to %lld integration "
+                "steps a release interval (two frames)\n",
+      field == &steady ? "steady" : "unsteady", static_cast<long long>(plo),
+      static_cast<long long>(phi), static_cast<long long>(lo), static_cast<long long>(hi));
+    FV_CHECK(plo == phi, "particles per release interval from %lld to %lld",
+      static_cast<long long>(plo), static_cast<long long>(phi));
+    FV_CHECK(field != &steady || hi <= 1.01 * lo, "steps per release interval from %lld to %lld",
+      static_cast<long long>(lo), static_cast<long long>(hi));
+  }
+  return EXIT_SUCCESS;
+}
+
+/// The budgets: the vertex cap and the tet budget hold, counted.
+int CheckBudgets()
+{
+  const Flow f = Strain();
+  const fv::FunctionField field(f.V, f.Box);
+  fv::BuilderOptions o = Options();
+  o.Refinement.MaximumNumberOfVertices = 60;
+  fv::StreakVolume capped(SeedOf(f, 0.25, 16, 2), o);
+  FV_CHECK(capped.AdvanceTo(field, 1.5, false).empty(), "capped");
+  fv::BuilderOutput out;
+  capped.Write(out);
+  FV_CHECK(capped.GetNumberOfVertices() <= 60 && out.Counters.CapReachedAtStep >= 0 &&
+      out.Counters.SplitsRefusedByCap > 0,
+    "vertex cap: %lld vertices", static_cast<long long>(capped.GetNumberOfVertices()));
+  FV_CHECK(capped.Warnings(out).find("vertex cap") != std::string::npos, "no cap warning");
+  o.Refinement.MaximumNumberOfVertices = 1000000;
+  o.MaximumNumberOfTets = 500;
+  fv::StreakVolume budget(SeedOf(f, 0.25, 16, 2), o);
+  FV_CHECK(budget.AdvanceTo(field, 1.5, false).empty(), "budget");
+  budget.Write(out);
+  std::printf("budgets: %lld vertices under a cap of 60; %lld tets, %d layers under a budget of "
+              "500\n",
+    static_cast<long long>(capped.GetNumberOfVertices()),
+    static_cast<long long>(out.GetNumberOfTets()), out.Counters.TetBudgetReachedAtStep);
+  FV_CHECK(out.Counters.TetBudgetReachedAtStep > 0 && out.GetNumberOfTets() < 500 + 3 * 48,
+    "tet budget: %lld tets", static_cast<long long>(out.GetNumberOfTets()));
+  FV_CHECK(budget.Warnings(out).find("MaximumNumberOfTets") != std::string::npos, "no warning");
+  return EXIT_SUCCESS;
+}
+
+/// Bad input gives an error naming the cause, never a crash; the state
+/// stays usable after a refused time.
+int CheckBadInput()
+{
+  const Flow f = Rotation();
+  const fv::FunctionField field(f.V, f.Box);
+  fv::StreakVolume s(SeedOf(f, 0.25, 16, 2), Options());
+  fv::BuilderOutput out;
+  s.Write(out);
+  FV_CHECK(out.GetNumberOfPoints() == 0 && std::isnan(s.GetTime()), "output before the start");
+  auto has = [](const std::string& e, const char* what)
+  { return e.find(what) != std::string::npos; };
+  FV_CHECK(has(s.AdvanceTo(field, std::nan(""), true), "finite"), "NaN time");
+  FV_CHECK(has(s.AdvanceTo(field, HUGE_VAL, true), "finite"), "infinite time");
+  FV_CHECK(has(s.AdvanceTo(field, -1.0, true), "before StartTime"), "before t0");
+  FV_CHECK(has(s.AdvanceTo(field, 1e12, true), "in one go"), "a time too far");
+  FV_CHECK(s.AdvanceTo(field, 0.5, true).empty(), "forward");
+  s.Write(out);
+  const std::int64_t tets = out.GetNumberOfTets();
+  FV_CHECK(has(s.AdvanceTo(field, 0.4, true), "backwards"), "backwards");
+  FV_CHECK(has(s.AdvanceTo(field, std::nan(""), true), "finite"), "NaN after start");
+  s.Write(out);
+  FV_CHECK(out.GetNumberOfTets() == tets && s.GetTime() == 0.5, "state kept after refusals");
+  FV_CHECK(s.AdvanceTo(field, 0.7, true).empty(), "forward again");
+  fv::BuilderOptions bad = Options();
+  bad.TimeStep = 0.0;
+  fv::StreakVolume zero(SeedOf(f, 0.25, 16, 2), bad);
+  FV_CHECK(has(zero.AdvanceTo(field, 1.0, true), "TimeStep"), "TimeStep 0");
+  fv::SeedSurface outside = SeedOf(f, 0.25, 16, 2);
+  for (double& x : outside.Points)
+  {
+    x += 100.0;
+  }
+  fv::StreakVolume away(outside, Options());
+  FV_CHECK(has(away.AdvanceTo(field, 1.0, true), "outside"), "seed outside");
+  FV_CHECK(!away.IsStarted(), "started after a seed error");
+  fv::StreakVolume empty(fv::SeedSurface(), Options());
+  FV_CHECK(!empty.AdvanceTo(field, 1.0, true).empty(), "empty seed");
+  std::printf("bad input: every case refused with its cause\n");
+  return EXIT_SUCCESS;
+}
+} // namespace
+
+int TestFlowVolumeStreak(int, char*[])
+{
+  for (const Flow& f : { Rotation(), Strain(), Compressible() })
+  {
+    if (CheckClosedForm(f, true) != EXIT_SUCCESS)
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  if (CheckClosedForm(Strain(), false) != EXIT_SUCCESS || CheckFluxConvergence() != EXIT_SUCCESS ||
+    CheckIncremental() != EXIT_SUCCESS || CheckSteady() != EXIT_SUCCESS ||
+    CheckFlatCost() != EXIT_SUCCESS || CheckBudgets() != EXIT_SUCCESS ||
+    CheckBadInput() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
