@@ -39,7 +39,7 @@ void Front::RefineSeed()
   {
     for (int pass = 0; pass < 64; ++pass)
     {
-      this->BuildEdges(0.0, nullptr); // midpoints at the exact edge midpoints
+      this->BuildEdges(this->Pool.GetStartTime(), nullptr); // midpoints at the exact edge midpoints
       // Only the length test applies on the flat seed.
       std::vector<int> splits = this->ChooseSplits(0);
       splits.erase(std::remove_if(splits.begin(), splits.end(),
@@ -82,7 +82,7 @@ void Front::RefineSeed()
   if (this->Refine)
   {
     this->FirstNewVertex = static_cast<int>(this->VertexParticles.size());
-    this->BuildEdges(0.0, nullptr); // exact midpoints on S0
+    this->BuildEdges(this->Pool.GetStartTime(), nullptr); // exact midpoints on S0
   }
 }
 
