@@ -37,6 +37,7 @@ set(sources
   FlowVolumeStreak.cxx
   FlowVolumeStreakWrite.cxx
   FlowVolumeStructuredFields.cxx
+  FlowVolumeTemporalField.cxx
   FlowVolumeVectorChoice.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
@@ -74,6 +75,7 @@ set(private_headers
   FlowVolumeStreak.h
   FlowVolumeStreakInternals.h
   FlowVolumeStructuredFields.h
+  FlowVolumeTemporalField.h
   FlowVolumeVectorChoice.h)
 
 vtk_module_add_module(FlowVolumes::Filters
