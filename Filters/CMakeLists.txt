@@ -35,6 +35,7 @@ set(sources
   FlowVolumeSeedPolyData.cxx
   FlowVolumeSlab.cxx
   FlowVolumeStreak.cxx
+  FlowVolumeStreakSession.cxx
   FlowVolumeStreakWrite.cxx
   FlowVolumeStructuredFields.cxx
   FlowVolumeTemporalField.cxx
@@ -74,6 +75,7 @@ set(private_headers
   FlowVolumeSlab.h
   FlowVolumeStreak.h
   FlowVolumeStreakInternals.h
+  FlowVolumeStreakSession.h
   FlowVolumeStructuredFields.h
   FlowVolumeTemporalField.h
   FlowVolumeVectorChoice.h)

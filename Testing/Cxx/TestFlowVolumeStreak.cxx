@@ -9,6 +9,7 @@
 #include "FlowVolumeCoreGrid.h"
 #include "FlowVolumeGeometry.h"
 #include "FlowVolumeStreak.h"
+#include "FlowVolumeStreakSession.h"
 #include "FlowVolumeTestUtilities.h"
 
 #include <cmath>
@@ -530,6 +531,64 @@ int CheckBudgets()
   return EXIT_SUCCESS;
 }
 
+/// The filter's session: ten frames forward advance (each frame's output
+/// bit for bit a fresh build at its time, the particles advanced a frame
+/// flat); a jump back, other options or another input rebuild.
+int CheckSession()
+{
+  const Flow f = Strain();
+  const fv::FunctionField field(f.V, f.Box);
+  const fv::SeedSurface seed = SeedOf(f, 0.25, 16, 2);
+  fv::BuilderOptions o = Options();
+  fv::StreakSession session;
+  std::int64_t lo = -1, hi = 0, before = 0;
+  for (int frame = 0; frame < 10; ++frame)
+  {
+    const double T = o.StartTime + 0.8 + 0.1 * frame; // on the releases, past the full length
+    FV_CHECK(session.Update(field, seed, o, 7, T, true).empty(), "frame %d", frame);
+    FV_CHECK(session.GetLastAction() ==
+        (frame == 0 ? fv::StreakSession::Rebuilt : fv::StreakSession::Advanced),
+      "frame %d: action %d", frame, static_cast<int>(session.GetLastAction()));
+    const auto& sc = session.Get()->GetStreakCounters();
+    const std::int64_t work = sc.AdvancedParticles + sc.ViewParticles + sc.ExactParticles;
+    if (frame > 0)
+    {
+      lo = lo < 0 ? work - before : std::min(lo, work - before);
+      hi = std::max(hi, work - before);
+    }
+    before = work;
+    fv::StreakVolume fresh(seed, o);
+    FV_CHECK(fresh.AdvanceTo(field, T, true).empty(), "fresh %d", frame);
+    fv::BuilderOutput a, b;
+    session.Get()->Write(a);
+    fresh.Write(b);
+    FV_CHECK(SameOutput(a, b), "frame %d differs from a fresh build", frame);
+  }
+  std::printf("session: 10 frames forward, 1 build, %lld to %lld particles advanced a frame "
+              "(each frame bit for bit a fresh build)\n",
+    static_cast<long long>(lo), static_cast<long long>(hi));
+  FV_CHECK(session.GetRebuilds() == 1 && hi <= 1.5 * lo, "rebuilds %lld, work %lld to %lld",
+    static_cast<long long>(session.GetRebuilds()), static_cast<long long>(lo),
+    static_cast<long long>(hi));
+  FV_CHECK(session.Update(field, seed, o, 7, 0.5, true).empty() &&
+      session.GetLastAction() == fv::StreakSession::Rebuilt,
+    "a jump back rebuilds");
+  o.NumberOfSteps = 5;
+  FV_CHECK(session.Update(field, seed, o, 7, 0.6, true).empty() &&
+      session.GetLastAction() == fv::StreakSession::Rebuilt,
+    "other options rebuild");
+  FV_CHECK(session.Update(field, seed, o, 8, 0.7, true).empty() &&
+      session.GetLastAction() == fv::StreakSession::Rebuilt,
+    "another input rebuilds");
+  FV_CHECK(session.Update(field, seed, o, 8, 0.8, true).empty() &&
+      session.GetLastAction() == fv::StreakSession::Advanced,
+    "forward advances");
+  FV_CHECK(!session.Update(field, seed, o, 8, std::nan(""), true).empty() && session.Get() &&
+      session.Get()->GetTime() == 0.8,
+    "a NaN time is refused, the state kept");
+  return EXIT_SUCCESS;
+}
+
 /// Bad input gives an error naming the cause, never a crash; the state
 /// stays usable after a refused time.
 int CheckBadInput()
@@ -585,7 +644,7 @@ int TestFlowVolumeStreak(int, char*[])
   if (CheckClosedForm(Strain(), false) != EXIT_SUCCESS || CheckFluxConvergence() != EXIT_SUCCESS ||
     CheckIncremental() != EXIT_SUCCESS || CheckSteady() != EXIT_SUCCESS ||
     CheckFlatCost() != EXIT_SUCCESS || CheckBudgets() != EXIT_SUCCESS ||
-    CheckBadInput() != EXIT_SUCCESS)
+    CheckSession() != EXIT_SUCCESS || CheckBadInput() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
