@@ -35,6 +35,7 @@ set(sources
   FlowVolumeSeedPolyData.cxx
   FlowVolumeSlab.cxx
   FlowVolumeStreak.cxx
+  FlowVolumeStreakRefine.cxx
   FlowVolumeStreakSession.cxx
   FlowVolumeStreakWrite.cxx
   FlowVolumeStructuredFields.cxx

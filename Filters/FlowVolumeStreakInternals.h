@@ -67,6 +67,12 @@ struct StreakSurface
   void StoreImages();
 };
 
+/// The particles ps advanced to tEnd, threaded (or collectively) by a
+/// ParticlePool made for this call: the pool's arithmetic, so a particle
+/// moves as it would in the builder.
+void AdvectParticles(const Field& field, const IntegratorOptions& options,
+  const std::vector<Particle*>& ps, double tEnd, IntegratorCounters& counters);
+
 struct StreakVolume::Internals
 {
   Internals(const SeedSurface& seed, const BuilderOptions& options);

@@ -9,9 +9,11 @@
 #include "FlowVolumeCoreGrid.h"
 #include "FlowVolumeGeometry.h"
 #include "FlowVolumeStreak.h"
+#include "FlowVolumeStreakFlows.h"
 #include "FlowVolumeStreakSession.h"
 #include "FlowVolumeTestUtilities.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -21,94 +23,11 @@
 namespace
 {
 namespace fv = flowvolumes;
+using fvtest::Compressible;
+using fvtest::Flow;
+using fvtest::Rotation;
+using fvtest::Strain;
 const double Pi = 3.14159265358979323846;
-
-/// An unsteady affine flow with its closed-form flow map x(t) of the
-/// particle at x0 at time ts, the determinant of that map, and the flux
-/// per unit seed area through the seed plane at time t.
-struct Flow
-{
-  const char* Name;
-  std::function<void(const double*, double, double*)> V;
-  std::function<void(const double*, double, double, double*)> Map;
-  std::function<double(double, double)> Jacobian;
-  std::function<double(double, double)> FluxIntegral; ///< over [a, b], per unit area
-  double Center[3], U[3], W[3];                       ///< the seed disk's plane
-  double Box[6];
-};
-
-/// Rotation about z at the rate 0.8 + 0.4 t, axial speed 1 + 0.5 t.
-Flow Rotation()
-{
-  Flow f{ "rotation", nullptr, nullptr, nullptr, nullptr, { 0.3, 0.1, 0.0 }, { 1, 0, 0 },
-    { 0, 1, 0 }, { -5, 5, -5, 5, -1, 30 } };
-  f.V = [](const double* x, double t, double* v)
-  {
-    const double om = 0.8 + 0.4 * t;
-    v[0] = -om * x[1];
-    v[1] = om * x[0];
-    v[2] = 1.0 + 0.5 * t;
-  };
-  f.Map = [](const double* x0, double ts, double t, double* x)
-  {
-    const double th = 0.8 * (t - ts) + 0.2 * (t * t - ts * ts);
-    x[0] = std::cos(th) * x0[0] - std::sin(th) * x0[1];
-    x[1] = std::sin(th) * x0[0] + std::cos(th) * x0[1];
-    x[2] = x0[2] + (t - ts) + 0.25 * (t * t - ts * ts);
-  };
-  f.Jacobian = [](double, double) { return 1.0; };
-  f.FluxIntegral = [](double a, double b) { return (b - a) + 0.25 * (b * b - a * a); };
-  return f;
-}
-
-/// A strain s(t) (x, -y) with s = 0.8 + 0.4 sin 2t, axial speed 1 + 0.3 t:
-/// the surfaces stretch along x (the refinement splits them).
-Flow Strain()
-{
-  Flow f{ "strain", nullptr, nullptr, nullptr, nullptr, { 0.2, 0.1, 0.0 }, { 1, 0, 0 }, { 0, 1, 0 },
-    { -20, 20, -20, 20, -1, 30 } };
-  f.V = [](const double* x, double t, double* v)
-  {
-    const double s = 0.8 + 0.4 * std::sin(2.0 * t);
-    v[0] = s * x[0];
-    v[1] = -s * x[1];
-    v[2] = 1.0 + 0.3 * t;
-  };
-  f.Map = [](const double* x0, double ts, double t, double* x)
-  {
-    const double S = 0.8 * (t - ts) + 0.2 * (std::cos(2.0 * ts) - std::cos(2.0 * t));
-    x[0] = x0[0] * std::exp(S);
-    x[1] = x0[1] * std::exp(-S);
-    x[2] = x0[2] + (t - ts) + 0.15 * (t * t - ts * ts);
-  };
-  f.Jacobian = [](double, double) { return 1.0; };
-  f.FluxIntegral = [](double a, double b) { return (b - a) + 0.15 * (b * b - a * a); };
-  return f;
-}
-
-/// Compressible: a drift plus v_z = g(t) z, g = 0.5 + 0.5 t (the density
-/// scale is 1 / det of the map since the layer was complete).
-Flow Compressible()
-{
-  Flow f{ "compressible", nullptr, nullptr, nullptr, nullptr, { 0.0, 0.0, 1.0 }, { 1, 0, 0 },
-    { 0, 1, 0 }, { -5, 5, -5, 5, 0.1, 100 } };
-  f.V = [](const double* x, double t, double* v)
-  {
-    v[0] = 0.2;
-    v[1] = 0.1 * std::sin(t);
-    v[2] = (0.5 + 0.5 * t) * x[2];
-  };
-  f.Map = [](const double* x0, double ts, double t, double* x)
-  {
-    x[0] = x0[0] + 0.2 * (t - ts);
-    x[1] = x0[1] + 0.1 * (std::cos(ts) - std::cos(t));
-    x[2] = x0[2] * std::exp(0.5 * (t - ts) + 0.25 * (t * t - ts * ts));
-  };
-  f.Jacobian = [](double ts, double t)
-  { return std::exp(0.5 * (t - ts) + 0.25 * (t * t - ts * ts)); };
-  f.FluxIntegral = nullptr; // not divergence-free
-  return f;
-}
 
 fv::SeedSurface SeedOf(const Flow& f, double r, int sides, int rings)
 {
@@ -630,10 +549,88 @@ int CheckBadInput()
   std::printf("bad input: every case refused with its cause\n");
   return EXIT_SUCCESS;
 }
+/// The benchmark (not run by ctest): `FlowVolumesCxxTests TestFlowVolumeStreak
+/// <data dir> --bench [sides] [frames] [history]`: a streak volume of
+/// NumberOfSteps 10 in a rotation of periodic rate 1 + 0.5 sin t and axial
+/// speed 1 + 0.3 sin t (its cost a time unit does not grow), seed rings of `sides`, one
+/// release a frame; per-frame time min/median/max after the first 10
+/// frames (filling), vertices, vertex advances per second.
+int Bench(int sides, int frames, bool history)
+{
+  const Flow f = Rotation();
+  const fv::FunctionField field(
+    [](const double* x, double t, double* v)
+    {
+      const double om = 1.0 + 0.5 * std::sin(t);
+      v[0] = -om * x[1];
+      v[1] = om * x[0];
+      v[2] = 1.0 + 0.3 * std::sin(t);
+    },
+    f.Box);
+  fv::BuilderOptions o = Options();
+  o.NumberOfSteps = 10;
+  o.Integrator.AbsoluteTolerance = 1e-6;
+  o.Integrator.RelativeTolerance = 1e-6;
+  o.Refinement.MaximumEdgeLength = 0.0;
+  o.ComputeSeedPoints = false;
+  fv::StreakVolume s(SeedOf(f, 0.5, sides, sides / 2), o);
+  std::vector<double> ms;
+  fv::BuilderOutput out;
+  std::int64_t advanced = 0;
+  double seconds = 0.0;
+  for (int frame = 0; frame <= frames + o.NumberOfSteps; ++frame)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const std::int64_t before = s.GetStreakCounters().AdvancedParticles;
+    FV_CHECK(s.AdvanceTo(field, o.StartTime + o.TimeStep * frame, history).empty(), "frame");
+    s.Write(out);
+    const double t =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (frame > o.NumberOfSteps)
+    {
+      ms.push_back(1e3 * t);
+      seconds += t;
+      advanced += s.GetStreakCounters().AdvancedParticles - before;
+    }
+  }
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf(
+    "streak bench: %d vertices a surface, %lld points, %lld tets; %d frames: per frame "
+    "min %.3f median %.3f max %.3f ms (first 10 after filling: median %.3f, last 10: "
+    "median %.3f); %.3g particle advances (one dt) per second\n",
+    static_cast<int>(s.GetNumberOfVertices()), static_cast<long long>(out.GetNumberOfPoints()),
+    static_cast<long long>(out.GetNumberOfTets()), frames, sorted.front(),
+    sorted[sorted.size() / 2], sorted.back(),
+    [&]
+    {
+      std::vector<double> a(ms.begin(), ms.begin() + 10);
+      std::sort(a.begin(), a.end());
+      return a[5];
+    }(),
+    [&]
+    {
+      std::vector<double> a(ms.end() - 10, ms.end());
+      std::sort(a.begin(), a.end());
+      return a[5];
+    }(),
+    advanced / seconds);
+  return EXIT_SUCCESS;
+}
 } // namespace
 
-int TestFlowVolumeStreak(int, char*[])
+int TestFlowVolumeStreak(int argc, char* argv[])
 {
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--bench")
+    {
+      const int sides = i + 1 < argc ? std::atoi(argv[i + 1]) : 60;
+      const int frames = i + 2 < argc ? std::atoi(argv[i + 2]) : 100;
+      const bool history = i + 3 < argc && std::atoi(argv[i + 3]) != 0;
+      return Bench(sides, std::max(20, frames), history);
+    }
+  }
   for (const Flow& f : { Rotation(), Strain(), Compressible() })
   {
     if (CheckClosedForm(f, true) != EXIT_SUCCESS)
