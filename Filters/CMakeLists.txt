@@ -36,6 +36,10 @@ set(sources
   FlowVolumeSeed.cxx
   FlowVolumeSeedPolyData.cxx
   FlowVolumeSlab.cxx
+  FlowVolumeStreak.cxx
+  FlowVolumeStreakRefine.cxx
+  FlowVolumeStreakSession.cxx
+  FlowVolumeStreakWrite.cxx
   FlowVolumeStructuredFields.cxx
   FlowVolumeTemporalField.cxx
   FlowVolumeTimeWalk.cxx
@@ -74,6 +78,9 @@ set(private_headers
   FlowVolumeWarnOnce.h
   FlowVolumeSeedPolyData.h
   FlowVolumeSlab.h
+  FlowVolumeStreak.h
+  FlowVolumeStreakInternals.h
+  FlowVolumeStreakSession.h
   FlowVolumeStructuredFields.h
   FlowVolumeTemporalField.h
   FlowVolumeTimeWalk.h

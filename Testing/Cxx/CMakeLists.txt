@@ -20,7 +20,8 @@ set(tests
   TestFlowVolumeTemporalField
   TestFlowVolumePathVolume
   TestFlowVolumeUnsteadySource
-  TestFlowVolumeTimeSampling)
+  TestFlowVolumeTimeSampling
+  TestFlowVolumeStreak)
 
 set(test_sources)
 foreach (t IN LISTS tests)
