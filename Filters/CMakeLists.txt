@@ -21,6 +21,7 @@ set(sources
   FlowVolumeDirection.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeFilterChecks.cxx
+  FlowVolumeFilterStreak.cxx
   FlowVolumeFilterTime.cxx
   FlowVolumeFront.cxx
   FlowVolumeGeometryChecks.cxx
@@ -62,6 +63,7 @@ set(private_headers
   FlowVolumeField.h
   FlowVolumeForEachDataSet.h
   FlowVolumeFilterRunContext.h
+  FlowVolumeFilterStreak.h
   FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h

@@ -79,6 +79,15 @@ struct vtkFlowVolumeFilter::RunContext
   bool Started = false;     ///< the session has made S0 (with the second step)
   int LayersDone = 0;       ///< layers of the finished walk
 
+  // Streak volumes (FlowVolumeFilterStreak.cxx).
+  bool StreakVolume = false; ///< VolumeType STREAK_VOLUME
+  /// A walked frame that advances the kept streak volume: the seed, the
+  /// scales and the options are those it was built with (not made again).
+  bool ReuseStreak = false;
+  double ViewTime = 0.0; ///< the time the frame shows (after the clamps)
+  /// The walk's TemporalField seen with its ends rounded (the field sampled).
+  std::unique_ptr<flowvolumes::Field> Rounded;
+
   /// In a collective run, the first rank's error on every rank (the ranks
   /// must not part before a collective step); else error as it is.
   std::string Agree(const std::string& error) const

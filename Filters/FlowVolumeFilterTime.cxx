@@ -6,6 +6,7 @@
 #include "vtkFlowVolumeFilter.h"
 
 #include "FlowVolumeFilterRunContext.h"
+#include "FlowVolumeFilterStreak.h"
 #include "FlowVolumeTimeWalk.h"
 #include "FlowVolumeWarnOnce.h"
 
@@ -68,10 +69,10 @@ std::string vtkFlowVolumeFilter::CheckTimeParameters() const
     e << "StartTime must be finite (it is " << this->StartTime << ")";
     return e.str();
   }
-  if (this->VolumeType == STREAK_VOLUME)
+  if (this->VolumeType == STREAK_VOLUME && this->IntegrationDirection != FORWARD)
   {
-    return "VolumeType STREAK_VOLUME (streak volumes) is not available yet: use FLOW_VOLUME or "
-           "PATH_VOLUME";
+    return "a streak volume integrates forward only: the seed keeps releasing smoke that the flow "
+           "carries downstream (set IntegrationDirection to FORWARD)";
   }
   return std::string();
 }
@@ -79,22 +80,40 @@ std::string vtkFlowVolumeFilter::CheckTimeParameters() const
 //------------------------------------------------------------------------------
 bool vtkFlowVolumeFilter::WalksTimeSteps() const
 {
-  return this->VolumeType == PATH_VOLUME && this->Time->HasTimeSteps() && !this->UseAnalyticField;
+  return (this->VolumeType == PATH_VOLUME || this->VolumeType == STREAK_VOLUME) &&
+    this->Time->HasTimeSteps() && !this->UseAnalyticField;
 }
 
 //------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The output keeps the input's TIME_STEPS and TIME_RANGE (the executive's
   // default copy), so ParaView's animation follows the input.
-  this->Time->ReadTimeSteps(inputVector[0]->GetInformationObject(0));
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  this->Time->ReadTimeSteps(inInfo);
+  // A streak volume of a steady input changes with the view time: its time
+  // range, so that the executive runs it again as the animation plays.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const double span = this->TimeStep * this->NumberOfSteps;
+  if (this->VolumeType == STREAK_VOLUME && outInfo &&
+    !(inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_RANGE())) && span > 0.0 &&
+    std::isfinite(span) && std::isfinite(this->StartTime))
+  {
+    const double range[2] = { this->StartTime, this->StartTime + span };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
 //------------------------------------------------------------------------------
-void vtkFlowVolumeFilter::RequestTimeStep(vtkInformation* inInfo)
+void vtkFlowVolumeFilter::RequestTimeStep(vtkInformation* inInfo, vtkInformation* outInfo)
 {
+  if (inInfo && this->WalksTimeSteps() && this->VolumeType == STREAK_VOLUME)
+  {
+    this->RequestStreakTimeStep(inInfo, outInfo); // FlowVolumeFilterStreak.cxx
+    return;
+  }
   if (!inInfo || !this->WalksTimeSteps())
   {
     return; // the time asked for downstream (the executive's default copy)
@@ -125,7 +144,12 @@ void vtkFlowVolumeFilter::RequestTimeStep(vtkInformation* inInfo)
 void vtkFlowVolumeFilter::SetUpTime(vtkDataObject* input, RunContext& ctx)
 {
   ctx.StartTime = 0.0; // a steady field: the same flow volume at every t0, bit for bit
-  if (ctx.Windowed)
+  if (this->VolumeType == STREAK_VOLUME)
+  {
+    ctx.StartTime = this->StartTime; // the first release, steady field or not
+    ctx.StreakVolume = true;
+  }
+  else if (ctx.Windowed)
   {
     ctx.StartTime = this->StartTime;
     ctx.PathVolume = true;
@@ -153,6 +177,11 @@ void vtkFlowVolumeFilter::WriteTimeCounts(
   if (this->VolumeType == FLOW_VOLUME)
   {
     return; // no new arrays: flow volumes as before
+  }
+  if (ctx.StreakVolume)
+  {
+    this->WriteStreakCounts(ctx, output); // FlowVolumeFilterStreak.cxx
+    return;
   }
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkIntArray> type;
@@ -292,6 +321,8 @@ std::string vtkFlowVolumeFilter::StartWalk(vtkInformationVector** inputVector, v
   this->Walk = std::make_unique<RunContext>(vtkMultiProcessController::GetGlobalController());
   RunContext& ctx = *this->Walk;
   ctx.Windowed = true;
+  // A streak frame that advances keeps the seed and scales it was built with.
+  ctx.ReuseStreak = this->VolumeType == STREAK_VOLUME && this->Streak->Advance;
   this->Time->Phase = fv::TimeWalk::Running;
   std::string error = this->AddTimeStep(input, true);
   if (error.empty() && this->SeedType == SOURCE)
@@ -370,7 +401,8 @@ std::string vtkFlowVolumeFilter::AddTimeStep(vtkDataObject* input, bool first)
     ctx.HasPiece = hasPiece;
     ctx.FirstStep = field;
     ctx.Prepared = &field->Prepared;
-    ctx.Temporal = std::make_unique<fv::TemporalField>(2);
+    // A streak volume's state lags up to one release behind: three held.
+    ctx.Temporal = std::make_unique<fv::TemporalField>(this->VolumeType == STREAK_VOLUME ? 3 : 2);
     walk.ArrayName = info.ArrayName;
     walk.Vectors = info.Vectors;
     walk.Points = points;

@@ -53,7 +53,8 @@ std::string TimeWalk::FindFirstStep(const char* name, double t, int& k) const
   }
   if (!(t >= this->Times.front() && t < this->Times.back()))
   {
-    e << name << " (" << t << ") is outside the input's time steps: a path volume starts at a time "
+    e << name << " (" << t
+      << ") is outside the input's time steps: a path or streak volume starts at a time "
       << "from the first step (" << this->Times.front() << ") to before the last ("
       << this->Times.back() << ")";
     return e.str();

@@ -3,6 +3,7 @@
 
 #include "FlowVolumeDirection.h"
 #include "FlowVolumeFilterRunContext.h"
+#include "FlowVolumeFilterStreak.h"
 #include "FlowVolumeOutput.h"
 #include "FlowVolumeRun.h"
 #include "FlowVolumeSeed.h"
@@ -43,6 +44,7 @@ vtkFlowVolumeFilter::vtkFlowVolumeFilter()
   : InputField(new fv::PreparedField)
   , Warnings(new fv::WarnOnce)
   , Time(new fv::TimeWalk)
+  , Streak(new StreakState)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -87,7 +89,7 @@ int vtkFlowVolumeFilter::FillOutputPortInformation(int port, vtkInformation* inf
 
 //------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The field: the piece asked of the output (the executive's default copy,
   // distributed in parallel).
@@ -99,8 +101,10 @@ int vtkFlowVolumeFilter::RequestUpdateExtent(
     seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
     seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   }
-  // The field's time: a path volume walks the time steps (FlowVolumeFilterTime.cxx).
-  this->RequestTimeStep(inputVector[0]->GetInformationObject(0));
+  // The field's time: a path or streak volume walks the time steps
+  // (FlowVolumeFilterTime.cxx, FlowVolumeFilterStreak.cxx).
+  this->RequestTimeStep(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
   return 1;
 }
 
@@ -110,7 +114,9 @@ int vtkFlowVolumeFilter::RequestData(
 {
   if (this->WalksTimeSteps())
   {
-    return this->RequestPathVolume(request, inputVector, outputVector); // FlowVolumeFilterTime.cxx
+    return this->VolumeType == STREAK_VOLUME
+      ? this->RequestStreakVolume(request, inputVector, outputVector) // FlowVolumeFilterStreak.cxx
+      : this->RequestPathVolume(request, inputVector, outputVector);  // FlowVolumeFilterTime.cxx
   }
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -250,18 +256,19 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
   {
     ctx.Phase = "preparing the field";
     std::string error = this->SetUpField(inputVector, ctx);
-    if (error.empty() && this->SeedType == POLYGON)
+    if (error.empty() && this->SeedType == POLYGON && !ctx.ReuseStreak)
     {
       ctx.Phase = "building the seed";
       error = this->MakeDiskSeed(ctx);
     }
-    if (error.empty())
+    if (error.empty() && !ctx.ReuseStreak) // else the kept streak volume's
     {
       ctx.Phase = "choosing the time scale";
       ctx.Scales.TimeStep = this->TimeStep;
       ctx.Scales.NumberOfSteps = this->NumberOfSteps;
-      error = fv::ChooseScales(*ctx.Field, ctx.Seed, this->SeedCenter, ctx.Diagonal,
-        this->StepFraction, static_cast<fv::Direction>(this->IntegrationDirection), ctx.Scales);
+      error =
+        fv::ChooseScales(*ctx.Field, ctx.Seed, this->SeedCenter, ctx.Diagonal, this->StepFraction,
+          static_cast<fv::Direction>(this->IntegrationDirection), ctx.Scales, ctx.StartTime);
     }
     error = ctx.Agree(error);
     if (!error.empty())
@@ -269,6 +276,10 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
       return error;
     }
     ctx.Phase = "building the flow volume";
+    if (ctx.StreakVolume)
+    {
+      return this->StartStreak(ctx, output, seedOutput); // FlowVolumeFilterStreak.cxx
+    }
     return ctx.Windowed ? this->StartSession(ctx) : this->BuildAndWrite(ctx, output, seedOutput);
   }
   catch (const std::bad_alloc&)
@@ -340,6 +351,7 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
   options.Radius = this->SeedRadius;
   options.NumberOfSides = this->NumberOfSides;
   options.AlignWithFlow = this->AlignSeedWithFlow != 0;
+  options.StartTime = ctx.StartTime; // aligned with the flow at the release
   options.MaximumNumberOfVertices = this->MaximumNumberOfVertices;
   fv::DiskSeed disk;
   // Aligned with the direction of integration: upstream alone, along -v.
@@ -522,8 +534,15 @@ std::string vtkFlowVolumeFilter::WarningSettings(vtkDataObject* input) const
     << this->MaximumNumberOfVertices << ' ' << this->ComputeDensityScale << ' '
     << this->ComputeVolume << ' ' << this->ComputeSeedPoints << ' ' << this->NumberOfThreads << ' '
     << this->UseAnalyticField << ' ' << this->SlabThickness << ' ' << this->DropFoldedPrisms << ' '
-    << this->VolumeType << ' ' << this->StartTime << ' ' << static_cast<const void*>(input) << ' '
-    << (input ? input->GetMTime() : 0);
+    << this->VolumeType << ' ' << this->StartTime << ' ';
+  if (this->VolumeType == STREAK_VOLUME)
+  {
+    s << this->StreakInputKey(); // not the data a time request refills (every frame)
+  }
+  else
+  {
+    s << static_cast<const void*>(input) << ' ' << (input ? input->GetMTime() : 0);
+  }
   vtkInformation* array = const_cast<vtkFlowVolumeFilter*>(this)->GetInputArrayInformation(0);
   if (array && array->Has(vtkDataObject::FIELD_NAME()))
   {
@@ -588,4 +607,9 @@ void vtkFlowVolumeFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "StartTime: " << this->StartTime << "\n";
   this->Time->PrintSelf(os, indent);
+  const fv::StreakVolume* streak = this->Streak->Session.Get();
+  os << indent << "Streak volume kept: "
+     << (streak ? "at t = " + std::to_string(streak->GetTime()) : std::string("none"))
+     << ", rebuilds " << this->Streak->Session.GetRebuilds() << ", frames " << this->Streak->Frames
+     << "\n";
 }

@@ -545,8 +545,40 @@ public:
    * estimated). A steady input (no time steps) gives its flow volume, bit
    * for bit.
    *
-   * STREAK_VOLUME: continuous release from StartTime on; not available yet
-   * (an error saying so).
+   * STREAK_VOLUME: continuous release from StartTime on (Becker, Max and
+   * Lane 1995): the seed is released every TimeStep (t_j = StartTime + j
+   * TimeStep), and the output at view time T (the UPDATE_TIME_STEP
+   * ParaView asks for; DATA_TIME_STEP is set to it) is the smoke released
+   * before T carried to T, NumberOfSteps layers at most (flowvolumes::
+   * StreakVolume). The point array Time is the age of each vertex at T.
+   * Playing the animation forward advances the streak volume kept from the
+   * last frame (only the releases crossed and the vertices' move to T: the
+   * work of a frame does not grow with the frames played); a jump back in
+   * time, another setting, or a change upstream (an algorithm's
+   * modification time) builds it again from StartTime. Field data:
+   * VolumeType, StartTime, ViewTime, StreakAction (1 advanced, 2 rebuilt,
+   * 0 empty), StreakRebuilds, FrameParticleAdvances (particle advances of
+   * this frame), and the streak counters (Releases, DroppedReleases,
+   * ExactParticles, EstimatedParticles, SplitsRefusedByTetBudget,
+   * GridSteps, AdvancedParticles, ViewParticles: since the last rebuild).
+   * A view time before StartTime gives an empty output, with a warning
+   * said once (nothing is released yet); no view time asked (a plain
+   * Update) shows StartTime + NumberOfSteps TimeStep. An input with time
+   * steps is walked as for a path volume, but only over the steps from the
+   * one at or before the last release to the first at or after T (at most
+   * three held; TimeStepsRead, TimeStepsHeld, OutsideTimeSamples); the new
+   * particles of refinement are then estimated (EstimatedParticles), the
+   * seed and the automatic scales are those of the step at StartTime, the
+   * release interval may be at most the input's smallest step spacing
+   * (longer: an error; an automatic one is shortened to it, the automatic
+   * NumberOfSteps lengthened to keep the span), and a view time after the
+   * last step shows the last step (warned). A steady input or an analytic
+   * field (UseAnalyticField) answers at every time: new particles are
+   * integrated from their release. A steady input has no time of its own:
+   * the output then declares the time range [StartTime, StartTime +
+   * NumberOfSteps TimeStep] when both are set, so that ParaView's
+   * animation plays it. Only FORWARD integration (BACKWARD and BOTH: an
+   * error).
    */
   vtkSetClampMacro(VolumeType, int, FLOW_VOLUME, STREAK_VOLUME);
   vtkGetMacro(VolumeType, int);
@@ -643,8 +675,28 @@ private:
   /// The build of a walk started once its field and seed are set up.
   std::string StartSession(RunContext& ctx);
   /// The time the walk asks its input for (RequestUpdateExtent).
-  void RequestTimeStep(vtkInformation* inInfo);
+  void RequestTimeStep(vtkInformation* inInfo, vtkInformation* outInfo);
   std::unique_ptr<RunContext> Walk; ///< the walk in progress (between passes)
+
+  // Streak volumes (FlowVolumeFilterStreak.cxx).
+  struct StreakState;
+  /// One pass of a streak volume walked over the input's time steps.
+  int RequestStreakVolume(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  /// The step a streak walk asks for (RequestUpdateExtent).
+  void RequestStreakTimeStep(vtkInformation* inInfo, vtkInformation* outInfo);
+  /// Plan the frame at view time T: advance (from the last release) or rebuild.
+  void PlanStreakFrame(double T);
+  /// The streak volume's options and field once the seed and scales are known.
+  std::string StartStreak(RunContext& ctx, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  /// Bring the streak volume to the frame's time (and write it when last).
+  std::string UpdateStreak(
+    RunContext& ctx, double T, bool write, vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
+  /// The field-data arrays of a streak volume.
+  void WriteStreakCounts(const RunContext& ctx, vtkUnstructuredGrid* output);
+  /// A key of the input that changes when anything upstream is modified
+  /// (not when a time request refills the data).
+  unsigned long long StreakInputKey() const;
+  std::unique_ptr<StreakState> Streak; ///< the streak volume kept between frames
 
   /// Says a warning unless one of its kind (its text without its numbers)
   /// was said since the settings last changed (see the class description).

@@ -146,13 +146,13 @@
           <Entry value="1" text="PATH_VOLUME"/>
           <Entry value="2" text="STREAK_VOLUME"/>
         </EnumerationDomain>
-        <Documentation>What the smoke shows in a time-varying field. FLOW_VOLUME: the field at the animation's time, taken as steady (as before). PATH_VOLUME: the seed released once at Start Time and carried through the unsteady field; an input with time steps (a time series, a .pvd or .series file) is read step by step from Start Time on, the field linearly interpolated in time between the two steps held, and playing the animation reuses the result. A steady input gives its flow volume. STREAK_VOLUME: not available yet (an error).</Documentation>
+        <Documentation>What the smoke shows in a time-varying field. FLOW_VOLUME: the field at the animation's time, taken as steady (as before). PATH_VOLUME: the seed released once at Start Time and carried through the unsteady field; an input with time steps (a time series, a .pvd or .series file) is read step by step from Start Time on, the field linearly interpolated in time between the two steps held, and playing the animation reuses the result. A steady input gives its flow volume. STREAK_VOLUME: the seed releases smoke every Time Step from Start Time on; at the animation's time the smoke released so far (Number Of Steps layers at most) carried to that time, the Time array its age. Playing the animation forward advances it (the work of a frame stays flat); a jump back or a change of a setting or of the input builds it again from Start Time. A time series is read only from the step before the last release to the animation's time (three steps held at most); Time Step may be at most the series' step spacing. Before Start Time the output is empty (a warning once). Forward integration only.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="StartTime" command="SetStartTime" number_of_elements="1" default_values="0" label="Start Time">
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeType" value="0" inverse="1"/>
         </Hints>
-        <Documentation>The time the seed is released at (Path Volume), in the input's time units: from the first time step to before the last.</Documentation>
+        <Documentation>The time the seed is released at (Path Volume), or first releases smoke at (Streak Volume), in the input's time units: from the first time step to before the last.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Integrator" command="SetIntegrator" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

@@ -47,6 +47,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # linear in time, the steps asked for, the reuse, the errors.
   flowvolumes_add_python_test(FlowVolumes.Python.TimeSeries "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestTimeSeries.py")
+  # Streak volumes: frames played forward against the closed form of the
+  # unsteady rotation, each equal to a fresh build, flat work per frame, the
+  # rebuilds, a time series in memory within the interpolation bound, errors.
+  flowvolumes_add_python_test(FlowVolumes.Python.StreakVolume "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestStreakVolume.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"

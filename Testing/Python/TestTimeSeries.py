@@ -9,7 +9,7 @@ theta(t) = A (t - t0) + B (t^2 - t0^2) / 2 and lifted by c (t - t0), within
 the integrator's error. Also: the steps asked of the input (only those
 needed, in order, each once), at most two held, the result reused while
 only the view time changes, re-executed when StartTime changes, the errors
-(StartTime NaN or outside the steps, STREAK_VOLUME, steps whose vectors
+(StartTime NaN or outside the steps, steps whose vectors
 change name or size), a path volume past the last step (warned, counted), a
 steady input (the flow volume bit for bit), a time series as FLOW_VOLUME
 (warned, suggesting Volume Type), and the estimated midpoints of Readvect.
@@ -185,7 +185,6 @@ for what, setup, words in (
         ("NaN StartTime", lambda f: f.SetStartTime(float("nan")), ("StartTime", "finite")),
         ("StartTime before the steps", lambda f: f.SetStartTime(-1.0), ("StartTime", "outside")),
         ("StartTime at the last step", lambda f: f.SetStartTime(3.0), ("StartTime", "outside")),
-        ("streak volume", lambda f: f.SetVolumeType(2), ("STREAK_VOLUME", "not available yet")),
         ("backward", lambda f: f.SetIntegrationDirection(1), ("FORWARD",))):
     f = make_filter(Series())
     setup(f)
