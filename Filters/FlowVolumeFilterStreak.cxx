@@ -166,6 +166,11 @@ std::string FirstStreakStep(const fv::TimeWalk& walk, double startTime, double f
     const int n = static_cast<int>(times.size());
     k = static_cast<int>(std::upper_bound(times.begin(), times.end(), from) - times.begin()) - 1;
     k = std::min(std::max(k, 0), n - 2);
+    // A release a few ulps before a step is at that step (RoundedTimeField).
+    if (k + 2 < n && times[k + 1] - from <= 1e-9 * (times[k + 1] - times[k]))
+    {
+      ++k;
+    }
   }
   return error;
 }
@@ -481,10 +486,14 @@ int vtkFlowVolumeFilter::RequestStreakVolume(
     const double tj = walk.NextTime();
     const bool last =
       working && (tj >= ctx->ViewTime || walk.Next + 1 >= static_cast<int>(walk.GetTimes().size()));
-    if (working && !first)
+    // A step before the last frame's view time (the walk starts at the last
+    // release before it) crosses no release: nothing to advance yet.
+    const double target = working ? std::min(tj, ctx->ViewTime) : tj;
+    const fv::StreakVolume* kept = st.Session.Get();
+    if (working && !first && (last || !kept || target >= kept->GetTime()))
     {
       ctx->Phase = "advancing the streak volume";
-      error = this->UpdateStreak(*ctx, std::min(tj, ctx->ViewTime), last, output, seedOutput);
+      error = this->UpdateStreak(*ctx, target, last, output, seedOutput);
     }
     // The first pass only holds one step: it always goes on.
     const bool going = error.empty() && working && (first || !last) &&

@@ -100,6 +100,11 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVTimeSeries "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVTimeSeries.py" "$<TARGET_FILE:FlowVolumes>"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-time-series")
+  # A streak volume of a .pvd series played by the animation: the in-memory
+  # series bit for bit, advanced frame by frame, near the closed form.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVStreak "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVStreak.py" "$<TARGET_FILE:FlowVolumes>"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-streak")
   # Growing smoke follows the view time: no filter run, no upload.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVGrowth "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVGrowth.py" "$<TARGET_FILE:FlowVolumes>"
@@ -123,6 +128,11 @@ if (FLOWVOLUMES_PVPYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPITimeSeries.py" "${FLOWVOLUMES_PVBATCH}"
       "${FLOWVOLUMES_MPIRUN}" "$<TARGET_FILE:FlowVolumes>"
       "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-time-series")
+    # A streak volume of a .pvd series on 2 ranks, 7 frames forward, equals the serial one.
+    flowvolumes_add_python_test(FlowVolumes.Python.MPI.Streak "FlowVolumes;Python;ParaView;MPI"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIStreak.py" "${FLOWVOLUMES_PVBATCH}"
+      "${FLOWVOLUMES_MPIRUN}" "$<TARGET_FILE:FlowVolumes>"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-streak")
     # Bad input on 2 ranks: every rank returns the same error, within a time limit.
     flowvolumes_add_python_test(FlowVolumes.Python.MPI.BadInput "FlowVolumes;Python;ParaView;MPI"
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIBadInput.py" "${FLOWVOLUMES_PVBATCH}"
