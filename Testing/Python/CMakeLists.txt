@@ -60,6 +60,8 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.TranslucentQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_translucent.py" --quick)
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.StreakQuick "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/bench_streak.py" --quick)
   # The work-precision report, smoke configuration: every section runs and its
   # exact-answer checks (convergence, errors against closed forms) must hold.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
