@@ -84,11 +84,24 @@ bool vtkFlowVolumeFilter::WalksTimeSteps() const
 
 //------------------------------------------------------------------------------
 int vtkFlowVolumeFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The output keeps the input's TIME_STEPS and TIME_RANGE (the executive's
-  // default copy), so ParaView's animation follows the input.
+  // A flow volume keeps the input's TIME_STEPS and TIME_RANGE (the
+  // executive's default copy): it is the field at the view time.
   this->Time->ReadTimeSteps(inputVector[0]->GetInformationObject(0));
+  if (this->VolumeType == PATH_VOLUME)
+  {
+    // A path volume does not depend on the view time: no time of its own (as
+    // Temporal Statistics), so the executive runs it only when it or its
+    // input changes, and a display does not take it again at every frame.
+    // ParaView's animation still has the input's time steps (the source's).
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      vtkInformation* outInfo = outputVector->GetInformationObject(port);
+      outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+      outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+    }
+  }
   return 1;
 }
 

@@ -112,11 +112,15 @@ for label, path in (("pvd", "field.pvd"), ("series", "field.vti.series")):
     if out.GetNumberOfCells() != 3456 or not err < 1e-6 or read != 4 or held > 2:
         fail("%s: %d tets, error %g, read %d, held %d" % (label, out.GetNumberOfCells(), err,
                                                           read, held))
+    # The path volume has no time of its own; the animation has the input's.
     info = fv.GetDataInformation().DataInformation
-    steps = [info.GetTimeSteps()[i] for i in range(info.GetNumberOfTimeSteps())] \
-        if hasattr(info, "GetTimeSteps") else None
-    if steps is not None and steps != TIMES:
-        fail("%s: the path volume's time steps %s are not the input's" % (label, steps))
+    if info.GetNumberOfTimeSteps() != 0:
+        fail("%s: the path volume has %d time steps" % (label, info.GetNumberOfTimeSteps()))
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    if list(GetTimeKeeper().TimestepValues) != TIMES:
+        fail("%s: the animation's time steps %s are not the input's" %
+             (label, list(GetTimeKeeper().TimestepValues)))
     # The animation plays: the same path volume, nothing read again.
     before = vtk_to_numpy(out.GetPoints().GetData()).copy()
     fv.UpdatePipeline(2.5)

@@ -136,19 +136,26 @@ for name, want in (("TimeStepsRead", 4), ("TimeStepsHeld", 2), ("OutsideTimeSamp
         fail("%s is %s, expected %s" % (name, field_value(out, name), want))
 if abs(field_value(out, "PathEndTime") - 1.9) > 1e-12:
     fail("PathEndTime %s, expected 1.9" % field_value(out, "PathEndTime"))
-time_steps = fv.GetOutputInformation(0).Get(SDDP.TIME_STEPS())
-if list(time_steps or []) != TIMES:
-    fail("the output's TIME_STEPS %s are not the input's" % (time_steps,))
+# A path volume does not depend on the view time: no time of its own.
+for port in (0, 1):
+    info = fv.GetOutputInformation(port)
+    if info.Has(SDDP.TIME_STEPS()) or info.Has(SDDP.TIME_RANGE()):
+        fail("output %d has TIME_STEPS %s, TIME_RANGE %s: a path volume has no time" %
+             (port, info.Get(SDDP.TIME_STEPS()), info.Get(SDDP.TIME_RANGE())))
 if fv.GetOutput().GetInformation().Get(vtkDataObject.DATA_TIME_STEP()) != 0.0:
     fail("the output's DATA_TIME_STEP is not the time asked for")
 ref_points = vtk_to_numpy(out.GetPoints().GetData()).copy()
 
-# 2. Another view time: the same path volume, nothing read again.
+# 2. Another view time: the same path volume, nothing read again, the
+# filter not run again (its output untouched).
 src.calls = []
+out_mtime = fv.GetOutput().GetMTime()
 fv.UpdateTimeStep(2.5)
 if src.calls or not np.array_equal(vtk_to_numpy(fv.GetOutput().GetPoints().GetData()),
                                    ref_points):
     fail("a new view time re-read %s or changed the path volume" % src.calls)
+if fv.GetOutput().GetMTime() != out_mtime:
+    fail("a new view time ran the filter again")
 print("new view time: nothing read, the same %d points" % len(ref_points))
 
 # 3. StartTime changed: a new walk from the step at or before it.
