@@ -45,4 +45,8 @@ if (FLOWVOLUMES_PARAVIEW)
   # The panel shows only the settings that apply (Seed Type, Align Seed With
   # Flow, Integrator, Smoke Puffs).
   flowvolumes_add_gui_test(FlowVolumes.GUI.Panel FlowVolumeGUIPanel.xml)
+  # Time: an unsteady Analytic Flow, its time steps in the Time toolbar, the
+  # path volume's panel (Start Time), Grow Smoke followed as the animation
+  # moves (Next Frame, a typed time step, Last Frame).
+  flowvolumes_add_gui_test(FlowVolumes.GUI.Time FlowVolumeGUITime.xml)
 endif ()

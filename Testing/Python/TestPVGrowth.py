@@ -7,7 +7,9 @@ filter does not re-execute (its output's MTime stays), the mapper uploads no
 geometry (its upload counter stays), the mapper's growth time is the
 documented one, and time 1 (the default speed) shows the whole flow volume
 (the image without growth). The property names are those of the user guide;
-bad values are refused with an error."""
+bad values are refused with an error. Then a path volume of an unsteady
+Analytic Flow (its time steps walked): the smoke grows with the view time,
+the filter does not run again and the mapper uploads nothing."""
 import math
 import sys
 
@@ -118,4 +120,50 @@ pixels()
 print("bad values: %d errors; growth time %g" % (len(errors), mapper.GetGrowthTime()))
 if len(errors) != 2 or mapper.GetGrowthTime() != 0.6:
     fail("bad growth values were not refused")
+
+# A path volume of an unsteady flow (a time series: the source's 21 time
+# steps walked): the animation moves, the smoke grows, and the filter does
+# not run again nor the mapper upload again (it ran and uploaded at every
+# frame while the path volume had the input's time steps).
+Hide(fv, view)
+flow = AnalyticFlow(FlowType="Unsteady Rotation", ModelBounds=[-0.7, 0.7, -0.7, 0.7, 0, 1],
+                    Omega=3.0)
+path = FlowVolume(Input=flow, Vectors=["POINTS", "Velocity"], VolumeType="PATH_VOLUME",
+                  SeedCenter=[0.4, 0.0, 0.1], SeedRadius=0.08, TimeStep=0.02, NumberOfSteps=50)
+pdisp = Show(path, view)
+pdisp.GrowSmoke = 1
+view.CameraPosition = [1.2, -1.6, 1.4]
+view.CameraFocalPoint = [0.0, 0.1, 0.4]
+view.ResetCamera(False)
+view.ViewTime = 0.0
+pixels()
+prep = pdisp.GetClientSideObject().GetActiveRepresentation()
+pmapper = prep.GetActiveVolumeMapper()
+pproducer = path.GetClientSideObject()
+pout = pproducer.GetOutputDataObject(0)
+read = pout.GetFieldData().GetArray("TimeStepsRead")
+plargest = max(abs(v) for v in pout.GetPointData().GetArray("Time").GetRange())
+if read is None or read.GetValue(0) < 2 or abs(plargest - 1.0) > 1e-9:
+    fail("the path volume did not walk the time steps (read %s, largest Time %g)"
+         % (read and read.GetValue(0), plargest))
+puploads = pmapper.GetNumberOfUploads()
+pmtime = pout.GetMTime()
+runs = []
+pproducer.AddObserver("StartEvent", lambda o, e: runs.append(1))
+previous = pixels()
+for t in (0.3, 0.5, 1.0):
+    view.ViewTime = t
+    px = pixels()
+    print("path volume, time %g: growth time %g, %d smoke pixels, %d filter runs, %d uploads"
+          % (t, pmapper.GetGrowthTime(), smoke(px), len(runs),
+             pmapper.GetNumberOfUploads() - puploads))
+    if abs(pmapper.GetGrowthTime() - t * plargest) > 1e-12:
+        fail("path volume: growth time %g at view time %g" % (pmapper.GetGrowthTime(), t))
+    if smoke(px) <= smoke(previous):
+        fail("path volume: the smoke did not grow from time %g" % t)
+    if runs or pproducer.GetOutputDataObject(0).GetMTime() != pmtime:
+        fail("path volume: a view time change ran the filter")
+    if pmapper.GetNumberOfUploads() != puploads:
+        fail("path volume: a view time change uploaded geometry")
+    previous = px
 print("OK")
