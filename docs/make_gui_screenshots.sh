@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The user guide's screenshots of the real ParaView GUI: plays the GUI
-# test recording Testing/GUI/FlowVolumeGUIWidgets.xml (its image checks
-# left out) in paraview on a private X server, up to the seed sphere
-# (gui-seed-sphere.png) and to the Clip's plane (gui-clip-plane.png), and
-# grabs the whole screen. Needs xvfb, xwd (x11-apps) and ImageMagick's
+# test recordings (their image checks left out) in paraview on a private X
+# server and grabs the whole screen: Testing/GUI/FlowVolumeGUIWidgets.xml up
+# to the seed sphere (gui-seed-sphere.png) and to the Clip's plane
+# (gui-clip-plane.png); Testing/GUI/FlowVolumeGUITime.xml up to animation
+# time 0.5, the panel scrolled to Volume Type (gui-path-volume.png: a path
+# volume's smoke grown half way). Needs xvfb, xwd (x11-apps) and ImageMagick's
 # convert (/usr/bin/convert); the plugin from build/.
 #
 #   bash docs/make_gui_screenshots.sh [BUILD_DIR]
@@ -15,10 +17,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 recording="$root/Testing/GUI/FlowVolumeGUIWidgets.xml"
 
-# shot <name> <last event line>: the recording up to that line, then a grab.
+# shot <name> <last event line> [<event>]: the recording up to that line
+# (and the extra event, if any), then a grab.
 shot() {
-  local name=$1 last=$2 display=:77
-  { head -n "$last" "$recording" | grep -v pqcompareview; echo "</pqevents>"; } > "$work/$name.xml"
+  local name=$1 last=$2 extra=${3:-} display=:77
+  { head -n "$last" "$recording" | grep -v pqcompareview; echo "$extra"; echo "</pqevents>"; } > "$work/$name.xml"
   Xvfb $display -screen 0 1152x768x24 -noreset >/dev/null 2>&1 &
   local xpid=$!
   sleep 2
@@ -34,3 +37,6 @@ shot() {
 }
 shot gui-seed-sphere "$(grep -n 'FlowVolumeGUIWidget.png' "$recording" | cut -d: -f1)"
 shot gui-clip-plane "$(grep -n 'FlowVolumeGUIClip.png' "$recording" | cut -d: -f1)"
+recording="$root/Testing/GUI/FlowVolumeGUITime.xml"
+shot gui-path-volume "$(grep -n 'FlowVolumeGUITimeHalf.png' "$recording" | cut -d: -f1)" \
+  '<pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_vcontainer/1QScrollBar0" command="set_int" arguments="450" />'
