@@ -20,6 +20,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkMultiProcessController;
 
@@ -70,6 +71,15 @@ struct vtkFlowVolumeFilter::RunContext
   /// with each, its options and output, whether this rank holds a piece.
   std::unique_ptr<flowvolumes::TemporalField> Temporal;
   std::shared_ptr<flowvolumes::TimeStepField> FirstStep;
+  /// The step read last, held (HoldTimeStep) once every rank agreed on it.
+  std::shared_ptr<flowvolumes::TimeStepField> Pending;
+  double PendingTime = 0.0;
+  bool PendingPiece = false;
+  /// Collective walk: each step's pieces sampled across the ranks (kept for
+  /// their traffic; each step's field is released with the step) and the
+  /// sum of their traffic with the first step's (field data).
+  std::vector<std::unique_ptr<flowvolumes::CollectiveField>> StepFields;
+  flowvolumes::CollectiveCounters Traffic;
   std::unique_ptr<flowvolumes::BuildSession> Session;
   std::unique_ptr<flowvolumes::BuilderOptions> Options;
   flowvolumes::BuilderOutput Out;

@@ -53,7 +53,7 @@ void SetOutputTime(vtkInformationVector* outputVector)
 std::string StepName(int k, double t)
 {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(15);
   s << "time step " << k << " (t = " << t << ")";
   return s.str();
 }
@@ -129,6 +129,16 @@ void vtkFlowVolumeFilter::SetUpTime(vtkDataObject* input, RunContext& ctx)
   {
     ctx.StartTime = this->StartTime;
     ctx.PathVolume = true;
+  }
+  else if (this->VolumeType == PATH_VOLUME && ctx.Field->IsSteady() &&
+    !this->Time->GetTimes().empty() && !this->UseAnalyticField)
+  {
+    // Time steps all at one time (one step, or ForceTime): nothing to walk.
+    std::ostringstream w;
+    w.precision(15);
+    w << "Flow volume: the input has only one time (t = " << this->Time->GetTimes()[0]
+      << "): the path volume is the flow volume of that field, taken as steady.";
+    this->Warn(ctx.Speak, w.str());
   }
   else if (!ctx.Field->IsSteady() && this->VolumeType == PATH_VOLUME)
   {
@@ -229,6 +239,10 @@ int vtkFlowVolumeFilter::RequestPathVolume(
     const bool first = walk.Phase == fv::TimeWalk::Starting;
     error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
     error = ranks.AgreeOnError(error); // before the build samples collectively
+    if (error.empty() && !first)
+    {
+      error = ranks.AgreeOnError(this->HoldTimeStep(false));
+    }
     RunContext* ctx = this->Walk.get();
     std::string message;
     if (error.empty() && ctx->Session && !first)
@@ -303,6 +317,10 @@ std::string vtkFlowVolumeFilter::StartWalk(vtkInformationVector** inputVector, v
   {
     error = this->DecideRanks(ctx.HasPiece, ctx);
   }
+  if (error.empty())
+  {
+    error = ctx.Parallel.AgreeOnError(this->HoldTimeStep(true));
+  }
   if (error.empty() && !ctx.Idle)
   {
     // The seed and the scales from the first step's field; the build starts.
@@ -317,14 +335,9 @@ std::string vtkFlowVolumeFilter::StartSession(RunContext& ctx)
 {
   ctx.Options = std::make_unique<fv::BuilderOptions>();
   this->SetUpOptions(ctx, *ctx.Options);
-  // The build samples the time steps interpolated (collectively when the
-  // field is split over the ranks).
-  fv::Field* field = ctx.HasPiece ? ctx.Temporal.get() : nullptr;
-  if (ctx.Collective)
-  {
-    ctx.CollectiveField = ctx.Parallel.SampleCollectively(field);
-    field = ctx.CollectiveField.get();
-  }
+  // The build samples the time steps interpolated (each step collectively
+  // when the field is split over the ranks: HoldTimeStep).
+  fv::Field* field = ctx.Temporal.get();
   ctx.Field = field;
   const fv::ParallelContext& ranks = ctx.Parallel;
   const bool collective = ctx.Collective;
@@ -371,30 +384,75 @@ std::string vtkFlowVolumeFilter::AddTimeStep(vtkDataObject* input, bool first)
     ctx.FirstStep = field;
     ctx.Prepared = &field->Prepared;
     ctx.Temporal = std::make_unique<fv::TemporalField>(2);
-    walk.ArrayName = info.ArrayName;
-    walk.Vectors = info.Vectors;
+    walk.ArrayName.clear();
     walk.Points = points;
     walk.Cells = cells;
   }
-  else if (hasPiece != ctx.HasPiece || points != walk.Points || cells != walk.Cells)
+  else if (hasPiece != ctx.HasPiece && !ctx.Collective)
   {
-    return "The time steps differ: " + step + " has " + std::to_string(points) + " points and " +
-      std::to_string(cells) + " cells where the first step read had " +
-      std::to_string(walk.Points) + " and " + std::to_string(walk.Cells) +
-      " (a path volume follows one mesh through its time steps).";
+    // One rank holds the field (or serial): the same rank must hold every step.
+    return "The time steps differ: " + step + (hasPiece ? " has" : " has no") +
+      " dataset with points and cells" + (ctx.Parallel.IsParallel() ? " on this rank" : "") +
+      " where the first step read had " + (ctx.HasPiece ? "one" : "none") + ".";
   }
-  else if (hasPiece && (info.ArrayName != walk.ArrayName || info.Vectors != walk.Vectors))
+  if (hasPiece && walk.ArrayName.empty())
   {
-    return "The time steps differ: " + step + " has the vectors '" + info.ArrayName + "' (" +
-      std::to_string(info.Vectors) + " values) where the first step read had '" + walk.ArrayName +
-      "' (" + std::to_string(walk.Vectors) + ").";
+    walk.ArrayName = info.ArrayName;
   }
-  if (hasPiece)
+  else if (hasPiece && info.ArrayName != walk.ArrayName)
   {
-    // The field shares the step's ownership: it lives while it is held.
-    error =
-      ctx.Temporal->Add(t, std::shared_ptr<const fv::Field>(field, field->Prepared.GetField()));
+    return "The time steps differ: " + step + " has the vectors '" + info.ArrayName +
+      "' where the first step read had '" + walk.ArrayName + "'.";
   }
+  // Each step is its own field: a moving or remeshed series is sampled on
+  // each step's own mesh (HoldTimeStep adds it once every rank agreed).
+  ctx.Pending = field;
+  ctx.PendingTime = t;
+  ctx.PendingPiece = hasPiece;
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::HoldTimeStep(bool first)
+{
+  RunContext& ctx = *this->Walk;
+  std::shared_ptr<fv::TimeStepField> field = std::move(ctx.Pending);
+  const std::string step = StepName(this->Time->Next, ctx.PendingTime);
+  if (!field || (ctx.Idle && !ctx.Collective))
+  {
+    return std::string(); // another rank holds the whole field
+  }
+  fv::DataSetFieldInfo info = ctx.PendingPiece ? field->Prepared.GetInfo() : fv::DataSetFieldInfo();
+  std::shared_ptr<const fv::Field> snapshot;
+  if (ctx.Collective)
+  {
+    info = ctx.Parallel.WholeFieldInfo(info);
+    ctx.StepFields.push_back(
+      ctx.Parallel.SampleCollectively(ctx.PendingPiece ? field->Prepared.GetField() : nullptr));
+    // The step's ownership keeps its piece alive while the field is held.
+    snapshot = std::shared_ptr<const fv::Field>(field, ctx.StepFields.back().get());
+  }
+  else if (ctx.PendingPiece)
+  {
+    snapshot = std::shared_ptr<const fv::Field>(field, field->Prepared.GetField());
+  }
+  // The first step's vectors are checked with the seed (SetUpField).
+  const std::string name = this->Time->ArrayName;
+  if (!first && ctx.Collective && info.Vectors == 0)
+  {
+    return "At " + step + ": the field is empty (no rank holds a dataset with points and cells).";
+  }
+  if (!first && info.Vectors > 0 && info.NonFiniteVectors == info.Vectors)
+  {
+    return "At " + step + ": every vector of '" + name + "' is NaN or infinite.";
+  }
+  if (!first && info.NonFiniteVectors > 0 && ctx.Speak)
+  {
+    this->Warn("Flow volume: at " + step + ", " + std::to_string(info.NonFiniteVectors) + " of " +
+      std::to_string(info.Vectors) + " vectors of '" + name +
+      "' are NaN or infinite; vertices that reach them stop there.");
+  }
+  const std::string error = snapshot ? ctx.Temporal->Add(ctx.PendingTime, snapshot) : "";
   return error.empty() ? error : "At " + step + ": " + error + ".";
 }
 
@@ -409,6 +467,15 @@ std::string vtkFlowVolumeFilter::FinishWalk(vtkUnstructuredGrid* output, vtkPoly
   ctx.SeriesEnded = !ctx.Session->IsDone();
   ctx.LayersDone = ctx.Session->GetLayersDone();
   std::string message;
+  if (ctx.SeriesEnded && ctx.LayersDone == 0)
+  {
+    std::ostringstream e;
+    e.precision(15);
+    e << "the path volume has no layer: StartTime + TimeStep ("
+      << ctx.Options->StartTime + ctx.Options->TimeStep << ") is past the input's last time step ("
+      << this->Time->GetTimes().back() << "); choose an earlier StartTime or a smaller TimeStep";
+    return e.str();
+  }
   if (ctx.Session->Finish(message) == fv::Builder::Failure)
   {
     return "Cannot build the flow volume: " + message + ".";
@@ -424,5 +491,28 @@ std::string vtkFlowVolumeFilter::FinishWalk(vtkUnstructuredGrid* output, vtkPoly
     this->Warn(w.str());
   }
   ctx.Phase = "writing the output";
+  if (ctx.Collective)
+  {
+    // The traffic of the seed's sampling (first step) and of every step's.
+    auto add = [&ctx](const fv::CollectiveField* f)
+    {
+      if (f)
+      {
+        const fv::CollectiveCounters& c = f->GetCounters();
+        fv::CollectiveCounters& sum = ctx.Traffic;
+        sum.Exchanges += c.Exchanges;
+        sum.Reductions += c.Reductions;
+        sum.Points += c.Points;
+        sum.FirstTry += c.FirstTry;
+        sum.LocalSamples += c.LocalSamples;
+        sum.Bytes += c.Bytes;
+      }
+    };
+    add(ctx.CollectiveField.get());
+    for (const auto& f : ctx.StepFields)
+    {
+      add(f.get());
+    }
+  }
   return this->WriteResult(ctx, *ctx.Options, ctx.Out, message, output, seedOutput);
 }

@@ -37,10 +37,19 @@ namespace flowvolumes
  * between the held snapshots a, b with t_a <= t <= t_b.
  *
  * A point is Outside (Invalid) when either snapshot of its interval says
- * so. Bounds: those of the first snapshot added (a time series on one
- * mesh; a moving mesh is sampled where each snapshot answers). Thread-safe
- * for sampling with one cache per thread; Add and the queries are not
- * (call them between advections).
+ * so. Each snapshot is sampled on its own: the snapshots may be different
+ * meshes (a moving or remeshed series), each located independently; a point
+ * outside one of them leaves the field. Bounds: those of the first snapshot
+ * added. Thread-safe for sampling with one cache per thread; Add and the
+ * queries are not (call them between advections).
+ *
+ * Collective snapshots (a time series split over the ranks, each step's
+ * pieces sampled collectively: CollectiveField): either all snapshots are
+ * collective or none. Then the field is collective too, and SampleMany
+ * samples every snapshot collectively (one exchange per snapshot), so a
+ * point answered by one rank's piece at t_a and another's at t_b (the
+ * pieces of a moving or remeshed series change between the steps) is
+ * interpolated between the answers of the whole field.
  */
 class FLOWVOLUMESFILTERS_EXPORT TemporalField : public Field
 {
@@ -54,9 +63,10 @@ public:
 
   /**
    * Add the snapshot of time t, later than every held one; the oldest
-   * snapshots beyond the capacity are released. snapshot must be steady and
-   * not collective. Returns an error ("" when none): t not finite or not
-   * after the last one, a null, unsteady or collective snapshot.
+   * snapshots beyond the capacity are released. snapshot must be steady,
+   * and collective when the first one added was (see above). Returns an
+   * error ("" when none): t not finite or not after the last one, a null or
+   * unsteady snapshot, a mix of collective and local snapshots.
    */
   std::string Add(double t, std::shared_ptr<const Field> snapshot);
 
@@ -78,7 +88,12 @@ public:
 
   std::unique_ptr<FieldCache> NewCache() const override;
   SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& cache) const override;
+  /// Local snapshots: Sample point by point. Collective ones: every rank
+  /// calls it with the same points; each snapshot is sampled once for all.
+  void SampleMany(std::size_t n, const double* x, const double* t, double* v, SampleStatus* status,
+    FieldCache& cache, long long* hints = nullptr, int* pieces = nullptr) const override;
   bool IsSteady() const override { return false; }
+  bool IsCollective() const override { return this->Collective; }
   void GetBounds(double bounds[6]) const override;
 
 private:
@@ -88,7 +103,11 @@ private:
     std::shared_ptr<const Field> F;
     std::uint64_t Id; ///< unique over the process: caches follow the snapshots by it
   };
+  /// The snapshots interval of a time: first and last index (equal: one
+  /// snapshot answers); counts a time outside the held ones.
+  void Interval(double t, std::size_t& a, std::size_t& b) const;
   std::vector<Snapshot> Snapshots;
+  bool Collective = false; ///< the snapshots are collective
   int Capacity;
   int Peak = 0;
   std::int64_t Added = 0;

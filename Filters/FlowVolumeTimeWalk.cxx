@@ -36,7 +36,7 @@ void TimeWalk::ReadTimeSteps(vtkInformation* inInfo)
 std::string TimeWalk::FindFirstStep(const char* name, double t, int& k) const
 {
   std::ostringstream e;
-  e.precision(17);
+  e.precision(15);
   const std::size_t n = this->Times.size();
   if (n < 2)
   {
@@ -153,7 +153,8 @@ void TimeWalk::PrintSelf(std::ostream& os, vtkIndent indent) const
   os << "\n"
      << indent << "Time-step walk: "
      << (this->Phase == Idle ? "idle" : (this->Phase == Starting ? "starting" : "running"))
-     << ", steps read " << this->Read << (this->Result ? ", a path volume kept" : "") << "\n";
+     << ", steps read " << this->Read << " (the first: " << this->Points << " points, "
+     << this->Cells << " cells)" << (this->Result ? ", a path volume kept" : "") << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -28,6 +28,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <algorithm>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -61,8 +63,13 @@ public:
   /// The input's TIME_STEPS (none: empty), from its pipeline information.
   void ReadTimeSteps(vtkInformation* inInfo);
   const std::vector<double>& GetTimes() const { return this->Times; }
-  /// Two steps or more: a time series to walk.
-  bool HasTimeSteps() const { return this->Times.size() >= 2; }
+  /// Two different times or more: a time series to walk (one step, or
+  /// steps all at one time as ForceTime gives, is one field: steady).
+  bool HasTimeSteps() const
+  {
+    return std::adjacent_find(this->Times.begin(), this->Times.end(),
+             std::not_equal_to<double>()) != this->Times.end();
+  }
   /// The step k whose interval [T_k, T_k+1) holds t (name: the property's,
   /// for the error); an error when t is outside [T_0, T_last).
   std::string FindFirstStep(const char* name, double t, int& k) const;
@@ -82,10 +89,9 @@ public:
   int Next = 0;          ///< the step the next pass reads
   int Passes = 0;        ///< passes of this walk
   int Read = 0;          ///< steps read by this walk
-  std::string ArrayName; ///< the vectors of the first step (this rank's piece)
-  vtkIdType Vectors = 0; ///< their number (later steps must match)
-  vtkIdType Points = 0;  ///< points and cells of the first step
-  vtkIdType Cells = 0;
+  std::string ArrayName; ///< the vectors of the first step with a piece here (later: the same)
+  vtkIdType Points = 0;  ///< points and cells of the first step (this rank's piece; later
+  vtkIdType Cells = 0;   ///< steps may differ: each is sampled on its own mesh)
 
   // The last path volume, reused while neither the filter nor its input
   // changed (playing the animation re-requests it at every frame).

@@ -480,7 +480,9 @@ std::string vtkFlowVolumeFilter::WriteResult(RunContext& ctx, const fv::BuilderO
   }
   WriteFlowVolume(out, opt, output);
   fv::WriteCounts(out.Counters, ctx.SkippedCells,
-    ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr,
+    ctx.Windowed && ctx.Collective
+      ? &ctx.Traffic
+      : (ctx.CollectiveField ? &ctx.CollectiveField->GetCounters() : nullptr),
     this->SeedType == POLYGON ? ctx.NormalUsed : nullptr, output);
   fv::WriteScales(ctx.Scales, fv::SeedExtent(out.Seed), output);
   fv::WriteSlab(slab, output);

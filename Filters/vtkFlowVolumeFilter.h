@@ -639,6 +639,9 @@ private:
   int RequestPathVolume(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   std::string StartWalk(vtkInformationVector** inputVector, vtkDataObject* input);
   std::string AddTimeStep(vtkDataObject* input, bool first);
+  /// The step read last into the walk's field, once every rank agreed
+  /// (collective: each step's pieces sampled across the ranks).
+  std::string HoldTimeStep(bool first);
   std::string FinishWalk(vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
   /// The build of a walk started once its field and seed are set up.
   std::string StartSession(RunContext& ctx);

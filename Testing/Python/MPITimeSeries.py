@@ -2,7 +2,7 @@
 volume of the .pvd time series in <dir>, each rank writing its share of the
 tets as <prefix>-<rank>.vtu and its traffic as a line "RANK r LocalSamples n".
 
-    pvbatch MPITimeSeries.py <FlowVolumes.so> <dir> <prefix>
+    pvbatch MPITimeSeries.py <FlowVolumes.so> <dir> <prefix> [<series .pvd in dir>]
 """
 import os
 import sys
@@ -10,8 +10,9 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 
 plugin, folder, prefix = sys.argv[1:4]
+series = sys.argv[4] if len(sys.argv) > 4 else "field.pvd"
 LoadPlugin(plugin, ns=globals())
-reader = PVDReader(FileName=os.path.join(folder, "field.pvd"))
+reader = PVDReader(FileName=os.path.join(folder, series))
 fv = FlowVolume(Input=reader, Vectors=["POINTS", "velocity"], VolumeType="PATH_VOLUME",
                 StartTime=0.7, TimeStep=0.1, NumberOfSteps=12, SeedType="Polygon")
 fv.SeedCenter = [0.0, 0.5, 0.0]

@@ -10,7 +10,10 @@ the integrator's error. Also: the steps asked of the input (only those
 needed, in order, each once), at most two held, the result reused while
 only the view time changes, re-executed when StartTime changes, the errors
 (StartTime NaN or outside the steps, STREAK_VOLUME, steps whose vectors
-change name or size), a path volume past the last step (warned, counted), a
+change name, an empty step, a step whose vectors are all NaN, a path volume
+with no layer), remeshed and moving series (each step its own mesh), a
+few NaN vectors in a later step (warned), one time only (one step or
+ForceTime's [t, t]: the flow volume, warned), a path volume past the last step (warned, counted), a
 steady input (the flow volume bit for bit), a time series as FLOW_VOLUME
 (warned, suggesting Volume Type), and the estimated midpoints of Readvect.
 """
@@ -199,12 +202,20 @@ def renamed(t):
     return image(t, name="velocity" if t < 1.2 else "wind")
 
 
-def resized(t):
-    return image(t, n=11 if t < 1.2 else 9)
+def emptied(t):
+    return image(t) if t < 1.2 else vtkImageData()
+
+
+def all_nan(t):
+    img = image(t)
+    if t > 1.2:
+        vtk_to_numpy(img.GetPointData().GetVectors())[:] = np.nan
+    return img
 
 
 for what, make, words in (("renamed vectors", renamed, ("time step 3", "wind", "velocity")),
-                          ("resized mesh", resized, ("time step 3", "points"))):
+                          ("empty step", emptied, ("time step 3", "no dataset")),
+                          ("NaN step", all_nan, ("time step 3", "every vector", "NaN"))):
     f = make_filter(Series(make=make))
     errors, cells = error_of(f)
     if cells != 0 or not any(all(w in e for w in words) for e in errors):
@@ -216,6 +227,60 @@ for what, make, words in (("renamed vectors", renamed, ("time step 3", "wind", "
     errors, cells = error_of(f)
     if errors or cells == 0:
         fail("%s: no recovery (%s)" % (what, errors))
+
+# 5b. Each step is its own mesh: a remeshed series (11^3 then 9^3 points)
+# and a moving one (the points shifted with t) give the closed form, exact
+# on every mesh; a few NaN vectors in a later step are warned, naming it.
+def remeshed(t):
+    return image(t, n=11 if t < 1.2 else 9)
+
+
+def moving(t):
+    img = image(t)
+    img.SetOrigin(-1 + 0.02 * t, -1, -1)
+    p = np.array([img.GetPoint(i) for i in range(img.GetNumberOfPoints())])
+    w = omega(t)
+    v = vtk_to_numpy(img.GetPointData().GetVectors())
+    v[:, 0], v[:, 1] = -w * p[:, 1], w * p[:, 0]
+    return img
+
+
+def some_nan(t):
+    img = image(t)
+    if t > 1.2:
+        vtk_to_numpy(img.GetPointData().GetVectors())[-5:] = np.nan  # far from the smoke
+    return img
+
+
+for what, make in (("remeshed", remeshed), ("moving", moving), ("some NaN", some_nan)):
+    f = make_filter(Series(make=make))
+    m = Messages(f)
+    f.UpdateTimeStep(0.0)
+    err = closed_form_error(f.GetOutput(), 0.7) if f.GetOutput().GetNumberOfCells() else None
+    warned = any("time step 3 (t = 1.5)" in w and "NaN" in w for w in m.warnings)
+    if m.errors or f.GetOutput().GetNumberOfCells() != 3456 or not err < 1e-6 or \
+            warned != (what == "some NaN"):
+        fail("%s series: %s, error %s, warnings %s" % (what, m.errors, err, m.warnings))
+    print("%s series: %d tets, vertex error %.3g" % (what, f.GetOutput().GetNumberOfCells(), err))
+
+# 5c. One time only (one step, or ForceTime's [t, t]): the flow volume of
+# that field, bit for bit, warned; a path volume with no layer: an error.
+for times in ([0.7], [1.0, 1.0]):
+    f = make_filter(Series(times=times))
+    m = Messages(f)
+    f.UpdateTimeStep(0.0)
+    g = make_filter(Series(times=times), volume=0)
+    g.UpdateTimeStep(0.0)
+    same = np.array_equal(vtk_to_numpy(f.GetOutput().GetPoints().GetData()),
+                          vtk_to_numpy(g.GetOutput().GetPoints().GetData()))
+    if m.errors or not same or not any("only one time" in w for w in m.warnings):
+        fail("times %s: %s %s, same as the flow volume: %s" % (times, m.errors, m.warnings, same))
+    print("times %s: the flow volume of that field, warned" % times)
+f = make_filter(Series(), t0=2.95)
+errors, cells = error_of(f)
+if cells != 0 or not any("no layer" in e and "StartTime + TimeStep (3.05)" in e for e in errors):
+    fail("no layer: %s (cells %d)" % (errors, cells))
+print("no layer: error '%s'" % (errors[0].splitlines()[1][:90] if errors else None))
 
 # 6. A steady input: PATH_VOLUME is its flow volume, bit for bit.
 steady = image(1.0)
