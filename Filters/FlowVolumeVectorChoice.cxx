@@ -86,9 +86,17 @@ std::vector<Candidate> Candidates(vtkDataObject* input)
 }
 
 /// The filter's selection is its constructor's: no array name, the active
-/// vectors of the points, else of the cells.
+/// vectors of the points, else of the cells. An empty name, what ParaView
+/// sets before its domain knew the input's arrays (pvpython's
+/// `FlowVolume(Input=source)` before the source ran), names no array
+/// either: the filter chooses.
 bool IsDefaultSelection(vtkInformation* info)
 {
+  if (info && info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    const char* name = info->Get(vtkDataObject::FIELD_NAME());
+    return !name || !*name;
+  }
   return info && !info->Has(vtkDataObject::FIELD_NAME()) &&
     info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()) &&
     info->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE()) == vtkDataSetAttributes::VECTORS &&

@@ -5,7 +5,8 @@
  * says about a chosen array whose name is not a velocity's.
  *
  * The filter's default selection (SetInputArrayToProcess never called with
- * an array name: the constructor's "active vectors, points then cells")
+ * an array name, or called with an empty one: the constructor's "active
+ * vectors, points then cells")
  * takes, among the 3-component numeric point and cell arrays of the input
  * (the union over a composite's leaves), the first by: what the name says
  * (vtkFlowVolumeVectorNames: a velocity, then a neutral name, then another

@@ -76,16 +76,16 @@
         </Hints>
         <Documentation>Normal of the seed polygon, used when Align Seed With Flow is off or the velocity at the centre is unavailable.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SeedRadius" command="SetSeedRadius" number_of_elements="1" default_values="0.1" label="Seed Radius">
-        <BoundsDomain name="bounds" mode="scaled_extent" scale_factor="0.05">
+      <DoubleVectorProperty name="SeedRadius" command="SetSeedRadius" number_of_elements="1" default_values="0" label="Seed Radius">
+        <FlowVolumeSeedRadiusDomain name="bounds" mode="scaled_extent" scale_factor="0.05">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
-        </BoundsDomain>
+        </FlowVolumeSeedRadiusDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SeedType" value="0"/>
         </Hints>
-        <Documentation>Circumradius of the seed polygon (defaults to 5% of the field's largest extent).</Documentation>
+        <Documentation>Circumradius of the seed polygon (defaults to 5% of the field's largest extent; 0: that share, computed when the filter runs).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="24" label="Number Of Sides">
         <IntRangeDomain name="range" min="3" max="512"/>

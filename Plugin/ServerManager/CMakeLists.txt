@@ -1,2 +1,2 @@
 vtk_module_add_module(FlowVolumes::ParaViewServerManager
-  CLASSES vtkSMFlowVolumeVectorsDomain)
+  CLASSES vtkSMFlowVolumeSeedRadiusDomain vtkSMFlowVolumeVectorsDomain)
