@@ -101,6 +101,21 @@ std::int64_t Work(const fv::StreakSession& session)
   return v ? v->GetStreakCounters().AdvancedParticles + v->GetStreakCounters().ViewParticles : 0;
 }
 
+/// Add a collective field's traffic to sum.
+void AddTraffic(const fv::CollectiveField* f, fv::CollectiveCounters& sum)
+{
+  if (f)
+  {
+    const fv::CollectiveCounters& c = f->GetCounters();
+    sum.Exchanges += c.Exchanges;
+    sum.Reductions += c.Reductions;
+    sum.Points += c.Points;
+    sum.FirstTry += c.FirstTry;
+    sum.LocalSamples += c.LocalSamples;
+    sum.Bytes += c.Bytes;
+  }
+}
+
 /// The largest modification time upstream of a (the algorithms, and the
 /// data given with SetInputData through their trivial producers).
 void UpstreamTime(vtkAlgorithm* a, vtkMTimeType& m, std::set<vtkAlgorithm*>& seen)
@@ -294,15 +309,10 @@ std::string vtkFlowVolumeFilter::StartStreak(
   ctx.ViewTime = T;
   if (ctx.Windowed)
   {
-    // The walk samples the held steps (collectively when split over ranks).
-    ctx.Rounded = ctx.HasPiece ? std::make_unique<RoundedTimeField>(*ctx.Temporal) : nullptr;
-    fv::Field* field = ctx.Rounded.get();
-    if (ctx.Collective)
-    {
-      ctx.CollectiveField = ctx.Parallel.SampleCollectively(field);
-      field = ctx.CollectiveField.get();
-    }
-    ctx.Field = field;
+    // The walk samples the held steps (each collectively when the series is
+    // split over the ranks: HoldTimeStep).
+    ctx.Rounded = std::make_unique<RoundedTimeField>(*ctx.Temporal);
+    ctx.Field = ctx.Rounded.get();
     return std::string();
   }
   return this->UpdateStreak(ctx, T, true, output, seedOutput);
@@ -330,7 +340,7 @@ std::string vtkFlowVolumeFilter::UpdateStreak(
   {
     st.Session.Clear(); // every rank rebuilds alike (they sample together)
   }
-  if (ctx.Windowed && ctx.Temporal && ctx.HasPiece)
+  if (ctx.Windowed && ctx.Temporal && ctx.Temporal->GetNumberOfSnapshots() > 0)
   {
     // The field answers from the last release on (StreakVolume::AdvanceTo).
     const double from = st.Session.GetRequiredStartTime(ctx.Seed, opt, key, T);
@@ -375,6 +385,16 @@ std::string vtkFlowVolumeFilter::UpdateStreak(
   st.Session.Get()->Write(out);
   const std::string message = st.Session.Get()->Warnings(out);
   ++st.Frames;
+  if (ctx.Windowed && ctx.Collective)
+  {
+    // The traffic of the seed's sampling and of every step's this frame.
+    ctx.Traffic = fv::CollectiveCounters();
+    AddTraffic(ctx.CollectiveField.get(), ctx.Traffic);
+    for (const auto& f : ctx.StepFields)
+    {
+      AddTraffic(f.get(), ctx.Traffic);
+    }
+  }
   return this->WriteResult(ctx, opt, out, message, output, seedOutput);
 }
 
@@ -481,6 +501,10 @@ int vtkFlowVolumeFilter::RequestStreakVolume(
     const bool first = walk.Phase == fv::TimeWalk::Starting;
     error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
     error = ranks.AgreeOnError(error); // before the streak samples collectively
+    if (error.empty() && !first)
+    {
+      error = ranks.AgreeOnError(this->HoldTimeStep(false));
+    }
     RunContext* ctx = this->Walk.get();
     const bool working = error.empty() && ctx && !ctx->Idle && ctx->Options;
     const double tj = walk.NextTime();
