@@ -86,9 +86,9 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
   }
   if (this->SeedType == POLYGON)
   {
-    if (!finite("SeedRadius", this->SeedRadius, 0.0, true))
+    if (!finite("SeedRadius", this->SeedRadius, 0.0, false))
     {
-      return e.str();
+      return e.str() + "; 0 chooses 5% of the field's largest extent";
     }
     for (int k = 0; k < 3; ++k)
     {

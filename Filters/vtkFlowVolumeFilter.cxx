@@ -34,6 +34,8 @@ vtkStandardNewMacro(vtkFlowVolumeFilter);
 namespace
 {
 namespace fv = flowvolumes;
+/// SeedRadius 0: this share of the field's largest extent (the panel's default).
+constexpr double AutomaticSeedRadiusFraction = 0.05;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -348,7 +350,10 @@ std::string vtkFlowVolumeFilter::MakeDiskSeed(RunContext& ctx)
   {
     this->Warn(ctx.Speak, fv::MoveIntoFlow(*ctx.Field, options.Center));
   }
-  options.Radius = this->SeedRadius;
+  options.Radius = this->SeedRadius > 0.0 ? this->SeedRadius
+                                          : AutomaticSeedRadiusFraction *
+      std::max({ ctx.Bounds[1] - ctx.Bounds[0], ctx.Bounds[3] - ctx.Bounds[2],
+        ctx.Bounds[5] - ctx.Bounds[4] });
   options.NumberOfSides = this->NumberOfSides;
   options.AlignWithFlow = this->AlignSeedWithFlow != 0;
   options.StartTime = ctx.StartTime; // aligned with the flow at the release

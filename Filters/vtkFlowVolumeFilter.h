@@ -192,7 +192,8 @@ public:
 
   ///@{
   /**
-   * Circumradius of the built-in polygon (> 0). Default: 0.1.
+   * Circumradius of the built-in polygon (> 0; 0: automatic, 5% of the
+   * field's largest extent, as the ParaView panel's default). Default: 0.1.
    */
   vtkSetMacro(SeedRadius, double);
   vtkGetMacro(SeedRadius, double);

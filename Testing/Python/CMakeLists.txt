@@ -107,6 +107,11 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVStreak "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVStreak.py" "$<TARGET_FILE:FlowVolumes>"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-streak")
+  # The filter made before its input ran (pvpython): vectors chosen, the
+  # automatic seed radius, the same flow volume as after UpdatePipeline.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVNoUpdate "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVNoUpdate.py" "$<TARGET_FILE:FlowVolumes>"
+    "${CMAKE_CURRENT_SOURCE_DIR}")
   # Growing smoke follows the view time: no filter run, no upload.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVGrowth "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVGrowth.py" "$<TARGET_FILE:FlowVolumes>"
