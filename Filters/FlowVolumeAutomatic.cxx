@@ -400,4 +400,35 @@ double SeedExtent(const SeedSurface& seed)
   return extent;
 }
 
+//------------------------------------------------------------------------------
+std::string FitScalesToTime(
+  AutomaticScales& scales, bool timeStepChosen, bool stepsChosen, double span)
+{
+  const double end = scales.NumberOfSteps * scales.TimeStep;
+  if (!(span > 0.0) || !std::isfinite(span) || !(end > span * (1.0 + 1e-12)) ||
+    !(timeStepChosen || stepsChosen))
+  {
+    return std::string();
+  }
+  std::ostringstream note;
+  note.precision(6);
+  note << "the automatic ";
+  if (timeStepChosen)
+  {
+    const double chosen = scales.TimeStep;
+    scales.TimeStep = span / scales.NumberOfSteps;
+    note << "Time Step (" << chosen << ") is shortened to " << scales.TimeStep;
+  }
+  else
+  {
+    const int chosen = scales.NumberOfSteps;
+    scales.NumberOfSteps =
+      std::max(1, static_cast<int>(std::floor(span / scales.TimeStep * (1.0 + 1e-12))));
+    note << "Number Of Steps (" << chosen << ") is lowered to " << scales.NumberOfSteps;
+  }
+  note << " so that the path volume ends within the input's times (" << span
+       << " after Start Time)";
+  return note.str();
+}
+
 } // namespace flowvolumes

@@ -111,6 +111,20 @@ std::string ChooseScales(const Field& field, const SeedSurface& seed, const doub
   double time = 0.0);
 
 /**
+ * A path volume of a field known only up to `span` after its release (a
+ * time series, or an analytic source's time interval): where the scales
+ * were chosen automatically (timeStepChosen: TimeStep was 0; stepsChosen:
+ * NumberOfSteps was 0) and NumberOfSteps x TimeStep runs past span, they
+ * are shortened to end there: TimeStep = span / NumberOfSteps when the
+ * time step was chosen, else NumberOfSteps = the whole steps that fit (at
+ * least 1). Scales typed in are kept (the path volume then ends at the
+ * last time step, warned). Returns the note for the user ("" when nothing
+ * changed).
+ */
+std::string FitScalesToTime(
+  AutomaticScales& scales, bool timeStepChosen, bool stepsChosen, double span);
+
+/**
  * A seed tiny against the field: the DOPRI5 tolerances (scaled by the
  * field's LengthScale) are then over 1% of the seed's longest edge, and its
  * flow volume would be integration noise (inverted tets). The warning that

@@ -138,6 +138,10 @@ SampleStatus TemporalField::Sample(
   {
     return SampleStatus::Outside;
   }
+  if (!std::isfinite(t))
+  {
+    return SampleStatus::Invalid; // no time to interpolate at
+  }
   auto& temporal = static_cast<TemporalCache&>(cache);
   // The interval [a, a + 1] holding t; outside the held times: the nearest
   // snapshot, counted.
@@ -218,7 +222,10 @@ void TemporalField::Interval(double t, std::size_t& a, std::size_t& b) const
 void TemporalField::SampleMany(std::size_t n, const double* x, const double* t, double* v,
   SampleStatus* status, FieldCache& cache, long long* hints, int* pieces) const
 {
-  if (!this->Collective || this->Snapshots.empty())
+  // A non-finite time (never asked for by the builder) is answered Invalid
+  // point by point; every rank has the same times, so all take this way.
+  const bool finite = !t || std::all_of(t, t + n, [](double ti) { return std::isfinite(ti); });
+  if (!this->Collective || this->Snapshots.empty() || !finite)
   {
     this->Field::SampleMany(n, x, t, v, status, cache, hints, pieces);
     return;

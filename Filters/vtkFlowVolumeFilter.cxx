@@ -271,6 +271,13 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
       error =
         fv::ChooseScales(*ctx.Field, ctx.Seed, this->SeedCenter, ctx.Diagonal, this->StepFraction,
           static_cast<fv::Direction>(this->IntegrationDirection), ctx.Scales, ctx.StartTime);
+      if (error.empty() && this->VolumeType == PATH_VOLUME && this->Time->HasTimeSteps())
+      {
+        // The input's times end the path volume: automatic scales fit in them.
+        const std::string note = fv::FitScalesToTime(ctx.Scales, this->TimeStep == 0.0,
+          this->NumberOfSteps == 0, this->Time->GetTimes().back() - ctx.StartTime);
+        this->Warn(ctx.Speak, note.empty() ? note : "Flow volume: " + note + ".");
+      }
     }
     error = ctx.Agree(error);
     if (!error.empty())

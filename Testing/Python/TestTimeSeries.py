@@ -330,6 +330,26 @@ if m.errors or not est or est <= 0:
 print("Readvect in a walk: %d midpoints estimated, %d images estimated" %
       (est or 0, field_value(o, "EstimatedImages") or 0))
 
+# 9. Automatic scales (TimeStep 0, NumberOfSteps 0, or one of them) fit in
+# the input's times: the path volume ends at or before the last step (3.0),
+# noted once; scales typed in are kept (case 4).
+for dt, steps in ((0.0, 0), (0.0, 50), (0.25, 0)):
+    f = make_filter(Series(), t0=2.2, steps=steps, dt=dt)
+    m = Messages(f)
+    f.UpdateTimeStep(0.0)
+    o = f.GetOutput()
+    used_dt, used_n = field_value(o, "TimeStepUsed"), field_value(o, "NumberOfStepsUsed")
+    end = 2.2 + used_dt * used_n
+    if m.errors or o.GetNumberOfCells() == 0 or end > 3.0 + 1e-9 or \
+            field_value(o, "PathStepsMissing") or \
+            not any("within the input's times" in w for w in m.warnings):
+        fail("automatic scales (%g, %d): dt %s x %s ends at %s, %s %s" %
+             (dt, steps, used_dt, used_n, end, m.errors, m.warnings))
+    elif dt > 0 and used_dt != dt or steps > 0 and used_n != steps:
+        fail("automatic scales: a scale typed in changed (%s, %s)" % (used_dt, used_n))
+    print("automatic scales (%g, %d): %s x %s, ending at %.12g" % (dt, steps, used_dt, used_n,
+                                                                  end))
+
 if failures:
     sys.exit(1)
 print("OK")
