@@ -164,7 +164,7 @@ std::vector<BadCase> BadCases(vtkImageData* good)
       true, true },
     { "seed source not connected", good, [](vtkFlowVolumeFilter* f) { f->SetSeedTypeToSource(); },
       true, true },
-    { "zero radius", good, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(0.0); }, true, true },
+    { "negative radius", good, [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(-0.1); }, true, true },
     { "NaN radius", good,
       [](vtkFlowVolumeFilter* f) { f->SetSeedRadius(std::numeric_limits<double>::quiet_NaN()); },
       true, true },
