@@ -22,7 +22,10 @@ then the streak volume alone over 100 frames after it is full (flat: the
 median of the first 10 frames against the last 10), with the peer's for
 contrast (it keeps every particle it released).
 
-    PYTHONPATH=<build>/lib/python3/dist-packages python3 bench_streak.py [--quick]
+Full mode adds the flatness at about 10^5 vertices (a 70 x 70 seed plane),
+the streak volume alone; --flat-only runs only that.
+
+    PYTHONPATH=<build>/lib/python3/dist-packages python3 bench_streak.py [--quick | --flat-only]
 """
 import os
 import statistics
@@ -180,23 +183,33 @@ def compare(resolution, layers, repeats):
     return seed.GetNumberOfPoints(), rows
 
 
-def flat(resolution, layers, frames_after):
+def flat(resolution, layers, frames_after, with_peer=True):
     steps = layers + frames_after + 11
     frames = step_times(steps, FIRST, layers + frames_after + 1)
     seed = seed_plane(resolution)
     fv, keep = streak_volume(steps, seed, layers, 0)
     st, _ = play(fv, frames, streak_work)
+    st = st[layers + 1:]
+    head = (fv.GetOutput().GetNumberOfPoints(), statistics.median(st[:10]),
+            statistics.median(st[-10:]))
+    if not with_peer:
+        return head
     pr, *keep2 = peer(steps, fv.GetOutputDataObject(1).GetPoints())
     pt, _ = play(pr, frames, peer_work)
-    st, pt = st[layers + 1:], pt[layers + 1:]
-    return (fv.GetOutput().GetNumberOfPoints(), statistics.median(st[:10]),
-            statistics.median(st[-10:]), statistics.median(pt[:10]), statistics.median(pt[-10:]),
-            pr.GetOutput().GetNumberOfPoints())
+    pt = pt[layers + 1:]
+    return head + (statistics.median(pt[:10]), statistics.median(pt[-10:]),
+                   pr.GetOutput().GetNumberOfPoints())
 
 
 def main():
     print("machine:", machine())
     print("load average before:", load())
+    if "--flat-only" in sys.argv:  # only the 10^5-vertex flatness
+        v, s10, s_last = flat(70, 20, 100, with_peer=False)
+        print("streak volume over 100 frames after it is full (%d vertices): median first 10 "
+              "frames %.2f ms, last 10 %.2f ms" % (v, 1e3 * s10, 1e3 * s_last))
+        print("load average after:", load())
+        return
     layers = 6 if QUICK else 20
     repeats = 1 if QUICK else 3
     sizes = [(8, layers)] if QUICK else [(21, layers), (70, layers)]
@@ -217,6 +230,14 @@ def main():
     print("\nstreak volume over %d frames after it is full (%d vertices): median first 10 frames "
           "%.2f ms, last 10 %.2f ms; the peer %.2f ms then %.2f ms (%d particles at the end)" % (
               after, v, 1e3 * s10, 1e3 * s_last, 1e3 * p10, 1e3 * p_last, pn))
+    if not QUICK:
+        # About 10^5 vertices: the streak volume alone (the peer, keeping
+        # every release, would advance some 3.6e7 particles over these frames:
+        # about 6 minutes at its rate).
+        v, s10, s_last = flat(70, layers, after, with_peer=False)
+        print("streak volume over %d frames after it is full (%d vertices): median first 10 "
+              "frames %.2f ms, last 10 %.2f ms (the peer not run)" % (after, v, 1e3 * s10,
+                                                                     1e3 * s_last))
     print("load average after:", load())
 
 

@@ -62,6 +62,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_translucent.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.StreakQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_streak.py" --quick)
+  # Path volumes against vtkParticlePathFilter, quick: besides the figures it
+  # asserts both advance every seed vertex over every interval and end at the
+  # same points within the peer's float32 rounding.
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.PathQuick "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/bench_path.py" --quick)
   # The work-precision report, smoke configuration: every section runs and its
   # exact-answer checks (convergence, errors against closed forms) must hold.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
