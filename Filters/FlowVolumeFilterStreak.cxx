@@ -425,6 +425,10 @@ void vtkFlowVolumeFilter::WriteStreakCounts(const RunContext& ctx, vtkUnstructur
   {
     AddValue(fd, count.first, static_cast<double>(count.second));
   }
+  const fv::StreakTruncation cut =
+    empty ? fv::StreakTruncation() : st.Session.Get()->GetTruncation();
+  AddValue(fd, "UnresolvedLayersLeftOut", cut.LayersLeftOut);
+  AddValue(fd, "StreakEndAge", cut.EndAge);
   if (ctx.Windowed)
   {
     AddValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));

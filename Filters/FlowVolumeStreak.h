@@ -68,6 +68,22 @@
  * DropFoldedPrisms. MaximumNumberOfTets ends the output after the layer
  * that reaches it (TetBudgetReachedAtStep: the layers written).
  *
+ * Unresolved smoke. When a split the criteria ask for is refused (the
+ * vertex cap or the tet budget), the surfaces that asked for it are not
+ * resolved: their edges grow without bound in a stretching flow, and their
+ * layers would span the domain. Each refinement pass marks the surfaces
+ * older than the fresh release that ask for a refused split (the fresh
+ * release is the seed as refined and is never marked); Write leaves out the
+ * youngest marked surface and every older one, with their layers: the
+ * smoke ends in age where it can no longer be resolved (GetTruncation: the
+ * layers left out and the age where it ends; warned with the remedy). The
+ * mark is a function of the state alone, which is not changed: the
+ * particles of the left-out surfaces are still carried, so incremental and
+ * from-scratch runs stay bit for bit alike, and the layers come back at a
+ * later frame where no refused split is asked for (the marked surfaces
+ * aged out, or the flow contracted them). A view between releases uses the
+ * marks of the last release.
+ *
  * The field. With history = true the field answers on [t0, T]; with
  * history = false only on [GetStateTime(), T] (t0 at the first call): the
  * advance never looks back further than the last release.
@@ -98,6 +114,15 @@ struct StreakCounters
   std::int64_t GridSteps = 0;                ///< release intervals advanced
   std::int64_t AdvancedParticles = 0; ///< particles advanced over a release interval (summed)
   std::int64_t ViewParticles = 0; ///< vertex copies carried from the last release to a view time
+};
+
+/// Where Write ended the streak volume because it is not resolved: a
+/// surface asked for a split that a budget refused (the algorithm above).
+struct StreakTruncation
+{
+  int LayersLeftOut = 0;    ///< layers (and their older surfaces) left out; 0: none
+  double EndAge = -1.0;     ///< the age of the oldest surface written (-1: none left out)
+  double AgeLeftOut = -1.0; ///< the age of the oldest surface left out (-1: none)
 };
 
 /**
@@ -140,6 +165,9 @@ public:
   void Write(BuilderOutput& out) const;
   /// The warnings (one per line) about an output of Write.
   std::string Warnings(const BuilderOutput& out) const;
+  /// Where Write ends the streak volume at GetTime() because a budget
+  /// refused splits its surfaces ask for (none before the first AdvanceTo).
+  StreakTruncation GetTruncation() const;
   /// The counters beyond the builder's.
   const StreakCounters& GetStreakCounters() const;
 

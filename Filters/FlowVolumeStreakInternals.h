@@ -62,6 +62,10 @@ struct StreakSurface
   std::vector<std::array<double, 3>> VImage;
   std::vector<std::array<double, 3>> MImage;
   bool HasImages = false;
+  /// At the last refinement pass an edge asked for a split in this surface
+  /// (older than the fresh release) and the split was refused by a budget:
+  /// the surface is not resolved, Write leaves it and the older ones out.
+  bool Unresolved = false;
 
   /// The current positions become the images.
   void StoreImages();
@@ -119,6 +123,7 @@ struct StreakVolume::Internals
   void Release(const Field& field, int j);
   void Step(const Field& field, bool history);
   std::vector<int> ChooseSplits();
+  void MarkUnresolved(const std::vector<int>& refused);
   void SplitEdge(int e, std::vector<SplitOp>& ops);
   void RefinePass(const Field& field, bool history);
   void ApplySplits(

@@ -103,6 +103,7 @@ std::vector<int> StreakVolume::Internals::ChooseSplits()
       return EdgeKey(this->Edges[i].A, this->Edges[i].B) <
         EdgeKey(this->Edges[j].A, this->Edges[j].B);
     });
+  const std::vector<int> wanted = splits;
   const std::int64_t nv = static_cast<std::int64_t>(this->P.size());
   const std::int64_t room =
     std::max<std::int64_t>(0, this->Options.Refinement.MaximumNumberOfVertices - nv);
@@ -129,7 +130,32 @@ std::vector<int> StreakVolume::Internals::ChooseSplits()
       splits.resize(static_cast<std::size_t>(more));
     }
   }
+  this->MarkUnresolved(std::vector<int>(wanted.begin() + splits.size(), wanted.end()));
   return splits;
+}
+
+//------------------------------------------------------------------------------
+// Which surfaces asked for a refused split (older than the fresh release,
+// which is the seed as refined): a function of the state alone.
+void StreakVolume::Internals::MarkUnresolved(const std::vector<int>& refused)
+{
+  const int ns = static_cast<int>(this->Surfaces.size());
+  vtkSMPTools::For(0, ns,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        StreakSurface& s = this->Surfaces[i];
+        s.Unresolved = false;
+        for (std::size_t j = 0; j < refused.size() && s.Index != this->G && !s.Unresolved; ++j)
+        {
+          const StreakEdge& r = this->Edges[refused[j]];
+          double ab2;
+          s.Unresolved = WantsSplit(s.V[r.A], s.M[refused[j]], s.V[r.B], this->Collapsed2,
+            this->MaximumLength2, this->CosMaximumAngle, ab2);
+        }
+      }
+    });
 }
 
 //------------------------------------------------------------------------------

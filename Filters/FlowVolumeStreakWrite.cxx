@@ -24,6 +24,7 @@ struct ViewSurface
   const std::vector<Particle>* V;
   double Release;
   const std::vector<std::array<double, 3>>* Image;
+  bool Unresolved; ///< a split it asked for was refused (StreakSurface::Unresolved)
 };
 
 void ClearOutput(BuilderOutput& out)
@@ -281,7 +282,7 @@ std::vector<ViewSurface> Views(const StreakVolume::Internals& s)
   const int oldest = s.G + (s.OnGrid ? 0 : 1) - s.Options.NumberOfSteps;
   if (!s.OnGrid)
   {
-    views.push_back({ &s.ViewSeed, s.ViewTime, nullptr });
+    views.push_back({ &s.ViewSeed, s.ViewTime, nullptr, false });
   }
   for (std::size_t i = s.Surfaces.size(); i-- > 0;)
   {
@@ -290,11 +291,43 @@ std::vector<ViewSurface> Views(const StreakVolume::Internals& s)
     {
       break;
     }
-    views.push_back({ s.OnGrid ? &r.V : &s.ViewV[i], r.Time, r.HasImages ? &r.VImage : nullptr });
+    views.push_back(
+      { s.OnGrid ? &r.V : &s.ViewV[i], r.Time, r.HasImages ? &r.VImage : nullptr, r.Unresolved });
   }
   return views;
 }
+
+/// The views written: up to the first unresolved one (excluded).
+std::size_t ResolvedViews(const std::vector<ViewSurface>& views)
+{
+  std::size_t n = 0;
+  while (n < views.size() && !views[n].Unresolved)
+  {
+    ++n;
+  }
+  return n;
+}
 } // namespace
+
+//------------------------------------------------------------------------------
+StreakTruncation StreakVolume::GetTruncation() const
+{
+  StreakTruncation t;
+  const Internals& s = *this->I;
+  if (!s.Started)
+  {
+    return t;
+  }
+  const std::vector<ViewSurface> views = Views(s);
+  const std::size_t n = ResolvedViews(views);
+  if (n < views.size())
+  {
+    t.LayersLeftOut = static_cast<int>(views.size() - n);
+    t.EndAge = s.ViewTime - views[n - 1].Release;
+    t.AgeLeftOut = s.ViewTime - views.back().Release;
+  }
+  return t;
+}
 
 //------------------------------------------------------------------------------
 void StreakVolume::Write(BuilderOutput& out) const
@@ -315,7 +348,8 @@ void StreakVolume::Write(BuilderOutput& out) const
   {
     out.Seed.Triangles.insert(out.Seed.Triangles.end(), { t[0], t[1], t[2] });
   }
-  const std::vector<ViewSurface> views = Views(s);
+  std::vector<ViewSurface> views = Views(s);
+  views.resize(ResolvedViews(views)); // the smoke ends where it is not resolved
   LayerWriter layers(s, out);
   std::int64_t bottom = WriteSurface(s, views[0], 0, out);
   const std::int64_t budget = s.Options.MaximumNumberOfTets;
@@ -349,6 +383,16 @@ std::string StreakVolume::Warnings(const BuilderOutput& out) const
   {
     w << sc.SplitsRefusedByTetBudget << " edge splits were refused to keep " << o.NumberOfSteps
       << " layers under the work budget MaximumNumberOfTets (" << o.MaximumNumberOfTets << ")\n";
+  }
+  const StreakTruncation cut = this->GetTruncation();
+  if (cut.LayersLeftOut > 0)
+  {
+    w << "the refinement budget refused splits the oldest layers need: the streak volume ends at "
+         "age "
+      << cut.EndAge << " (" << cut.LayersLeftOut << " layers up to age " << cut.AgeLeftOut
+      << " left out; raise Maximum Vertices (" << o.Refinement.MaximumNumberOfVertices
+      << ") or Maximum Tets (" << o.MaximumNumberOfTets
+      << "), or lower Number Of Steps or the Time Step)\n";
   }
   if (c.TetBudgetReachedAtStep > 0)
   {

@@ -560,7 +560,10 @@ public:
    * 0 empty), StreakRebuilds, FrameParticleAdvances (particle advances of
    * this frame), and the streak counters (Releases, DroppedReleases,
    * ExactParticles, EstimatedParticles, SplitsRefusedByTetBudget,
-   * GridSteps, AdvancedParticles, ViewParticles: since the last rebuild).
+   * GridSteps, AdvancedParticles, ViewParticles: since the last rebuild),
+   * UnresolvedLayersLeftOut and StreakEndAge (the smoke ends in age where a
+   * budget refused splits its surfaces ask for: the layers left out, the
+   * age of the oldest surface written; 0 and -1 when none, warned).
    * A view time before StartTime gives an empty output, with a warning
    * said once (nothing is released yet); no view time asked (a plain
    * Update) shows StartTime + NumberOfSteps TimeStep. An input with time

@@ -21,7 +21,8 @@ set(tests
   TestFlowVolumePathVolume
   TestFlowVolumeUnsteadySource
   TestFlowVolumeTimeSampling
-  TestFlowVolumeStreak)
+  TestFlowVolumeStreak
+  TestFlowVolumeStreakBudget)
 
 set(test_sources)
 foreach (t IN LISTS tests)

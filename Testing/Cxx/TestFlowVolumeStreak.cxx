@@ -444,7 +444,10 @@ int CheckBudgets()
               "500\n",
     static_cast<long long>(capped.GetNumberOfVertices()),
     static_cast<long long>(out.GetNumberOfTets()), out.Counters.TetBudgetReachedAtStep);
-  FV_CHECK(out.Counters.TetBudgetReachedAtStep > 0 && out.GetNumberOfTets() < 500 + 3 * 48,
+  // The budget refuses splits (the layers that need them left out) or ends
+  // the output at the layer that reaches it.
+  FV_CHECK((out.Counters.TetBudgetReachedAtStep > 0 || budget.GetTruncation().LayersLeftOut > 0) &&
+      out.GetNumberOfTets() < 500 + 3 * 48,
     "tet budget: %lld tets", static_cast<long long>(out.GetNumberOfTets()));
   FV_CHECK(budget.Warnings(out).find("MaximumNumberOfTets") != std::string::npos, "no warning");
   return EXIT_SUCCESS;
