@@ -15,7 +15,8 @@ representation draws it as smoke of one colour. Each frame's work (particle
 advances, one release interval each) is printed: it stays flat once the
 streak volume is full (28 releases, 7 time units of smoke; the gyre
 stretches older smoke so fast that a longer life exhausts the refinement's
-budgets).
+budgets: with more steps the smoke still ends at about age 7, the older
+layers left out and warned, UnresolvedLayersLeftOut in the field data).
 """
 import argparse
 import os
