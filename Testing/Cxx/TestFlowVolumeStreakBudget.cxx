@@ -127,6 +127,10 @@ int TestFlowVolumeStreakBudget(int, char*[])
               "volume %g, longest tet edge %g (%g in a surface); %lld splits refused\n",
     static_cast<long long>(Cap), m.Layers, cut.LayersLeftOut, cut.EndAge, m.Volume, m.LongestEdge,
     m.LongestSurfaceEdge, static_cast<long long>(out.Counters.SplitsRefusedByCap));
+  std::printf("stopped vertices written: %lld; dropped tets %lld, folded %lld\n",
+    static_cast<long long>(out.Counters.FrozenVertices()),
+    static_cast<long long>(out.Counters.DroppedTets),
+    static_cast<long long>(out.Counters.FoldedTets));
   FV_CHECK(out.Counters.SplitsRefusedByCap > 0, "the cap was not reached: no test");
   FV_CHECK(cut.LayersLeftOut > 0 && cut.LayersLeftOut + m.Layers == 40, "%d left out, %d written",
     cut.LayersLeftOut, m.Layers);
