@@ -5,8 +5,8 @@ set(classes
 
 # Not wrapped: the algorithmic core, plain C++ (no VTK types in its interfaces),
 # and the VTK-side rooms: the field adapter (FlowVolumeDataSetField with its
-# pieces FlowVolumeCell*, *CompositeField, *GeometryChecks, *LocatorField,
-# *StructuredFields), FlowVolumeOutput, FlowVolumeParallel,
+# pieces FlowVolumeCell*, *CompositeField, *CurvilinearField, *GeometryChecks,
+# *LocatorField, *StructuredFields), FlowVolumeOutput, FlowVolumeParallel,
 # FlowVolumePreparedField and FlowVolumeSeedPolyData. docs/architecture.md
 # maps them.
 set(sources
@@ -18,6 +18,7 @@ set(sources
   FlowVolumeCollectiveAdvection.cxx
   FlowVolumeCollectiveField.cxx
   FlowVolumeCompositeField.cxx
+  FlowVolumeCurvilinearField.cxx
   FlowVolumeDirection.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeFilterChecks.cxx
@@ -56,6 +57,7 @@ set(private_headers
   FlowVolumeCollectiveAdvection.h
   FlowVolumeCollectiveField.h
   FlowVolumeCompositeField.h
+  FlowVolumeCurvilinearField.h
   FlowVolumeDirection.h
   FlowVolumeDataSetField.h
   FlowVolumeDataSetFieldInternals.h

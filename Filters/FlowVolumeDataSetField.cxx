@@ -7,6 +7,7 @@
 #include "FlowVolumeAnalyticFlows.h"
 #include "FlowVolumeCellChecks.h"
 #include "FlowVolumeCompositeField.h"
+#include "FlowVolumeCurvilinearField.h"
 #include "FlowVolumeDataSetFieldInternals.h"
 #include "FlowVolumeGeometryChecks.h"
 #include "FlowVolumeLocatorField.h"
@@ -68,6 +69,11 @@ std::vector<unsigned char> CellFlags(vtkDataSet* ds)
 template <typename T>
 std::unique_ptr<Leaf> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
 {
+  auto* sg = vtkStructuredGrid::SafeDownCast(ds);
+  if (sg && UseCurvilinearField(sg))
+  {
+    return NewCurvilinearField<T>(sg, a, cell);
+  }
   VectorArray<T> vectors;
   vectors.Read(a);
   if (auto* img = vtkImageData::SafeDownCast(ds))

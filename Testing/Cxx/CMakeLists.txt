@@ -21,7 +21,8 @@ set(tests
   TestFlowVolumePathVolume
   TestFlowVolumeUnsteadySource
   TestFlowVolumeTimeSampling
-  TestFlowVolumeStreak)
+  TestFlowVolumeStreak
+  TestFlowVolumeCurvilinearField)
 
 set(test_sources)
 foreach (t IN LISTS tests)

@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowVolumeCurvilinearField.h"
+
+#include "FlowVolumeCellSolver.h"
+#include "FlowVolumeLocatorField.h"
+
+#include <vtkAOSDataArrayTemplate.h>
+#include <vtkMath.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkStructuredData.h>
+#include <vtkStructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace flowvolumes
+{
+namespace datasetfield
+{
+namespace
+{
+
+/// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
+/// on the eight corners p (x, y, z each, in VTK's hexahedron order): 1 with
+/// x in the cell (pc within 1e-6 of the unit cube), 0 outside (Newton
+/// converged), -1 where Newton fails (a degenerate cell, divergence, no
+/// convergence in 10 steps). pc and w: the parametric coordinates and the
+/// weights, as VTK leaves them.
+int EvaluateHexahedron(const double p[24], const double x[3], double pc[3], double w[8])
+{
+  constexpr double Diverged = 1.e6;
+  constexpr int MaxIteration = 10;
+  constexpr double Converged = 1.e-05;
+  constexpr double OutsideTolerance = 1.e-06;
+  const int diagonals[4][2] = { { 0, 6 }, { 1, 7 }, { 2, 4 }, { 3, 5 } };
+  double longest = 0;
+  for (int i = 0; i < 4; i++)
+  {
+    const double d2 =
+      vtkMath::Distance2BetweenPoints(p + 3 * diagonals[i][0], p + 3 * diagonals[i][1]);
+    if (longest < d2)
+    {
+      longest = d2;
+    }
+  }
+  const double volumeBound = std::pow(longest, 1.5);
+  const double detTolerance = 1e-20 < .00001 * volumeBound ? 1e-20 : .00001 * volumeBound;
+  double params[3] = { 0.5, 0.5, 0.5 };
+  pc[0] = pc[1] = pc[2] = 0.5;
+  bool converged = false;
+  for (int iteration = 0; !converged && iteration < MaxIteration; iteration++)
+  {
+    const double r = pc[0], s = pc[1], t = pc[2];
+    const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
+    w[0] = rm * sm * tm;
+    w[1] = r * sm * tm;
+    w[2] = r * s * tm;
+    w[3] = rm * s * tm;
+    w[4] = rm * sm * t;
+    w[5] = r * sm * t;
+    w[6] = r * s * t;
+    w[7] = rm * s * t;
+    const double d[24] = { -sm * tm, sm * tm, s * tm, -s * tm, -sm * t, sm * t, s * t, -s * t,
+      -rm * tm, -r * tm, r * tm, rm * tm, -rm * t, -r * t, r * t, rm * t, -rm * sm, -r * sm, -r * s,
+      -rm * s, rm * sm, r * sm, r * s, rm * s };
+    double fcol[3] = { 0, 0, 0 }, rcol[3] = { 0, 0, 0 }, scol[3] = { 0, 0, 0 },
+           tcol[3] = { 0, 0, 0 };
+    for (int i = 0; i < 8; i++)
+    {
+      const double* pt = p + 3 * i;
+      for (int j = 0; j < 3; j++)
+      {
+        fcol[j] += pt[j] * w[i];
+        rcol[j] += pt[j] * d[i];
+        scol[j] += pt[j] * d[i + 8];
+        tcol[j] += pt[j] * d[i + 16];
+      }
+    }
+    for (int i = 0; i < 3; i++)
+    {
+      fcol[i] -= x[i];
+    }
+    const double det = vtkMath::Determinant3x3(rcol, scol, tcol);
+    if (std::fabs(det) < detTolerance)
+    {
+      return -1;
+    }
+    pc[0] = params[0] - vtkMath::Determinant3x3(fcol, scol, tcol) / det;
+    pc[1] = params[1] - vtkMath::Determinant3x3(rcol, fcol, tcol) / det;
+    pc[2] = params[2] - vtkMath::Determinant3x3(rcol, scol, fcol) / det;
+    if (std::fabs(pc[0] - params[0]) < Converged && std::fabs(pc[1] - params[1]) < Converged &&
+      std::fabs(pc[2] - params[2]) < Converged)
+    {
+      converged = true;
+    }
+    else if (std::fabs(pc[0]) > Diverged || std::fabs(pc[1]) > Diverged ||
+      std::fabs(pc[2]) > Diverged)
+    {
+      return -1;
+    }
+    else
+    {
+      params[0] = pc[0];
+      params[1] = pc[1];
+      params[2] = pc[2];
+    }
+  }
+  if (!converged)
+  {
+    return -1;
+  }
+  const double r = pc[0], s = pc[1], t = pc[2];
+  const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
+  w[0] = rm * sm * tm;
+  w[1] = r * sm * tm;
+  w[2] = r * s * tm;
+  w[3] = rm * s * tm;
+  w[4] = rm * sm * t;
+  w[5] = r * sm * t;
+  w[6] = r * s * t;
+  w[7] = rm * s * t;
+  const double lo = 0.0 - OutsideTolerance, hi = 1.0 + OutsideTolerance;
+  return (r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi) ? 1 : 0;
+}
+
+/// The per-thread state of a CurvilinearField.
+struct CurvilinearCache : public FieldCache
+{
+  std::unique_ptr<FieldCache> Inner; ///< the locator field's
+  long long CellId = -1;             ///< the cell of the last answer (-1: none)
+  long long Ids[8];                  ///< its points, in VTK's order (fast path only)
+  double Weights[8];
+};
+
+/**
+ * The field of a 3D structured grid (see the file's header). A sample
+ * walks from the particle's last cell (FieldCache::Hint, else this
+ * thread's last cell) across the faces x lies beyond, at most MaxSteps
+ * cells, and answers the first cell x lies clearly inside; anything else
+ * is the locator field's sample, started from the same cell.
+ */
+template <typename T>
+class CurvilinearField : public Leaf
+{
+public:
+  static constexpr int MaxSteps = 16;
+
+  CurvilinearField(vtkStructuredGrid* sg, vtkDataArray* a, bool cell)
+    : Grid(sg)
+    , CellVectors(cell)
+  {
+    VectorArray<T> forLocator;
+    forLocator.Read(a);
+    this->Locator = NewLocatorField<T>(sg, std::move(forLocator), cell);
+    this->Vectors.Read(a);
+    sg->GetDimensions(this->Dims);
+    this->Locator->GetBounds(this->Bounds);
+    this->Cells = sg->GetNumberOfCells();
+    vtkDataArray* pts = sg->GetPoints()->GetData();
+    if (auto* f = vtkAOSDataArrayTemplate<float>::FastDownCast(pts))
+    {
+      this->PointsF = f->GetPointer(0);
+    }
+    else if (auto* d = vtkAOSDataArrayTemplate<double>::FastDownCast(pts))
+    {
+      this->PointsD = d->GetPointer(0);
+    }
+    else
+    {
+      this->Copy.resize(3 * static_cast<std::size_t>(sg->GetNumberOfPoints()));
+      for (vtkIdType i = 0; i < sg->GetNumberOfPoints(); ++i)
+      {
+        sg->GetPoint(i, this->Copy.data() + 3 * i);
+      }
+      this->PointsD = this->Copy.data();
+    }
+    if (sg->HasAnyBlankCells())
+    {
+      this->Visible.resize(static_cast<std::size_t>(this->Cells));
+      for (vtkIdType i = 0; i < this->Cells; ++i)
+      {
+        this->Visible[i] = sg->IsCellVisible(i) ? 1 : 0;
+      }
+    }
+  }
+
+  std::unique_ptr<FieldCache> NewCache() const override
+  {
+    auto c = std::make_unique<CurvilinearCache>();
+    c->Inner = this->Locator->NewCache();
+    return c;
+  }
+
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& base) const override
+  {
+    if (!(x[0] >= this->Bounds[0] && x[0] <= this->Bounds[1] && x[1] >= this->Bounds[2] &&
+          x[1] <= this->Bounds[3] && x[2] >= this->Bounds[4] && x[2] <= this->Bounds[5]))
+    {
+      return SampleStatus::Outside;
+    }
+    auto& c = static_cast<CurvilinearCache&>(base);
+    // The locator field's first cell: the hint where it names a cell, else
+    // the last cell.
+    const long long start = (c.Hint >= 0 && c.Hint < this->Cells) ? c.Hint : c.CellId;
+    c.Claim = -HUGE_VAL;
+    if (start >= 0 && this->Walk(start, x, c))
+    {
+      c.Hint = c.CellId;
+      return this->Vector(c, v);
+    }
+    // The locator field, from the same first cell: its answer, claim and
+    // the cache state it would have left.
+    c.Inner->Hint = start;
+    const SampleStatus s = this->Locator->Sample(x, t, v, *c.Inner);
+    c.Claim = c.Inner->Claim;
+    c.CellId = this->Locator->CellOf(x, *c.Inner);
+    if (s != SampleStatus::Outside)
+    {
+      c.Hint = c.CellId;
+    }
+    return s;
+  }
+
+  long long CellOf(const double*, const FieldCache& cache) const override
+  {
+    return static_cast<const CurvilinearCache&>(cache).CellId;
+  }
+
+  void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
+
+private:
+  /// The points of cell id (VTK's hexahedron order) into ids, their
+  /// coordinates into p.
+  void Corners(long long id, long long ids[8], double p[24]) const
+  {
+    const long long ci = this->Dims[0] - 1, cj = this->Dims[1] - 1;
+    const long long i = id % ci, j = (id / ci) % cj, k = id / (ci * cj);
+    const long long nx = this->Dims[0], nxy = nx * this->Dims[1];
+    const long long b = i + nx * j + nxy * k;
+    const long long o[8] = { b, b + 1, b + 1 + nx, b + nx, b + nxy, b + 1 + nxy, b + 1 + nx + nxy,
+      b + nx + nxy };
+    for (int q = 0; q < 8; ++q)
+    {
+      ids[q] = o[q];
+      for (int a = 0; a < 3; ++a)
+      {
+        p[3 * q + a] = this->PointsF ? static_cast<double>(this->PointsF[3 * o[q] + a])
+                                     : this->PointsD[3 * o[q] + a];
+      }
+    }
+  }
+
+  /// From cell start across the faces x lies beyond: true with the cell x
+  /// lies clearly inside (c.CellId, c.Ids, c.Weights); false where the walk
+  /// cannot decide (see the class comment).
+  bool Walk(long long start, const double x[3], CurvilinearCache& c) const
+  {
+    const long long ci = this->Dims[0] - 1, cj = this->Dims[1] - 1, ck = this->Dims[2] - 1;
+    long long id = start;
+    long long ijk[3] = { id % ci, (id / ci) % cj, id / (ci * cj) };
+    for (int step = 0; step < MaxSteps; ++step)
+    {
+      if (!this->Visible.empty() && !this->Visible[id])
+      {
+        return false;
+      }
+      long long ids[8];
+      double p[24], pc[3], w[8];
+      this->Corners(id, ids, p);
+      const int ret = EvaluateHexahedron(p, x, pc, w);
+      if (ret < 0)
+      {
+        return false;
+      }
+      if (ret == 1)
+      {
+        double mw = HUGE_VAL;
+        for (int q = 0; q < 8; ++q)
+        {
+          mw = std::min(mw, w[q]);
+        }
+        if (!(mw >= CellSolver::Band))
+        {
+          return false; // near a face: the canonical choice decides
+        }
+        c.CellId = id;
+        std::copy(ids, ids + 8, c.Ids);
+        std::copy(w, w + 8, c.Weights);
+        return true;
+      }
+      const long long n[3] = { ci, cj, ck };
+      for (int a = 0; a < 3; ++a)
+      {
+        ijk[a] += pc[a] < 0.0 ? -1 : (pc[a] > 1.0 ? 1 : 0);
+        if (ijk[a] < 0 || ijk[a] >= n[a])
+        {
+          return false; // off the grid: maybe outside, maybe another block's
+        }
+      }
+      id = ijk[0] + ci * (ijk[1] + cj * ijk[2]);
+    }
+    return false;
+  }
+
+  /// The vector at the walk's answer, summed in the locator field's order.
+  SampleStatus Vector(const CurvilinearCache& c, double v[3]) const
+  {
+    if (this->CellVectors)
+    {
+      this->Vectors.Get(c.CellId, v);
+      return Check(v);
+    }
+    v[0] = v[1] = v[2] = 0.0;
+    for (int k = 0; k < 8; ++k)
+    {
+      double q[3];
+      this->Vectors.Get(c.Ids[k], q);
+      const double w = c.Weights[k];
+      v[0] += w * q[0];
+      v[1] += w * q[1];
+      v[2] += w * q[2];
+    }
+    return Check(v);
+  }
+
+  vtkSmartPointer<vtkStructuredGrid> Grid;
+  std::unique_ptr<Leaf> Locator; ///< the answer wherever the walk does not decide
+  VectorArray<T> Vectors;
+  bool CellVectors;
+  int Dims[3];
+  double Bounds[6];
+  long long Cells = 0;
+  const float* PointsF = nullptr;
+  const double* PointsD = nullptr;
+  std::vector<double> Copy;           ///< the points as doubles, where not read in place
+  std::vector<unsigned char> Visible; ///< per cell; empty: every cell is
+};
+
+} // namespace
+
+bool UseCurvilinearField(vtkStructuredGrid* sg)
+{
+  int dims[3];
+  sg->GetDimensions(dims);
+  return sg->GetPoints() && dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2 &&
+    vtkStructuredData::GetDataDescription(dims) == VTK_XYZ_GRID;
+}
+
+template <typename T>
+std::unique_ptr<Leaf> NewCurvilinearField(vtkStructuredGrid* sg, vtkDataArray* a, bool cell)
+{
+  return std::make_unique<CurvilinearField<T>>(sg, a, cell);
+}
+
+template std::unique_ptr<Leaf> NewCurvilinearField<float>(vtkStructuredGrid*, vtkDataArray*, bool);
+template std::unique_ptr<Leaf> NewCurvilinearField<double>(vtkStructuredGrid*, vtkDataArray*, bool);
+
+} // namespace datasetfield
+} // namespace flowvolumes
