@@ -27,6 +27,13 @@ from fvbench import best, machine  # noqa: E402
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
+parser.add_argument("--curvilinear", action="store_true",
+                    help="only the curvilinear structured grids (combustor, warped grid)")
+parser.add_argument("--repeats", type=int, default=5,
+                    help="repeats of each curvilinear case (ratio min / median / max)")
+parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                   "..", "..", "shared", "data"),
+                    help="folder with the combustor (PLOT3D); its case is skipped without it")
 args = parser.parse_args()
 
 
@@ -111,9 +118,136 @@ def compare(label, field, sides, steps, repeat, substeps=1):
     return ours / bestpeer
 
 
+def warped_grid(n, amplitude=0.06):
+    """An n^3 vtkStructuredGrid of [-1, 1]^3, every interior node moved by a
+    smooth warp (the boundary planes kept), with the solid-body rotation
+    (-y, x, 0) sampled exactly at its nodes: the analytic field on a
+    curvilinear grid."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
+    import math
+    sg = vtkStructuredGrid()
+    sg.SetDimensions(n, n, n)
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    vel = vtkDoubleArray()
+    vel.SetName("Velocity")
+    vel.SetNumberOfComponents(3)
+    pi = math.pi
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                u, v, w = (-1 + 2.0 * i / (n - 1), -1 + 2.0 * j / (n - 1), -1 + 2.0 * k / (n - 1))
+                x = u + amplitude * math.sin(pi * u) * math.sin(pi * v)
+                y = v + amplitude * math.sin(pi * v) * math.sin(pi * w)
+                z = w + amplitude * math.sin(pi * w) * math.sin(pi * u)
+                pts.InsertNextPoint(x, y, z)
+                vel.InsertNextTuple3(-y, x, 0.0)
+    sg.SetPoints(pts)
+    sg.GetPointData().SetVectors(vel)
+    return sg
+
+
+def curvilinear(label, field, centre, radius, dt, sides, steps, repeats, substeps=1):
+    """The flow volume (RK4, `substeps` per layer, refinement off) against
+    vtkStreamTracer from its seed vertices on its best SMP backend, timed in
+    alternation `repeats` times: the ratio of point-steps/s per repeat
+    (min / median / max), and a hash of the flow volume's points."""
+    import hashlib
+    import statistics
+    fv = flow_volume(field, sides, steps, substeps, dt=dt, centre=centre, radius=radius)
+    fv.Update()
+    out = fv.GetOutput()
+    nverts = out.GetNumberOfPoints() // (steps + 1)
+    if out.GetPointData().GetArray("StepIndex").GetRange()[1] != steps:
+        nverts = 0
+    s0 = vtkPoints()
+    disp = 0.0
+    for i in range(nverts):
+        p, q = out.GetPoint(i), out.GetPoint(nverts + i)
+        s0.InsertNextPoint(p)
+        disp += sum((a - b) ** 2 for a, b in zip(p, q)) ** 0.5
+    seeds = vtkPolyData()
+    seeds.SetPoints(s0)
+    length = disp / max(nverts, 1) / substeps  # the mean length of one RK4 step
+    digest = hashlib.sha256(b"".join(
+        b"%.17g %.17g %.17g;" % out.GetPoint(i) for i in range(out.GetNumberOfPoints()))).hexdigest()
+
+    def ours():
+        fv.Modified()
+        fv.Update()
+        return fv.GetOutput().GetNumberOfCells()
+
+    work = nverts * steps * substeps
+    mine, peers, ratios = [], {"Sequential": [], "STDThread": []}, []
+    for _ in range(repeats):
+        t, _ = best(ours, 1)
+        mine.append(t)
+        rates = []
+        for backend in peers:
+            tt, npts = tracer_run(field, seeds, steps * substeps, length, backend)
+            peers[backend].append((tt, npts))
+            rates.append(npts / tt)
+        ratios.append((work / t) / max(rates))
+    med = statistics.median
+    print("\n## curvilinear: %s: %d seed vertices x %d RK4 steps (%d per layer, %d layers)" % (
+        label, nverts, steps * substeps, substeps, steps))
+    print("| tool | time (s) | point-steps | point-steps/s |")
+    print("|---|---|---|---|")
+    print("| vtkFlowVolumeFilter (STDThread, 2 threads) | %.4f | %d | %.3g |" % (
+        med(mine), work, work / med(mine)))
+    for backend, runs in peers.items():
+        tt, npts = med([r[0] for r in runs]), runs[0][1]
+        print("| vtkStreamTracer (%s) | %.4f | %d | %.3g |" % (backend, tt, npts, npts / tt))
+    print("ratio point-steps/s, flow volume / tracer's best backend, over %d repeats: "
+          "min %.2f / median %.2f / max %.2f" % (repeats, min(ratios), med(ratios), max(ratios)))
+    print("flow volume points sha256 %s (%d points, %d tets)" % (
+        digest[:16], out.GetNumberOfPoints(), out.GetNumberOfCells()))
+    return med(ratios)
+
+
+def curvilinear_cases():
+    """The combustor (PLOT3D, when the data folder has it) and the rotation
+    on a warped 48^3 (quick: 24^3) curvilinear grid, 1 and 10 RK4 steps per
+    layer."""
+    from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
+    results = {}
+    xyz = os.path.join(args.data, "combustor", "combxyz.bin")
+    if os.path.isfile(xyz):
+        r = vtkMultiBlockPLOT3DReader()
+        r.SetXYZFileName(xyz)
+        r.SetQFileName(os.path.join(args.data, "combustor", "combq.bin"))
+        r.SetScalarFunctionNumber(100)
+        r.SetVectorFunctionNumber(200)
+        r.Update()
+        comb = r.GetOutput()
+        steps = 10 if args.quick else 40
+        for sub in (1, 10):
+            results["combustor x%d" % sub] = curvilinear(
+                "combustor (PLOT3D)", comb, (3.0, 0.0, 28.0), 0.6, 0.0005, 64, steps // (sub // 5 + 1),
+                args.repeats, sub)
+    else:
+        print("\ncombustor: no data in %s, skipped" % args.data)
+    sg = warped_grid(24 if args.quick else 48)
+    steps = 20 if args.quick else 100
+    for sub in (1, 10):
+        results["warped x%d" % sub] = curvilinear(
+            "rotation on a warped %d^3 curvilinear grid" % sg.GetDimensions()[0], sg, (0.5, 0, 0), 0.3,
+            0.01, 128, steps // (sub // 5 + 1), args.repeats, sub)
+    print("\nsummary (curvilinear, median ratio): " + ", ".join(
+        "%s %.2fx" % kv for kv in results.items()))
+    return results
+
+
 print("# FlowVolumes filter benchmark")
-print("machine: %s, VTK SMP backends Sequential/STDThread" % machine())
+print("machine: %s, VTK SMP backends Sequential/STDThread, load %.2f %.2f %.2f" % (
+    (machine(),) + os.getloadavg()))
 start = time.perf_counter()
+if args.curvilinear:
+    curvilinear_cases()
+    print("load after: %.2f %.2f %.2f; wall time %.1f s" % (
+        os.getloadavg() + (time.perf_counter() - start,)))
+    sys.exit(0)
 n = 32 if args.quick else 64
 rot = vtkAnalyticFlowSource()
 rot.SetFlowTypeToRotation()
@@ -199,4 +333,5 @@ print("\nsummary: point-steps/s against vtkStreamTracer's best: image data %.1fx
       "per layer: mesh-bound), %.1fx (10 per layer), %.1fx (50 per layer); unstructured %.1fx, "
       "%.1fx; %d-tet flow volume in %.3f s; output %.0f bytes/tet, peak %.0f bytes/tet" % (
           r_img, r_img10, r_img50, r_ug, r_ug10, tets, t, mem / tets, peak))
+curvilinear_cases()
 print("wall time of the benchmark: %.1f s" % (time.perf_counter() - start))

@@ -125,6 +125,41 @@ int EvaluateHexahedron(const double p[24], const double x[3], double pc[3], doub
   return (r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi) ? 1 : 0;
 }
 
+/// True when two nodes next to each other along a grid line of sg lie at
+/// one place (a collapsed edge, face or cell: a pole, a wedge-shaped block).
+bool HasCollapsedEdge(vtkStructuredGrid* sg)
+{
+  int d[3];
+  sg->GetDimensions(d);
+  vtkPoints* pts = sg->GetPoints();
+  const long long step[3] = { 1, d[0], static_cast<long long>(d[0]) * d[1] };
+  for (int k = 0; k < d[2]; ++k)
+  {
+    for (int j = 0; j < d[1]; ++j)
+    {
+      for (int i = 0; i < d[0]; ++i)
+      {
+        const long long id = i + step[1] * j + step[2] * k;
+        const int at[3] = { i, j, k };
+        double p[3], q[3];
+        pts->GetPoint(id, p);
+        for (int a = 0; a < 3; ++a)
+        {
+          if (at[a] + 1 < d[a])
+          {
+            pts->GetPoint(id + step[a], q);
+            if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+            {
+              return true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
 /// The per-thread state of a CurvilinearField.
 struct CurvilinearCache : public FieldCache
 {
@@ -176,6 +211,10 @@ public:
       }
       this->PointsD = this->Copy.data();
     }
+    const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
+                 dz = this->Bounds[5] - this->Bounds[4];
+    this->Diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+    this->Collapsed = HasCollapsedEdge(sg);
     if (sg->HasAnyBlankCells())
     {
       this->Visible.resize(static_cast<std::size_t>(this->Cells));
@@ -283,7 +322,7 @@ private:
         }
         if (!(mw >= CellSolver::Band))
         {
-          return false; // near a face: the canonical choice decides
+          return this->NearFaces(ijk, pc, x, c); // the canonical choice decides
         }
         c.CellId = id;
         std::copy(ids, ids + 8, c.Ids);
@@ -302,6 +341,105 @@ private:
       id = ijk[0] + ci * (ijk[1] + cj * ijk[2]);
     }
     return false;
+  }
+
+  /// The locator field's Key of the cell with corners p: a fixed function
+  /// of its points, in the same operations.
+  static double Key(const double p[24])
+  {
+    double s[3] = { 0, 0, 0 };
+    for (int q = 0; q < 8; ++q)
+    {
+      s[0] += p[3 * q];
+      s[1] += p[3 * q + 1];
+      s[2] += p[3 * q + 2];
+    }
+    return (s[0] + 1.4142135623730951 * s[1] + 1.7320508075688772 * s[2]) / 8.0;
+  }
+
+  /// x in cell ijk (parametric coordinates pc) near its faces (a weight
+  /// below CellSolver::Band): the locator field's canonical choice (its
+  /// Choose) among the cells of the 3 x 3 x 3 block around ijk that x is
+  /// within Margin of, with its claim. False (the locator field decides)
+  /// where that block would leave the grid (a seam, another block, a
+  /// collapsed face) or the grid has collapsed edges (cells beyond the
+  /// block may then hold x).
+  bool NearFaces(
+    const long long ijk[3], const double pc[3], const double x[3], CurvilinearCache& c) const
+  {
+    constexpr double Margin = 0.01;
+    if (this->Collapsed)
+    {
+      return false;
+    }
+    const long long n[3] = { this->Dims[0] - 1, this->Dims[1] - 1, this->Dims[2] - 1 };
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = pc[a] < Margin ? -1 : 0;
+      hi[a] = pc[a] > 1.0 - Margin ? 1 : 0;
+      if (ijk[a] + lo[a] < 0 || ijk[a] + hi[a] >= n[a])
+      {
+        return false;
+      }
+    }
+    const double e = 1e-9 * this->Diagonal;
+    int bestClass = 3;
+    double bestKey = HUGE_VAL;
+    for (int dk = lo[2]; dk <= hi[2]; ++dk)
+    {
+      for (int dj = lo[1]; dj <= hi[1]; ++dj)
+      {
+        for (int di = lo[0]; di <= hi[0]; ++di)
+        {
+          const long long id = (ijk[0] + di) + n[0] * ((ijk[1] + dj) + n[1] * (ijk[2] + dk));
+          if (!this->Visible.empty() && !this->Visible[id])
+          {
+            continue; // an empty cell: never located
+          }
+          long long ids[8];
+          double p[24], q[3], w[8];
+          this->Corners(id, ids, p);
+          double cb[6] = { p[0], p[0], p[1], p[1], p[2], p[2] };
+          for (int v = 1; v < 8; ++v)
+          {
+            for (int a = 0; a < 3; ++a)
+            {
+              cb[2 * a] = std::min(cb[2 * a], p[3 * v + a]);
+              cb[2 * a + 1] = std::max(cb[2 * a + 1], p[3 * v + a]);
+            }
+          }
+          if (!(x[0] >= cb[0] - e && x[0] <= cb[1] + e && x[1] >= cb[2] - e && x[1] <= cb[3] + e &&
+                x[2] >= cb[4] - e && x[2] <= cb[5] + e) ||
+            EvaluateHexahedron(p, x, q, w) != 1)
+          {
+            continue;
+          }
+          double mw = HUGE_VAL;
+          for (int v = 0; v < 8; ++v)
+          {
+            mw = std::min(mw, w[v]);
+          }
+          const double band = CellSolver::Band;
+          const int cls = mw >= band ? 0 : (mw >= -band ? 1 : 2);
+          const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(p) : -mw);
+          if (cls < bestClass || (cls == bestClass && key < bestKey))
+          {
+            bestClass = cls;
+            bestKey = key;
+            c.CellId = id;
+            std::copy(ids, ids + 8, c.Ids);
+            std::copy(w, w + 8, c.Weights);
+          }
+        }
+      }
+    }
+    if (bestClass == 3)
+    {
+      return false;
+    }
+    c.Claim = bestClass == 0 ? -HUGE_VAL : (bestClass == 1 ? bestKey : HUGE_VAL);
+    return true;
   }
 
   /// The vector at the walk's answer, summed in the locator field's order.
@@ -332,6 +470,8 @@ private:
   int Dims[3];
   double Bounds[6];
   long long Cells = 0;
+  double Diagonal = 1.0;  ///< of the bounds: the scale of the locator field's search near faces
+  bool Collapsed = false; ///< two neighbouring nodes at one place (NearFaces then defers)
   const float* PointsF = nullptr;
   const double* PointsD = nullptr;
   std::vector<double> Copy;           ///< the points as doubles, where not read in place

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The curvilinear field of a 3D structured grid (the walk in index space,
 // the hexahedra inverted in place) gives the locator field's answers bit for
-// bit: on warped grids, with float and double points and vectors, point and
-// cell vectors, blanked cells, a fold-free grid seen through particles that
-// move by small steps (the hint carried as the integrator carries it), jumps
-// across the grid, points on shared faces, edges and nodes, and points just
-// outside; the status, the vector, the claim, the cell and the hint left
-// behind all compared exactly.
+// bit: on warped grids (and one with a collapsed face), with float and double points and vectors,
+// point and cell vectors, blanked cells, a fold-free grid seen through particles that move by small
+// steps (the hint carried as the integrator carries it), jumps across the grid, points on shared
+// faces, edges and nodes, and points just outside; the status, the vector, the claim, the cell and
+// the hint left behind all compared exactly.
 #include "FlowVolumeCurvilinearField.h"
 #include "FlowVolumeLocatorField.h"
 
@@ -202,5 +201,19 @@ int TestFlowVolumeCurvilinearField(int, char*[])
     blank->BlankCell(c);
   }
   fails += CompareOn<float>(blank, false, "blanked cells");
+  // A pole: the nodes i = 0 of each k on one line (collapsed cells; the
+  // search near faces is then the locator field's).
+  auto pole = Warped(10, 9, 8, 0.0, true);
+  for (int k = 0; k < 8; ++k)
+  {
+    for (int j = 0; j < 9; ++j)
+    {
+      double p[3];
+      const vtkIdType id = 10 * (j + 9 * k);
+      pole->GetPoint(id, p);
+      pole->GetPoints()->SetPoint(id, 0.0, 0.5, p[2]);
+    }
+  }
+  fails += CompareOn<double>(pole, false, "collapsed face");
   return fails == 0 ? 0 : 1;
 }
