@@ -7,6 +7,7 @@
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkMath.h>
 #include <vtkPoints.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkStructuredData.h>
 #include <vtkStructuredGrid.h>
@@ -22,18 +23,11 @@ namespace datasetfield
 namespace
 {
 
-/// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
-/// on the eight corners p (x, y, z each, in VTK's hexahedron order): 1 with
-/// x in the cell (pc within 1e-6 of the unit cube), 0 outside (Newton
-/// converged), -1 where Newton fails (a degenerate cell, divergence, no
-/// convergence in 10 steps). pc and w: the parametric coordinates and the
-/// weights, as VTK leaves them.
-int EvaluateHexahedron(const double p[24], const double x[3], double pc[3], double w[8])
+/// The determinant below which VTK's vtkHexahedron::EvaluatePosition (VTK
+/// 9.2) takes the hexahedron with corners p as degenerate, in its
+/// operations: 1e-5 times the longest diagonal cubed, at most 1e-20.
+double DeterminantTolerance(const double p[24])
 {
-  constexpr double Diverged = 1.e6;
-  constexpr int MaxIteration = 10;
-  constexpr double Converged = 1.e-05;
-  constexpr double OutsideTolerance = 1.e-06;
   const int diagonals[4][2] = { { 0, 6 }, { 1, 7 }, { 2, 4 }, { 3, 5 } };
   double longest = 0;
   for (int i = 0; i < 4; i++)
@@ -46,7 +40,23 @@ int EvaluateHexahedron(const double p[24], const double x[3], double pc[3], doub
     }
   }
   const double volumeBound = std::pow(longest, 1.5);
-  const double detTolerance = 1e-20 < .00001 * volumeBound ? 1e-20 : .00001 * volumeBound;
+  return 1e-20 < .00001 * volumeBound ? 1e-20 : .00001 * volumeBound;
+}
+
+/// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
+/// on the eight corners p (x, y, z each, in VTK's hexahedron order) with its
+/// determinant tolerance detTolerance (DeterminantTolerance(p)): 1 with x in
+/// the cell (pc within 1e-6 of the unit cube), 0 outside (Newton
+/// converged), -1 where Newton fails (a degenerate cell, divergence, no
+/// convergence in 10 steps). pc and w: the parametric coordinates and the
+/// weights, as VTK leaves them.
+int EvaluateHexahedron(
+  const double p[24], double detTolerance, const double x[3], double pc[3], double w[8])
+{
+  constexpr double Diverged = 1.e6;
+  constexpr int MaxIteration = 10;
+  constexpr double Converged = 1.e-05;
+  constexpr double OutsideTolerance = 1.e-06;
   double params[3] = { 0.5, 0.5, 0.5 };
   pc[0] = pc[1] = pc[2] = 0.5;
   bool converged = false;
@@ -215,6 +225,19 @@ public:
                  dz = this->Bounds[5] - this->Bounds[4];
     this->Diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
     this->Collapsed = HasCollapsedEdge(sg);
+    // Each cell's determinant tolerance, once (a pow per sample otherwise).
+    this->Tolerances.resize(static_cast<std::size_t>(this->Cells));
+    vtkSMPTools::For(0, this->Cells,
+      [this](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType id = begin; id < end; ++id)
+        {
+          long long ids[8];
+          double p[24];
+          this->Corners(id, ids, p);
+          this->Tolerances[id] = DeterminantTolerance(p);
+        }
+      });
     if (sg->HasAnyBlankCells())
     {
       this->Visible.resize(static_cast<std::size_t>(this->Cells));
@@ -308,7 +331,7 @@ private:
       long long ids[8];
       double p[24], pc[3], w[8];
       this->Corners(id, ids, p);
-      const int ret = EvaluateHexahedron(p, x, pc, w);
+      const int ret = EvaluateHexahedron(p, this->Tolerance(id, p), x, pc, w);
       if (ret < 0)
       {
         return false;
@@ -341,6 +364,12 @@ private:
       id = ijk[0] + ci * (ijk[1] + cj * ijk[2]);
     }
     return false;
+  }
+
+  /// DeterminantTolerance of cell id with corners p (kept per cell).
+  double Tolerance(long long id, const double p[24]) const
+  {
+    return this->Tolerances.empty() ? DeterminantTolerance(p) : this->Tolerances[id];
   }
 
   /// The locator field's Key of the cell with corners p: a fixed function
@@ -411,7 +440,7 @@ private:
           }
           if (!(x[0] >= cb[0] - e && x[0] <= cb[1] + e && x[1] >= cb[2] - e && x[1] <= cb[3] + e &&
                 x[2] >= cb[4] - e && x[2] <= cb[5] + e) ||
-            EvaluateHexahedron(p, x, q, w) != 1)
+            EvaluateHexahedron(p, this->Tolerance(id, p), x, q, w) != 1)
           {
             continue;
           }
@@ -476,6 +505,7 @@ private:
   const double* PointsD = nullptr;
   std::vector<double> Copy;           ///< the points as doubles, where not read in place
   std::vector<unsigned char> Visible; ///< per cell; empty: every cell is
+  std::vector<double> Tolerances;     ///< DeterminantTolerance per cell
 };
 
 } // namespace
