@@ -22,6 +22,7 @@ set(sources
   FlowVolumeDirection.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeFilterChecks.cxx
+  FlowVolumeFilterStreak.cxx
   FlowVolumeFilterTime.cxx
   FlowVolumeFront.cxx
   FlowVolumeGeometryChecks.cxx
@@ -64,6 +65,7 @@ set(private_headers
   FlowVolumeField.h
   FlowVolumeForEachDataSet.h
   FlowVolumeFilterRunContext.h
+  FlowVolumeFilterStreak.h
   FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h

@@ -8,8 +8,7 @@
 vtkStandardNewMacro(vtkSMFlowVolumeSeedRadiusDomain);
 
 //------------------------------------------------------------------------------
-int vtkSMFlowVolumeSeedRadiusDomain::SetDefaultValues(
-  vtkSMProperty* prop, bool useUncheckedValues)
+int vtkSMFlowVolumeSeedRadiusDomain::SetDefaultValues(vtkSMProperty* prop, bool useUncheckedValues)
 {
   vtkPVDataInformation* info = this->GetInputInformation();
   double bounds[6] = { 1, -1, 1, -1, 1, -1 };

@@ -47,6 +47,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # linear in time, the steps asked for, the reuse, the errors.
   flowvolumes_add_python_test(FlowVolumes.Python.TimeSeries "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestTimeSeries.py")
+  # Streak volumes: frames played forward against the closed form of the
+  # unsteady rotation, each equal to a fresh build, flat work per frame, the
+  # rebuilds, a time series in memory within the interpolation bound, errors.
+  flowvolumes_add_python_test(FlowVolumes.Python.StreakVolume "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestStreakVolume.py")
   # The benchmarks in their quick configurations, so the scripts keep working
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
@@ -55,6 +60,8 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.TranslucentQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_translucent.py" --quick)
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.StreakQuick "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/bench_streak.py" --quick)
   # The work-precision report, smoke configuration: every section runs and its
   # exact-answer checks (convergence, errors against closed forms) must hold.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
@@ -95,6 +102,16 @@ if (FLOWVOLUMES_PVPYTHON)
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVTimeSeries "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVTimeSeries.py" "$<TARGET_FILE:FlowVolumes>"
     "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-time-series")
+  # A streak volume of a .pvd series played by the animation: the in-memory
+  # series bit for bit, advanced frame by frame, near the closed form.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVStreak "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVStreak.py" "$<TARGET_FILE:FlowVolumes>"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/pv-streak")
+  # The filter made before its input ran (pvpython): vectors chosen, the
+  # automatic seed radius, the same flow volume as after UpdatePipeline.
+  flowvolumes_add_pvpython_test(FlowVolumes.Python.PVNoUpdate "FlowVolumes;Python;ParaView"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPVNoUpdate.py" "$<TARGET_FILE:FlowVolumes>"
+    "${CMAKE_CURRENT_SOURCE_DIR}")
   # Growing smoke follows the view time: no filter run, no upload.
   flowvolumes_add_pvpython_test(FlowVolumes.Python.PVGrowth "FlowVolumes;Python;ParaView"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestPVGrowth.py" "$<TARGET_FILE:FlowVolumes>"
@@ -118,6 +135,11 @@ if (FLOWVOLUMES_PVPYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPITimeSeries.py" "${FLOWVOLUMES_PVBATCH}"
       "${FLOWVOLUMES_MPIRUN}" "$<TARGET_FILE:FlowVolumes>"
       "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-time-series")
+    # A streak volume of a .pvd series on 2 ranks, 7 frames forward, equals the serial one.
+    flowvolumes_add_python_test(FlowVolumes.Python.MPI.Streak "FlowVolumes;Python;ParaView;MPI"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIStreak.py" "${FLOWVOLUMES_PVBATCH}"
+      "${FLOWVOLUMES_MPIRUN}" "$<TARGET_FILE:FlowVolumes>"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-streak")
     # Bad input on 2 ranks: every rank returns the same error, within a time limit.
     flowvolumes_add_python_test(FlowVolumes.Python.MPI.BadInput "FlowVolumes;Python;ParaView;MPI"
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIBadInput.py" "${FLOWVOLUMES_PVBATCH}"

@@ -9,7 +9,7 @@ theta(t) = A (t - t0) + B (t^2 - t0^2) / 2 and lifted by c (t - t0), within
 the integrator's error. Also: the steps asked of the input (only those
 needed, in order, each once), at most two held, the result reused while
 only the view time changes, re-executed when StartTime changes, the errors
-(StartTime NaN or outside the steps, STREAK_VOLUME, steps whose vectors
+(StartTime NaN or outside the steps, steps whose vectors
 change name, an empty step, a step whose vectors are all NaN, a path volume
 with no layer), remeshed and moving series (each step its own mesh), a
 few NaN vectors in a later step (warned), one time only (one step or
@@ -195,7 +195,6 @@ for what, setup, words in (
         ("NaN StartTime", lambda f: f.SetStartTime(float("nan")), ("StartTime", "finite")),
         ("StartTime before the steps", lambda f: f.SetStartTime(-1.0), ("StartTime", "outside")),
         ("StartTime at the last step", lambda f: f.SetStartTime(3.0), ("StartTime", "outside")),
-        ("streak volume", lambda f: f.SetVolumeType(2), ("STREAK_VOLUME", "not available yet")),
         ("backward", lambda f: f.SetIntegrationDirection(1), ("FORWARD",))):
     f = make_filter(Series())
     setup(f)
@@ -330,6 +329,26 @@ if m.errors or not est or est <= 0:
     fail("Readvect in a walk: EstimatedMidpoints %s (%s)" % (est, m.errors))
 print("Readvect in a walk: %d midpoints estimated, %d images estimated" %
       (est or 0, field_value(o, "EstimatedImages") or 0))
+
+# 9. Automatic scales (TimeStep 0, NumberOfSteps 0, or one of them) fit in
+# the input's times: the path volume ends at or before the last step (3.0),
+# noted once; scales typed in are kept (case 4).
+for dt, steps in ((0.0, 0), (0.0, 50), (0.25, 0)):
+    f = make_filter(Series(), t0=2.2, steps=steps, dt=dt)
+    m = Messages(f)
+    f.UpdateTimeStep(0.0)
+    o = f.GetOutput()
+    used_dt, used_n = field_value(o, "TimeStepUsed"), field_value(o, "NumberOfStepsUsed")
+    end = 2.2 + used_dt * used_n
+    if m.errors or o.GetNumberOfCells() == 0 or end > 3.0 + 1e-9 or \
+            field_value(o, "PathStepsMissing") or \
+            not any("within the input's times" in w for w in m.warnings):
+        fail("automatic scales (%g, %d): dt %s x %s ends at %s, %s %s" %
+             (dt, steps, used_dt, used_n, end, m.errors, m.warnings))
+    elif dt > 0 and used_dt != dt or steps > 0 and used_n != steps:
+        fail("automatic scales: a scale typed in changed (%s, %s)" % (used_dt, used_n))
+    print("automatic scales (%g, %d): %s x %s, ending at %.12g" % (dt, steps, used_dt, used_n,
+                                                                  end))
 
 if failures:
     sys.exit(1)
