@@ -22,7 +22,8 @@ set(tests
   TestFlowVolumeUnsteadySource
   TestFlowVolumeTimeSampling
   TestFlowVolumeStreak
-  TestFlowVolumeStreakBudget)
+  TestFlowVolumeStreakBudget
+  TestFlowVolumeCurvilinearField)
 
 set(test_sources)
 foreach (t IN LISTS tests)
