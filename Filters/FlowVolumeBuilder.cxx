@@ -18,22 +18,6 @@ namespace flowvolumes
 {
 namespace
 {
-void ClearOutput(BuilderOutput& out)
-{
-  out.Points.clear();
-  out.PointTime.clear();
-  out.PointStep.clear();
-  out.PointState.clear();
-  out.SeedPoints.clear();
-  out.Connectivity.clear();
-  out.Connectivity32.clear();
-  out.CellStep.clear();
-  out.Volume.clear();
-  out.DensityScale.clear();
-  out.Seed = SeedSurface();
-  out.Counters = BuilderCounters();
-}
-
 /// The integrator's options: the builder's, with its time step and start time.
 IntegratorOptions IntegratorOptionsOf(const BuilderOptions& options)
 {
@@ -444,7 +428,7 @@ void Build::End(std::string& message)
 void KeepCountersOnly(BuilderOutput& out)
 {
   const BuilderCounters keep = out.Counters;
-  ClearOutput(out);
+  out.Clear();
   out.Counters = keep;
 }
 
@@ -509,7 +493,7 @@ Builder::Result Builder::Run(const Field& field, const SeedSurface& seed,
   const BuilderOptions& options, BuilderOutput& out, std::string& message,
   const ProgressFunction& progress)
 {
-  ClearOutput(out);
+  out.Clear();
   message.clear();
   return Guarded(out, message,
     [&]
@@ -557,7 +541,7 @@ BuildSession::~BuildSession() = default;
 //------------------------------------------------------------------------------
 Builder::Result BuildSession::Start(const SeedSurface& seed, std::string& message)
 {
-  ClearOutput(this->Out);
+  this->Out.Clear();
   message.clear();
   const Builder::Result r = Guarded(this->Out, message,
     [&]

@@ -147,6 +147,23 @@ struct BuilderOutput
     return static_cast<std::int64_t>(this->PointTime.size());
   }
   std::int64_t GetNumberOfTets() const { return static_cast<std::int64_t>(this->CellStep.size()); }
+
+  /// Empty every array, the seed and the counters.
+  void Clear()
+  {
+    this->Points.clear();
+    this->PointTime.clear();
+    this->PointStep.clear();
+    this->PointState.clear();
+    this->SeedPoints.clear();
+    this->Connectivity.clear();
+    this->Connectivity32.clear();
+    this->CellStep.clear();
+    this->Volume.clear();
+    this->DensityScale.clear();
+    this->Seed = SeedSurface();
+    this->Counters = BuilderCounters();
+  }
 };
 
 } // namespace flowvolumes

@@ -43,6 +43,22 @@ double DeterminantTolerance(const double p[24])
   return 1e-20 < .00001 * volumeBound ? 1e-20 : .00001 * volumeBound;
 }
 
+/// The hexahedron's interpolation weights at pc (vtkHexahedron's, in its
+/// order and with its arithmetic).
+void TrilinearWeights(const double pc[3], double w[8])
+{
+  const double r = pc[0], s = pc[1], t = pc[2];
+  const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
+  w[0] = rm * sm * tm;
+  w[1] = r * sm * tm;
+  w[2] = r * s * tm;
+  w[3] = rm * s * tm;
+  w[4] = rm * sm * t;
+  w[5] = r * sm * t;
+  w[6] = r * s * t;
+  w[7] = rm * s * t;
+}
+
 /// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
 /// on the eight corners p (x, y, z each, in VTK's hexahedron order) with its
 /// determinant tolerance detTolerance (DeterminantTolerance(p)): 1 with x in
@@ -64,14 +80,7 @@ int EvaluateHexahedron(
   {
     const double r = pc[0], s = pc[1], t = pc[2];
     const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
-    w[0] = rm * sm * tm;
-    w[1] = r * sm * tm;
-    w[2] = r * s * tm;
-    w[3] = rm * s * tm;
-    w[4] = rm * sm * t;
-    w[5] = r * sm * t;
-    w[6] = r * s * t;
-    w[7] = rm * s * t;
+    TrilinearWeights(pc, w);
     const double d[24] = { -sm * tm, sm * tm, s * tm, -s * tm, -sm * t, sm * t, s * t, -s * t,
       -rm * tm, -r * tm, r * tm, rm * tm, -rm * t, -r * t, r * t, rm * t, -rm * sm, -r * sm, -r * s,
       -rm * s, rm * sm, r * sm, r * s, rm * s };
@@ -122,15 +131,7 @@ int EvaluateHexahedron(
     return -1;
   }
   const double r = pc[0], s = pc[1], t = pc[2];
-  const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
-  w[0] = rm * sm * tm;
-  w[1] = r * sm * tm;
-  w[2] = r * s * tm;
-  w[3] = rm * s * tm;
-  w[4] = rm * sm * t;
-  w[5] = r * sm * t;
-  w[6] = r * s * t;
-  w[7] = rm * s * t;
+  TrilinearWeights(pc, w);
   const double lo = 0.0 - OutsideTolerance, hi = 1.0 + OutsideTolerance;
   return (r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi) ? 1 : 0;
 }

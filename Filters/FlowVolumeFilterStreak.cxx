@@ -491,24 +491,14 @@ int vtkFlowVolumeFilter::RequestStreakVolume(
   {
     // the frame is empty, or the error is said below
   }
-  else if (walk.TooManyPasses())
+  else if (!(error = this->CheckDelivery(input, more)).empty() || more)
   {
-    error = "the input does not deliver the time step asked for (" +
-      std::to_string(walk.NextTime()) + ")";
-  }
-  else if (ranks.Any(!walk.Delivered(input)))
-  {
-    more = true; // the step asked for comes with the next pass
+    // an error, said below, or the step asked for comes with the next pass
   }
   else
   {
     const bool first = walk.Phase == fv::TimeWalk::Starting;
-    error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
-    error = ranks.AgreeOnError(error); // before the streak samples collectively
-    if (error.empty() && !first)
-    {
-      error = ranks.AgreeOnError(this->HoldTimeStep(false));
-    }
+    error = this->ReadWalkStep(inputVector, input);
     RunContext* ctx = this->Walk.get();
     const bool working = error.empty() && ctx && !ctx->Idle && ctx->Options;
     const double tj = walk.NextTime();
@@ -541,18 +531,7 @@ int vtkFlowVolumeFilter::RequestStreakVolume(
   }
   if (!more || !error.empty())
   {
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    if (!error.empty())
-    {
-      output->Initialize();
-      if (seedOutput)
-      {
-        seedOutput->Initialize();
-      }
-    }
-    walk.Reset();
-    this->Walk.reset();
-    SetOutputTime(outputVector);
+    this->EndWalk(request, outputVector, !error.empty());
     return error.empty() ? 1 : 0;
   }
   request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);

@@ -268,24 +268,14 @@ int vtkFlowVolumeFilter::RequestPathVolume(
   }
   bool more = false;
   ++walk.Passes;
-  if (error.empty() && walk.TooManyPasses())
+  if (error.empty())
   {
-    error = "the input does not deliver the time step asked for (" +
-      StepName(walk.Next, walk.NextTime()) + ")";
+    error = this->CheckDelivery(input, more);
   }
-  if (error.empty() && ranks.Any(!walk.Delivered(input)))
-  {
-    more = true; // the step asked for comes with the next pass
-  }
-  else if (error.empty())
+  if (error.empty() && !more)
   {
     const bool first = walk.Phase == fv::TimeWalk::Starting;
-    error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
-    error = ranks.AgreeOnError(error); // before the build samples collectively
-    if (error.empty() && !first)
-    {
-      error = ranks.AgreeOnError(this->HoldTimeStep(false));
-    }
+    error = this->ReadWalkStep(inputVector, input);
     RunContext* ctx = this->Walk.get();
     std::string message;
     if (error.empty() && ctx->Session && !first)
@@ -321,26 +311,64 @@ int vtkFlowVolumeFilter::RequestPathVolume(
   }
   if (!more || !error.empty())
   {
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    if (error.empty() && this->Walk && !this->Walk->Aborted)
+    const bool keep = error.empty() && this->Walk && !this->Walk->Aborted;
+    if (keep)
     {
       walk.Keep(this->GetMTime(), input, output, seedOutput);
     }
-    else
-    {
-      output->Initialize();
-      if (seedOutput)
-      {
-        seedOutput->Initialize();
-      }
-    }
-    walk.Reset();
-    this->Walk.reset();
-    SetOutputTime(outputVector);
+    this->EndWalk(request, outputVector, !keep);
     return error.empty() ? 1 : 0;
   }
   request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::CheckDelivery(vtkDataObject* input, bool& wait)
+{
+  const fv::TimeWalk& walk = *this->Time;
+  const fv::ParallelContext ranks(vtkMultiProcessController::GetGlobalController());
+  wait = false;
+  if (walk.TooManyPasses())
+  {
+    return "the input does not deliver the time step asked for (" +
+      StepName(walk.Next, walk.NextTime()) + ")";
+  }
+  wait = ranks.Any(!walk.Delivered(input)); // the step asked for comes with the next pass
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFlowVolumeFilter::ReadWalkStep(
+  vtkInformationVector** inputVector, vtkDataObject* input)
+{
+  const fv::ParallelContext ranks(vtkMultiProcessController::GetGlobalController());
+  const bool first = this->Time->Phase == fv::TimeWalk::Starting;
+  std::string error = first ? this->StartWalk(inputVector, input) : this->AddTimeStep(input, false);
+  error = ranks.AgreeOnError(error); // before the build or streak samples collectively
+  if (error.empty() && !first)
+  {
+    error = ranks.AgreeOnError(this->HoldTimeStep(false));
+  }
+  return error;
+}
+
+//------------------------------------------------------------------------------
+void vtkFlowVolumeFilter::EndWalk(
+  vtkInformation* request, vtkInformationVector* outputVector, bool clear)
+{
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  if (clear)
+  {
+    vtkUnstructuredGrid::GetData(outputVector, 0)->Initialize();
+    if (vtkPolyData* seedOutput = vtkPolyData::GetData(outputVector, 1))
+    {
+      seedOutput->Initialize();
+    }
+  }
+  this->Time->Reset();
+  this->Walk.reset();
+  SetOutputTime(outputVector);
 }
 
 //------------------------------------------------------------------------------

@@ -27,22 +27,6 @@ struct ViewSurface
   bool Unresolved; ///< a split it asked for was refused (StreakSurface::Unresolved)
 };
 
-void ClearOutput(BuilderOutput& out)
-{
-  out.Points.clear();
-  out.PointTime.clear();
-  out.PointStep.clear();
-  out.PointState.clear();
-  out.SeedPoints.clear();
-  out.Connectivity.clear();
-  out.Connectivity32.clear();
-  out.CellStep.clear();
-  out.Volume.clear();
-  out.DensityScale.clear();
-  out.Seed = SeedSurface();
-  out.Counters = BuilderCounters();
-}
-
 using Tet = std::array<std::int64_t, 4>;
 
 /**
@@ -332,7 +316,7 @@ StreakTruncation StreakVolume::GetTruncation() const
 //------------------------------------------------------------------------------
 void StreakVolume::Write(BuilderOutput& out) const
 {
-  ClearOutput(out);
+  out.Clear();
   const Internals& s = *this->I;
   out.Counters = s.Counters;
   if (!s.Started)

@@ -678,6 +678,15 @@ private:
   /// The step read last into the walk's field, once every rank agreed
   /// (collective: each step's pieces sampled across the ranks).
   std::string HoldTimeStep(bool first);
+  /// A pass of a walk: an error when the input keeps not delivering the
+  /// step asked for; wait: it comes with the next pass (every rank alike).
+  std::string CheckDelivery(vtkDataObject* input, bool& wait);
+  /// A pass of a walk: start it (the first pass) or read and hold the step
+  /// delivered, agreed on by every rank.
+  std::string ReadWalkStep(vtkInformationVector** inputVector, vtkDataObject* input);
+  /// The walk's last pass: no more passes, the outputs emptied (clear), the
+  /// walk's state dropped, the output's time set.
+  void EndWalk(vtkInformation* request, vtkInformationVector* outputVector, bool clear);
   std::string FinishWalk(vtkUnstructuredGrid* output, vtkPolyData* seedOutput);
   /// The build of a walk started once its field and seed are set up.
   std::string StartSession(RunContext& ctx);
