@@ -365,6 +365,11 @@ Builder::Result Build::Begin(const SeedSurface& seed, std::string& message)
 Builder::Result Build::RunUntil(double until)
 {
   const int nSteps = this->Options.NumberOfSteps;
+  // DOPRI5 steps no further than the last surface, nor than the field
+  // answers (a windowed time series: its step time until, so no step
+  // crosses the kink of the linear interpolation in time there).
+  this->Pool.SetHorizon(
+    std::min(until, this->Options.StartTime + nSteps * this->Options.TimeStep));
   while (!this->IsDone())
   {
     const int n = this->Next;

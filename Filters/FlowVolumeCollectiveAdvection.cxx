@@ -85,7 +85,7 @@ private:
 
 //------------------------------------------------------------------------------
 void AdvanceCollective(const Field& field, FieldCache& fieldCache, const IntegratorOptions& options,
-  std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd,
+  std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd, double horizon,
   IntegratorCounters& counters, const std::function<void(double)>& progress)
 {
   // Progress every this many rounds (the same rounds on every rank, so the
@@ -98,6 +98,7 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
   for (std::size_t i = 0; i < n; ++i)
   {
     slots[i].Work = particles[ids[i]];
+    slots[i].State.Horizon = horizon;
     active[i] = static_cast<int>(i);
   }
   const ReplayField replay(field);

@@ -26,11 +26,12 @@ namespace flowvolumes
 {
 
 /// Advance particles[ids] to tEnd in the collective field, in lockstep (see
-/// above); cache: the field's cache of the collective samples. progress is
+/// above), DOPRI5's steps reaching at most horizon (AdvanceState::Horizon);
+/// cache: the field's cache of the collective samples. progress is
 /// called every 64 rounds (the same rounds on every rank) with the fraction
 /// of the particles done; it may throw to abort (every rank together).
 void AdvanceCollective(const Field& field, FieldCache& cache, const IntegratorOptions& options,
-  std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd,
+  std::vector<Particle>& particles, const std::vector<int>& ids, double tEnd, double horizon,
   IntegratorCounters& counters, const std::function<void(double)>& progress);
 
 } // namespace flowvolumes

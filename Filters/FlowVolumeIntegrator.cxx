@@ -21,6 +21,7 @@ struct StepResult
   SampleStatus Status = SampleStatus::Ok;
   double X[3];
   double V[3];        // velocity at X (for the next step)
+  double D[3];        // DOPRI5: h times the dense-output combination of the stages
   double Error = 0.0; // DOPRI5 scaled error norm
 };
 
@@ -126,6 +127,17 @@ public:
     if (!std::isfinite(r.Error))
     {
       r.Status = SampleStatus::Invalid;
+      return;
+    }
+    // The continuous extension's fifth coefficient (DOPRI5's rcont5).
+    static constexpr double d1 = -12715105075.0 / 11282082432.0,
+                            d3 = 87487479700.0 / 32700410799.0,
+                            d4 = -10690763975.0 / 1880347072.0,
+                            d5 = 701980252875.0 / 199316789632.0,
+                            d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      r.D[i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * r.V[i]);
     }
   }
 
@@ -139,10 +151,10 @@ public:
 /// is below round-off in time (tiny) and, with a length scale, moves the
 /// particle less than 1e-9 of it (or less than round-off in position); or
 /// time itself cannot resolve a shorter step.
-inline bool CrossingFound(
-  const IntegratorOptions& opt, const Particle& p, double failAt, double tiny)
+inline bool CrossingFound(const IntegratorOptions& opt, const double x[3], const double v[3],
+  double t, double failAt, double tiny)
 {
-  if (!(failAt > 2.2e-16 * std::abs(p.T)) || !(failAt > 1e-300))
+  if (!(failAt > 2.2e-16 * std::abs(t)) || !(failAt > 1e-300))
   {
     return true;
   }
@@ -154,8 +166,8 @@ inline bool CrossingFound(
   {
     return true;
   }
-  const double move = failAt * ScaledNorm(p.V);
-  const double xmax = std::max({ std::abs(p.X[0]), std::abs(p.X[1]), std::abs(p.X[2]) });
+  const double move = failAt * ScaledNorm(v);
+  const double xmax = std::max({ std::abs(x[0]), std::abs(x[1]), std::abs(x[2]) });
   return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
 }
 
@@ -205,11 +217,33 @@ StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOp
   }
   else
   {
+    // Each advance landing on tEnd (the horizon there): at most dt, as
+    // before dense output; else across layers.
+    if (!opt.DenseOutput || !(st.Horizon > tEnd))
+    {
+      st.Horizon = tEnd;
+    }
+    const bool lands = st.Horizon == tEnd;
     st.HMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
-    st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : dt;
+    st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : (lands ? dt : 1000.0 * dt);
     st.HNominal = p.H > 0.0 ? std::min(p.H, st.HMax) : std::min(st.HMax, 0.1 * dt);
+    if (!p.Ahead)
+    {
+      // The integration starts at the particle (a new one, or one that
+      // landed): a step of length 0 there.
+      DenseStep& d = p.Step;
+      d.T0 = d.T1 = p.T;
+      d.H = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        d.X0[i] = d.X1[i] = p.X[i];
+        d.K1[i] = d.K7[i] = p.V[i];
+        d.D[i] = 0.0;
+      }
+      p.Ahead = true;
+    }
   }
-  st.FailAt = HUGE_VAL; // offset from p.T of the shortest step known to fail
+  st.FailAt = HUGE_VAL; // offset from the integration's time of the shortest step known to fail
   st.FailStatus = SampleStatus::Ok;
   st.SubSteps = 0.0;
   st.Started = true;
@@ -223,16 +257,16 @@ StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOp
 /// h rho > 1 (where no explicit step is accurate) says nothing about the
 /// trajectory -- a stiff sink overshooting out of the field -- and is
 /// forgotten instead of bisected as a boundary crossing. Returns true when
-/// the step h (its result r, from p) is rejected as unstable (the step size
+/// the step h (its result r, from x where the velocity is v) is rejected as unstable (the step size
 /// limited in st).
-bool LimitForStability(const IntegratorOptions& opt, const Particle& p, const StepResult& r,
-  double h, AdvanceState& st, IntegratorCounters& counters)
+bool LimitForStability(const IntegratorOptions& opt, const double x[3], const double v[3],
+  const StepResult& r, double h, AdvanceState& st, IntegratorCounters& counters)
 {
   double dx2 = 0.0, dv2 = 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    dx2 += (r.X[i] - p.X[i]) * (r.X[i] - p.X[i]);
-    dv2 += (r.V[i] - p.V[i]) * (r.V[i] - p.V[i]);
+    dx2 += (r.X[i] - x[i]) * (r.X[i] - x[i]);
+    dv2 += (r.V[i] - v[i]) * (r.V[i] - v[i]);
   }
   const double rho = dx2 > 0.0 ? std::sqrt(dv2 / dx2) : 0.0;
   const double limit = opt.Method == IntegratorOptions::RK4 ? 2.5 : 3.0;
@@ -326,6 +360,23 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       return start == StartResult::Done;
     }
   }
+  // Where the integration stands: RK4 at the particle; DOPRI5 at the end of
+  // its last accepted step (p.Step), at or ahead of p.T.
+  const bool dense = opt.Method == IntegratorOptions::DOPRI5;
+  double* x = dense ? p.Step.X1 : p.X;
+  double* v = dense ? p.Step.K7 : p.V;
+  double& t = dense ? p.Step.T1 : p.T;
+  // DOPRI5: stopped, the particle is where its integration stands.
+  auto settle = [&]()
+  {
+    if (dense)
+    {
+      std::copy(x, x + 3, p.X);
+      std::copy(v, v + 3, p.V);
+      p.T = t;
+      p.Ahead = false;
+    }
+  };
   const double tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
   double& hNominal = st.HNominal;
   double& failAt = st.FailAt;
@@ -334,7 +385,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   StepResult r;
   int taken = 0;
   st.Yielded = false;
-  while (p.T < tEnd)
+  while (t < tEnd)
   {
     if (st.Budget > 0 && ++taken > st.Budget)
     {
@@ -344,11 +395,16 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     if (++subSteps > maxSubSteps)
     {
       p.State = ParticleState::Stalled;
+      settle();
       return true;
     }
-    const double remaining = tEnd - p.T;
+    // DOPRI5 steps up to the horizon; once a step has failed (a boundary
+    // crossing ahead), only up to tEnd.
+    const double limit =
+      dense && failAt == HUGE_VAL && st.Horizon > tEnd ? st.Horizon : tEnd;
+    const double remaining = limit - t;
     double h = std::min(hNominal, remaining);
-    // Land exactly on tEnd rather than leave a sliver of round-off behind.
+    // Land exactly on the limit rather than leave a sliver of round-off behind.
     bool landing = remaining - h <= 1e-9 * h;
     if (landing)
     {
@@ -356,10 +412,11 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
     if (failAt < HUGE_VAL)
     {
-      if (CrossingFound(opt, p, failAt, tiny))
+      if (CrossingFound(opt, x, v, t, failAt, tiny))
       {
         // The crossing is found to within round-off: stop here.
         p.State = StoppedState(failStatus);
+        settle();
         return true;
       }
       if (h >= failAt)
@@ -371,14 +428,14 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
 
     cache.BeginStep();
-    const double tNext = landing ? tEnd : p.T + h;
+    const double tNext = landing ? limit : t + h;
     if (opt.Method == IntegratorOptions::RK4)
     {
-      stepper.RK4(p.X, p.V, p.T, h, tNext, r);
+      stepper.RK4(x, v, t, h, tNext, r);
     }
     else
     {
-      stepper.DOPRI5(p.X, p.V, p.T, h, tNext, r);
+      stepper.DOPRI5(x, v, t, h, tNext, r);
     }
 
     if (r.Status == SampleStatus::Pending)
@@ -393,31 +450,77 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       failStatus = r.Status;
       continue;
     }
-    if (LimitForStability(opt, p, r, h, st, counters))
+    if (LimitForStability(opt, x, v, r, h, st, counters))
     {
       continue;
     }
-    if (opt.Method == IntegratorOptions::DOPRI5 && ControlError(r, h, landing, st, counters))
+    if (dense && ControlError(r, h, landing, st, counters))
     {
       continue;
     }
     ++counters.Steps;
+    if (dense)
+    {
+      DenseStep& d = p.Step;
+      std::copy(d.X1, d.X1 + 3, d.X0);
+      std::copy(d.K7, d.K7 + 3, d.K1);
+      std::copy(r.D, r.D + 3, d.D);
+      d.T0 = d.T1;
+      d.H = h;
+    }
     for (int i = 0; i < 3; ++i)
     {
-      p.X[i] = r.X[i];
-      p.V[i] = r.V[i];
+      x[i] = r.X[i];
+      v[i] = r.V[i];
     }
     if (failAt < HUGE_VAL)
     {
       failAt -= h;
     }
-    p.T = tNext;
+    t = tNext;
   }
-  if (opt.Method == IntegratorOptions::DOPRI5)
+  if (dense)
   {
+    // The particle at tEnd: the dense output of the step that covers it.
+    DenseOutput(p.Step, tEnd, p.X, p.V);
+    p.T = tEnd;
+    p.HasV = true;
     p.H = hNominal;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void DenseOutput(const DenseStep& s, double t, double x[3], double v[3])
+{
+  if (t == s.T1 || !(s.H > 0.0))
+  {
+    std::copy(s.X1, s.X1 + 3, x);
+    std::copy(s.K7, s.K7 + 3, v);
+    return;
+  }
+  if (t == s.T0)
+  {
+    std::copy(s.X0, s.X0 + 3, x);
+    std::copy(s.K1, s.K1 + 3, v);
+    return;
+  }
+  // y(T0 + th h) = r1 + th (r2 + th1 (r3 + th (r4 + th1 r5))), th1 = 1 - th
+  // (CONTD5), and its derivative in t.
+  const double h = s.H;
+  const double th = (t - s.T0) / h, th1 = 1.0 - th;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double r2 = s.X1[i] - s.X0[i];
+    const double r3 = h * s.K1[i] - r2;
+    const double r4 = r2 - h * s.K7[i] - r3;
+    const double r5 = s.D[i];
+    const double g = r4 + th1 * r5;             // dg/dth = -r5
+    const double m = r3 + th * g;               // dm/dth = g - th r5
+    const double n = r2 + th1 * m;              // dn/dth = -m + th1 (g - th r5)
+    x[i] = s.X0[i] + th * n;
+    v[i] = (n + th * (-m + th1 * (g - th * r5))) / h;
+  }
 }
 
 } // namespace flowvolumes

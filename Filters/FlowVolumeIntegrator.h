@@ -6,12 +6,23 @@
  * Two methods: classical RK4 with a fixed number of sub-steps per layer, and
  * Dormand-Prince 5(4) with absolute + relative error control, step rejection,
  * minimum and maximum sub-steps and a cap on sub-steps per layer. Either way a
- * particle that is advanced to t_end sits at exactly t_end (the last sub-step
- * is shortened), unless it stopped on the way:
+ * particle that is advanced to t_end sits at exactly t_end, unless it stopped
+ * on the way. RK4 shortens its last sub-step to land there. DOPRI5 is not
+ * bound to the layers: it takes the steps its tolerance allows, across layer
+ * times, and gives the particle's position at t_end by the method's dense
+ * output (its fourth-order continuous extension) inside the accepted step
+ * that covers t_end, keeping that step with the particle (Particle::Ahead,
+ * DenseStep) for the next layer. A step never passes AdvanceState::Horizon
+ * (the last time the field answers: a windowed time series' step time, the
+ * end of the run), landing on it exactly; with the horizon at t_end DOPRI5
+ * lands on t_end as RK4 does (the method before dense output). Stops:
  *
  *  - a step with any stage (or the end point) outside the domain or at a
  *    non-finite velocity is retried with half the distance to the failing
- *    step, again and again (bisection), so the particle creeps to the
+ *    step (DOPRI5: and no further than t_end from then on, so a failure
+ *    met past t_end only makes it land on t_end; the dense output is only
+ *    ever used inside an accepted step), again and again (bisection), so
+ *    the particle creeps to the
  *    boundary crossing and stops there, flagged LeftDomain or
  *    InvalidVelocity, its time T telling when;
  *  - more sub-steps than the cap in one layer stop it as Stalled;
@@ -33,6 +44,7 @@
 #include "FlowVolumeField.h"
 #include "FlowVolumesFiltersModule.h" // for export macro
 
+#include <cmath>
 #include <cstdint>
 
 namespace flowvolumes
@@ -58,8 +70,30 @@ inline ParticleState StoppedState(SampleStatus s)
   return s == SampleStatus::Outside ? ParticleState::LeftDomain : ParticleState::InvalidVelocity;
 }
 
+/**
+ * DOPRI5's last accepted step, kept with the particle while the integration
+ * runs ahead of it (dense output): the step from T0 to T1 = T0 + H, its ends
+ * X0, X1 with the velocities K1 = v(X0, T0), K7 = v(X1, T1) (first same as
+ * last) and D, h times the combination of the stages that makes the
+ * continuous extension (Hairer, Norsett, Wanner, Solving ODEs I, II.6;
+ * DOPRI5's CONTD5). Any time in [T0, T1] is interpolated to fourth order
+ * (see DenseOutput); the next step starts at X1, T1.
+ */
+struct DenseStep
+{
+  double T0 = 0.0, T1 = 0.0, H = 0.0;
+  double X0[3] = { 0, 0, 0 };
+  double K1[3] = { 0, 0, 0 };
+  double X1[3] = { 0, 0, 0 };
+  double K7[3] = { 0, 0, 0 };
+  double D[3] = { 0, 0, 0 };
+};
+
 /// A particle: position X at time T, the velocity V there (when HasV), the
-/// step size H the error control proposes next (DOPRI5).
+/// step size H the error control proposes next (DOPRI5). With DOPRI5 the
+/// integration may stand ahead of T (Ahead): at Step.X1, Step.T1 >= T, the
+/// end of the last accepted step, X being that step's dense output at T and
+/// V its derivative there. A new particle (Particle()) starts fresh.
 struct Particle
 {
   double X[3] = { 0, 0, 0 };
@@ -70,7 +104,21 @@ struct Particle
   int Piece = -1;          ///< collective fields: the rank that answered its last sample
   ParticleState State = ParticleState::Active;
   bool HasV = false;
+  bool Ahead = false; ///< DOPRI5: the integration stands at Step.T1 (see DenseStep)
+  DenseStep Step;     ///< DOPRI5: the last accepted step (valid when Ahead)
 };
+
+/// The time the integration of p has reached: Step.T1 when it runs ahead
+/// of p.T, else p.T.
+inline double IntegratedTime(const Particle& p)
+{
+  return p.Ahead ? p.Step.T1 : p.T;
+}
+
+/// The dense output of step s at time t (T0 <= t <= T1): the position x and
+/// the velocity v (the derivative of the interpolant; at T0 and T1 exactly
+/// X0, K1 and X1, K7).
+FLOWVOLUMESFILTERS_EXPORT void DenseOutput(const DenseStep& s, double t, double x[3], double v[3]);
 
 /// Integrator settings. Tolerances are in length units (already scaled).
 struct IntegratorOptions
@@ -86,8 +134,19 @@ struct IntegratorOptions
   double RelativeTolerance = 1e-6;      ///< DOPRI5, times |x - Center|
   double Center[3] = { 0, 0, 0 };       ///< reference point of the relative tolerance
   double MinimumStep = 0.0;             ///< DOPRI5, time units; <= 0: 1e-10 dt
-  double MaximumStep = 0.0;             ///< DOPRI5, time units; <= 0: dt
+  /// DOPRI5, time units; <= 0: with dense output 1000 dt (no limit in
+  /// practice: steps go as far as the tolerance allows, across layers; the
+  /// cap only keeps the proposal finite where the error estimate vanishes,
+  /// a uniform field), else dt
+  double MaximumStep = 0.0;
   int MaximumSubStepsPerLayer = 100000; ///< cap on sub-steps per layer of length dt
+  /// DOPRI5: steps across layer times, each advance's end by dense output
+  /// (up to AdvanceState::Horizon). false: each advance lands on its end
+  /// time, steps at most dt unless MaximumStep says otherwise (the method
+  /// before dense output; the filter's choice for sampled fields, whose
+  /// trilinear interpolation has kinks at every cell face that the error
+  /// estimate misses on steps across many cells).
+  bool DenseOutput = true;
   /// dt of one layer (the builder sets it to BuilderOptions::TimeStep); the
   /// sub-step options above count per layer of this length. <= 0: one layer
   /// is the whole advance.
@@ -144,6 +203,11 @@ struct AdvanceState
   /// (at a step boundary: calling again goes on exactly); 0: no limit.
   int Budget = 0;
   bool Yielded = false;
+  /// DOPRI5: the latest time a step may reach (set before the first call):
+  /// a step that would pass it ends there exactly. Below t_end, or without
+  /// IntegratorOptions::DenseOutput: t_end (each advance lands on t_end).
+  /// Default: no limit.
+  double Horizon = HUGE_VAL;
 };
 
 /// Advance, resumable: when f answers a sample SampleStatus::Pending, the

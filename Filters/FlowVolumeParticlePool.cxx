@@ -181,7 +181,7 @@ void ParticlePool::AdvectList(
   if (this->Source.IsCollective())
   {
     AdvanceCollective(this->Source, *this->Cache, this->Options, particles, ids, tEnd,
-      this->Counters, [this](double done) { this->CheckProgress(done); });
+      this->Horizon, this->Counters, [this](double done) { this->CheckProgress(done); });
     return;
   }
   std::vector<InFlight> waiting; // yielded particles, in id-list order
@@ -196,6 +196,7 @@ void ParticlePool::AdvectList(
     while (round.size() < RoundParticles && next < n)
     {
       round.push_back({ next, AdvanceState(), particles[ids[next]].T });
+      round.back().State.Horizon = this->Horizon;
       ++next;
     }
     AdvectFunctor fn(this->Source, this->Options, particles, ids, round, tEnd);
@@ -207,7 +208,8 @@ void ParticlePool::AdvectList(
     for (const InFlight& w : waiting)
     {
       const double span = tEnd - w.StartTime;
-      done += span > 0.0 ? (particles[ids[w.Index]].T - w.StartTime) / span : 0.0;
+      const double at = std::min(tEnd, IntegratedTime(particles[ids[w.Index]]));
+      done += span > 0.0 ? (at - w.StartTime) / span : 0.0;
     }
     this->CheckProgress(n > 0 ? done / static_cast<double>(n) : 1.0);
   }

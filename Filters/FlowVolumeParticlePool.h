@@ -12,6 +12,7 @@
 #include "FlowVolumeIntegrator.h"
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -69,6 +70,12 @@ public:
 
   /// Advance the particles ids to tEnd (threaded, or collective).
   void Advect(const std::vector<int>& ids, double tEnd);
+  /// DOPRI5: the latest time a step may reach (AdvanceState::Horizon): the
+  /// end of the run, or of the time window the field answers in; at or
+  /// below an advance's end time, each advance lands on it. Default: no
+  /// limit.
+  void SetHorizon(double horizon) { this->Horizon = horizon; }
+  double GetHorizon() const { return this->Horizon; }
   /// Sample the velocity at the particles ids at once (one exchange in a
   /// parallel run) into their V, counted; their statuses.
   std::vector<SampleStatus> SampleVelocities(const std::vector<int>& ids);
@@ -123,6 +130,8 @@ private:
   std::vector<char> HasImage;
   std::vector<char> Alive;
   std::vector<int> FreeIds;
+
+  double Horizon = HUGE_VAL;
 
   std::function<bool(double)> Progress;
   double ProgressFrom = 0.0;

@@ -56,13 +56,14 @@ void SampleParticles(const Field& field, const IntegratorOptions& options,
 
 //------------------------------------------------------------------------------
 void AdvectParticles(const Field& field, const IntegratorOptions& options,
-  const std::vector<Particle*>& ps, double tEnd, IntegratorCounters& counters)
+  const std::vector<Particle*>& ps, double tEnd, double horizon, IntegratorCounters& counters)
 {
   if (ps.empty())
   {
     return;
   }
   ParticlePool pool(field, options, false, counters);
+  pool.SetHorizon(horizon);
   std::vector<int> ids(ps.size());
   for (std::size_t i = 0; i < ps.size(); ++i)
   {
@@ -92,6 +93,12 @@ StreakVolume::Internals::Internals(const SeedSurface& seed, const BuilderOptions
   this->MaximumLength2 = r.MaximumEdgeLength > 0.0
     ? r.MaximumEdgeLength * r.MaximumEdgeLength * (1.0 + 1e-8) // round-off slack, as Front
     : HUGE_VAL;
+}
+
+//------------------------------------------------------------------------------
+double StreakVolume::Internals::Horizon(double tEnd) const
+{
+  return this->Options.Windowed ? tEnd : HUGE_VAL;
 }
 
 //------------------------------------------------------------------------------
@@ -257,7 +264,7 @@ void StreakVolume::Internals::Step(const Field& field, bool history)
     }
   }
   this->Streak.AdvancedParticles += static_cast<std::int64_t>(ps.size());
-  AdvectParticles(field, this->Integrator, ps, tNext, this->Counters.Integration);
+  AdvectParticles(field, this->Integrator, ps, tNext, this->Horizon(tNext), this->Counters.Integration);
   for (StreakSurface& s : this->Surfaces)
   {
     if (s.Index == this->G)
@@ -321,7 +328,7 @@ void StreakVolume::Internals::MakeView(const Field& field, double T, bool onGrid
     }
   }
   this->Streak.ViewParticles += static_cast<std::int64_t>(ps.size());
-  AdvectParticles(field, this->Integrator, ps, T, this->Counters.Integration);
+  AdvectParticles(field, this->Integrator, ps, T, this->Horizon(T), this->Counters.Integration);
   this->ViewSeed.resize(this->P.size());
   for (std::size_t v = 0; v < this->P.size(); ++v)
   {

@@ -73,9 +73,10 @@ struct StreakSurface
 
 /// The particles ps advanced to tEnd, threaded (or collectively) by a
 /// ParticlePool made for this call: the pool's arithmetic, so a particle
-/// moves as it would in the builder.
+/// moves as it would in the builder; DOPRI5's steps reach at most horizon
+/// (ParticlePool::SetHorizon; each particle keeps its dense-output step).
 void AdvectParticles(const Field& field, const IntegratorOptions& options,
-  const std::vector<Particle*>& ps, double tEnd, IntegratorCounters& counters);
+  const std::vector<Particle*>& ps, double tEnd, double horizon, IntegratorCounters& counters);
 
 struct StreakVolume::Internals
 {
@@ -113,6 +114,12 @@ struct StreakVolume::Internals
   StreakCounters Streak;
 
   double ReleaseTime(int j) const;
+  /// DOPRI5's horizon for an advance to tEnd: none where the field answers
+  /// at every time (steady, analytic), so the state at a release time does
+  /// not depend on the view times asked before; tEnd in a windowed time
+  /// series (each advance lands, as before dense output: the window held
+  /// moves with the view).
+  double Horizon(double tEnd) const;
   double StateTime() const { return this->ReleaseTime(this->G); }
   void Reset();
   std::string Start(const Field& field);

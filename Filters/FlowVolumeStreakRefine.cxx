@@ -250,8 +250,9 @@ void StreakVolume::Internals::RefinePass(const Field& field, bool history)
     this->Streak.ExactParticles += static_cast<std::int64_t>(ps.size());
     if (s.HasImages)
     {
+      const double image = s.Time + this->Options.TimeStep;
       AdvectParticles(
-        field, this->Integrator, ps, s.Time + this->Options.TimeStep, this->Counters.Integration);
+        field, this->Integrator, ps, image, this->Horizon(image), this->Counters.Integration);
       for (int e : exact[i])
       {
         std::copy(s.M[e].X, s.M[e].X + 3, s.MImage[e].data());
@@ -259,7 +260,8 @@ void StreakVolume::Internals::RefinePass(const Field& field, bool history)
     }
     all.insert(all.end(), ps.begin(), ps.end());
   }
-  AdvectParticles(field, this->Integrator, all, this->StateTime(), this->Counters.Integration);
+  AdvectParticles(field, this->Integrator, all, this->StateTime(), this->Horizon(this->StateTime()),
+    this->Counters.Integration);
   for (int i = 0; i < ns; ++i)
   {
     if (this->Surfaces[i].Index != this->G && !history)

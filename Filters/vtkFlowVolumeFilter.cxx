@@ -416,6 +416,10 @@ void vtkFlowVolumeFilter::SetUpOptions(const RunContext& ctx, fv::BuilderOptions
   }
   io.MinimumStep = this->MinimumStepSize;
   io.MaximumStep = this->MaximumStepSize;
+  // DOPRI5 across layers (dense output) where the field is smooth (the
+  // closed form) or a step cap is set; a sampled field is only continuous
+  // across cell faces, so there each layer lands and steps stay below dt.
+  io.DenseOutput = this->UseAnalyticField || this->MaximumStepSize > 0.0;
   io.MaximumSubStepsPerLayer = this->MaximumNumberOfSubSteps;
   fv::RefinementOptions& ro = opt.Refinement;
   ro.Enabled = this->Refinement != 0;
