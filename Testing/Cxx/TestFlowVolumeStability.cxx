@@ -650,10 +650,7 @@ int TestHugeAndTinyScales()
 
 /// A small seed under a loose tolerance is small, not collapsed: the
 /// collapse scale (10x the absolute tolerance, 0.07 here) is capped at
-/// 1e-3 of the seed's edge, so nothing is dropped. DOPRI5's steps are
-/// capped at the layer (MaximumStepSize = TimeStep, as before dense
-/// output): steps across layers would be off by up to the tolerance, here
-/// the seed's own size, and fold prisms, which is not what this tests.
+/// 1e-3 of the seed's edge, so nothing is dropped.
 int TestSmallSeedLooseTolerance()
 {
   auto field = Analytic([](vtkAnalyticFlowSource* s) { s->SetFlowTypeToRotation(); }, -2.0, 2.0);
@@ -669,7 +666,6 @@ int TestSmallSeedLooseTolerance()
                f->SetNumberOfSteps(10);
                f->SetAbsoluteTolerance(1e-2);
                f->SetRelativeTolerance(1e-2);
-               f->SetMaximumStepSize(0.1);
              },
              r),
     "small seed");
