@@ -22,8 +22,9 @@
  * vtkPolyData on input 1 (SeedType SOURCE), triangulated.
  *
  * Every vertex of S0 is integrated in time, dx/dt = v(x), with RK4 (fixed
- * sub-steps) or Dormand-Prince 5(4) (error control); every vertex of S_n sits
- * at exactly t_n = n TimeStep. Each layer between S_n and S_n+1 is a set of
+ * sub-steps) or Dormand-Prince 5(4) (error control; across layer times with
+ * dense output where the field is smooth, see MaximumStepSize); every
+ * vertex of S_n sits at exactly t_n = n TimeStep. Each layer between S_n and S_n+1 is a set of
  * prisms, each split into three tetrahedra with diagonals chosen by a global
  * vertex order, so neighbouring prisms agree. With Refinement on, edges of
  * S_n+1 that are too long or whose advected midpoint bends too much are split
@@ -363,7 +364,14 @@ public:
 
   ///@{
   /**
-   * DOPRI5 largest sub-step, in time units. 0: TimeStep. Default: 0.
+   * DOPRI5 largest sub-step, in time units. 0 (automatic): with
+   * UseAnalyticField (a smooth field) DOPRI5 takes the steps its tolerance
+   * allows, across layer times, and gives each S_n by its dense output
+   * (the fourth-order continuous extension); on a sampled field each layer
+   * ends on its time and sub-steps stay below TimeStep (trilinear
+   * interpolation has a kink at every cell face, which the error estimate
+   * misses on steps across many cells). > 0: steps at most this long,
+   * across layer times with dense output on any field. Default: 0.
    */
   vtkSetMacro(MaximumStepSize, double);
   vtkGetMacro(MaximumStepSize, double);

@@ -43,6 +43,12 @@ if case == "tornado":
     field = AnalyticFlow(FlowType="Tornado", Dimensions=[32, 32, 32])
     fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.45],
                     SeedRadius=0.04, TimeStep=0.06, NumberOfSteps=20)
+elif case == "dense":
+    # DOPRI5 across thin layers (MaximumStepSize above TimeStep): dense
+    # output, its step kept with each particle from layer to layer.
+    field = AnalyticFlow(FlowType="Tornado", Dimensions=[32, 32, 32])
+    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.45],
+                    SeedRadius=0.04, TimeStep=0.02, NumberOfSteps=30, MaximumStepSize=0.3)
 elif case == "combustor":
     d = os.path.join(data, "combustor")
     field = PLOT3DReader(FileName=os.path.join(d, "combxyz.bin"),

@@ -16,6 +16,9 @@ Checks, against the serial run:
 - gap (3 ranks): the last rank holds no piece of the field, yet takes part
   and holds its share of the tets; the seed is centred on the boundary plane
   between the first two pieces;
+- dense: the tornado in 30 thin layers with DOPRI5 across them (dense
+  output, each particle's last step kept from layer to layer): the same
+  tets and counts as serial;
 - pvserver: the tornado again, built and rendered by a pvpython client
   connected to `mpirun -np 2 pvserver` (the GUI's set-up): same tets, same
   image.
