@@ -368,8 +368,7 @@ Builder::Result Build::RunUntil(double until)
   // DOPRI5 steps no further than the last surface, nor than the field
   // answers (a windowed time series: its step time until, so no step
   // crosses the kink of the linear interpolation in time there).
-  this->Pool.SetHorizon(
-    std::min(until, this->Options.StartTime + nSteps * this->Options.TimeStep));
+  this->Pool.SetHorizon(std::min(until, this->Options.StartTime + nSteps * this->Options.TimeStep));
   while (!this->IsDone())
   {
     const int n = this->Next;

@@ -130,11 +130,10 @@ public:
       return;
     }
     // The continuous extension's fifth coefficient (DOPRI5's rcont5).
-    static constexpr double d1 = -12715105075.0 / 11282082432.0,
-                            d3 = 87487479700.0 / 32700410799.0,
+    static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                             d4 = -10690763975.0 / 1880347072.0,
-                            d5 = 701980252875.0 / 199316789632.0,
-                            d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+                            d5 = 701980252875.0 / 199316789632.0, d6 = -1453857185.0 / 822651844.0,
+                            d7 = 69997945.0 / 29380423.0;
     for (int i = 0; i < 3; ++i)
     {
       r.D[i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * r.V[i]);
@@ -400,8 +399,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
     // DOPRI5 steps up to the horizon; once a step has failed (a boundary
     // crossing ahead), only up to tEnd.
-    const double limit =
-      dense && failAt == HUGE_VAL && st.Horizon > tEnd ? st.Horizon : tEnd;
+    const double limit = dense && failAt == HUGE_VAL && st.Horizon > tEnd ? st.Horizon : tEnd;
     const double remaining = limit - t;
     double h = std::min(hNominal, remaining);
     // Land exactly on the limit rather than leave a sliver of round-off behind.
@@ -515,9 +513,9 @@ void DenseOutput(const DenseStep& s, double t, double x[3], double v[3])
     const double r3 = h * s.K1[i] - r2;
     const double r4 = r2 - h * s.K7[i] - r3;
     const double r5 = s.D[i];
-    const double g = r4 + th1 * r5;             // dg/dth = -r5
-    const double m = r3 + th * g;               // dm/dth = g - th r5
-    const double n = r2 + th1 * m;              // dn/dth = -m + th1 (g - th r5)
+    const double g = r4 + th1 * r5; // dg/dth = -r5
+    const double m = r3 + th * g;   // dm/dth = g - th r5
+    const double n = r2 + th1 * m;  // dn/dth = -m + th1 (g - th r5)
     x[i] = s.X0[i] + th * n;
     v[i] = (n + th * (-m + th1 * (g - th * r5))) / h;
   }

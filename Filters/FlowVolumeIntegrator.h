@@ -129,11 +129,11 @@ struct IntegratorOptions
     DOPRI5 = 1
   };
   MethodType Method = DOPRI5;
-  int SubSteps = 4;                     ///< RK4: steps per layer of length dt
-  double AbsoluteTolerance = 1e-6;      ///< DOPRI5, length units
-  double RelativeTolerance = 1e-6;      ///< DOPRI5, times |x - Center|
-  double Center[3] = { 0, 0, 0 };       ///< reference point of the relative tolerance
-  double MinimumStep = 0.0;             ///< DOPRI5, time units; <= 0: 1e-10 dt
+  int SubSteps = 4;                ///< RK4: steps per layer of length dt
+  double AbsoluteTolerance = 1e-6; ///< DOPRI5, length units
+  double RelativeTolerance = 1e-6; ///< DOPRI5, times |x - Center|
+  double Center[3] = { 0, 0, 0 };  ///< reference point of the relative tolerance
+  double MinimumStep = 0.0;        ///< DOPRI5, time units; <= 0: 1e-10 dt
   /// DOPRI5, time units; <= 0: with dense output 1000 dt (no limit in
   /// practice: steps go as far as the tolerance allows, across layers; the
   /// cap only keeps the proposal finite where the error estimate vanishes,

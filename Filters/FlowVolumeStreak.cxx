@@ -264,7 +264,8 @@ void StreakVolume::Internals::Step(const Field& field, bool history)
     }
   }
   this->Streak.AdvancedParticles += static_cast<std::int64_t>(ps.size());
-  AdvectParticles(field, this->Integrator, ps, tNext, this->Horizon(tNext), this->Counters.Integration);
+  AdvectParticles(
+    field, this->Integrator, ps, tNext, this->Horizon(tNext), this->Counters.Integration);
   for (StreakSurface& s : this->Surfaces)
   {
     if (s.Index == this->G)

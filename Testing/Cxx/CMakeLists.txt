@@ -1,6 +1,7 @@
 # C++ tests: one driver, one test per file, no ExternalData.
 set(tests
   TestFlowVolumeIntegrator
+  TestFlowVolumeDenseOutput
   TestFlowVolumeRotation
   TestFlowVolumeLinear
   TestFlowVolumeDivergenceFree
