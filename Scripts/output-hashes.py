@@ -8,7 +8,9 @@ the analytic flows (tornado, rotation, linear, ABC, Hill, uniform), both
 integrators, refinement off / estimated / re-advected midpoints, the
 polygon and a source seed, the same field as image, rectilinear,
 structured, unstructured and multiblock data, point and cell vectors,
-1 and 2 threads, and the main job's tornado (Examples/tornado.py). With
+1 and 2 threads, the main job's tornado (Examples/tornado.py), and the
+tornado and rotation as closed forms (UseAnalyticField: DOPRI5 by dense
+output across layers). With
 --mpi, the tornado and rotation cases again on 2 ranks (pvbatch under
 mpirun; each rank hashes its share, the lines are joined in rank order).
 
@@ -182,6 +184,16 @@ def cases(mpi_subset=False):
         out.append(("main-job-tornado", lambda: run(tornado, SeedCenter=(0.35, 0.45, 0.4),
                                                     SeedRadius=0.04, TimeStep=0.05,
                                                     NumberOfSteps=40)))
+        # The closed form (UseAnalyticField): DOPRI5 across layer times by
+        # its dense output; RK4 as on sampled fields.
+        for flow in ("Tornado", "Rotation"):
+            field = analytic(flow)
+            c = field.GetCenter()
+            for integ in (0, 1):
+                p = dict(base, SeedCenter=(c[0] + 0.1 * (field.GetBounds()[1] - c[0]), c[1], c[2]),
+                         Integrator=integ, UseAnalyticField=1, NumberOfSteps=20)
+                out.append(("%s-%s-analytic" % (flow, ("rk4", "dopri5")[integ]),
+                            lambda f=field, p=p: run(f, **p)))
     return out
 
 
