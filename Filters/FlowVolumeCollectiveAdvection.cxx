@@ -146,7 +146,7 @@ void AdvanceCollective(const Field& field, FieldCache& fieldCache, const Integra
       }
       else
       {
-        particles[ids[i]] = slots[i].Work;
+        particles[ids[i]] = std::move(slots[i].Work); // done with: its step moves
       }
     }
     active.resize(w);

@@ -226,11 +226,11 @@ StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOp
     st.HMin = opt.MinimumStep > 0.0 ? opt.MinimumStep : 1e-10 * dt;
     st.HMax = opt.MaximumStep > 0.0 ? opt.MaximumStep : (lands ? dt : 1000.0 * dt);
     st.HNominal = p.H > 0.0 ? std::min(p.H, st.HMax) : std::min(st.HMax, 0.1 * dt);
-    if (!p.Ahead)
+    if (!lands && !p.Step)
     {
       // The integration starts at the particle (a new one, or one that
       // landed): a step of length 0 there.
-      DenseStep& d = p.Step;
+      DenseStep& d = p.Step.Make();
       d.T0 = d.T1 = p.T;
       d.H = 0.0;
       for (int i = 0; i < 3; ++i)
@@ -239,7 +239,6 @@ StartResult StartAdvance(Stepper& stepper, FieldCache& cache, const IntegratorOp
         d.K1[i] = d.K7[i] = p.V[i];
         d.D[i] = 0.0;
       }
-      p.Ahead = true;
     }
   }
   st.FailAt = HUGE_VAL; // offset from the integration's time of the shortest step known to fail
@@ -359,13 +358,15 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       return start == StartResult::Done;
     }
   }
-  // Where the integration stands: RK4 at the particle; DOPRI5 at the end of
-  // its last accepted step (p.Step), at or ahead of p.T.
-  const bool dense = opt.Method == IntegratorOptions::DOPRI5;
-  double* x = dense ? p.Step.X1 : p.X;
-  double* v = dense ? p.Step.K7 : p.V;
-  double& t = dense ? p.Step.T1 : p.T;
-  // DOPRI5: stopped, the particle is where its integration stands.
+  // Where the integration stands: at the particle (RK4, and DOPRI5 landing
+  // on tEnd); with DOPRI5's dense output at the end of its last accepted
+  // step (p.Step), at or ahead of p.T.
+  DenseStep* const d = opt.Method == IntegratorOptions::DOPRI5 ? p.Step.get() : nullptr;
+  const bool dense = d != nullptr;
+  double* x = dense ? d->X1 : p.X;
+  double* v = dense ? d->K7 : p.V;
+  double& t = dense ? d->T1 : p.T;
+  // Stopped, the particle is where its integration stands.
   auto settle = [&]()
   {
     if (dense)
@@ -373,7 +374,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       std::copy(x, x + 3, p.X);
       std::copy(v, v + 3, p.V);
       p.T = t;
-      p.Ahead = false;
+      p.Step.reset();
     }
   };
   const double tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
@@ -452,19 +453,18 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     {
       continue;
     }
-    if (dense && ControlError(r, h, landing, st, counters))
+    if (opt.Method == IntegratorOptions::DOPRI5 && ControlError(r, h, landing, st, counters))
     {
       continue;
     }
     ++counters.Steps;
     if (dense)
     {
-      DenseStep& d = p.Step;
-      std::copy(d.X1, d.X1 + 3, d.X0);
-      std::copy(d.K7, d.K7 + 3, d.K1);
-      std::copy(r.D, r.D + 3, d.D);
-      d.T0 = d.T1;
-      d.H = h;
+      std::copy(d->X1, d->X1 + 3, d->X0);
+      std::copy(d->K7, d->K7 + 3, d->K1);
+      std::copy(r.D, r.D + 3, d->D);
+      d->T0 = d->T1;
+      d->H = h;
     }
     for (int i = 0; i < 3; ++i)
     {
@@ -479,10 +479,18 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   }
   if (dense)
   {
-    // The particle at tEnd: the dense output of the step that covers it.
-    DenseOutput(p.Step, tEnd, p.X, p.V);
+    // The particle at tEnd: the dense output of the step that covers it
+    // (landed on tEnd, the step is dropped: the particle is its end).
+    DenseOutput(*d, tEnd, p.X, p.V);
     p.T = tEnd;
     p.HasV = true;
+    if (d->T1 == tEnd)
+    {
+      p.Step.reset();
+    }
+  }
+  if (opt.Method == IntegratorOptions::DOPRI5)
+  {
     p.H = hNominal;
   }
   return true;

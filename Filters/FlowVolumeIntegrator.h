@@ -11,7 +11,7 @@
  * bound to the layers: it takes the steps its tolerance allows, across layer
  * times, and gives the particle's position at t_end by the method's dense
  * output (its fourth-order continuous extension) inside the accepted step
- * that covers t_end, keeping that step with the particle (Particle::Ahead,
+ * that covers t_end, keeping that step with the particle (Particle::Step,
  * DenseStep) for the next layer. A step never passes AdvanceState::Horizon
  * (the last time the field answers: a windowed time series' step time, the
  * end of the run), landing on it exactly; with the horizon at t_end DOPRI5
@@ -46,6 +46,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 namespace flowvolumes
 {
@@ -89,11 +90,61 @@ struct DenseStep
   double D[3] = { 0, 0, 0 };
 };
 
+/**
+ * The DenseStep of a particle whose integration runs ahead of it, on the
+ * heap: a particle that never does (RK4, DOPRI5 landing on each layer)
+ * carries one pointer. Copies copy the step (reusing the allocation).
+ */
+class DenseStepHolder
+{
+public:
+  DenseStepHolder() = default;
+  DenseStepHolder(const DenseStepHolder& o)
+    : P(o.P ? std::make_unique<DenseStep>(*o.P) : nullptr)
+  {
+  }
+  DenseStepHolder(DenseStepHolder&&) noexcept = default;
+  DenseStepHolder& operator=(const DenseStepHolder& o)
+  {
+    if (!o.P)
+    {
+      this->P.reset();
+    }
+    else if (this->P)
+    {
+      *this->P = *o.P;
+    }
+    else
+    {
+      this->P = std::make_unique<DenseStep>(*o.P);
+    }
+    return *this;
+  }
+  DenseStepHolder& operator=(DenseStepHolder&&) noexcept = default;
+  DenseStep* get() const { return this->P.get(); }
+  DenseStep* operator->() const { return this->P.get(); }
+  explicit operator bool() const { return this->P != nullptr; }
+  /// The step, made (zeroed) when there is none.
+  DenseStep& Make()
+  {
+    if (!this->P)
+    {
+      this->P = std::make_unique<DenseStep>();
+    }
+    return *this->P;
+  }
+  void reset() { this->P.reset(); }
+
+private:
+  std::unique_ptr<DenseStep> P;
+};
+
 /// A particle: position X at time T, the velocity V there (when HasV), the
-/// step size H the error control proposes next (DOPRI5). With DOPRI5 the
-/// integration may stand ahead of T (Ahead): at Step.X1, Step.T1 >= T, the
-/// end of the last accepted step, X being that step's dense output at T and
-/// V its derivative there. A new particle (Particle()) starts fresh.
+/// step size H the error control proposes next (DOPRI5). With DOPRI5's
+/// dense output the integration may stand ahead of T (Step set): at
+/// Step->X1, Step->T1 >= T, the end of the last accepted step, X being that
+/// step's dense output at T and V its derivative there. A new particle
+/// (Particle()) starts fresh.
 struct Particle
 {
   double X[3] = { 0, 0, 0 };
@@ -104,15 +155,14 @@ struct Particle
   int Piece = -1;          ///< collective fields: the rank that answered its last sample
   ParticleState State = ParticleState::Active;
   bool HasV = false;
-  bool Ahead = false; ///< DOPRI5: the integration stands at Step.T1 (see DenseStep)
-  DenseStep Step;     ///< DOPRI5: the last accepted step (valid when Ahead)
+  DenseStepHolder Step; ///< DOPRI5: the last accepted step, while ahead of T (see DenseStep)
 };
 
-/// The time the integration of p has reached: Step.T1 when it runs ahead
+/// The time the integration of p has reached: Step->T1 when it runs ahead
 /// of p.T, else p.T.
 inline double IntegratedTime(const Particle& p)
 {
-  return p.Ahead ? p.Step.T1 : p.T;
+  return p.Step ? p.Step->T1 : p.T;
 }
 
 /// The dense output of step s at time t (T0 <= t <= T1): the position x and

@@ -68,12 +68,12 @@ void AdvectParticles(const Field& field, const IntegratorOptions& options,
   for (std::size_t i = 0; i < ps.size(); ++i)
   {
     ids[i] = pool.New(ps[i]->X, ps[i]->T, ps[i]->X);
-    pool.Get(ids[i]) = *ps[i];
+    pool.Get(ids[i]) = std::move(*ps[i]); // moved: its dense step is not copied
   }
   pool.Advect(ids, tEnd);
   for (std::size_t i = 0; i < ps.size(); ++i)
   {
-    *ps[i] = pool.Get(ids[i]);
+    *ps[i] = std::move(pool.Get(ids[i]));
   }
 }
 

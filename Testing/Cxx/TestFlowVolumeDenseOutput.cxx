@@ -119,8 +119,8 @@ public:
 bool SameParticle(const fv::Particle& a, const fv::Particle& b)
 {
   return std::memcmp(a.X, b.X, sizeof(a.X)) == 0 && std::memcmp(a.V, b.V, sizeof(a.V)) == 0 &&
-    a.T == b.T && a.H == b.H && a.State == b.State && a.Ahead == b.Ahead &&
-    std::memcmp(&a.Step, &b.Step, sizeof(a.Step)) == 0;
+    a.T == b.T && a.H == b.H && a.State == b.State && !a.Step == !b.Step &&
+    (!a.Step || std::memcmp(a.Step.get(), b.Step.get(), sizeof(fv::DenseStep)) == 0);
 }
 }
 
@@ -188,8 +188,7 @@ int TestFlowVolumeDenseOutput(int, char*[])
       FV_CHECK(fv::AdvanceResumable(watch, *cache, opt, p, std::min(0.53, 0.05 * k), n, st),
         "layer %d", k);
     }
-    FV_CHECK(watch.Latest <= 0.53 && p.T == 0.53 && p.Step.T1 == 0.53 &&
-        std::memcmp(p.X, p.Step.X1, sizeof(p.X)) == 0,
+    FV_CHECK(watch.Latest <= 0.53 && p.T == 0.53 && !p.Step,
       "latest sample at %.17g, particle at %.17g", watch.Latest, p.T);
     double x[3];
     const double x0[3] = { 1.0, 0.0, 0.0 };
@@ -225,7 +224,7 @@ int TestFlowVolumeDenseOutput(int, char*[])
     std::printf("exit: x %.15g at T %.15g, %lld retries\n", p.X[0], p.T,
       static_cast<long long>(n.BoundaryRetries));
     FV_CHECK(p.State == fv::ParticleState::LeftDomain && std::abs(p.X[0] - 1.0) < 1e-9 &&
-        std::abs(p.T - 1.25) < 1e-9 && !p.Ahead,
+        std::abs(p.T - 1.25) < 1e-9 && !p.Step,
       "state %d x %g T %g", static_cast<int>(p.State), p.X[0], p.T);
   }
   // The sub-step cap still counts per layer: a tolerance that needs more
@@ -241,7 +240,7 @@ int TestFlowVolumeDenseOutput(int, char*[])
     double x[3];
     const double x0[3] = { 1.0, 0.0, 0.0 };
     RotationExact(x0, p.T, x);
-    FV_CHECK(p.State == fv::ParticleState::Stalled && p.T < 1.0 && !p.Ahead &&
+    FV_CHECK(p.State == fv::ParticleState::Stalled && p.T < 1.0 && !p.Step &&
         std::sqrt(fv::Dist2(p.X, x)) < 1e-10 && n.Steps <= 3,
       "state %d at T %g after %lld steps", static_cast<int>(p.State), p.T,
       static_cast<long long>(n.Steps));

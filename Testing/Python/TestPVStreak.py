@@ -90,6 +90,12 @@ def streak(inp, label, analytic=0):
     fv.SeedNormal = [0, 1, 0]
     fv.SeedRadius = 0.12
     fv.AlignSeedWithFlow = 0
+    # No split by length: the rotation is rigid, every edge stays at the
+    # default split length (the seed's longest edge), and whether one
+    # splits is decided by round-off (none does in the series); the closed
+    # form's vertices, by DOPRI5's dense output, are off by the order of the
+    # tolerance, enough to split some, so its tets would not match.
+    fv.MaximumEdgeLength = -1
     rec = ProgrammableFilter(Input=fv)
     rec.Script = RECORD % os.path.join(scratch, label)
     return rec

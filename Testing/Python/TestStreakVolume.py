@@ -75,6 +75,11 @@ def streak(src, analytic=1, t0=T0, dt=DT, n=N):
     fv.SetSeedRadius(0.12)
     fv.SetAlignSeedWithFlow(0)
     fv.SetComputeSeedPoints(1)
+    # The closed form by DOPRI5's dense output: vertices off by the order of
+    # the tolerance (3e-5 at the default 1e-6 x the diagonal); 1e-8 keeps
+    # them within the 1e-5 the closed-form checks ask for.
+    fv.SetAbsoluteTolerance(1e-8)
+    fv.SetRelativeTolerance(1e-8)
     return fv
 
 
