@@ -86,6 +86,9 @@ def tracer(field, seeds, T, method, step, tol=None):
     return t * scale, int(steps * scale), x[keep], it[keep], x[seed_of[keep]]
 
 
+SEED_VERTICES = {}  # flow name -> seed vertices of its runs
+
+
 def run(report, smoke, reference):
     """Section 1: returns (the curves per flow: method -> [(time, evaluations,
     max error, setting)], the flows table of wp_flows)."""
@@ -106,6 +109,21 @@ def run(report, smoke, reference):
                "surface S_n needs; both are given. Its RK45 evaluations are a lower bound "
                "(6 per accepted step; rejected steps are not visible).")
     report.say()
+    report.say("DOPRI5 takes the steps its tolerance allows, across layer times, and gives each "
+               "S_n by its dense output (the fourth-order continuous extension of Dormand and "
+               "Prince, Hairer-Norsett-Wanner II.6) where the field is smooth: on the closed forms "
+               "(ABC, Hill, tornado: UseAnalyticField) by default, and on any field with "
+               "MaximumStepSize set. On sampled fields it lands on every layer by default, its "
+               "sub-steps below TimeStep (trilinear interpolation has a kink at every cell face, "
+               "which the error estimate misses on steps across many cells): 'FlowVolume DOPRI5' "
+               "on the rotation and linear flows is that. 'FlowVolume DOPRI5 dense' is DOPRI5 "
+               "with MaximumStepSize = T on the same sampled fields, where trilinear interpolation "
+               "is exact (no kinks): across layers, as on the closed forms. Dense output is "
+               "fourth order, so at a given tolerance its surfaces are about as far off as the "
+               "tolerance (the landing steps' fifth-order ends are much closer): compare at equal "
+               "error, not at equal tolerance. The last table is the rotation again in 1000 thin "
+               "layers (dt = T / 1000), where landing costs at least one step per layer.")
+    report.say()
     rk4_sub = [1, 2, 4] if smoke else [1, 2, 4, 8, 16, 32, 64]
     tols = [1e-3, 1e-6, 1e-9] if smoke else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
     sides = 16 if smoke else 128
@@ -115,12 +133,24 @@ def run(report, smoke, reference):
         if smoke and name in ("hill", "tornado"):
             continue
         results[name] = flow(report, reference, name, fl, rk4_sub, tols, sides)
-    plots(report, results)
-    for name in ("rotation", "linear"):
-        if name in results and "vtkStreamTracer RK45" in results[name]:
-            line = ratio_line(name, results[name])
-            report.say(line)
-            report.summary.extend(l for l in line.splitlines() if "no overlap" not in l)
+    dense = dense_layers(report, reference, flows, results, smoke)
+    shown = dict(results, **{"dense layers": dense})
+    plots(report, shown)
+    for name in shown:
+        if "vtkStreamTracer RK45" not in shown[name]:
+            continue
+        for mine in ("FlowVolume DOPRI5", "FlowVolume DOPRI5 dense"):
+            for idx, what in ((0, "time"), (1, "velocity evaluations")):
+                if idx == 1 and not mine.endswith("dense"):
+                    continue
+                line = ratio_line(name, shown[name], mine, idx, what)
+                report.say(line)
+                # The summary: every overlap of the landing DOPRI5 (as
+                # before dense output) and the position-at-time ones of the
+                # dense DOPRI5.
+                report.summary.extend(
+                    l for l in line.splitlines() if "no overlap" not in l and
+                    (mine == "FlowVolume DOPRI5" or "position at time" in l))
     report.say()
     # The knee of the DOPRI5 curve (error against time), per flow.
     for name, curves in results.items():
@@ -135,20 +165,29 @@ def run(report, smoke, reference):
     return results, flows
 
 
-def flow(report, reference, name, fl, rk4_sub, tols, sides):
+def flow(report, reference, name, fl, rk4_sub, tols, sides, dense_tols=None, repeat=3):
     """One flow: the filter's runs, the tracer's (where fl["peer"]), their
-    table and the exact-answer checks; returns the curves."""
+    table and the exact-answer checks; returns the curves. On the sampled
+    flows (fl["peer"]) DOPRI5 lands on every layer by default; "DOPRI5
+    dense" is DOPRI5 with MaximumStepSize T: across layers, each surface by
+    dense output, as on the closed forms by default (dense_tols: its
+    tolerances; default: tols)."""
     field = fl["field"]()
     dt = fl["T"] / fl["steps"]
     rows, curves = [], {}
     exact = None
-    for method, settings in (("RK4", rk4_sub), ("DOPRI5", tols)):
+    methods = [("RK4", rk4_sub), ("DOPRI5", tols)]
+    if fl["peer"]:
+        methods.append(("DOPRI5 dense", tols if dense_tols is None else dense_tols))
+    for method, settings in methods:
         for s in settings:
             kw = dict(Integrator=0, NumberOfSubSteps=s) if method == "RK4" else \
                 dict(Integrator=1, AbsoluteTolerance=s, RelativeTolerance=s)
+            if method == "DOPRI5 dense":
+                kw["MaximumStepSize"] = fl["T"]
             fv = fvbench.make_filter(field, fl["centre"], fl["radius"], dt, fl["steps"], sides,
                                      fl["exact_field"], **kw)
-            res = fvbench.run_filter(fv)
+            res = fvbench.run_filter(fv, repeat)
             # The exact positions, recomputed unless the vertices and their
             # times are the same as the last run's (exit times differ by method).
             if exact is None or not (np.array_equal(exact[1], res["t"]) and
@@ -161,9 +200,10 @@ def flow(report, reference, name, fl, rk4_sub, tols, sides):
             curves.setdefault("FlowVolume " + method, []).append(
                 (res["time"], res["evals"], max(emax, 1e-16), s))
     nverts = int(np.count_nonzero(res["t"] == 0.0))
+    SEED_VERTICES[name] = nverts
     if fl["peer"]:
         tracer_rows(name, fl, field, res["seed"][res["t"] == 0.0], dt, rk4_sub, tols, rows, curves)
-    report.say("### %s" % fl["label"])
+    report.say("### %s" % fl.get("title", fl["label"]))
     report.say()
     report.say("%d seed vertices, %d layers of dt = %.4g, T = %.4g%s." % (
         nverts, fl["steps"], dt, fl["T"],
@@ -172,7 +212,13 @@ def flow(report, reference, name, fl, rk4_sub, tols, sides):
     report.say()
     report.table(("tool", "setting", "time (s)", "velocity evaluations", "max error", "RMS error",
                   "volume error", "path error"), [r + ("",) * (8 - len(r)) for r in rows])
-    # Exact-answer checks: the tightest DOPRI5 meets the flow map.
+    # Exact-answer checks: the tightest DOPRI5 meets the flow map; DOPRI5
+    # by dense output stays within 1000 x its tolerance (global error).
+    for cname in ("FlowVolume DOPRI5", "FlowVolume DOPRI5 dense"):
+        if cname in curves and (cname.endswith("dense") or fl["exact_field"]):
+            worst = max(p[2] / (p[3] * max(1.0, diagonal(field))) for p in curves[cname])
+            report.check("%s: %s error within 1000 x the tolerance (worst ratio %.3g)" % (
+                name, cname, worst), worst < 1000.0)
     tight = curves["FlowVolume DOPRI5"][-1][2]
     scale = fl["radius"]
     report.check("%s: DOPRI5 at tol %.0e within 1e-4 of the seed radius of the exact flow map "
@@ -184,10 +230,54 @@ def flow(report, reference, name, fl, rk4_sub, tols, sides):
     return curves
 
 
+def dense_layers(report, reference, flows, results, smoke):
+    """The rotation again in many thin layers (dt = T / 1000): DOPRI5 landing
+    on every layer against DOPRI5 by dense output, RK4 and the tracer (whose
+    work does not depend on the layers)."""
+    fl = dict(flows["rotation"], steps=100 if smoke else 1000, kind="rotation",
+              title="solid-body rotation, one turn in %d thin layers (dense layers)" % (
+                  100 if smoke else 1000))
+    tols = [1e-4, 1e-8] if smoke else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10]
+    curves = flow(report, reference, "dense layers", fl, [1, 2], tols if smoke else tols[1::2],
+                  16, dense_tols=tols, repeat=1 if smoke else 2)
+    few = results.get("rotation", {}).get("FlowVolume DOPRI5 dense")
+    many = curves["FlowVolume DOPRI5 dense"]
+    nv = SEED_VERTICES["dense layers"]
+    r = []
+    if few:
+        # Evaluations per seed vertex: the 16-layer run has another seed.
+        n16 = SEED_VERTICES["rotation"]
+        n1000 = nv
+        pairs = [(f, m) for m in many for f in few if f[3] == m[3]]
+        r = [m[1] / n1000 / (f[1] / n16) for f, m in pairs]
+    if few and r:
+        report.say("- dense layers: DOPRI5 by dense output takes %.2f to %.2f times the velocity "
+                   "evaluations per seed vertex of the 16-layer run at the same tolerance (%s)" % (
+                       min(r), max(r), ", ".join("%.0e: %.3g" % (m[3], q) for (f, m), q in
+                                                 zip(pairs, r))))
+        report.summary.append("- dense layers (rotation, 1000 layers): DOPRI5 by dense output "
+                              "takes %.2f to %.2f times the evaluations per vertex of 16 layers "
+                              "at the same tolerance" % (min(r), max(r)))
+    land = curves["FlowVolume DOPRI5"]
+    report.say("- dense layers: DOPRI5 landing on every layer: %s evaluations per seed vertex "
+               "(at least 6 x %d); by dense output %s" % (
+                   ", ".join("%.0f" % (p[1] / nv) for p in land), fl["steps"],
+                   ", ".join("%.0f" % (p[1] / nv) for p in many)))
+    report.say()
+    return curves
+
+
+def diagonal(field):
+    """The length the filter scales AbsoluteTolerance by: the field's
+    bounding-box diagonal."""
+    b = field.GetBounds()
+    return math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3)))
+
+
 def tracer_rows(name, fl, field, seeds, dt, rk4_sub, tols, rows, curves):
     """vtkStreamTracer RK4 and RK45 from the seed vertices: rows of the table
     and curves (position at time, and path error) added."""
-    speeds = np.linalg.norm(wp_flows.field_velocity(name, seeds), axis=1)
+    speeds = np.linalg.norm(wp_flows.field_velocity(fl.get("kind", name), seeds), axis=1)
     # Stop the tracer near T: the longest exact arc length up to T.
     ts = np.linspace(0.0, fl["T"], 2001)
     path = np.stack([fl["phi"](seeds, np.full(len(seeds), tv)) for tv in ts])
@@ -200,7 +290,7 @@ def tracer_rows(name, fl, field, seeds, dt, rk4_sub, tols, rows, curves):
                 tol=s if method == "RK45" else None)
             ex = fl["phi"](x0, it)
             d = np.linalg.norm(x - ex, axis=1)
-            dp = fvexact.path_distance(fl["phi"], lambda y: wp_flows.field_velocity(name, y), x0, x, it)
+            dp = fvexact.path_distance(fl["phi"], lambda y: wp_flows.field_velocity(fl.get("kind", name), y), x0, x, it)
             evals = steps * (4 if method == "RK4" else 6)
             label = "step %.3g" % length if method == "RK4" else "MaximumError %.0e" % s
             rows.append(("vtkStreamTracer " + method, label, "%.4f" % tn, evals,
@@ -216,10 +306,15 @@ def plots(report, results):
     """Error against time and against evaluations, one panel per flow."""
     for xaxis, idx, fname in (("wall time (s)", 0, "wp-advection-time.png"),
                               ("velocity evaluations", 1, "wp-advection-evals.png")):
-        fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), squeeze=False)
-        for ax, (name, curves) in zip(axes[0], results.items()):
+        cols = min(3, len(results))
+        rows = (len(results) + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 3.8 * rows), squeeze=False)
+        for ax in axes.flat[len(results):]:
+            ax.set_visible(False)
+        for ax, (name, curves) in zip(axes.flat, results.items()):
             for cname, pts in curves.items():
-                style = "o-" if "Flow" in cname else (":" if "path" in cname else "s--")
+                style = "^-" if "dense" in cname else \
+                    "o-" if "Flow" in cname else (":" if "path" in cname else "s--")
                 ax.loglog([p[idx] for p in pts], [p[2] for p in pts], style,
                           label=cname, markersize=4)
             ax.set_title(name, fontsize=9)
@@ -230,10 +325,11 @@ def plots(report, results):
         report.figure(fig, fname)
 
 
-def ratio_line(name, curves):
-    """Time of the filter against the tracer at equal error: for each tracer
-    point, the filter's time interpolated (log-log) at the same error."""
-    ours = sorted(curves["FlowVolume DOPRI5"], key=lambda p: -p[2])
+def ratio_line(name, curves, mine="FlowVolume DOPRI5", idx=0, what="time"):
+    """Time (idx 0; 1: evaluations) of the filter's `mine` curve against the
+    tracer at equal error: for each tracer point, the filter's interpolated
+    (log-log) at the same error."""
+    ours = sorted(curves[mine], key=lambda p: -p[2])
     parts = []
     for peer in ("vtkStreamTracer RK4", "vtkStreamTracer RK45", "vtkStreamTracer RK4 (path)",
                  "vtkStreamTracer RK45 (path)"):
@@ -242,15 +338,72 @@ def ratio_line(name, curves):
             le = [math.log10(q[2]) for q in ours]
             if not (min(le) <= math.log10(e) <= max(le)):
                 continue
-            lt = np.interp(-math.log10(e), [-v for v in le], [math.log10(q[0]) for q in ours])
-            parts.append((e, p[0] / 10 ** lt, "path" in peer))
+            lt = np.interp(-math.log10(e), [-v for v in le], [math.log10(q[idx]) for q in ours])
+            parts.append((e, p[idx] / 10 ** lt, "path" in peer, peer))
     out = []
-    for path, what in ((False, "position at time"), (True, "path")):
+    label = "" if mine == "FlowVolume DOPRI5" else " (%s)" % mine[len("FlowVolume "):]
+    for path, kind in ((False, "position at time"), (True, "path")):
         r = [q[1] for q in parts if q[2] == path]
+        r45 = [q[1] for q in parts if q[2] == path and "RK45" in q[3]]
         if not r:
-            out.append("- %s, %s error: no overlap of error ranges with vtkStreamTracer" % (name, what))
+            out.append("- %s%s, %s error: no overlap of error ranges with vtkStreamTracer" % (
+                name, label, kind))
         else:
-            out.append("- %s, %s error: at equal max error vtkStreamTracer takes %.2g to %.2g times "
-                       "the filter's time (median %.2g, %d tracer settings; the filter builds the "
-                       "whole flow volume)" % (name, what, min(r), max(r), statistics.median(r), len(r)))
+            out.append("- %s%s, %s error: at equal max error vtkStreamTracer takes %.2g to %.2g times "
+                       "the filter's %s (median %.2g, %d tracer settings%s; the filter builds the "
+                       "whole flow volume)" % (
+                           name, label, kind, min(r), max(r), what, statistics.median(r), len(r),
+                           "; RK45 alone %.2g to %.2g" % (min(r45), max(r45)) if r45 else ""))
     return "\n".join(out)
+
+
+def splice(path, report):
+    """Put section 1 of `report` (and its summary lines) into the report at
+    path in place of its section 1, leaving the other sections as they are."""
+    with open(path, encoding="utf-8") as f:
+        old = f.read().split("\n")
+    start = old.index("## 1. Advection work-precision")
+    end = next(i for i in range(start + 1, len(old)) if old[i].startswith("## 2."))
+    lines = old[:start] + report.lines + old[end:]
+    # The summary: section 1's lines (those naming vtkStreamTracer or dense
+    # layers) replaced by the new ones.
+    s0 = lines.index("## Summary")
+    s1 = lines.index("## 1. Advection work-precision")
+    keep = [l for l in lines[s0 + 2:s1]
+            if l and "vtkStreamTracer" not in l and not l.startswith("- dense layers")]
+    at = next((i for i, l in enumerate(keep) if l.startswith("- refinement")), 0)
+    summary = keep[:at] + report.summary + keep[at:]
+    lines[s0:s1] = ["## Summary", ""] + summary + [""]
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
+
+
+if __name__ == "__main__":
+    # Section 1 alone: python3 wp_advection.py [--smoke] [--splice docs/work-precision.md]
+    import argparse
+    import os
+    import sys
+    import time
+
+    import wp_report
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--smoke", action="store_true")
+    ap.add_argument("--splice", help="the report whose section 1 (and summary lines) to replace")
+    args = ap.parse_args()
+    out = os.path.dirname(os.path.abspath(args.splice)) if args.splice else \
+        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs")
+    rep = wp_report.Report(out)
+    start = time.perf_counter()
+    run(rep, args.smoke, wp_flows.Reference(h=4e-3 if args.smoke else 1e-3))
+    rep.say("Section 1 regenerated alone (`python3 Benchmarks/wp_advection.py --splice "
+            "docs/work-precision.md`) on %s, %s; load average before %s; %.0f s." % (
+                fvbench.machine(), time.strftime("%Y-%m-%d"),
+                " ".join("%.2f" % v for v in os.getloadavg()), time.perf_counter() - start))
+    rep.say()
+    if args.splice:
+        splice(args.splice, rep)
+    failed = rep.failed()
+    print("%d checks, %d failed" % (len(rep.checks), len(failed)))
+    for w in failed:
+        print("FAILED:", w)
+    sys.exit(1 if failed else 0)

@@ -17,9 +17,10 @@ bool SameStreakOptions(const BuilderOptions& a, const BuilderOptions& b)
     ia.AbsoluteTolerance == ib.AbsoluteTolerance && ia.RelativeTolerance == ib.RelativeTolerance &&
     std::equal(ia.Center, ia.Center + 3, ib.Center) && ia.MinimumStep == ib.MinimumStep &&
     ia.MaximumStep == ib.MaximumStep && ia.MaximumSubStepsPerLayer == ib.MaximumSubStepsPerLayer &&
-    ia.LengthScale == ib.LengthScale && ra.Enabled == rb.Enabled &&
-    ra.MaximumEdgeLength == rb.MaximumEdgeLength && ra.MaximumAngle == rb.MaximumAngle &&
-    ra.Midpoints == rb.Midpoints && ra.MaximumNumberOfVertices == rb.MaximumNumberOfVertices &&
+    ia.LengthScale == ib.LengthScale && ia.DenseOutput == ib.DenseOutput &&
+    ra.Enabled == rb.Enabled && ra.MaximumEdgeLength == rb.MaximumEdgeLength &&
+    ra.MaximumAngle == rb.MaximumAngle && ra.Midpoints == rb.Midpoints &&
+    ra.MaximumNumberOfVertices == rb.MaximumNumberOfVertices &&
     a.ComputeDensityScale == b.ComputeDensityScale && a.ComputeVolume == b.ComputeVolume &&
     a.ComputeSeedPoints == b.ComputeSeedPoints &&
     a.DegenerateVolumeTolerance == b.DegenerateVolumeTolerance &&

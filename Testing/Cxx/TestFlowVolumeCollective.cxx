@@ -5,7 +5,9 @@
 // the serial counts. Two fields: an image (the tornado) split by extent, and
 // a curvilinear grid (the tornado's points warped) split into pieces that
 // overlap by a layer of cells, as a parallel structured reader gives them;
-// the seed straddles a piece boundary.
+// the seed straddles a piece boundary. DOPRI5 across layers by dense output
+// (each particle's last step kept from layer to layer), and on 2 ranks
+// landing on every layer too.
 #include "vtkAnalyticFlowSource.h"
 
 #include "FlowVolumeBuilder.h"
@@ -291,6 +293,17 @@ int TestFlowVolumeCollective(int, char*[])
     if (Compare("image", image, pieces, seed, opt) != EXIT_SUCCESS)
     {
       return EXIT_FAILURE;
+    }
+    if (n == 2)
+    {
+      // DOPRI5 landing on every layer (the filter's choice for sampled
+      // fields) as well as across layers by dense output (the default here).
+      fv::BuilderOptions landing = opt;
+      landing.Integrator.DenseOutput = false;
+      if (Compare("image, landing", image, pieces, seed, landing) != EXIT_SUCCESS)
+      {
+        return EXIT_FAILURE;
+      }
     }
   }
 
