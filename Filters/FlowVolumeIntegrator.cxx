@@ -326,6 +326,20 @@ bool ControlError(
   return false;
 }
 
+/// Stop p as s where its integration stands (DOPRI5 ahead of p.T: at the
+/// end of its last accepted step, which is dropped).
+void Stop(Particle& p, ParticleState s)
+{
+  p.State = s;
+  if (const DenseStep* d = p.Step.get())
+  {
+    std::copy(d->X1, d->X1 + 3, p.X);
+    std::copy(d->K7, d->K7 + 3, p.V);
+    p.T = d->T1;
+    p.Step.reset();
+  }
+}
+
 } // namespace
 
 void Advance(const Field& f, FieldCache& cache, const IntegratorOptions& opt, Particle& p,
@@ -366,17 +380,6 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   double* x = dense ? d->X1 : p.X;
   double* v = dense ? d->K7 : p.V;
   double& t = dense ? d->T1 : p.T;
-  // Stopped, the particle is where its integration stands.
-  auto settle = [&]()
-  {
-    if (dense)
-    {
-      std::copy(x, x + 3, p.X);
-      std::copy(v, v + 3, p.V);
-      p.T = t;
-      p.Step.reset();
-    }
-  };
   const double tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
   double& hNominal = st.HNominal;
   double& failAt = st.FailAt;
@@ -394,8 +397,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     }
     if (++subSteps > maxSubSteps)
     {
-      p.State = ParticleState::Stalled;
-      settle();
+      Stop(p, ParticleState::Stalled);
       return true;
     }
     // DOPRI5 steps up to the horizon; once a step has failed (a boundary
@@ -414,8 +416,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       if (CrossingFound(opt, x, v, t, failAt, tiny))
       {
         // The crossing is found to within round-off: stop here.
-        p.State = StoppedState(failStatus);
-        settle();
+        Stop(p, StoppedState(failStatus));
         return true;
       }
       if (h >= failAt)
@@ -460,21 +461,16 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     ++counters.Steps;
     if (dense)
     {
+      // The step ending here becomes the one the dense output uses.
       std::copy(d->X1, d->X1 + 3, d->X0);
       std::copy(d->K7, d->K7 + 3, d->K1);
       std::copy(r.D, r.D + 3, d->D);
       d->T0 = d->T1;
       d->H = h;
     }
-    for (int i = 0; i < 3; ++i)
-    {
-      x[i] = r.X[i];
-      v[i] = r.V[i];
-    }
-    if (failAt < HUGE_VAL)
-    {
-      failAt -= h;
-    }
+    std::copy(r.X, r.X + 3, x);
+    std::copy(r.V, r.V + 3, v);
+    failAt -= failAt < HUGE_VAL ? h : 0.0;
     t = tNext;
   }
   if (dense)

@@ -122,18 +122,13 @@ bool SameParticle(const fv::Particle& a, const fv::Particle& b)
     a.T == b.T && a.H == b.H && a.State == b.State && !a.Step == !b.Step &&
     (!a.Step || std::memcmp(a.Step.get(), b.Step.get(), sizeof(fv::DenseStep)) == 0);
 }
-}
 
-int TestFlowVolumeDenseOutput(int, char*[])
+// Rotation and exp(A t) at every one of 400 layer times over two turns /
+// a time of 12: the dense output is as close to the exact positions as
+// the steps themselves (global error a small multiple of the tolerance),
+// with many layers per step.
+int TestLayerTimes(const fv::Field& rotation, const fv::Field& shear)
 {
-  const double box[6] = { -1000, 1000, -1000, 1000, -1000, 1000 };
-  fv::FunctionField rotation(
-    [](const double* x, double* v) { fv::flows::Rotation(x, v, 1.0); }, box);
-  fv::FunctionField shear(ShearVelocity, box);
-  // Rotation and exp(A t) at every one of 400 layer times over two turns /
-  // a time of 12: the dense output is as close to the exact positions as
-  // the steps themselves (global error a small multiple of the tolerance),
-  // with many layers per step.
   for (double tol : { 1e-6, 1e-9 })
   {
     fv::IntegratorCounters n, m;
@@ -149,9 +144,14 @@ int TestFlowVolumeDenseOutput(int, char*[])
     FV_CHECK(n.Steps < 400 / 2 && m.Steps < 400 / 2, "tol %g: %lld / %lld steps for 400 layers",
       tol, static_cast<long long>(n.Steps), static_cast<long long>(m.Steps));
   }
-  // Work per unit time does not depend on the layers: one turn in 10 or in
-  // 1000 layers costs about the same; landing on every layer costs at least
-  // one step (6 evaluations) per layer.
+  return EXIT_SUCCESS;
+}
+
+// Work per unit time does not depend on the layers: one turn in 10 or in
+// 1000 layers costs about the same; landing on every layer costs at least
+// one step (6 evaluations) per layer.
+int TestWorkPerTime(const fv::Field& rotation, const fv::Field& /*shear*/)
+{
   {
     fv::IntegratorCounters few, many, landing;
     const double e10 = LayerError(
@@ -173,8 +173,13 @@ int TestFlowVolumeDenseOutput(int, char*[])
       "landing: %lld evaluations", static_cast<long long>(landing.Evaluations));
     FV_CHECK(e10 < 1e-5 && e1000 < 1e-5, "errors %g %g", e10, e1000);
   }
-  // The horizon: no sample past it, the particle lands on it exactly, and
-  // the advance after it goes on from there.
+  return EXIT_SUCCESS;
+}
+
+// The horizon: no sample past it, the particle lands on it exactly, and
+// the advance after it goes on from there.
+int TestHorizon(const fv::Field& rotation, const fv::Field& /*shear*/)
+{
   {
     PendingField watch(rotation, 0);
     auto cache = watch.NewCache();
@@ -196,9 +201,14 @@ int TestFlowVolumeDenseOutput(int, char*[])
     FV_CHECK(std::sqrt(fv::Dist2(p.X, x)) < 1e-5, "at the horizon: error %g",
       std::sqrt(fv::Dist2(p.X, x)));
   }
-  // Leaving the box x < 1 at 1 / 0.8 = 1.25: Active at every layer before
-  // (a step that fails past a layer only makes it land there), stopped on
-  // the boundary at the crossing time.
+  return EXIT_SUCCESS;
+}
+
+// Leaving the box x < 1 at 1 / 0.8 = 1.25: Active at every layer before
+// (a step that fails past a layer only makes it land there), stopped on
+// the boundary at the crossing time.
+int TestExit(const fv::Field& /*rotation*/, const fv::Field& /*shear*/)
+{
   {
     const double unit[6] = { 0, 1, 0, 1, 0, 1 };
     fv::FunctionField drift(
@@ -227,9 +237,14 @@ int TestFlowVolumeDenseOutput(int, char*[])
         std::abs(p.T - 1.25) < 1e-9 && !p.Step,
       "state %d x %g T %g", static_cast<int>(p.State), p.X[0], p.T);
   }
-  // The sub-step cap still counts per layer: a tolerance that needs more
-  // steps per layer than the cap stops the particle as Stalled, where its
-  // integration stands (on the trajectory, before the layer's end).
+  return EXIT_SUCCESS;
+}
+
+// The sub-step cap still counts per layer: a tolerance that needs more
+// steps per layer than the cap stops the particle as Stalled, where its
+// integration stands (on the trajectory, before the layer's end).
+int TestSubStepCap(const fv::Field& rotation, const fv::Field& /*shear*/)
+{
   {
     fv::IntegratorOptions opt = Dopri(1e-12, 1.0);
     opt.MaximumSubStepsPerLayer = 3;
@@ -245,9 +260,14 @@ int TestFlowVolumeDenseOutput(int, char*[])
       "state %d at T %g after %lld steps", static_cast<int>(p.State), p.T,
       static_cast<long long>(n.Steps));
   }
-  // Resumable: a field answering Pending every 8th sample, and a budget of
-  // one sub-step per call, give the plain advance's particle bit for bit
-  // (the same accepted and rejected steps; replays are counted on top).
+  return EXIT_SUCCESS;
+}
+
+// Resumable: a field answering Pending every 8th sample, and a budget of
+// one sub-step per call, give the plain advance's particle bit for bit
+// (the same accepted and rejected steps; replays are counted on top).
+int TestResumable(const fv::Field& /*rotation*/, const fv::Field& shear)
+{
   {
     fv::IntegratorOptions opt = Dopri(1e-11, 0.02);
     fv::Particle plain = At(1.0, 0.0, 0.3), resumed = plain;
@@ -274,6 +294,24 @@ int TestFlowVolumeDenseOutput(int, char*[])
     FV_CHECK(pending.Pendings > 10 && a.Steps == b.Steps && a.Rejected == b.Rejected &&
         b.Evaluations > a.Evaluations,
       "steps %lld vs %lld", static_cast<long long>(a.Steps), static_cast<long long>(b.Steps));
+  }
+  return EXIT_SUCCESS;
+}
+}
+
+int TestFlowVolumeDenseOutput(int, char*[])
+{
+  const double box[6] = { -1000, 1000, -1000, 1000, -1000, 1000 };
+  fv::FunctionField rotation(
+    [](const double* x, double* v) { fv::flows::Rotation(x, v, 1.0); }, box);
+  fv::FunctionField shear(ShearVelocity, box);
+  for (auto test :
+    { TestLayerTimes, TestWorkPerTime, TestHorizon, TestExit, TestSubStepCap, TestResumable })
+  {
+    if (test(rotation, shear) != EXIT_SUCCESS)
+    {
+      return EXIT_FAILURE;
+    }
   }
   return EXIT_SUCCESS;
 }
