@@ -3,7 +3,7 @@ analytic fields and the filter runs of the work-precision report (with their
 vertex errors and the knee of a work-precision curve), the rotation flow
 volume of a given size, the offscreen window with the smoke mapper, and VTK's
 projected-tetrahedra mapper set up as the peer of the smoke (same colour,
-same opacity per unit length)."""
+same optical depth per unit length)."""
 import math
 import os
 import platform
@@ -37,6 +37,16 @@ def machine():
         pass
     return "%s, %d cores, %.0f GiB, %s, Python %s" % (
         cpu, os.cpu_count(), mem, platform.platform(terse=True), platform.python_version())
+
+
+def load():
+    """The load average (1, 5, 15 minutes), for the machine line of a benchmark."""
+    return "load average %.2f %.2f %.2f" % os.getloadavg()
+
+
+def spread(values, fmt="%.3g"):
+    """'min / median / max' of values."""
+    return " / ".join(fmt % v for v in (min(values), statistics.median(values), max(values)))
 
 
 def knee(xs, ys):
@@ -169,9 +179,22 @@ def offscreen_render(grid, w, h):
     return rw, ren, mapper, vol
 
 
-def peer_volume(grid, tau, color):
+def peer_volume(grid, tau, color, legacy=False):
     """vtkOpenGLProjectedTetrahedraMapper on grid (a constant point scalar
-    "One" is added), colour `color`, opacity tau per unit length."""
+    "One" is added), colour `color`, optical depth tau per unit length.
+
+    The peer's convention (VTK 9.2, vtkOpenGLProjectedTetrahedraMapper::
+    ProjectTetrahedra and vtkglProjectedTetrahedraFS.glsl): the scalar opacity
+    a of a vertex (vtkProjectedTetrahedraMapper::MapScalarsToColors, stored
+    as a byte, floor(255.9999 a) / 255) is an attenuation coefficient, not an
+    opacity: at the thick vertex the thickness d (eye space) is divided by
+    ScalarOpacityUnitDistance u, and each fragment draws alpha =
+    1 - exp(-a d / u). So the optical depth per unit length is a / u: a = 1
+    (exactly 255 / 255) and u = 1 / tau give tau. (vtkVolumeProperty's
+    documentation, "over a distance of 1.0 units a given opacity is
+    accumulated", is the ray caster's convention; with it, a = 1 - exp(-tau)
+    and u = 1, the peer draws (1 - exp(-tau)) per unit length, much dimmer
+    when tau > 1: `legacy` sets that, to measure the old figures.)"""
     from vtkmodules.vtkCommonCore import vtkFloatArray
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
     from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolume, vtkVolumeProperty
@@ -188,12 +211,15 @@ def peer_volume(grid, tau, color):
     ctf.AddRGBPoint(0.0, *color)
     ctf.AddRGBPoint(2.0, *color)
     otf = vtkPiecewiseFunction()
-    a = 1.0 - math.exp(-tau)
+    if legacy:
+        a, unit = 1.0 - math.exp(-tau), 1.0
+    else:
+        a, unit = (1.0, 1.0 / tau) if tau > 0 else (0.0, 1.0)
     otf.AddPoint(0.0, a)
     otf.AddPoint(2.0, a)
     prop.SetColor(ctf)
     prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(1.0)
+    prop.SetScalarOpacityUnitDistance(unit)
     vol = vtkVolume()
     vol.SetMapper(pt)
     vol.SetProperty(prop)

@@ -67,6 +67,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # same points within the peer's float32 rounding.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.PathQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_path.py" --quick)
+  # VTK's projected tetrahedra set up as the smoke's peer (fvbench.peer_volume)
+  # draw the same optical depth as the exact ray integral on a slab, a tet and
+  # a flow volume, and the old set-up does not (the peer's own convention).
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.PeerConvention "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/peer_convention.py" --quick --check)
   # The work-precision report, smoke configuration: every section runs and its
   # exact-answer checks (convergence, errors against closed forms) must hold.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
