@@ -11,7 +11,7 @@ VTK's projected tetrahedra in the same scenes and run.
 
 Median frame time over renders with the camera turned between them (with
 --rounds N: the least of N such medians, the scenes measured in turn, for a
-loaded machine); the same tets (a flow volume of solid-body rotation),
+loaded machine; the ratio to the peer of each round, min / median / max); the same tets (a flow volume of solid-body rotation),
 window and plane. --mapper-only: no projected tetrahedra.
 """
 import argparse
@@ -62,8 +62,9 @@ def main():
     ap.add_argument("--rounds", type=int, default=1)
     args = ap.parse_args()
     peers = (False,) if args.mapper_only else (False, True)
-    print(fvbench.machine())
-    print("| tets | renderer | depth peeling | frame (s) | ratio to the peer (same setting) |")
+    print("machine: %s; Mesa llvmpipe under Xvfb; %s at the start" % (fvbench.machine(), fvbench.load()))
+    print("| tets | renderer | depth peeling | frame (s), least of the rounds' medians | "
+          "ratio peer / ours (same setting), min / median / max over the rounds |")
     print("|---|---|---|---|---|")
     for n in ((10000,) if args.quick else (10000, 100000, 1000000)):
         grid = fvbench.rotation_volume(n)
@@ -82,14 +83,16 @@ def main():
             for key, (rw, ren) in scenes.items():
                 t = fvbench.frame_time(
                     rw, ren, lambda: fvbench.pixel_data(rw, W, H).GetValue(0), frames)
-                times[key] = min(t, times.get(key, t))
+                times.setdefault(key, []).append(t)
         for peer in peers:
             for name, _, _ in SETTINGS:
-                t = times[(peer, name)]
+                t = min(times[(peer, name)])
                 renderer = "vtkOpenGLProjectedTetrahedraMapper" if peer else "vtkFlowVolumeMapper Exact"
-                ratio = "" if peer or args.mapper_only else "%.2f" % (times[(True, name)] / t)
+                ratio = "" if peer or args.mapper_only else fvbench.spread(
+                    [a / b for a, b in zip(times[(True, name)], times[(False, name)])], "%.2f")
                 print("| %d | %s | %s | %.4f | %s |" % (grid.GetNumberOfCells(), renderer, name, t,
                                                       ratio))
+        print("(%d tets done at %s)" % (grid.GetNumberOfCells(), fvbench.load()))
 
 
 if __name__ == "__main__":

@@ -226,9 +226,10 @@ def peer_volume(grid, tau, color, legacy=False):
     return vol
 
 
-def frame_time(rw, ren, read_back, frames):
-    """Median time of `frames` renders, the camera turned 1 degree before
-    each; read_back() waits for the frame (reads pixels)."""
+def frame_times(rw, ren, read_back, frames):
+    """The times of `frames` renders, the camera turned 1 degree before each
+    (turned back at the end, not re-rendered); read_back() waits for the
+    frame (reads pixels)."""
     cam = ren.GetActiveCamera()
     times = []
     for _ in range(frames):
@@ -238,7 +239,12 @@ def frame_time(rw, ren, read_back, frames):
         read_back()
         times.append(time.perf_counter() - t)
     cam.Azimuth(-float(frames))
-    return statistics.median(times)
+    return times
+
+
+def frame_time(rw, ren, read_back, frames):
+    """Median of frame_times."""
+    return statistics.median(frame_times(rw, ren, read_back, frames))
 
 
 def pixel_data(rw, w, h):

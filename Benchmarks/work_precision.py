@@ -48,7 +48,13 @@ def main():
     parser.add_argument("--output", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                          "..", "docs"))
     parser.add_argument("--no-render", action="store_true", help="skip the rendering sections")
+    parser.add_argument("--sections", default="",
+                        help="only these of sections 4 (rendering) and 5 (scaling), e.g. 4,5: "
+                             "spliced into the existing DIR/work-precision.md with their summary "
+                             "lines, its other sections left as they are")
     args = parser.parse_args()
+    if args.sections:
+        return partial(args, [int(k) for k in args.sections.split(",")])
     smoke = args.smoke
     start = time.perf_counter()
     report = wp_report.Report(args.output)
@@ -70,6 +76,32 @@ def main():
     wp_defaults.run(report, adv, flows, refine, real, render)
     report.say("wall time of the report: %.1f s" % (time.perf_counter() - start))
     report.write()
+    failed = report.failed()
+    print("%d checks, %d failed" % (len(report.checks), len(failed)))
+    for w in failed:
+        print("FAILED:", w)
+    return 1 if failed else 0
+
+
+def partial(args, numbers):
+    """Sections 4 and/or 5 alone, spliced into DIR/work-precision.md."""
+    report = wp_report.Report(args.output)
+    report.say("machine: %s; no GPU (Mesa llvmpipe under Xvfb); %s at the start" % (
+        fvbench.machine(), fvbench.load()))
+    for k in numbers:
+        if k == 4:
+            wp_rendering.run(report, args.smoke)
+        elif k == 5:
+            wp_scaling.run(report, args.smoke, render=not args.no_render)
+        else:
+            raise SystemExit("--sections: only 4 and 5 can run alone")
+    # Each section says when and where it was measured.
+    for k in numbers:
+        at = [i for i, l in enumerate(report.lines) if l.startswith("## %d. " % k)][0]
+        report.lines[at + 1:at + 1] = ["", "Regenerated alone (`Benchmarks/work_precision.py --sections %s`) "
+                                       "on %s; %s." % (args.sections, time.strftime("%Y-%m-%d"),
+                                                       report.lines[0])]
+    report.splice(numbers)
     failed = report.failed()
     print("%d checks, %d failed" % (len(report.checks), len(failed)))
     for w in failed:

@@ -43,7 +43,14 @@ def frame_time(rw, ren, w, h, frames):
     return fvbench.frame_time(rw, ren, lambda: pixels(rw, w, h), frames)
 
 
+def frame_times(rw, ren, w, h, frames):
+    """fvbench.frame_times, each frame read back."""
+    return fvbench.frame_times(rw, ren, lambda: pixels(rw, w, h), frames)
+
+
 MODES = ((2, "Exact"), (1, "ExpTexture"), (0, "LinearAlpha"))
+PEER = "vtkOpenGLProjectedTetrahedraMapper"
+OLD = PEER + ", set-up before issue 16, first frame"
 
 
 def run(report, smoke):
@@ -53,15 +60,26 @@ def run(report, smoke):
     report.say()
     w, h = (200, 150) if smoke else (800, 600)
     tau, color = 6.0, (1.0, 0.6, 0.2)
+    rounds = 1 if smoke else 3
     report.say("A flow volume of solid-body rotation (half a turn), %dx%d, parallel projection, "
                "Mesa llvmpipe (no GPU). Error: 8-bit levels against vtkFlowVolumeRayIntegrator "
-               "(double precision per pixel), over pixels not on the silhouette. Frame time: "
-               "median over renders with the camera turned between them. "
-               "vtkOpenGLProjectedTetrahedraMapper: same tets, constant scalar, the same opacity per "
-               "unit length, STDThread." % (w, h))
+               "(double precision per pixel), over pixels not on the silhouette. Frame time: renders "
+               "with the camera turned between them, min / median / max. %s: same tets, constant "
+               "scalar, the same optical depth per unit length by its own convention (scalar opacity "
+               "1, an attenuation, over ScalarOpacityUnitDistance 1/tau: see Benchmarks/fvbench.py "
+               "peer_volume and Benchmarks/peer_convention.py), STDThread, float framebuffer (its "
+               "default), its error measured on its second frame (its first frame misses its first "
+               "batch of 1000 tets). Exact and the peer are timed in %d alternating rounds in the "
+               "same window (the other hidden; one untimed frame after each switch), each round "
+               "the median of 5 frames (2 for the peer at 10^6 tets, 3 for Exact); the ratio peer / "
+               "Exact of each round's medians is given as min / median / max over the rounds. The "
+               "rows 'set-up before issue 16' are the peer as this report set it up before (scalar "
+               "opacity 1 - exp(-tau) over unit distance 1, which the peer reads as 1 - exp(-tau) "
+               "per unit length instead of tau), on its first frame, as it was measured: its error "
+               "only." % (w, h, PEER, rounds))
     report.say()
     sizes = [3e3, 2e4] if smoke else [1e4, 1e5, 1e6]
-    rows, curves = [], {}
+    rows, curves, ratios = [], {}, {}
     for target in sizes:
         grid = fvbench.rotation_volume(target)
         n = grid.GetNumberOfCells()
@@ -77,49 +95,91 @@ def run(report, smoke):
         rw.Render()
         ref, mask, core = reference_image(grid, ren, tau, color, w, h)
         frames = 3 if n > 5e5 else 5
+        errors, times = {}, {}
         for mode, mname in MODES:
             mapper.SetCompositeMode(mode)
             rw.Render()
             e = np.abs(pixels(rw, w, h) - ref)[mask]
-            t = frame_time(rw, ren, w, h, frames)
-            rows.append((n, "FlowVolume " + mname, "%.4f" % t, "%d" % e.max(), "%.3f" % e.mean()))
-            curves.setdefault("FlowVolume " + mname, []).append((t, max(e.max(), 0.5), e.mean(), n))
+            errors[mname] = e
+            if mname != "Exact":
+                times[mname] = frame_times(rw, ren, w, h, frames)
             if mname == "Exact":
                 report.check("Exact compositing within 3/255 of the exact ray integral at %d tets (%d)" % (n, e.max()),
                       e.max() <= 3)
-        ren.RemoveVolume(vol)
-        ren.AddVolume(fvbench.peer_volume(grid, tau, color))
+        mapper.SetCompositeMode(2)
+        peer = fvbench.peer_volume(grid, tau, color)
+        ren.AddVolume(peer)
+        vol.VisibilityOff()
         vtkSMPTools.SetBackend("STDThread")
+        old = fvbench.peer_volume(grid, tau, color, legacy=True)
+        ren.AddVolume(old)
+        peer.VisibilityOff()
         rw.Render()
-        e = np.abs(pixels(rw, w, h) - ref)[mask]
-        t = frame_time(rw, ren, w, h, 2 if n > 5e5 else frames)
+        errors[OLD] = np.abs(pixels(rw, w, h) - ref)[mask]
+        ren.RemoveVolume(old)
+        peer.VisibilityOn()
+        rw.Render()
+        rw.Render()  # the peer's first frame misses its first batch of tets
+        errors[PEER] = np.abs(pixels(rw, w, h) - ref)[mask]
+        times["Exact"], times[PEER], ratio = [], [], []
+        for _ in range(rounds):
+            vol.VisibilityOn()
+            peer.VisibilityOff()
+            rw.Render()  # untimed: the frame after the switch
+            t_ex = frame_times(rw, ren, w, h, frames)
+            vol.VisibilityOff()
+            peer.VisibilityOn()
+            rw.Render()
+            t_pe = frame_times(rw, ren, w, h, 2 if n > 5e5 else frames)
+            times["Exact"] += t_ex
+            times[PEER] += t_pe
+            ratio.append(np.median(t_pe) / np.median(t_ex))
         vtkSMPTools.SetBackend("Sequential")
-        rows.append((n, "vtkOpenGLProjectedTetrahedraMapper", "%.4f" % t, "%d" % e.max(), "%.3f" % e.mean()))
-        curves.setdefault("vtkOpenGLProjectedTetrahedraMapper", []).append((t, max(e.max(), 0.5), e.mean(), n))
+        ratios[n] = ratio
+        for mname in [m for _, m in MODES] + [PEER, OLD]:
+            e = errors[mname]
+            if mname == OLD:
+                rows.append((n, OLD, "", "%d" % e.max(), "%.3f" % e.mean(), ""))
+                continue
+            t = times[mname]
+            label = mname if mname == PEER else "FlowVolume " + mname
+            rows.append((n, label, fvbench.spread(t, "%.4f"), "%d" % e.max(), "%.3f" % e.mean(),
+                         fvbench.spread(ratio, "%.1f") if mname == "Exact" else ""))
+            curves.setdefault(label, []).append((float(np.median(t)), max(e.max(), 0.5), e.mean(), n))
+        report.say("- %d tets measured at %s" % (n, fvbench.load()))
         rw.Finalize()
-    report.table(("tets", "renderer", "frame (s)", "max error (/255)", "mean error (/255)"), rows)
+    report.say()
+    report.table(("tets", "renderer", "frame (s), min / median / max", "max error (/255)",
+                  "mean error (/255)", "peer frame / Exact frame, min / median / max"), rows)
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for cname, pts in curves.items():
         ax.loglog([p[0] for p in pts], [max(p[2], 1e-3) for p in pts], "o-", label=cname)
         for p in pts:
             ax.annotate("%.0e" % p[3], (p[0], max(p[2], 1e-3)), fontsize=6)
-    ax.set_xlabel("frame time (s), llvmpipe", fontsize=8)
-    ax.set_ylabel("mean error (8-bit levels)", fontsize=8)
+    ax.set_xlabel("frame time (s, median), llvmpipe", fontsize=8)
+    ax.set_ylabel("mean error (8-bit levels; below 1e-3 drawn at 1e-3)", fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     report.figure(fig, "wp-rendering.png")
     ex = curves["FlowVolume Exact"]
-    peer = curves["vtkOpenGLProjectedTetrahedraMapper"]
+    pe = curves[PEER]
     # The mode with the lowest mean error at the largest size, and its speed.
     modes = {k: v[-1] for k, v in curves.items() if k.startswith("FlowVolume")}
     best_mode = min(modes, key=lambda k: (modes[k][2], modes[k][0])).split()[-1]
-    for a, b in zip(ex, peer):
-        report.say("- %d tets: Exact %.1fx the peer's frame rate, mean error %.3f vs %.2f levels" % (
-            a[3], b[0] / a[0], a[2], b[2]))
-    a, b = ex[-1], peer[-1]
-    report.note("- rendering, %d tets on llvmpipe: Exact compositing %.1fx "
-                "vtkOpenGLProjectedTetrahedraMapper's frame rate at mean error %.3f vs %.2f "
-                "levels (max %d vs %d)" % (a[3], b[0] / a[0], a[2], b[2], a[1], b[1]))
+    for a, b in zip(ex, pe):
+        report.say("- %d tets: Exact %s x the peer's frame rate (min / median / max of %d rounds), "
+                   "mean error %.3f vs %.3f levels, max %d vs %d" % (
+                       a[3], fvbench.spread(ratios[a[3]], "%.1f"), rounds, a[2], b[2], a[1], b[1]))
+    report.say("- the set-up before issue 16 (first frame): mean error %s levels, max %s at the "
+               "three sizes: the peer drawn with 1 - exp(-tau) instead of tau per unit length" % (
+                   ", ".join(r[4] for r in rows if r[1] == OLD),
+                   ", ".join(r[3] for r in rows if r[1] == OLD)))
+    a, b = ex[-1], pe[-1]
+    report.note("- rendering, %d tets on llvmpipe, measured in the same run: Exact compositing %s x "
+                "(min / median / max of %d rounds) %s's frame rate (%s at %d tets) at mean error "
+                "%.3f vs %.3f levels (max %d vs %d), the peer set to the same optical depth" % (
+                    a[3], fvbench.spread(ratios[a[3]], "%.1f"), rounds, PEER,
+                    fvbench.spread(ratios[ex[0][3]], "%.1f"), ex[0][3], a[2], b[2], a[1], b[1]))
     report.say()
     eight_bit(report, smoke)
     return best_mode

@@ -61,6 +61,39 @@ class Report:
         with open(os.path.join(self.output, "work-precision.md"), "w", encoding="utf-8") as f:
             f.write("\n".join(lines) + "\n")
 
+    def splice(self, numbers):
+        """Put this report's sections `numbers` (e.g. (4, 5)) and their summary
+        lines into the existing DIR/work-precision.md in place of the old ones,
+        leaving its other sections as they are. A summary line is replaced
+        when it starts like a new one (up to its first ',' or ':')."""
+        path = os.path.join(self.output, "work-precision.md")
+        old = open(path, encoding="utf-8").read().split("\n")
+        new = list(self.lines)
+
+        def section(lines, k):
+            at = [i for i, l in enumerate(lines) if l.startswith("## %d. " % k)][0]
+            end = next((i for i in range(at + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+            return at, end
+        for k in numbers:
+            a, b = section(old, k)
+            c, d = section(new, k)
+            old[a:b] = new[c:d]
+
+        def key(line):
+            cut = [i for i in (line.find(","), line.find(":")) if i > 0]
+            return line[:min(cut)] if cut else line
+        keys = [key(n) for n in self.summary]
+        at = old.index("## Summary")
+        end = next(i for i in range(at + 1, len(old)) if old[i].startswith("## "))
+        body = old[at + 1:end]
+        hits = [i for i, l in enumerate(body) if l.startswith("- ") and key(l) in keys]
+        first = hits[0] if hits else len([l for l in body if l])
+        body = [l for i, l in enumerate(body) if i not in hits]
+        body[first + 1 if not hits else first:first + 1 if not hits else first] = self.summary
+        old[at + 1:end] = body
+        with open(path, "w", encoding="utf-8") as f:
+            f.write("\n".join(old))
+
     def failed(self):
         """The checks that failed."""
         return [w for w, ok in self.checks if not ok]

@@ -8,6 +8,8 @@ import sys
 import matplotlib.pyplot as plt
 import numpy as np
 
+import fvbench
+
 SCALE_CODE = r'''
 import sys, time, math
 sys.path.insert(0, %(bench)r)
@@ -21,6 +23,7 @@ rot = vtkAnalyticFlowSource(); rot.SetFlowTypeToRotation(); rot.SetModelBounds(-
 rot.SetDimensions(9, 9, 9); rot.Update()
 fv = vtkFlowVolumeFilter(); fv.SetInputData(rot.GetOutput()); fv.SetSeedCenter(0.5, 0, 0)
 fv.SetSeedRadius(0.25); fv.SetRefinement(0); fv.SetNumberOfSteps(1)
+fv.SetMaximumNumberOfTets(0); fv.SetMaximumNumberOfVertices(10 ** 8)  # no work budget
 sides = max(8, int(round(math.sqrt(target / 40.0) * 3)))
 fv.SetNumberOfSides(sides); fv.Update()
 steps = max(1, int(round(target / fv.GetOutput().GetNumberOfCells())))
@@ -68,19 +71,28 @@ def run(report, smoke, render):
             report.say("- %.0e tets: failed (%s)" % (s, r.stderr.strip().splitlines()[-1:] or "?"))
             continue
         n, gen, gmem, first, frame, rmem = [float(v) for v in r.stdout.split()[-6:]]
+        report.say("- %d tets measured at %s" % (int(n), fvbench.load()))
         pts.append((n, gen, gmem, first, frame, rmem))
         rows.append((int(n), "%.4f" % gen, "%.3g" % (n / gen), "%.0f" % (gmem / n), "%.3f" % first,
                      "%.4f" % frame, "%.0f" % (rmem / n)))
+    report.say()
     report.table(("tets", "generation (s)", "tets/s", "generation bytes/tet", "first frame (s)",
                   "frame (s)", "rendering bytes/tet"), rows)
-    big = [p for p in pts if p[0] >= 1e5]
-    fits = {}
+    # Fitted exponents over named ranges of sizes (the actual counts are a
+    # little under the round targets: 9870 for 10^4, ...).
     for idx, name in ((1, "generation"), (4, "frame")):
-        q = [p for p in big if p[idx] == p[idx]]
-        if len(q) >= 2:
-            fits[name] = np.polyfit(np.log([p[0] for p in q]), np.log([p[idx] for p in q]), 1)[0]
-            report.say("- %s time ~ tets^%.2f (fit over %d sizes >= 10^5)" % (name, fits[name], len(q)))
-            report.note("- scaling: %s time ~ tets^%.2f up to %d tets" % (name, fits[name], int(q[-1][0])))
+        fitted = []
+        for lo, label in ((1e4, "10^4-10^7"), (1e5, "10^5-10^7"), (1e6, "10^6-10^7")):
+            q = [p for p in pts if p[0] >= 0.9 * lo and p[idx] == p[idx]]
+            if len(q) < 2:
+                continue
+            k = np.polyfit(np.log([p[0] for p in q]), np.log([p[idx] for p in q]), 1)[0]
+            fitted.append("%.2f over %s (%d sizes, %d to %d tets)" % (k, label, len(q), int(q[0][0]),
+                                                                     int(q[-1][0])))
+        if fitted:
+            report.say("- %s time ~ tets^k, least-squares fit of log time on log tets: k = %s" % (
+                name, "; ".join(fitted)))
+            report.note("- scaling: %s time ~ tets^k with k = %s" % (name, "; ".join(fitted)))
     report.say()
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
     ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label="generation")
