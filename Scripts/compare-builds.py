@@ -22,7 +22,8 @@ BENCHES = ["bench_filter.py", "bench_mapper.py"]
 
 def timed_rows(text):
     """{(section, label): seconds} of every markdown table row with a time
-    column (a header cell ending in "(s)")."""
+    column (a header cell ending in "(s)", or "(s), min / median / max":
+    then the median)."""
     rows, section, col = {}, "", None
     for line in text.splitlines():
         if line.startswith("## "):
@@ -30,13 +31,14 @@ def timed_rows(text):
         if not line.startswith("|") or line.startswith("|---"):
             continue
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        timed = [i for i, c in enumerate(cells) if c.endswith("(s)")]
+        timed = [i for i, c in enumerate(cells) if c.endswith("(s)") or "(s), min / median / max" in c]
         if timed:
             col = timed[0]
             continue
         if col is not None and col < len(cells):
             try:
-                rows[(section, " / ".join(cells[:col]))] = float(cells[col])
+                parts = cells[col].split("/")
+                rows[(section, " / ".join(cells[:col]))] = float(parts[len(parts) // 2])
             except ValueError:
                 pass
     return rows
