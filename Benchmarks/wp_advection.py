@@ -124,6 +124,8 @@ def run(report, smoke, reference):
                "error, not at equal tolerance. The last table is the rotation again in 1000 thin "
                "layers (dt = T / 1000), where landing costs at least one step per layer.")
     report.say()
+    report.say("Reading the evaluation ratios: the tracer's errors are taken at its own step ends, where a Runge-Kutta step is most accurate, the filter's at every layer time, for DOPRI5 by dense output between its step ends (fourth order); the tracer cannot put points at given times.")
+    report.say()
     rk4_sub = [1, 2, 4] if smoke else [1, 2, 4, 8, 16, 32, 64]
     tols = [1e-3, 1e-6, 1e-9] if smoke else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
     sides = 16 if smoke else 128
