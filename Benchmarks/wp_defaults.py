@@ -45,8 +45,8 @@ def run(report, adv, flows, refine, real, render):
     if render is not None:
         rows.append(("compositing", "Exact", render, "the lowest error at every size, and the fastest"))
     report.table(("setting", "current default", "recommended", "knees / at the knee"), rows)
-    report.note("- defaults (section 6): " + "; ".join(
-        "%s: %s%s" % (r[0], r[2], "" if str(r[1]).split(":")[0] == r[2] else " (was %s)" % str(r[1]).split(":")[0])
+    report.note("- recommended settings (section 6): " + "; ".join(
+        "%s: %s%s" % (r[0], r[2], "" if str(r[1]).split(":")[0] == r[2] else " (the default is %s)" % str(r[1]).split(":")[0])
         for r in rows))
 
 
