@@ -431,4 +431,23 @@ std::string FitScalesToTime(
   return note.str();
 }
 
+//------------------------------------------------------------------------------
+std::string TimeResolutionError(const AutomaticScales& scales, double startTime)
+{
+  const double dt = scales.TimeStep;
+  const double end = startTime + static_cast<double>(scales.NumberOfSteps) * dt;
+  const double largest = std::max(std::abs(startTime), std::abs(end));
+  if (!(dt > 0.0) || dt >= 1e-12 * largest)
+  {
+    return std::string();
+  }
+  std::ostringstream e;
+  e.precision(6);
+  e << "The time step " << dt << " is too small for times near " << largest
+    << ": below 1e-12 of them, double precision loses the integration's steps to round-off "
+       "(StartTime + TimeStep is StartTime, or nearly). Raise TimeStep, or measure times from "
+       "a nearer origin (for a time series, shift its times, e.g. with Temporal Shift Scale)";
+  return e.str();
+}
+
 } // namespace flowvolumes

@@ -125,6 +125,16 @@ std::string FitScalesToTime(
   AutomaticScales& scales, bool timeStepChosen, bool stepsChosen, double span);
 
 /**
+ * Times that double precision cannot step through: the layers t0 + n dt
+ * (n up to scales.NumberOfSteps) need dt to be at least 1e-12 of the
+ * largest |t| among them (the integrator's round-off scale of time, which
+ * also locates boundary crossings); below it t0 + dt may round to t0 and no
+ * particle advances. Returns the error naming the cause and what helps, ""
+ * when the time step is resolved.
+ */
+std::string TimeResolutionError(const AutomaticScales& scales, double startTime);
+
+/**
  * A seed tiny against the field: the DOPRI5 tolerances (scaled by the
  * field's LengthScale) are then over 1% of the seed's longest edge, and its
  * flow volume would be integration noise (inverted tets). The warning that

@@ -54,6 +54,14 @@ std::string vtkFlowVolumeFilter::CheckParameters() const
   {
     return e.str();
   }
+  if (this->MinimumStepSize > 0.0 && this->MaximumStepSize > 0.0 &&
+    this->MinimumStepSize > this->MaximumStepSize)
+  {
+    std::ostringstream m;
+    m << "MinimumStepSize (" << this->MinimumStepSize << ") is above MaximumStepSize ("
+      << this->MaximumStepSize << ")";
+    return m.str();
+  }
   if (this->MaximumAngle > 180.0)
   {
     return "MaximumAngle must be at most 180 degrees (it is " + std::to_string(this->MaximumAngle) +

@@ -411,15 +411,25 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     {
       h = remaining;
     }
+    // Dense output: a step just past a located failure, to tell a crossing
+    // of the path from a long step's stage that left the field while the
+    // path stays inside (a path grazing the boundary).
+    bool probe = false;
     if (failAt < HUGE_VAL)
     {
       if (CrossingFound(opt, x, v, t, failAt, tiny))
       {
-        // The crossing is found to within round-off: stop here.
-        Stop(p, StoppedState(failStatus));
-        return true;
+        probe = dense && t + 2.0 * failAt > t + failAt;
+        if (!probe)
+        {
+          // The crossing is found to within round-off: stop here.
+          Stop(p, StoppedState(failStatus));
+          return true;
+        }
+        h = std::min(2.0 * failAt, remaining);
+        landing = h == remaining;
       }
-      if (h >= failAt)
+      else if (h >= failAt)
       {
         // Half-way to the known failure (the last try, landing included).
         h = 0.5 * failAt;
@@ -446,17 +456,39 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
     if (r.Status != SampleStatus::Ok)
     {
       ++counters.BoundaryRetries;
+      if (probe)
+      {
+        // Past the failure the path is outside too: the crossing is there.
+        Stop(p, StoppedState(failStatus));
+        return true;
+      }
       failAt = h;
       failStatus = r.Status;
       continue;
     }
-    if (LimitForStability(opt, x, v, r, h, st, counters))
+    const bool rejected = LimitForStability(opt, x, v, r, h, st, counters) ||
+      (opt.Method == IntegratorOptions::DOPRI5 && ControlError(r, h, landing, st, counters));
+    if (rejected && probe)
+    {
+      Stop(p, StoppedState(failStatus)); // no shorter probe is meaningful
+      return true;
+    }
+    if (rejected)
     {
       continue;
     }
-    if (opt.Method == IntegratorOptions::DOPRI5 && ControlError(r, h, landing, st, counters))
+    if (probe)
     {
-      continue;
+      failAt = HUGE_VAL; // the path went on: the failure was a stage's
+      failStatus = SampleStatus::Ok;
+    }
+    st.Stuck = tNext > t ? 0 : st.Stuck + 1;
+    if (st.Stuck >= 100)
+    {
+      // Steps below the resolution of time (see TimeResolutionError): it
+      // cannot advance.
+      Stop(p, ParticleState::Stalled);
+      return true;
     }
     ++counters.Steps;
     if (dense)

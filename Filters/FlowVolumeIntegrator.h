@@ -248,6 +248,7 @@ struct AdvanceState
   double Tiny = 0.0;
   double HBase = 0.0;          ///< RK4: the nominal step dt / SubSteps
   double LimitedProduct = 0.0; ///< RK4: h rho of the last step limited as unstable
+  int Stuck = 0;               ///< steps in a row accepted without advancing time
   SampleStatus FailStatus = SampleStatus::Ok;
   /// Sub-steps one call may take before it returns false with Yielded set
   /// (at a step boundary: calling again goes on exactly); 0: no limit.

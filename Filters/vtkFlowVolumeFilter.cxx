@@ -278,6 +278,10 @@ std::string vtkFlowVolumeFilter::Execute(vtkInformationVector** inputVector, Run
           this->NumberOfSteps == 0, this->Time->GetTimes().back() - ctx.StartTime);
         this->Warn(ctx.Speak, note.empty() ? note : "Flow volume: " + note + ".");
       }
+      if (error.empty())
+      {
+        error = fv::TimeResolutionError(ctx.Scales, ctx.StartTime);
+      }
     }
     error = ctx.Agree(error);
     if (!error.empty())

@@ -355,8 +355,8 @@ public:
   ///@{
   /**
    * DOPRI5 smallest sub-step, in time units; a sub-step this small is
-   * accepted even above the tolerance (counted). 0: 1e-10 TimeStep.
-   * Default: 0.
+   * accepted even above the tolerance (counted). 0: 1e-10 TimeStep. Above
+   * a MaximumStepSize > 0 is an error. Default: 0.
    */
   vtkSetMacro(MinimumStepSize, double);
   vtkGetMacro(MinimumStepSize, double);
@@ -366,12 +366,14 @@ public:
   /**
    * DOPRI5 largest sub-step, in time units. 0 (automatic): with
    * UseAnalyticField (a smooth field) DOPRI5 takes the steps its tolerance
-   * allows, across layer times, and gives each S_n by its dense output
+   * allows (at most 1000 TimeStep), across layer times, and gives each S_n
+   * by its dense output
    * (the fourth-order continuous extension); on a sampled field each layer
    * ends on its time and sub-steps stay below TimeStep (trilinear
    * interpolation has a kink at every cell face, which the error estimate
    * misses on steps across many cells). > 0: steps at most this long,
-   * across layer times with dense output on any field. Default: 0.
+   * across layer times with dense output on any field (but a streak volume
+   * of a time series, which lands on every advance). Default: 0.
    */
   vtkSetMacro(MaximumStepSize, double);
   vtkGetMacro(MaximumStepSize, double);

@@ -194,7 +194,7 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1"/>
         </Hints>
-        <Documentation>Dormand-Prince: largest sub-step in time units. 0 (automatic): with Use Analytic Field, steps as long as the tolerance allows, across time steps, each surface by the method's dense output; on sampled data each time step ends on its surface and sub-steps stay below Time Step (trilinear interpolation kinks at every cell face). Above 0: that cap, and dense output on any field.</Documentation>
+        <Documentation>Dormand-Prince: largest sub-step in time units. 0 (automatic): with Use Analytic Field, steps as long as the tolerance allows, across time steps, each surface by the method's dense output; on sampled data each time step ends on its surface and sub-steps stay below Time Step (trilinear interpolation kinks at every cell face). Above 0: that cap, and dense output on any field (a streak volume of a time series still ends each time step on its surface). At least Minimum Step Size.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumNumberOfSubSteps" command="SetMaximumNumberOfSubSteps" number_of_elements="1" default_values="100000" label="Maximum Sub-Steps" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>

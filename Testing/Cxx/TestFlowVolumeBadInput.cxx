@@ -177,6 +177,22 @@ std::vector<BadCase> BadCases(vtkImageData* good)
     { "negative tet budget", good, [](vtkFlowVolumeFilter* f) { f->SetMaximumNumberOfTets(-1); },
       true, true },
     { "dt < 0", good, [](vtkFlowVolumeFilter* f) { f->SetTimeStep(-0.1); }, true, true },
+    { "minimum step above maximum", good,
+      [](vtkFlowVolumeFilter* f)
+      {
+        f->SetMinimumStepSize(0.5);
+        f->SetMaximumStepSize(0.2);
+      },
+      true, true },
+    { "dt below the resolution of time (streak from t = 1e8, dt = 1e-9)", good,
+      [](vtkFlowVolumeFilter* f)
+      {
+        f->SetVolumeType(vtkFlowVolumeFilter::STREAK_VOLUME);
+        f->SetStartTime(1e8);
+        f->SetTimeStep(1e-9);
+        f->SetNumberOfSteps(5);
+      },
+      true, true },
     { "N < 0", good, [](vtkFlowVolumeFilter* f) { f->SetNumberOfSteps(-3); }, true, true },
     { "zero normal, no alignment", good,
       [](vtkFlowVolumeFilter* f)

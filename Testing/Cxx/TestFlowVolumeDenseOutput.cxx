@@ -240,6 +240,71 @@ int TestExit(const fv::Field& /*rotation*/, const fv::Field& /*shear*/)
   return EXIT_SUCCESS;
 }
 
+// A path grazing the boundary: the rotation in the box [-1, 1]^3 from
+// radius 0.999 stays inside, but long steps (layers of 0.7, the filter's
+// tolerances for this box) put stages outside. The creep toward such a
+// failure ends with a step just past it, which succeeds: the particle goes
+// on (before, it stopped as LeftDomain 0.03 from the wall). On radius 1.05
+// it leaves, and stops on the wall.
+int TestGraze(const fv::Field& /*rotation*/, const fv::Field& /*shear*/)
+{
+  const double cube[6] = { -1, 1, -1, 1, -1, 1 };
+  fv::FunctionField inBox([](const double* x, double* v) { fv::flows::Rotation(x, v, 1.0); }, cube);
+  for (const double r : { 0.999, 1.05 })
+  {
+    fv::IntegratorOptions opt = Dopri(1e-6, 0.7);
+    opt.LengthScale = 2.0 * std::sqrt(3.0);
+    opt.AbsoluteTolerance = 1e-6 * opt.LengthScale;
+    fv::Particle p = At(r > 1.0 ? 0.9 : r, r > 1.0 ? -std::sqrt(r * r - 0.81) : 0.0, 0.0);
+    fv::IntegratorCounters n;
+    auto cache = inBox.NewCache();
+    for (int k = 1; k <= 8 && p.State == fv::ParticleState::Active; ++k)
+    {
+      fv::Advance(inBox, *cache, opt, p, 0.7 * k, n);
+    }
+    const double wall = 1.0 - std::max(std::abs(p.X[0]), std::abs(p.X[1]));
+    std::printf("graze r %g: state %d at T %.6g, %.3g from the wall, %lld retries\n", r,
+      static_cast<int>(p.State), p.T, wall, static_cast<long long>(n.BoundaryRetries));
+    if (r < 1.0)
+    {
+      FV_CHECK(p.State == fv::ParticleState::Active && p.T == 0.7 * 8 &&
+          std::abs(std::hypot(p.X[0], p.X[1]) - r) < 1e-4,
+        "r %g: state %d at T %g", r, static_cast<int>(p.State), p.T);
+    }
+    else
+    {
+      FV_CHECK(p.State == fv::ParticleState::LeftDomain && std::abs(wall) < 1e-9,
+        "r %g: state %d, %g from the wall", r, static_cast<int>(p.State), wall);
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+// Steps below the resolution of time (t = 1e8, dt = 1e-9): a particle
+// whose steps do not advance time stops as Stalled after 100 of them
+// instead of spending the sub-step cap (the filter refuses such time steps:
+// TimeResolutionError).
+int TestNoProgress(const fv::Field& rotation, const fv::Field& /*shear*/)
+{
+  for (const auto method : { fv::IntegratorOptions::RK4, fv::IntegratorOptions::DOPRI5 })
+  {
+    fv::IntegratorOptions opt = Dopri(1e-6, 1e-9);
+    opt.Method = method;
+    fv::Particle p = At(0.5, 0.0, 0.0);
+    p.T = 1e8;
+    fv::IntegratorCounters n;
+    auto cache = rotation.NewCache();
+    fv::Advance(rotation, *cache, opt, p, 1e8 + 1.5e-8, n);
+    // RK4's quarter steps are below half an ulp of t: it stalls; DOPRI5's
+    // steps grow past it and reach the end.
+    const bool rk4 = method == fv::IntegratorOptions::RK4;
+    FV_CHECK((rk4 ? p.State == fv::ParticleState::Stalled : p.T == 1e8 + 1.5e-8) && n.Steps <= 1000,
+      "method %d: state %d after %lld steps", static_cast<int>(method), static_cast<int>(p.State),
+      static_cast<long long>(n.Steps));
+  }
+  return EXIT_SUCCESS;
+}
+
 // The sub-step cap still counts per layer: a tolerance that needs more
 // steps per layer than the cap stops the particle as Stalled, where its
 // integration stands (on the trajectory, before the layer's end).
@@ -305,8 +370,8 @@ int TestFlowVolumeDenseOutput(int, char*[])
   fv::FunctionField rotation(
     [](const double* x, double* v) { fv::flows::Rotation(x, v, 1.0); }, box);
   fv::FunctionField shear(ShearVelocity, box);
-  for (auto test :
-    { TestLayerTimes, TestWorkPerTime, TestHorizon, TestExit, TestSubStepCap, TestResumable })
+  for (auto test : { TestLayerTimes, TestWorkPerTime, TestHorizon, TestExit, TestGraze,
+         TestNoProgress, TestSubStepCap, TestResumable })
   {
     if (test(rotation, shear) != EXIT_SUCCESS)
     {
