@@ -6,7 +6,8 @@ set(classes
 # Not wrapped: the algorithmic core, plain C++ (no VTK types in its interfaces),
 # and the VTK-side rooms: the field adapter (FlowVolumeDataSetField with its
 # pieces FlowVolumeCell*, *CompositeField, *CurvilinearField, *GeometryChecks,
-# *LocatorField, *StructuredFields), FlowVolumeOutput, FlowVolumeParallel,
+# *FaceTable, *Hexahedron, *LocatorField, *StructuredFields,
+# *UnstructuredField), FlowVolumeOutput, FlowVolumeParallel,
 # FlowVolumePreparedField and FlowVolumeSeedPolyData. docs/architecture.md
 # maps them.
 set(sources
@@ -20,6 +21,7 @@ set(sources
   FlowVolumeCompositeField.cxx
   FlowVolumeCurvilinearField.cxx
   FlowVolumeDirection.cxx
+  FlowVolumeFaceTable.cxx
   FlowVolumeDataSetField.cxx
   FlowVolumeFilterChecks.cxx
   FlowVolumeFilterStreak.cxx
@@ -45,6 +47,7 @@ set(sources
   FlowVolumeStructuredFields.cxx
   FlowVolumeTemporalField.cxx
   FlowVolumeTimeWalk.cxx
+  FlowVolumeUnstructuredField.cxx
   FlowVolumeVectorChoice.cxx)
 set(private_headers
   FlowVolumeAnalyticFlows.h
@@ -60,6 +63,7 @@ set(private_headers
   FlowVolumeCompositeField.h
   FlowVolumeCurvilinearField.h
   FlowVolumeDirection.h
+  FlowVolumeFaceTable.h
   FlowVolumeDataSetField.h
   FlowVolumeDataSetFieldInternals.h
   FlowVolumeField.h
@@ -69,6 +73,7 @@ set(private_headers
   FlowVolumeFront.h
   FlowVolumeGeometry.h
   FlowVolumeGeometryChecks.h
+  FlowVolumeHexahedron.h
   FlowVolumeIntegrator.h
   FlowVolumeLayer.h
   FlowVolumeLocatorField.h
@@ -88,6 +93,7 @@ set(private_headers
   FlowVolumeStructuredFields.h
   FlowVolumeTemporalField.h
   FlowVolumeTimeWalk.h
+  FlowVolumeUnstructuredField.h
   FlowVolumeVectorChoice.h)
 
 vtk_module_add_module(FlowVolumes::Filters

@@ -2,6 +2,7 @@
 #include "FlowVolumeCurvilinearField.h"
 
 #include "FlowVolumeCellSolver.h"
+#include "FlowVolumeHexahedron.h"
 #include "FlowVolumeLocatorField.h"
 
 #include <vtkAOSDataArrayTemplate.h>
@@ -22,119 +23,6 @@ namespace datasetfield
 {
 namespace
 {
-
-/// The determinant below which VTK's vtkHexahedron::EvaluatePosition (VTK
-/// 9.2) takes the hexahedron with corners p as degenerate, in its
-/// operations: 1e-5 times the longest diagonal cubed, at most 1e-20.
-double DeterminantTolerance(const double p[24])
-{
-  const int diagonals[4][2] = { { 0, 6 }, { 1, 7 }, { 2, 4 }, { 3, 5 } };
-  double longest = 0;
-  for (int i = 0; i < 4; i++)
-  {
-    const double d2 =
-      vtkMath::Distance2BetweenPoints(p + 3 * diagonals[i][0], p + 3 * diagonals[i][1]);
-    if (longest < d2)
-    {
-      longest = d2;
-    }
-  }
-  const double volumeBound = std::pow(longest, 1.5);
-  return 1e-20 < .00001 * volumeBound ? 1e-20 : .00001 * volumeBound;
-}
-
-/// The hexahedron's interpolation weights at pc (vtkHexahedron's, in its
-/// order and with its arithmetic).
-void TrilinearWeights(const double pc[3], double w[8])
-{
-  const double r = pc[0], s = pc[1], t = pc[2];
-  const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
-  w[0] = rm * sm * tm;
-  w[1] = r * sm * tm;
-  w[2] = r * s * tm;
-  w[3] = rm * s * tm;
-  w[4] = rm * sm * t;
-  w[5] = r * sm * t;
-  w[6] = r * s * t;
-  w[7] = rm * s * t;
-}
-
-/// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
-/// on the eight corners p (x, y, z each, in VTK's hexahedron order) with its
-/// determinant tolerance detTolerance (DeterminantTolerance(p)): 1 with x in
-/// the cell (pc within 1e-6 of the unit cube), 0 outside (Newton
-/// converged), -1 where Newton fails (a degenerate cell, divergence, no
-/// convergence in 10 steps). pc and w: the parametric coordinates and the
-/// weights, as VTK leaves them.
-int EvaluateHexahedron(
-  const double p[24], double detTolerance, const double x[3], double pc[3], double w[8])
-{
-  constexpr double Diverged = 1.e6;
-  constexpr int MaxIteration = 10;
-  constexpr double Converged = 1.e-05;
-  constexpr double OutsideTolerance = 1.e-06;
-  double params[3] = { 0.5, 0.5, 0.5 };
-  pc[0] = pc[1] = pc[2] = 0.5;
-  bool converged = false;
-  for (int iteration = 0; !converged && iteration < MaxIteration; iteration++)
-  {
-    const double r = pc[0], s = pc[1], t = pc[2];
-    const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
-    TrilinearWeights(pc, w);
-    const double d[24] = { -sm * tm, sm * tm, s * tm, -s * tm, -sm * t, sm * t, s * t, -s * t,
-      -rm * tm, -r * tm, r * tm, rm * tm, -rm * t, -r * t, r * t, rm * t, -rm * sm, -r * sm, -r * s,
-      -rm * s, rm * sm, r * sm, r * s, rm * s };
-    double fcol[3] = { 0, 0, 0 }, rcol[3] = { 0, 0, 0 }, scol[3] = { 0, 0, 0 },
-           tcol[3] = { 0, 0, 0 };
-    for (int i = 0; i < 8; i++)
-    {
-      const double* pt = p + 3 * i;
-      for (int j = 0; j < 3; j++)
-      {
-        fcol[j] += pt[j] * w[i];
-        rcol[j] += pt[j] * d[i];
-        scol[j] += pt[j] * d[i + 8];
-        tcol[j] += pt[j] * d[i + 16];
-      }
-    }
-    for (int i = 0; i < 3; i++)
-    {
-      fcol[i] -= x[i];
-    }
-    const double det = vtkMath::Determinant3x3(rcol, scol, tcol);
-    if (std::fabs(det) < detTolerance)
-    {
-      return -1;
-    }
-    pc[0] = params[0] - vtkMath::Determinant3x3(fcol, scol, tcol) / det;
-    pc[1] = params[1] - vtkMath::Determinant3x3(rcol, fcol, tcol) / det;
-    pc[2] = params[2] - vtkMath::Determinant3x3(rcol, scol, fcol) / det;
-    if (std::fabs(pc[0] - params[0]) < Converged && std::fabs(pc[1] - params[1]) < Converged &&
-      std::fabs(pc[2] - params[2]) < Converged)
-    {
-      converged = true;
-    }
-    else if (std::fabs(pc[0]) > Diverged || std::fabs(pc[1]) > Diverged ||
-      std::fabs(pc[2]) > Diverged)
-    {
-      return -1;
-    }
-    else
-    {
-      params[0] = pc[0];
-      params[1] = pc[1];
-      params[2] = pc[2];
-    }
-  }
-  if (!converged)
-  {
-    return -1;
-  }
-  const double r = pc[0], s = pc[1], t = pc[2];
-  TrilinearWeights(pc, w);
-  const double lo = 0.0 - OutsideTolerance, hi = 1.0 + OutsideTolerance;
-  return (r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi) ? 1 : 0;
-}
 
 /// True when two nodes next to each other along a grid line of sg lie at
 /// one place (a collapsed edge, face or cell: a pole, a wedge-shaped block).

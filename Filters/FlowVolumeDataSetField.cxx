@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The factory of the VTK field adapter: the checks of each leaf, its vector
 // array, and the leaf fields (FlowVolumeStructuredFields,
+// FlowVolumeCurvilinearField, FlowVolumeUnstructuredField,
 // FlowVolumeLocatorField) or their composite (FlowVolumeCompositeField).
 #include "FlowVolumeDataSetField.h"
 
@@ -12,6 +13,7 @@
 #include "FlowVolumeGeometryChecks.h"
 #include "FlowVolumeLocatorField.h"
 #include "FlowVolumeStructuredFields.h"
+#include "FlowVolumeUnstructuredField.h"
 
 #include <vtkCellData.h>
 #include <vtkCompositeDataIterator.h>
@@ -29,6 +31,7 @@
 #include <vtkStructuredGrid.h>
 #include <vtkUniformGridAMRDataIterator.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +76,11 @@ std::unique_ptr<Leaf> MakeLeafT(vtkDataSet* ds, vtkDataArray* a, bool cell)
   if (sg && UseCurvilinearField(sg))
   {
     return NewCurvilinearField<T>(sg, a, cell);
+  }
+  auto* ug = vtkUnstructuredGrid::SafeDownCast(ds);
+  if (ug && UseUnstructuredField(ug))
+  {
+    return NewUnstructuredField<T>(ug, a, cell);
   }
   VectorArray<T> vectors;
   vectors.Read(a);

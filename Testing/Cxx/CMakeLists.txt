@@ -23,7 +23,8 @@ set(tests
   TestFlowVolumeTimeSampling
   TestFlowVolumeStreak
   TestFlowVolumeStreakBudget
-  TestFlowVolumeCurvilinearField)
+  TestFlowVolumeCurvilinearField
+  TestFlowVolumeUnstructuredField)
 
 set(test_sources)
 foreach (t IN LISTS tests)

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FlowVolumeFaceTable.h
+ * @brief The cells of a vtkUnstructuredGrid of linear 3D cells read in place
+ * (MeshView) and the table of their face neighbours (FaceTable), for the
+ * field that walks from cell to cell (FlowVolumeUnstructuredField). Private
+ * to the module.
+ *
+ * The table also decides whether a walk may answer at all: the walk takes
+ * a cell that a point lies clearly inside as the answer, which is the
+ * locator field's answer only where no other cell holds that point. So the
+ * table refuses (and the locator field alone answers) a grid with a face
+ * shared by more than two cells, a fold (two cells on one side of the face
+ * they share), or more than MaxParts parts that are not face-connected;
+ * where parts' boxes overlap, a sample in another part's box is left to the
+ * locator field (OtherPartHolds).
+ */
+#ifndef FlowVolumeFaceTable_h
+#define FlowVolumeFaceTable_h
+
+#include <vtkType.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+class vtkUnstructuredGrid;
+
+namespace flowvolumes
+{
+namespace datasetfield
+{
+
+/// The faces of a cell type the walk knows (tetrahedron, hexahedron, wedge,
+/// pyramid, voxel), as local point indices, in the order the walk names
+/// them (see FlowVolumeUnstructuredField.cxx).
+struct WalkCellType
+{
+  int Points;
+  int Faces;
+  int FaceSize[6];
+  int Face[6][4];
+};
+
+/// The walk's description of a VTK cell type; nullptr for any other type.
+const WalkCellType* WalkType(int vtkType);
+
+/// The cells, points and types of a vtkUnstructuredGrid, read in place
+/// (32- or 64-bit connectivity, float or double points; other point arrays
+/// are copied to double once).
+class MeshView
+{
+public:
+  void Read(vtkUnstructuredGrid* ug);
+
+  long long Cells() const { return this->NumberOfCells; }
+  long long Points() const { return this->NumberOfPoints; }
+  int Type(long long cell) const { return this->Types[cell]; }
+  /// Point k of cell.
+  long long PointId(long long cell, int k) const
+  {
+    return this->O64 ? this->C64[this->O64[cell] + k] : this->C32[this->O32[cell] + k];
+  }
+  /// The coordinates of point id, as VTK hands them to a cell (double).
+  void Point(long long id, double p[3]) const
+  {
+    if (this->PF)
+    {
+      p[0] = static_cast<double>(this->PF[3 * id]);
+      p[1] = static_cast<double>(this->PF[3 * id + 1]);
+      p[2] = static_cast<double>(this->PF[3 * id + 2]);
+      return;
+    }
+    p[0] = this->PD[3 * id];
+    p[1] = this->PD[3 * id + 1];
+    p[2] = this->PD[3 * id + 2];
+  }
+
+private:
+  const vtkTypeInt64* O64 = nullptr;
+  const vtkTypeInt64* C64 = nullptr;
+  const vtkTypeInt32* O32 = nullptr;
+  const vtkTypeInt32* C32 = nullptr;
+  const float* PF = nullptr;
+  const double* PD = nullptr;
+  std::vector<double> Copy; ///< the points as doubles, where not read in place
+  const unsigned char* Types = nullptr;
+  long long NumberOfCells = 0;
+  long long NumberOfPoints = 0;
+};
+
+/**
+ * The face neighbours of every cell of a mesh whose cells are all of a
+ * WalkType: Neighbour(cell, face) is the one other cell with the same
+ * points on that face, -1 where there is none (a boundary face, a face
+ * that does not match its neighbour's, a face with a repeated point).
+ * Built once, in parallel over the cells; read-only after.
+ */
+class FaceTable
+{
+public:
+  /// Parts (face-connected sets of cells) above which the table refuses.
+  static constexpr int MaxParts = 64;
+
+  /// Build the table of mesh; false with why where the walk must not
+  /// answer (see the file's comment). bounds: of the whole mesh.
+  bool Build(const MeshView& mesh, std::string& why);
+
+  int Neighbour(long long cell, int face) const { return this->Neighbours[6 * cell + face]; }
+
+  /// True where x lies in the box of a part other than cell's that
+  /// overlaps cell's part's box (the locator field decides there).
+  bool OtherPartHolds(long long cell, const double x[3]) const;
+
+  /// Bytes held by the table.
+  std::size_t Bytes() const;
+
+private:
+  /// The parts (union of face neighbours) and their overlapping boxes.
+  bool FindParts(const MeshView& mesh, std::string& why);
+
+  std::vector<int> Neighbours; ///< 6 per cell
+  std::vector<int> Part;       ///< per cell; empty: one part
+  /// Per part: the parts whose boxes overlap its box (theirs, 6 doubles each).
+  std::vector<std::vector<int>> Overlapping;
+  std::vector<double> PartBoxes;
+};
+
+} // namespace datasetfield
+} // namespace flowvolumes
+
+#endif

@@ -1,0 +1,446 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowVolumeUnstructuredField.h"
+
+#include "FlowVolumeCellSolver.h"
+#include "FlowVolumeFaceTable.h"
+#include "FlowVolumeHexahedron.h"
+#include "FlowVolumeLocatorField.h"
+
+#include <vtkCell.h>
+#include <vtkCellType.h>
+#include <vtkGenericCell.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace flowvolumes
+{
+namespace datasetfield
+{
+namespace
+{
+
+/// The per-thread state of an UnstructuredField.
+struct UnstructuredCache : public FieldCache
+{
+  std::unique_ptr<FieldCache> Inner; ///< the locator field's
+  long long CellId = -1;             ///< the cell of the last answer (-1: none)
+  int Size = 0;                      ///< its points (walk answers only)
+  long long Ids[8];
+  double Weights[8];
+  vtkNew<vtkGenericCell> Cell; ///< wedges, pyramids and voxels: VTK's own cell
+  long long WalkAnswers = 0;   ///< samples the walk answered (UnstructuredWalkAnswers)
+};
+
+/// What one cell of the walk says about x.
+enum class Visit
+{
+  Inside, ///< x clearly inside (every weight at least CellSolver::Band)
+  Beyond, ///< x beyond a face (clearly outside): go on through it
+  Stop    ///< near a face, or the cell cannot say: the locator field decides
+};
+
+/// The face of a tetrahedron x leaves through: the one opposite its point
+/// of least weight.
+int LeastWeight(const double* w, int n)
+{
+  int k = 0;
+  for (int i = 1; i < n; ++i)
+  {
+    if (w[i] < w[k])
+    {
+      k = i;
+    }
+  }
+  return k;
+}
+
+/// The face (the walk's order, FlowVolumeFaceTable.cxx) x lies furthest
+/// beyond, from its parametric coordinates in a cell of type.
+int FaceBeyond(int type, const double pc[3])
+{
+  const double r = pc[0], s = pc[1], t = pc[2];
+  double out[6];
+  int n = 0;
+  switch (type)
+  {
+    case VTK_WEDGE:
+      out[0] = -r;
+      out[1] = -s;
+      out[2] = r + s - 1.0;
+      out[3] = -t;
+      out[4] = t - 1.0;
+      n = 5;
+      break;
+    case VTK_PYRAMID:
+      out[0] = -r;
+      out[1] = r - 1.0;
+      out[2] = -s;
+      out[3] = s - 1.0;
+      out[4] = -t;
+      n = 5;
+      break;
+    default: // hexahedron, voxel
+      for (int a = 0; a < 3; ++a)
+      {
+        out[2 * a] = -pc[a];
+        out[2 * a + 1] = pc[a] - 1.0;
+      }
+      n = 6;
+  }
+  return static_cast<int>(std::max_element(out, out + n) - out);
+}
+
+/**
+ * The field of an unstructured grid of linear 3D cells (see the file's
+ * header). A sample walks from the particle's last cell (FieldCache::Hint,
+ * else this thread's last cell) through the face x lies furthest beyond,
+ * at most MaxSteps cells, and answers the first cell x lies clearly inside;
+ * anything else is the locator field's sample, started from the same cell.
+ */
+template <typename T>
+class UnstructuredField : public Leaf
+{
+public:
+  static constexpr int MaxSteps = 32;
+
+  UnstructuredField(vtkUnstructuredGrid* ug, vtkDataArray* a, bool cell,
+    std::unique_ptr<Leaf>&& locator, MeshView&& mesh, FaceTable&& table)
+    : Grid(ug)
+    , Locator(std::move(locator))
+    , CellVectors(cell)
+    , Mesh(std::move(mesh))
+    , Table(std::move(table))
+  {
+    this->Vectors.Read(a);
+    this->Locator->GetBounds(this->Bounds);
+    const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
+                 dz = this->Bounds[5] - this->Bounds[4];
+    // The locator field's tolerance of being inside (CellSolver).
+    this->SquaredTolerance = 1e-20 * (dx * dx + dy * dy + dz * dz);
+    // Each hexahedron's determinant tolerance, once (a pow per sample
+    // otherwise).
+    const long long n = this->Mesh.Cells();
+    vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+    bool hexes = false;
+    for (vtkIdType k = 0; distinct && k < distinct->GetNumberOfTuples(); ++k)
+    {
+      hexes |= distinct->GetValue(k) == VTK_HEXAHEDRON;
+    }
+    if (hexes)
+    {
+      this->Tolerances.assign(static_cast<std::size_t>(n), 0.0);
+      vtkSMPTools::For(0, n,
+        [this](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType id = begin; id < end; ++id)
+          {
+            if (this->Mesh.Type(id) == VTK_HEXAHEDRON)
+            {
+              long long ids[8];
+              double p[24];
+              this->Corners(id, 8, ids, p);
+              this->Tolerances[id] = DeterminantTolerance(p);
+            }
+          }
+        });
+    }
+  }
+
+  std::unique_ptr<FieldCache> NewCache() const override
+  {
+    auto c = std::make_unique<UnstructuredCache>();
+    c->Inner = this->Locator->NewCache();
+    return c;
+  }
+
+  SampleStatus Sample(const double x[3], double t, double v[3], FieldCache& base) const override
+  {
+    if (!(x[0] >= this->Bounds[0] && x[0] <= this->Bounds[1] && x[1] >= this->Bounds[2] &&
+          x[1] <= this->Bounds[3] && x[2] >= this->Bounds[4] && x[2] <= this->Bounds[5]))
+    {
+      return SampleStatus::Outside;
+    }
+    auto& c = static_cast<UnstructuredCache&>(base);
+    // The locator field's first cell: the hint where it names a cell, else
+    // the last cell.
+    const long long start = (c.Hint >= 0 && c.Hint < this->Mesh.Cells()) ? c.Hint : c.CellId;
+    c.Claim = -HUGE_VAL;
+    if (start >= 0 && this->Walk(start, x, c))
+    {
+      ++c.WalkAnswers;
+      c.Hint = c.CellId;
+      return this->Vector(c, v);
+    }
+    // The locator field, from the same first cell: its answer, claim and
+    // the cache state it would have left.
+    c.Inner->Hint = start;
+    const SampleStatus s = this->Locator->Sample(x, t, v, *c.Inner);
+    c.Claim = c.Inner->Claim;
+    c.CellId = this->Locator->CellOf(x, *c.Inner);
+    if (s != SampleStatus::Outside)
+    {
+      c.Hint = c.CellId;
+    }
+    return s;
+  }
+
+  long long CellOf(const double*, const FieldCache& cache) const override
+  {
+    return static_cast<const UnstructuredCache&>(cache).CellId;
+  }
+
+  void GetBounds(double b[6]) const override { std::copy(this->Bounds, this->Bounds + 6, b); }
+
+private:
+  /// The first n points of cell id into ids, their coordinates into p.
+  void Corners(long long id, int n, long long ids[8], double p[24]) const
+  {
+    for (int q = 0; q < n; ++q)
+    {
+      ids[q] = this->Mesh.PointId(id, q);
+      this->Mesh.Point(ids[q], p + 3 * q);
+    }
+  }
+
+  /// From cell start through the faces x lies beyond: true with the cell x
+  /// lies clearly inside (c.CellId, c.Size, c.Ids, c.Weights); false where
+  /// the walk cannot decide (see the class comment).
+  bool Walk(long long start, const double x[3], UnstructuredCache& c) const
+  {
+    long long id = start;
+    for (int step = 0; step < MaxSteps; ++step)
+    {
+      int face = -1;
+      const Visit visit = this->Try(id, x, c, face);
+      if (visit == Visit::Inside)
+      {
+        if (this->Table.OtherPartHolds(id, x))
+        {
+          return false; // another part may hold x too: the locator decides
+        }
+        c.CellId = id;
+        return true;
+      }
+      if (visit == Visit::Stop)
+      {
+        return false;
+      }
+      const int next = this->Table.Neighbour(id, face);
+      if (next < 0)
+      {
+        return false; // a boundary: maybe outside, maybe another part's
+      }
+      id = next;
+    }
+    return false;
+  }
+
+  /// What cell id says about x; Inside: its points and weights in c;
+  /// Beyond: face, the face to go through.
+  Visit Try(long long id, const double x[3], UnstructuredCache& c, int& face) const
+  {
+    const int type = this->Mesh.Type(id);
+    long long ids[8];
+    double w[8], pc[3];
+    int n = 0, ret = 0;
+    if (type == VTK_TETRA)
+    {
+      double p[12];
+      this->Corners(id, 4, ids, p);
+      n = 4;
+      ret = EvaluateTetra(p, x, pc, w);
+      face = LeastWeight(w, 4);
+    }
+    else if (type == VTK_HEXAHEDRON)
+    {
+      double p[24];
+      this->Corners(id, 8, ids, p);
+      n = 8;
+      ret = EvaluateHexahedron(p, this->Tolerances[id], x, pc, w);
+      face = FaceBeyond(type, pc);
+    }
+    else
+    {
+      // Wedges, pyramids, voxels: VTK's own cell, as the locator loads it.
+      this->Grid->GetCell(id, c.Cell);
+      n = static_cast<int>(c.Cell->GetNumberOfPoints());
+      double closest[3], dist2;
+      int subId;
+      ret = c.Cell->EvaluatePosition(x, closest, subId, pc, dist2, w);
+      if (ret == 1 && !(dist2 <= this->SquaredTolerance))
+      {
+        return Visit::Stop;
+      }
+      for (int q = 0; q < n; ++q)
+      {
+        ids[q] = this->Mesh.PointId(id, q);
+      }
+      face = FaceBeyond(type, pc);
+    }
+    if (ret < 0)
+    {
+      return Visit::Stop; // degenerate, or Newton failed
+    }
+    if (ret == 1)
+    {
+      const double mw = *std::min_element(w, w + n);
+      if (mw >= CellSolver::Band)
+      {
+        c.Size = n;
+        std::copy(ids, ids + n, c.Ids);
+        std::copy(w, w + n, c.Weights);
+        return Visit::Inside;
+      }
+      if (mw >= -CellSolver::Band)
+      {
+        return Visit::Stop; // on a face: the canonical choice decides
+      }
+      if (type == VTK_TETRA)
+      {
+        face = LeastWeight(w, 4);
+      }
+    }
+    return Visit::Beyond;
+  }
+
+  /// VTK's vtkTetra::EvaluatePosition (VTK 9.2), operation for operation on
+  /// the four points p: 1 with x inside (every barycentric coordinate in
+  /// [-0.001, 1.001]), 0 outside, -1 for a degenerate tetrahedron; pc and
+  /// w as VTK leaves them.
+  static int EvaluateTetra(const double p[12], const double x[3], double pc[3], double w[4])
+  {
+    const double* pt4 = p;
+    const double* pt1 = p + 3;
+    const double* pt2 = p + 6;
+    const double* pt3 = p + 9;
+    double rhs[3], c1[3], c2[3], c3[3];
+    pc[0] = pc[1] = pc[2] = 0.0;
+    for (int i = 0; i < 3; i++)
+    {
+      rhs[i] = x[i] - pt4[i];
+      c1[i] = pt1[i] - pt4[i];
+      c2[i] = pt2[i] - pt4[i];
+      c3[i] = pt3[i] - pt4[i];
+    }
+    const double det = vtkMath::Determinant3x3(c1, c2, c3);
+    if (det == 0.0)
+    {
+      return -1;
+    }
+    pc[0] = vtkMath::Determinant3x3(rhs, c2, c3) / det;
+    pc[1] = vtkMath::Determinant3x3(c1, rhs, c3) / det;
+    pc[2] = vtkMath::Determinant3x3(c1, c2, rhs) / det;
+    const double p4 = 1.0 - pc[0] - pc[1] - pc[2];
+    w[0] = p4;
+    w[1] = pc[0];
+    w[2] = pc[1];
+    w[3] = pc[2];
+    return (pc[0] >= -0.001 && pc[0] <= 1.001 && pc[1] >= -0.001 && pc[1] <= 1.001 &&
+             pc[2] >= -0.001 && pc[2] <= 1.001 && p4 >= -0.001 && p4 <= 1.001)
+      ? 1
+      : 0;
+  }
+
+  /// The vector at the walk's answer, summed in the locator field's order.
+  SampleStatus Vector(const UnstructuredCache& c, double v[3]) const
+  {
+    if (this->CellVectors)
+    {
+      this->Vectors.Get(c.CellId, v);
+      return Check(v);
+    }
+    v[0] = v[1] = v[2] = 0.0;
+    for (int k = 0; k < c.Size; ++k)
+    {
+      double q[3];
+      this->Vectors.Get(c.Ids[k], q);
+      const double w = c.Weights[k];
+      v[0] += w * q[0];
+      v[1] += w * q[1];
+      v[2] += w * q[2];
+    }
+    return Check(v);
+  }
+
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  std::unique_ptr<Leaf> Locator; ///< the answer wherever the walk does not decide
+  VectorArray<T> Vectors;
+  bool CellVectors;
+  MeshView Mesh;
+  FaceTable Table;
+  double Bounds[6];
+  double SquaredTolerance = 0.0;  ///< the locator field's, of being inside a cell
+  std::vector<double> Tolerances; ///< DeterminantTolerance per hexahedron
+};
+
+} // namespace
+
+bool UseUnstructuredField(vtkUnstructuredGrid* ug)
+{
+  vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+  if (!ug->GetPoints() || !ug->GetCells() || ug->GetNumberOfCells() == 0 || !distinct ||
+    distinct->GetNumberOfTuples() == 0)
+  {
+    return false;
+  }
+  for (vtkIdType k = 0; k < distinct->GetNumberOfTuples(); ++k)
+  {
+    if (!WalkType(distinct->GetValue(k)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+long long UnstructuredWalkAnswers(const FieldCache& cache)
+{
+  const auto* c = dynamic_cast<const UnstructuredCache*>(&cache);
+  return c ? c->WalkAnswers : 0;
+}
+
+template <typename T>
+std::unique_ptr<Leaf> NewUnstructuredField(
+  vtkUnstructuredGrid* ug, vtkDataArray* a, bool cell, UnstructuredFieldInfo* info)
+{
+  VectorArray<T> forLocator;
+  forLocator.Read(a);
+  auto locator = NewLocatorField<T>(ug, std::move(forLocator), cell);
+  const auto started = std::chrono::steady_clock::now();
+  MeshView mesh;
+  mesh.Read(ug);
+  FaceTable table;
+  std::string why;
+  const bool walks = table.Build(mesh, why);
+  if (info)
+  {
+    info->Walks = walks;
+    info->Why = why;
+    info->TableBytes = walks ? table.Bytes() : 0;
+    info->TableSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+  if (!walks)
+  {
+    return locator;
+  }
+  return std::make_unique<UnstructuredField<T>>(
+    ug, a, cell, std::move(locator), std::move(mesh), std::move(table));
+}
+
+template std::unique_ptr<Leaf> NewUnstructuredField<float>(
+  vtkUnstructuredGrid*, vtkDataArray*, bool, UnstructuredFieldInfo*);
+template std::unique_ptr<Leaf> NewUnstructuredField<double>(
+  vtkUnstructuredGrid*, vtkDataArray*, bool, UnstructuredFieldInfo*);
+
+} // namespace datasetfield
+} // namespace flowvolumes
