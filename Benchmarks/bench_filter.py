@@ -29,8 +29,10 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--quick", action="store_true", help="small sizes (a smoke run)")
 parser.add_argument("--curvilinear", action="store_true",
                     help="only the curvilinear structured grids (combustor, warped grid)")
+parser.add_argument("--unstructured", action="store_true",
+                    help="only the unstructured grids (tetrahedra, hexahedra, mixed cells)")
 parser.add_argument("--repeats", type=int, default=5,
-                    help="repeats of each curvilinear case (ratio min / median / max)")
+                    help="repeats of each curvilinear and unstructured case (ratio min / median / max)")
 parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                    "..", "..", "shared", "data"),
                     help="folder with the combustor (PLOT3D); its case is skipped without it")
@@ -53,9 +55,16 @@ def flow_volume(field, sides, steps, substeps=1, refine=False, integrator=0, dt=
     return fv
 
 
-def tracer_run(field, seeds, steps, step_length, backend):
+def tracer_run(field, seeds, steps, step_length, backend, interpolator="DataSetPointLocator",
+               runs=2):
+    """vtkStreamTracer (RK4, `steps` steps of arc length `step_length`) from
+    `seeds` on the SMP `backend`, locating cells with `interpolator`
+    ("DataSetPointLocator", VTK's default: vtkClosestPointStrategy, or
+    "CellLocator": vtkCellLocatorStrategy): (the shortest of `runs`
+    timings, its points beyond the seeds)."""
     vtkSMPTools.SetBackend(backend)
     st = vtkStreamTracer()
+    getattr(st, "SetInterpolatorTypeTo" + interpolator)()
     st.SetInputData(field)
     st.SetSourceData(seeds)
     st.SetIntegratorTypeToRungeKutta4()
@@ -72,7 +81,7 @@ def tracer_run(field, seeds, steps, step_length, backend):
         st.Update()
         return st.GetOutput().GetNumberOfPoints() - seeds.GetNumberOfPoints()
 
-    t, n = best(go, 2)
+    t, n = best(go, runs)
     vtkSMPTools.SetBackend("Sequential")
     return t, n
 
@@ -148,15 +157,19 @@ def warped_grid(n, amplitude=0.06):
     return sg
 
 
-def curvilinear(label, field, centre, radius, dt, sides, steps, repeats, substeps=1):
+def curvilinear(label, field, centre, radius, dt, sides, steps, repeats, substeps=1,
+                kind="curvilinear", interpolators=("DataSetPointLocator",)):
     """The flow volume (RK4, `substeps` per layer, refinement off) against
-    vtkStreamTracer from its seed vertices on its best SMP backend, timed in
-    alternation `repeats` times: the ratio of point-steps/s per repeat
-    (min / median / max), and a hash of the flow volume's points."""
+    vtkStreamTracer from its seed vertices on its best SMP backend (and
+    best of `interpolators`), timed in alternation `repeats` times: the
+    ratio of point-steps/s per repeat (min / median / max), and a hash of
+    the flow volume's points."""
     import hashlib
     import statistics
     fv = flow_volume(field, sides, steps, substeps, dt=dt, centre=centre, radius=radius)
-    fv.Update()
+    first = time.perf_counter()
+    fv.Update()  # builds the field's sampler (kept between runs)
+    first = time.perf_counter() - first
     out = fv.GetOutput()
     nverts = out.GetNumberOfPoints() // (steps + 1)
     if out.GetPointData().GetArray("StepIndex").GetRange()[1] != steps:
@@ -179,26 +192,30 @@ def curvilinear(label, field, centre, radius, dt, sides, steps, repeats, substep
         return fv.GetOutput().GetNumberOfCells()
 
     work = nverts * steps * substeps
-    mine, peers, ratios = [], {"Sequential": [], "STDThread": []}, []
+    configs = [(b, i) for i in interpolators for b in ("Sequential", "STDThread")]
+    mine, peers, ratios = [], {c: [] for c in configs}, []
     for _ in range(repeats):
         t, _ = best(ours, 1)
         mine.append(t)
         rates = []
-        for backend in peers:
-            tt, npts = tracer_run(field, seeds, steps * substeps, length, backend)
-            peers[backend].append((tt, npts))
+        for backend, interp in configs:
+            tt, npts = tracer_run(field, seeds, steps * substeps, length, backend, interp,
+                                  1 if len(configs) > 2 else 2)
+            peers[(backend, interp)].append((tt, npts))
             rates.append(npts / tt)
         ratios.append((work / t) / max(rates))
     med = statistics.median
-    print("\n## curvilinear: %s: %d seed vertices x %d RK4 steps (%d per layer, %d layers)" % (
-        label, nverts, steps * substeps, substeps, steps))
+    print("\n## %s: %s: %d seed vertices x %d RK4 steps (%d per layer, %d layers)" % (
+        kind, label, nverts, steps * substeps, substeps, steps))
     print("| tool | time (s) | point-steps | point-steps/s |")
     print("|---|---|---|---|")
     print("| vtkFlowVolumeFilter (STDThread, 2 threads) | %.4f | %d | %.3g |" % (
         med(mine), work, work / med(mine)))
-    for backend, runs in peers.items():
+    for (backend, interp), runs in peers.items():
         tt, npts = med([r[0] for r in runs]), runs[0][1]
-        print("| vtkStreamTracer (%s) | %.4f | %d | %.3g |" % (backend, tt, npts, npts / tt))
+        name = backend if len(interpolators) == 1 else "%s, %s" % (backend, interp)
+        print("| vtkStreamTracer (%s) | %.4f | %d | %.3g |" % (name, tt, npts, npts / tt))
+    print("first update (the field's sampler built, then one run): %.3f s" % first)
     print("ratio point-steps/s, flow volume / tracer's best backend, over %d repeats: "
           "min %.2f / median %.2f / max %.2f" % (repeats, min(ratios), med(ratios), max(ratios)))
     print("flow volume points sha256 %s (%d points, %d tets)" % (
@@ -239,12 +256,87 @@ def curvilinear_cases():
     return results
 
 
+def lattice(n, fill, amplitude=0.06):
+    """An n^3 lattice of [-1, 1]^3 as a vtkUnstructuredGrid, its interior
+    nodes moved by warped_grid's warp, with the solid-body rotation at its
+    nodes; fill: "hex" (hexahedra), or "mixed": hexahedra below z = 0,
+    above it wedges (2 per lattice cell) for x < 0 and tetrahedra (6 per
+    lattice cell, round the main diagonal, matching the wedges' faces) for
+    x >= 0."""
+    import numpy as np
+    from vtkmodules.util import numpy_support as ns
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkUnstructuredGrid
+    sg = warped_grid(n, amplitude)
+    m = n - 1
+    k, j, i = np.meshgrid(np.arange(m), np.arange(m), np.arange(m), indexing="ij")
+    b = (i + n * (j + n * k)).ravel()
+    c = np.stack([b, b + 1, b + 1 + n, b + n, b + n * n, b + 1 + n * n, b + 1 + n + n * n,
+                  b + n + n * n], axis=1)
+    i, k = i.ravel(), k.ravel()
+    if fill == "hex":
+        groups = [(12, c)]
+    else:
+        lower, wedge, tet = k < m // 2, (k >= m // 2) & (i < m // 2), (k >= m // 2) & (i >= m // 2)
+        w = c[wedge]
+        t = c[tet]
+        paths = [(1, 2), (1, 5), (3, 2), (3, 7), (4, 5), (4, 7)]
+        groups = [(12, c[lower]),
+                  (13, np.concatenate([w[:, [0, 3, 7, 1, 2, 6]], w[:, [0, 7, 4, 1, 6, 5]]])),
+                  (10, np.concatenate([t[:, [0, p, q, 6]] for p, q in paths]))]
+    conn = np.concatenate([g.ravel() for _, g in groups]).astype(np.int64)
+    sizes = np.concatenate([np.full(len(g), g.shape[1]) for _, g in groups])
+    types = np.concatenate([np.full(len(g), ty) for ty, g in groups]).astype(np.uint8)
+    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
+    cells = vtkCellArray()
+    cells.SetData(ns.numpy_to_vtk(offsets, deep=1), ns.numpy_to_vtk(conn, deep=1))
+    ug = vtkUnstructuredGrid()
+    ug.SetPoints(sg.GetPoints())
+    ug.SetCells(ns.numpy_to_vtk(types, deep=1, array_type=3), cells)
+    ug.GetPointData().SetVectors(sg.GetPointData().GetVectors())
+    return ug
+
+
+def unstructured_cases():
+    """Tetrahedra (the 64^3 rotation image triangulated, as in the tables
+    above; quick: 24^3), hexahedra and mixed cells (a warped 64^3 lattice;
+    quick: 24^3), 1 and 10 RK4 steps per layer; the tracer on the best of
+    both SMP backends and both of its cell searches."""
+    results = {}
+    n = 24 if args.quick else 64
+    rot = vtkAnalyticFlowSource()
+    rot.SetFlowTypeToRotation()
+    rot.SetModelBounds(-1, 1, -1, 1, -1, 1)
+    rot.SetDimensions(n, n, n)
+    rot.Update()
+    tri = vtkDataSetTriangleFilter()
+    tri.SetInputData(rot.GetOutput())
+    tri.Update()
+    grids = [("tetrahedra", "the %d^3 rotation image triangulated (%d tetrahedra)" % (
+        n, tri.GetOutput().GetNumberOfCells()), tri.GetOutput())]
+    for fill, name in (("hex", "hexahedra"), ("mixed", "mixed cells")):
+        ug = lattice(n, fill)
+        grids.append((name, "rotation on a warped %d^3 lattice of %s (%d cells)" % (
+            n, name, ug.GetNumberOfCells()), ug))
+    steps = 20 if args.quick else 100
+    for key, label, ug in grids:
+        for sub in (1, 10):
+            results["%s x%d" % (key, sub)] = curvilinear(
+                label, ug, (0.5, 0.0, 0.0), 0.3, 0.01, 128, steps // (sub // 5 + 1), args.repeats,
+                sub, kind="unstructured", interpolators=("DataSetPointLocator", "CellLocator"))
+    print("\nsummary (unstructured, median ratio): " + ", ".join(
+        "%s %.2fx" % kv for kv in results.items()))
+    return results
+
+
 print("# FlowVolumes filter benchmark")
 print("machine: %s, VTK SMP backends Sequential/STDThread, load %.2f %.2f %.2f" % (
     (machine(),) + os.getloadavg()))
 start = time.perf_counter()
-if args.curvilinear:
-    curvilinear_cases()
+if args.curvilinear or args.unstructured:
+    if args.curvilinear:
+        curvilinear_cases()
+    if args.unstructured:
+        unstructured_cases()
     print("load after: %.2f %.2f %.2f; wall time %.1f s" % (
         os.getloadavg() + (time.perf_counter() - start,)))
     sys.exit(0)

@@ -24,25 +24,6 @@ namespace datasetfield
 namespace
 {
 
-// The faces in the walk's order (FlowVolumeUnstructuredField.cxx): a
-// tetrahedron's face k is the one opposite its point k (the point whose
-// weight is least leaves through it); the others by the parametric
-// coordinate that vanishes on them: hexahedron and voxel r = 0, r = 1,
-// s = 0, s = 1, t = 0, t = 1; wedge r = 0, s = 0, r + s = 1, t = 0, t = 1;
-// pyramid r = 0, r = 1, s = 0, s = 1, t = 0. Quadrilaterals go round.
-const WalkCellType Tetra = { 4, 4, { 3, 3, 3, 3 },
-  { { 1, 2, 3, -1 }, { 0, 2, 3, -1 }, { 0, 1, 3, -1 }, { 0, 1, 2, -1 } } };
-const WalkCellType Hexahedron = { 8, 6, { 4, 4, 4, 4, 4, 4 },
-  { { 0, 3, 7, 4 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 2, 6, 7 }, { 0, 1, 2, 3 },
-    { 4, 5, 6, 7 } } };
-const WalkCellType Voxel = { 8, 6, { 4, 4, 4, 4, 4, 4 },
-  { { 0, 2, 6, 4 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 1, 3, 2 },
-    { 4, 5, 7, 6 } } };
-const WalkCellType Wedge = { 6, 5, { 4, 4, 4, 3, 3 },
-  { { 0, 2, 5, 3 }, { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 0, 1, 2, -1 }, { 3, 4, 5, -1 } } };
-const WalkCellType Pyramid = { 5, 5, { 3, 3, 3, 3, 4 },
-  { { 0, 3, 4, -1 }, { 1, 2, 4, -1 }, { 0, 1, 4, -1 }, { 2, 3, 4, -1 }, { 0, 1, 2, 3 } } };
-
 /// The global point ids of face f of cell (type t) into g; false where the
 /// face repeats a point (a collapsed face: never matched).
 bool FaceIds(const MeshView& mesh, long long cell, const WalkCellType& t, int f, long long g[4])
@@ -139,25 +120,6 @@ bool Folded(const MeshView& mesh, long long a, long long b, const long long g[4]
 
 } // namespace
 
-const WalkCellType* WalkType(int vtkType)
-{
-  switch (vtkType)
-  {
-    case VTK_TETRA:
-      return &Tetra;
-    case VTK_HEXAHEDRON:
-      return &Hexahedron;
-    case VTK_VOXEL:
-      return &Voxel;
-    case VTK_WEDGE:
-      return &Wedge;
-    case VTK_PYRAMID:
-      return &Pyramid;
-    default:
-      return nullptr;
-  }
-}
-
 void MeshView::Read(vtkUnstructuredGrid* ug)
 {
   vtkCellArray* ca = ug->GetCells();
@@ -241,12 +203,34 @@ bool FaceTable::Build(const MeshView& mesh, std::string& why)
           {
             continue;
           }
-          const long long v = *std::min_element(g, g + m);
-          int found = -1;
-          for (int j = start[v]; j < start[v + 1]; ++j)
+          // The cells of the face's first three points (rows in cell
+          // order): their common cells other than c.
+          const int* r[3];
+          const int* e[3];
+          for (int q = 0; q < 3; ++q)
           {
-            const int d = incident[j];
-            if (d == c || d == found || !HasFace(mesh, d, g, m))
+            r[q] = incident.data() + start[g[q]];
+            e[q] = incident.data() + start[g[q] + 1];
+          }
+          int found = -1;
+          while (r[0] < e[0] && r[1] < e[1] && r[2] < e[2])
+          {
+            const int d = *r[0];
+            if (*r[1] != d || *r[2] != d)
+            {
+              const int low = std::min(std::min(*r[0], *r[1]), *r[2]);
+              for (int q = 0; q < 3; ++q)
+              {
+                r[q] += *r[q] == low ? 1 : 0;
+              }
+              continue;
+            }
+            for (int q = 0; q < 3; ++q)
+            {
+              ++r[q];
+            }
+            if (d == c || d == found ||
+              ((m == 4 || mesh.Type(d) != VTK_TETRA) && !HasFace(mesh, d, g, m)))
             {
               continue;
             }
@@ -373,12 +357,8 @@ bool FaceTable::FindParts(const MeshView& mesh, std::string& why)
   return true;
 }
 
-bool FaceTable::OtherPartHolds(long long cell, const double x[3]) const
+bool FaceTable::InOtherPart(long long cell, const double x[3]) const
 {
-  if (this->Part.empty())
-  {
-    return false;
-  }
   for (const int q : this->Overlapping[this->Part[cell]])
   {
     const double* b = this->PartBoxes.data() + 6 * q;

@@ -42,8 +42,37 @@ struct WalkCellType
   int Face[6][4];
 };
 
-/// The walk's description of a VTK cell type; nullptr for any other type.
-const WalkCellType* WalkType(int vtkType);
+/// The faces in the walk's order (FlowVolumeUnstructuredField.cxx): a
+/// tetrahedron's face k is the one opposite its point k (the point whose
+/// weight is least leaves through it); the others by the parametric
+/// coordinate that vanishes on them: hexahedron and voxel r = 0, r = 1,
+/// s = 0, s = 1, t = 0, t = 1; wedge r = 0, s = 0, r + s = 1, t = 0, t = 1;
+/// pyramid r = 0, r = 1, s = 0, s = 1, t = 0. Quadrilaterals go round.
+namespace walktypes
+{
+inline constexpr WalkCellType Tetra = { 4, 4, { 3, 3, 3, 3 },
+  { { 1, 2, 3, -1 }, { 0, 2, 3, -1 }, { 0, 1, 3, -1 }, { 0, 1, 2, -1 } } };
+inline constexpr WalkCellType Voxel = { 8, 6, { 4, 4, 4, 4, 4, 4 },
+  { { 0, 2, 6, 4 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 1, 3, 2 },
+    { 4, 5, 7, 6 } } };
+inline constexpr WalkCellType Hexahedron = { 8, 6, { 4, 4, 4, 4, 4, 4 },
+  { { 0, 3, 7, 4 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 2, 6, 7 }, { 0, 1, 2, 3 },
+    { 4, 5, 6, 7 } } };
+inline constexpr WalkCellType Wedge = { 6, 5, { 4, 4, 4, 3, 3 },
+  { { 0, 2, 5, 3 }, { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 0, 1, 2, -1 }, { 3, 4, 5, -1 } } };
+inline constexpr WalkCellType Pyramid = { 5, 5, { 3, 3, 3, 3, 4 },
+  { { 0, 3, 4, -1 }, { 1, 2, 4, -1 }, { 0, 1, 4, -1 }, { 2, 3, 4, -1 }, { 0, 1, 2, 3 } } };
+} // namespace walktypes
+
+/// The walk's description of a VTK cell type (VTK_TETRA 10, VTK_VOXEL 11,
+/// VTK_HEXAHEDRON 12, VTK_WEDGE 13, VTK_PYRAMID 14); nullptr for any other
+/// type.
+inline const WalkCellType* WalkType(int vtkType)
+{
+  static constexpr const WalkCellType* types[5] = { &walktypes::Tetra, &walktypes::Voxel,
+    &walktypes::Hexahedron, &walktypes::Wedge, &walktypes::Pyramid };
+  return vtkType >= 10 && vtkType <= 14 ? types[vtkType - 10] : nullptr;
+}
 
 /// The cells, points and types of a vtkUnstructuredGrid, read in place
 /// (32- or 64-bit connectivity, float or double points; other point arrays
@@ -110,12 +139,17 @@ public:
 
   /// True where x lies in the box of a part other than cell's that
   /// overlaps cell's part's box (the locator field decides there).
-  bool OtherPartHolds(long long cell, const double x[3]) const;
+  bool OtherPartHolds(long long cell, const double x[3]) const
+  {
+    return !this->Part.empty() && this->InOtherPart(cell, x);
+  }
 
   /// Bytes held by the table.
   std::size_t Bytes() const;
 
 private:
+  bool InOtherPart(long long cell, const double x[3]) const;
+
   /// The parts (union of face neighbours) and their overlapping boxes.
   bool FindParts(const MeshView& mesh, std::string& why);
 

@@ -37,7 +37,12 @@ struct UnstructuredCache : public FieldCache
   long long Ids[8];
   double Weights[8];
   vtkNew<vtkGenericCell> Cell; ///< wedges, pyramids and voxels: VTK's own cell
-  long long WalkAnswers = 0;   ///< samples the walk answered (UnstructuredWalkAnswers)
+  /// The tetrahedron last visited (-1: none): its points, and VTK's point
+  /// 0, its edges from it and their determinant (TetraGeometry).
+  long long TetId = -1;
+  long long TetIds[4];
+  double Tet[13];
+  long long WalkAnswers = 0; ///< samples the walk answered (UnstructuredWalkAnswers)
 };
 
 /// What one cell of the walk says about x.
@@ -254,10 +259,16 @@ private:
     int n = 0, ret = 0;
     if (type == VTK_TETRA)
     {
-      double p[12];
-      this->Corners(id, 4, ids, p);
+      if (c.TetId != id)
+      {
+        double p[12];
+        this->Corners(id, 4, c.TetIds, p);
+        TetraGeometry(p, c.Tet);
+        c.TetId = id;
+      }
+      std::copy(c.TetIds, c.TetIds + 4, ids);
       n = 4;
-      ret = EvaluateTetra(p, x, pc, w);
+      ret = EvaluateTetra(c.Tet, x, pc, w);
       face = LeastWeight(w, 4);
     }
     else if (type == VTK_HEXAHEDRON)
@@ -312,30 +323,45 @@ private:
     return Visit::Beyond;
   }
 
-  /// VTK's vtkTetra::EvaluatePosition (VTK 9.2), operation for operation on
-  /// the four points p: 1 with x inside (every barycentric coordinate in
-  /// [-0.001, 1.001]), 0 outside, -1 for a degenerate tetrahedron; pc and
-  /// w as VTK leaves them.
-  static int EvaluateTetra(const double p[12], const double x[3], double pc[3], double w[4])
+  /// The part of VTK's vtkTetra::EvaluatePosition (VTK 9.2) that depends
+  /// on the tetrahedron's points p alone, operation for operation: its
+  /// point 0 (g[0..2]), the edges from it to points 1, 2, 3 (g[3..11]) and
+  /// their determinant (g[12]).
+  static void TetraGeometry(const double p[12], double g[13])
   {
     const double* pt4 = p;
     const double* pt1 = p + 3;
     const double* pt2 = p + 6;
     const double* pt3 = p + 9;
-    double rhs[3], c1[3], c2[3], c3[3];
-    pc[0] = pc[1] = pc[2] = 0.0;
+    double* c1 = g + 3;
+    double* c2 = g + 6;
+    double* c3 = g + 9;
     for (int i = 0; i < 3; i++)
     {
-      rhs[i] = x[i] - pt4[i];
+      g[i] = pt4[i];
       c1[i] = pt1[i] - pt4[i];
       c2[i] = pt2[i] - pt4[i];
       c3[i] = pt3[i] - pt4[i];
     }
-    const double det = vtkMath::Determinant3x3(c1, c2, c3);
+    g[12] = vtkMath::Determinant3x3(c1, c2, c3);
+  }
+
+  /// The rest of VTK's vtkTetra::EvaluatePosition (VTK 9.2), operation for
+  /// operation, on the tetrahedron's TetraGeometry g: 1 with x inside (every
+  /// barycentric coordinate in [-0.001, 1.001]), 0 outside, -1 for a
+  /// degenerate tetrahedron; pc and w as VTK leaves them.
+  static int EvaluateTetra(const double g[13], const double x[3], double pc[3], double w[4])
+  {
+    const double* c1 = g + 3;
+    const double* c2 = g + 6;
+    const double* c3 = g + 9;
+    const double det = g[12];
+    pc[0] = pc[1] = pc[2] = 0.0;
     if (det == 0.0)
     {
       return -1;
     }
+    const double rhs[3] = { x[0] - g[0], x[1] - g[1], x[2] - g[2] };
     pc[0] = vtkMath::Determinant3x3(rhs, c2, c3) / det;
     pc[1] = vtkMath::Determinant3x3(c1, rhs, c3) / det;
     pc[2] = vtkMath::Determinant3x3(c1, c2, rhs) / det;
