@@ -156,7 +156,7 @@ void MeshView::Read(vtkUnstructuredGrid* ug)
   }
 }
 
-bool FaceTable::Build(const MeshView& mesh, std::string& why)
+bool FaceTable::Build(const MeshView& mesh, std::string& why, bool keepRows)
 {
   const long long n = mesh.Cells(), np = mesh.Points();
   if (n >= INT_MAX || 8 * n >= INT_MAX)
@@ -258,6 +258,11 @@ bool FaceTable::Build(const MeshView& mesh, std::string& why)
   {
     why = "the cells fold over (two cells on one side of the face they share)";
     return false;
+  }
+  if (keepRows)
+  {
+    this->Start = std::move(start);
+    this->Incident = std::move(incident);
   }
   return this->FindParts(mesh, why);
 }
@@ -373,7 +378,9 @@ bool FaceTable::InOtherPart(long long cell, const double x[3]) const
 
 std::size_t FaceTable::Bytes() const
 {
-  std::size_t bytes = (this->Neighbours.size() + this->Part.size()) * sizeof(int) +
+  std::size_t bytes =
+    (this->Neighbours.size() + this->Part.size() + this->Start.size() + this->Incident.size()) *
+      sizeof(int) +
     this->PartBoxes.size() * sizeof(double);
   for (const auto& o : this->Overlapping)
   {

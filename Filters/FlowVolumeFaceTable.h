@@ -132,8 +132,17 @@ public:
   static constexpr int MaxParts = 64;
 
   /// Build the table of mesh; false with why where the walk must not
-  /// answer (see the file's comment). bounds: of the whole mesh.
-  bool Build(const MeshView& mesh, std::string& why);
+  /// answer (see the file's comment). keepRows: keep the cells of each
+  /// point (CellsOf).
+  bool Build(const MeshView& mesh, std::string& why, bool keepRows = false);
+
+  /// The cells that hold point (Build with keepRows): [begin, end), in
+  /// increasing order, a cell that repeats the point once per repeat.
+  void CellsOf(long long point, const int*& begin, const int*& end) const
+  {
+    begin = this->Incident.data() + this->Start[point];
+    end = this->Incident.data() + this->Start[point + 1];
+  }
 
   int Neighbour(long long cell, int face) const { return this->Neighbours[6 * cell + face]; }
 
@@ -154,7 +163,9 @@ private:
   bool FindParts(const MeshView& mesh, std::string& why);
 
   std::vector<int> Neighbours; ///< 6 per cell
-  std::vector<int> Part;       ///< per cell; empty: one part
+  std::vector<int> Start;      ///< kept rows (keepRows): per point, its first entry in Incident
+  std::vector<int> Incident;
+  std::vector<int> Part; ///< per cell; empty: one part
   /// Per part: the parts whose boxes overlap its box (theirs, 6 doubles each).
   std::vector<std::vector<int>> Overlapping;
   std::vector<double> PartBoxes;

@@ -56,15 +56,63 @@ inline void TrilinearWeights(const double pc[3], double w[8])
   w[7] = rm * s * t;
 }
 
+/// One Newton iteration's sums of vtkHexahedron::EvaluatePosition (VTK
+/// 9.2) at pc, in its operations: the map (fcol, before x is subtracted)
+/// and its derivatives along r, s, t; w: the weights at pc.
+inline void HexahedronColumns(const double p[24], const double pc[3], double w[8], double fcol[3],
+  double rcol[3], double scol[3], double tcol[3])
+{
+  const double r = pc[0], s = pc[1], t = pc[2];
+  const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
+  TrilinearWeights(pc, w);
+  const double d[24] = { -sm * tm, sm * tm, s * tm, -s * tm, -sm * t, sm * t, s * t, -s * t,
+    -rm * tm, -r * tm, r * tm, rm * tm, -rm * t, -r * t, r * t, rm * t, -rm * sm, -r * sm, -r * s,
+    -rm * s, rm * sm, r * sm, r * s, rm * s };
+  for (int j = 0; j < 3; j++)
+  {
+    fcol[j] = rcol[j] = scol[j] = tcol[j] = 0.0;
+  }
+  for (int i = 0; i < 8; i++)
+  {
+    const double* pt = p + 3 * i;
+    for (int j = 0; j < 3; j++)
+    {
+      fcol[j] += pt[j] * w[i];
+      rcol[j] += pt[j] * d[i];
+      scol[j] += pt[j] * d[i + 8];
+      tcol[j] += pt[j] * d[i + 16];
+    }
+  }
+}
+
+/// The first Newton iteration's sums of a hexahedron (HexahedronColumns at
+/// its centre, where every iteration starts) and their determinant: the
+/// part of an evaluation that does not depend on x, kept while a particle
+/// stays in the cell.
+struct HexahedronCentre
+{
+  double F[3], R[3], S[3], T[3];
+  double Det;
+};
+
+inline void CentreColumns(const double p[24], HexahedronCentre& c)
+{
+  const double centre[3] = { 0.5, 0.5, 0.5 };
+  double w[8];
+  HexahedronColumns(p, centre, w, c.F, c.R, c.S, c.T);
+  c.Det = vtkMath::Determinant3x3(c.R, c.S, c.T);
+}
+
 /// VTK's vtkHexahedron::EvaluatePosition (VTK 9.2), operation for operation
 /// on the eight corners p (x, y, z each, in VTK's hexahedron order) with its
 /// determinant tolerance detTolerance (DeterminantTolerance(p)): 1 with x in
 /// the cell (pc within 1e-6 of the unit cube), 0 outside (Newton
 /// converged), -1 where Newton fails (a degenerate cell, divergence, no
 /// convergence in 10 steps). pc and w: the parametric coordinates and the
-/// weights, as VTK leaves them.
-inline int EvaluateHexahedron(
-  const double p[24], double detTolerance, const double x[3], double pc[3], double w[8])
+/// weights, as VTK leaves them. centre (optional): CentreColumns(p), the
+/// first iteration's sums (the same values, not computed again).
+inline int EvaluateHexahedron(const double p[24], double detTolerance, const double x[3],
+  double pc[3], double w[8], const HexahedronCentre* centre = nullptr)
 {
   constexpr double Diverged = 1.e6;
   constexpr int MaxIteration = 10;
@@ -75,30 +123,27 @@ inline int EvaluateHexahedron(
   bool converged = false;
   for (int iteration = 0; !converged && iteration < MaxIteration; iteration++)
   {
-    const double r = pc[0], s = pc[1], t = pc[2];
-    const double rm = 1. - r, sm = 1. - s, tm = 1. - t;
-    TrilinearWeights(pc, w);
-    const double d[24] = { -sm * tm, sm * tm, s * tm, -s * tm, -sm * t, sm * t, s * t, -s * t,
-      -rm * tm, -r * tm, r * tm, rm * tm, -rm * t, -r * t, r * t, rm * t, -rm * sm, -r * sm, -r * s,
-      -rm * s, rm * sm, r * sm, r * s, rm * s };
-    double fcol[3] = { 0, 0, 0 }, rcol[3] = { 0, 0, 0 }, scol[3] = { 0, 0, 0 },
-           tcol[3] = { 0, 0, 0 };
-    for (int i = 0; i < 8; i++)
+    double fcol[3], rcol[3], scol[3], tcol[3], det;
+    if (iteration == 0 && centre)
     {
-      const double* pt = p + 3 * i;
       for (int j = 0; j < 3; j++)
       {
-        fcol[j] += pt[j] * w[i];
-        rcol[j] += pt[j] * d[i];
-        scol[j] += pt[j] * d[i + 8];
-        tcol[j] += pt[j] * d[i + 16];
+        fcol[j] = centre->F[j];
+        rcol[j] = centre->R[j];
+        scol[j] = centre->S[j];
+        tcol[j] = centre->T[j];
       }
+      det = centre->Det;
+    }
+    else
+    {
+      HexahedronColumns(p, pc, w, fcol, rcol, scol, tcol);
+      det = vtkMath::Determinant3x3(rcol, scol, tcol);
     }
     for (int i = 0; i < 3; i++)
     {
       fcol[i] -= x[i];
     }
-    const double det = vtkMath::Determinant3x3(rcol, scol, tcol);
     if (std::fabs(det) < detTolerance)
     {
       return -1;

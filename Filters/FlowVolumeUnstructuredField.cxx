@@ -17,6 +17,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -42,7 +43,14 @@ struct UnstructuredCache : public FieldCache
   long long TetId = -1;
   long long TetIds[4];
   double Tet[13];
-  long long WalkAnswers = 0; ///< samples the walk answered (UnstructuredWalkAnswers)
+  /// The hexahedron last visited (-1: none): its points and first Newton
+  /// iteration (CentreColumns).
+  long long HexId = -1;
+  long long HexIds[8];
+  double Hex[24];
+  HexahedronCentre HexCentre;
+  long long WalkAnswers = 0;   ///< samples the walk answered (UnstructuredWalkAnswers)
+  std::vector<int> Candidates; ///< NearFaces' cells
 };
 
 /// What one cell of the walk says about x.
@@ -50,6 +58,7 @@ enum class Visit
 {
   Inside, ///< x clearly inside (every weight at least CellSolver::Band)
   Beyond, ///< x beyond a face (clearly outside): go on through it
+  Near,   ///< a hexahedron, x on a face (every weight above -CellSolver::Band)
   Stop    ///< near a face, or the cell cannot say: the locator field decides
 };
 
@@ -129,8 +138,10 @@ public:
     this->Locator->GetBounds(this->Bounds);
     const double dx = this->Bounds[1] - this->Bounds[0], dy = this->Bounds[3] - this->Bounds[2],
                  dz = this->Bounds[5] - this->Bounds[4];
-    // The locator field's tolerance of being inside (CellSolver).
+    // The locator field's tolerance of being inside (CellSolver), and its
+    // scale of the search near faces.
     this->SquaredTolerance = 1e-20 * (dx * dx + dy * dy + dz * dz);
+    this->Diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
     // Each hexahedron's determinant tolerance, once (a pow per sample
     // otherwise).
     const long long n = this->Mesh.Cells();
@@ -143,8 +154,9 @@ public:
     if (hexes)
     {
       this->Tolerances.assign(static_cast<std::size_t>(n), 0.0);
+      std::atomic<bool> collapsed(false);
       vtkSMPTools::For(0, n,
-        [this](vtkIdType begin, vtkIdType end)
+        [this, &collapsed](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType id = begin; id < end; ++id)
           {
@@ -154,9 +166,23 @@ public:
               double p[24];
               this->Corners(id, 8, ids, p);
               this->Tolerances[id] = DeterminantTolerance(p);
+              for (int a = 0; a < 8; ++a)
+              {
+                for (int b = 0; b < a; ++b)
+                {
+                  if (p[3 * a] == p[3 * b] && p[3 * a + 1] == p[3 * b + 1] &&
+                    p[3 * a + 2] == p[3 * b + 2])
+                  {
+                    collapsed = true;
+                  }
+                }
+              }
             }
           }
         });
+      // Collapsed cells (a pole) may let cells beyond the star of a cell
+      // hold points near its faces: the locator field decides there.
+      this->NearHexes = !collapsed;
     }
   }
 
@@ -235,6 +261,10 @@ private:
         c.CellId = id;
         return true;
       }
+      if (visit == Visit::Near)
+      {
+        return this->NearFaces(id, x, c);
+      }
       if (visit == Visit::Stop)
       {
         return false;
@@ -273,10 +303,15 @@ private:
     }
     else if (type == VTK_HEXAHEDRON)
     {
-      double p[24];
-      this->Corners(id, 8, ids, p);
+      if (c.HexId != id)
+      {
+        this->Corners(id, 8, c.HexIds, c.Hex);
+        CentreColumns(c.Hex, c.HexCentre);
+        c.HexId = id;
+      }
+      std::copy(c.HexIds, c.HexIds + 8, ids);
       n = 8;
-      ret = EvaluateHexahedron(p, this->Tolerances[id], x, pc, w);
+      ret = EvaluateHexahedron(c.Hex, this->Tolerances[id], x, pc, w, &c.HexCentre);
       face = FaceBeyond(type, pc);
     }
     else
@@ -313,7 +348,8 @@ private:
       }
       if (mw >= -CellSolver::Band)
       {
-        return Visit::Stop; // on a face: the canonical choice decides
+        // On a face: the canonical choice decides.
+        return type == VTK_HEXAHEDRON ? Visit::Near : Visit::Stop;
       }
       if (type == VTK_TETRA)
       {
@@ -321,6 +357,108 @@ private:
       }
     }
     return Visit::Beyond;
+  }
+
+  /// x on a face of hexahedron id (every weight above -CellSolver::Band,
+  /// not all above it): the locator field's canonical choice (its Choose)
+  /// among the cells that share a point with id, whose box holds x (within
+  /// the locator field's margin) and which hold x (EvaluateHexahedron 1):
+  /// clearly inside beats on a face beats just outside; on a face, the
+  /// least key (the locator field's Key); just outside, the least distance.
+  /// True with the answer in c (cell, weights, claim). False (the locator
+  /// field decides) where those cells may not be all that hold x: a face
+  /// of id without a neighbour, a cell not a hexahedron, collapsed cells in
+  /// the grid, x in another part's box; where no cell holds x; and where
+  /// two cells tie (the locator's answer would depend on its order).
+  bool NearFaces(long long id, const double x[3], UnstructuredCache& c) const
+  {
+    if (!this->NearHexes || this->Table.OtherPartHolds(id, x))
+    {
+      return false;
+    }
+    c.Candidates.clear();
+    for (int f = 0; f < 6; ++f)
+    {
+      if (this->Table.Neighbour(id, f) < 0)
+      {
+        return false;
+      }
+    }
+    for (int q = 0; q < 8; ++q)
+    {
+      const int *begin, *end;
+      this->Table.CellsOf(this->Mesh.PointId(id, q), begin, end);
+      c.Candidates.insert(c.Candidates.end(), begin, end);
+    }
+    std::sort(c.Candidates.begin(), c.Candidates.end());
+    c.Candidates.erase(std::unique(c.Candidates.begin(), c.Candidates.end()), c.Candidates.end());
+    const double e = 1e-9 * this->Diagonal;
+    int bestClass = 3;
+    double bestKey = HUGE_VAL;
+    bool tie = false;
+    for (const int d : c.Candidates)
+    {
+      if (this->Mesh.Type(d) != VTK_HEXAHEDRON)
+      {
+        return false;
+      }
+      long long ids[8];
+      double p[24], q[3], w[8];
+      this->Corners(d, 8, ids, p);
+      double cb[6] = { p[0], p[0], p[1], p[1], p[2], p[2] };
+      for (int v = 1; v < 8; ++v)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          cb[2 * a] = std::min(cb[2 * a], p[3 * v + a]);
+          cb[2 * a + 1] = std::max(cb[2 * a + 1], p[3 * v + a]);
+        }
+      }
+      if (!(x[0] >= cb[0] - e && x[0] <= cb[1] + e && x[1] >= cb[2] - e && x[1] <= cb[3] + e &&
+            x[2] >= cb[4] - e && x[2] <= cb[5] + e) ||
+        EvaluateHexahedron(p, this->Tolerances[d], x, q, w) != 1)
+      {
+        continue;
+      }
+      const double mw = *std::min_element(w, w + 8);
+      const double band = CellSolver::Band;
+      const int cls = mw >= band ? 0 : (mw >= -band ? 1 : 2);
+      const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(p) : -mw);
+      if (cls < bestClass || (cls == bestClass && key < bestKey))
+      {
+        bestClass = cls;
+        bestKey = key;
+        tie = false;
+        c.CellId = d;
+        c.Size = 8;
+        std::copy(ids, ids + 8, c.Ids);
+        std::copy(w, w + 8, c.Weights);
+      }
+      else if (cls == bestClass && key == bestKey)
+      {
+        tie = true;
+      }
+    }
+    if (bestClass == 3 || tie)
+    {
+      return false;
+    }
+    c.Claim = bestClass == 0 ? -HUGE_VAL : (bestClass == 1 ? bestKey : HUGE_VAL);
+    return true;
+  }
+
+  /// The locator field's Key of the hexahedron with points p: a fixed
+  /// function of its points, in the same operations.
+  static double Key(const double p[24])
+  {
+    double s[3] = { 0, 0, 0 };
+    for (int q = 0; q < 8; ++q)
+    {
+      s[0] += p[3 * q];
+      s[1] += p[3 * q + 1];
+      s[2] += p[3 * q + 2];
+    }
+    return (s[0] + 1.4142135623730951 * s[1] + 1.7320508075688772 * s[2]) / 8.0;
   }
 
   /// The part of VTK's vtkTetra::EvaluatePosition (VTK 9.2) that depends
@@ -405,6 +543,8 @@ private:
   FaceTable Table;
   double Bounds[6];
   double SquaredTolerance = 0.0;  ///< the locator field's, of being inside a cell
+  double Diagonal = 1.0;          ///< of the bounds: the locator field's scale near faces
+  bool NearHexes = false;         ///< NearFaces may decide (hexahedra, none collapsed)
   std::vector<double> Tolerances; ///< DeterminantTolerance per hexahedron
 };
 
@@ -446,7 +586,13 @@ std::unique_ptr<Leaf> NewUnstructuredField(
   mesh.Read(ug);
   FaceTable table;
   std::string why;
-  const bool walks = table.Build(mesh, why);
+  bool hexes = false; // NearFaces reads the cells of each point
+  vtkUnsignedCharArray* distinct = ug->GetDistinctCellTypesArray();
+  for (vtkIdType k = 0; distinct && k < distinct->GetNumberOfTuples(); ++k)
+  {
+    hexes |= distinct->GetValue(k) == VTK_HEXAHEDRON;
+  }
+  const bool walks = table.Build(mesh, why, hexes);
   if (info)
   {
     info->Walks = walks;

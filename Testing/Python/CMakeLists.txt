@@ -129,7 +129,7 @@ if (FLOWVOLUMES_PVPYTHON)
   find_program(FLOWVOLUMES_MPIRUN NAMES mpirun mpiexec)
   find_program(FLOWVOLUMES_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
   if (FLOWVOLUMES_MPIRUN AND FLOWVOLUMES_PVBATCH AND TARGET VTK::Python)
-    foreach (case IN ITEMS tornado combustor gap pvserver)
+    foreach (case IN ITEMS tornado combustor gap pvserver tetra)
       flowvolumes_add_python_test(FlowVolumes.Python.MPI.${case} "FlowVolumes;Python;ParaView;MPI"
         "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
         "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}

@@ -9,6 +9,8 @@ Cases (every field is distributed over the ranks by ParaView itself):
   Flow Volume representation to <prefix>.png;
 - combustor: the PLOT3D combustor in the data folder (the reader splits the
   curvilinear grid, with overlapping layers);
+- tetra: tetrahedra made on the first rank, spread over the ranks by
+  RedistributeDataSet (each cell on one rank);
 - gap: an ABC flow whose last rank's piece is dropped (with 3 ranks), so that
   rank holds nothing; the seed is centred on the boundary plane between the
   first two pieces. Serially, the extents (6 ints per piece, as the parallel
@@ -43,6 +45,48 @@ if case == "tornado":
     field = AnalyticFlow(FlowType="Tornado", Dimensions=[32, 32, 32])
     fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.4, 0.6, 0.45],
                     SeedRadius=0.04, TimeStep=0.06, NumberOfSteps=20)
+elif case == "tetra":
+    # An unstructured grid of tetrahedra (6 per cell of a 16^3 lattice of
+    # [0, 1]^3, round each cell's main diagonal, interior nodes warped) made
+    # on the first rank and spread over the ranks by RedistributeDataSet
+    # (each cell on one rank): the walk through face neighbours on every
+    # piece, and the canonical choice across pieces.
+    src = ProgrammableSource()
+    src.OutputDataSetType = "vtkUnstructuredGrid"
+    src.Script = """
+import numpy as np
+from paraview.vtk import vtkMultiProcessController as C
+from vtkmodules.util import numpy_support as ns
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+c = C.GetGlobalController()
+if c is None or c.GetLocalProcessId() == 0:
+    n = 16
+    u = np.linspace(0.0, 1.0, n)
+    w, v, x = np.meshgrid(u, u, u, indexing="ij")
+    s = 0.03 * np.sin(np.pi * x) * np.sin(np.pi * v) * np.sin(np.pi * w)
+    p = np.stack([x + s, v + 0.5 * s, w - s], axis=-1).reshape(-1, 3)
+    m = n - 1
+    k, j, i = np.meshgrid(np.arange(m), np.arange(m), np.arange(m), indexing="ij")
+    b = (i + n * (j + n * k)).ravel()
+    h = np.stack([b, b + 1, b + 1 + n, b + n, b + n * n, b + 1 + n * n, b + 1 + n + n * n,
+                  b + n + n * n], axis=1)
+    t = np.concatenate([h[:, [0, q, r, 6]] for q, r in ((1, 2), (1, 5), (3, 2), (3, 7), (4, 5), (4, 7))])
+    cells = vtkCellArray()
+    cells.SetData(4, ns.numpy_to_vtk(t.ravel().astype(np.int64), deep=1))
+    pts = vtkPoints()
+    pts.SetData(ns.numpy_to_vtk(p, deep=1))
+    out = self.GetOutput()
+    out.SetPoints(pts)
+    out.SetCells(10, cells)
+    vel = np.stack([-(p[:, 1] - 0.5) + 0.2 * p[:, 2], p[:, 0] - 0.5, 0.1 * np.sin(3 * p[:, 0])], axis=1)
+    a = ns.numpy_to_vtk(vel, deep=1)
+    a.SetName("Velocity")
+    out.GetPointData().AddArray(a)
+"""
+    field = RedistributeDataSet(Input=src)
+    fv = FlowVolume(Input=field, Vectors=["POINTS", "Velocity"], SeedCenter=[0.75, 0.5, 0.4],
+                    SeedRadius=0.08, TimeStep=0.05, NumberOfSteps=40)
 elif case == "combustor":
     d = os.path.join(data, "combustor")
     field = PLOT3DReader(FileName=os.path.join(d, "combxyz.bin"),

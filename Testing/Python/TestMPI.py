@@ -13,6 +13,8 @@ Checks, against the serial run:
 - tornado: the smoke image through ParaView's parallel compositing equals
   the serial image (at most 1% of the pixels beyond 2/255, mean below
   0.5/255, and the smoke is there);
+- tetra: an unstructured grid of tetrahedra spread cell by cell over the
+  ranks (the walk through face neighbours on each piece);
 - gap (3 ranks): the last rank holds no piece of the field, yet takes part
   and holds its share of the tets; the seed is centred on the boundary plane
   between the first two pieces;
