@@ -51,6 +51,10 @@ struct UnstructuredCache : public FieldCache
   HexahedronCentre HexCentre;
   long long WalkAnswers = 0;   ///< samples the walk answered (UnstructuredWalkAnswers)
   std::vector<int> Candidates; ///< NearFaces' cells
+  /// The point vectors of the cell the walk last answered (-1: none), as
+  /// doubles: read again only when the answer moves to another cell.
+  long long VectorCell = -1;
+  double CellVectors[24];
 };
 
 /// What one cell of the walk says about x.
@@ -515,18 +519,25 @@ private:
   }
 
   /// The vector at the walk's answer, summed in the locator field's order.
-  SampleStatus Vector(const UnstructuredCache& c, double v[3]) const
+  SampleStatus Vector(UnstructuredCache& c, double v[3]) const
   {
     if (this->CellVectors)
     {
       this->Vectors.Get(c.CellId, v);
       return Check(v);
     }
+    if (c.VectorCell != c.CellId)
+    {
+      for (int k = 0; k < c.Size; ++k)
+      {
+        this->Vectors.Get(c.Ids[k], c.CellVectors + 3 * k);
+      }
+      c.VectorCell = c.CellId;
+    }
     v[0] = v[1] = v[2] = 0.0;
     for (int k = 0; k < c.Size; ++k)
     {
-      double q[3];
-      this->Vectors.Get(c.Ids[k], q);
+      const double* q = c.CellVectors + 3 * k;
       const double w = c.Weights[k];
       v[0] += w * q[0];
       v[1] += w * q[1];
