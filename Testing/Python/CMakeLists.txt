@@ -67,6 +67,11 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # same points within the peer's float32 rounding.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.PathQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_path.py" --quick)
+  # VTK's projected tetrahedra set up as the smoke's peer (fvbench.peer_volume)
+  # draw the same optical depth as the exact ray integral on a slab, a tet and
+  # a flow volume, and the old set-up does not (the peer's own convention).
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.PeerConvention "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/peer_convention.py" --quick --check)
   # The work-precision report, smoke configuration: every section runs and its
   # exact-answer checks (convergence, errors against closed forms) must hold.
   flowvolumes_add_python_test(FlowVolumes.Benchmark.WorkPrecisionSmoke "FlowVolumes;Benchmark"
@@ -129,7 +134,7 @@ if (FLOWVOLUMES_PVPYTHON)
   find_program(FLOWVOLUMES_MPIRUN NAMES mpirun mpiexec)
   find_program(FLOWVOLUMES_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
   if (FLOWVOLUMES_MPIRUN AND FLOWVOLUMES_PVBATCH AND TARGET VTK::Python)
-    foreach (case IN ITEMS tornado combustor gap pvserver tetra)
+    foreach (case IN ITEMS tornado combustor gap pvserver dense tetra)
       flowvolumes_add_python_test(FlowVolumes.Python.MPI.${case} "FlowVolumes;Python;ParaView;MPI"
         "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
         "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}
