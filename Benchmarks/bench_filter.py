@@ -2,6 +2,13 @@
 tets/s, a 100k-tet flow volume, memory per tet.
 
     PYTHONPATH=build/lib/python3/dist-packages python3 Benchmarks/bench_filter.py [--quick]
+        [--curvilinear] [--unstructured] [--repeats N] [--data FOLDER]
+
+--curvilinear, --unstructured: only those grids (the unstructured cases run
+only then), each case repeated N times in alternation with the tracer
+(ratio min / median / max; the tracer on both SMP backends, and for the
+unstructured grids both of its cell searches, the ratio against its best),
+with a hash of the flow volume's points.
 
 Both tools trace the same seed vertices through the same field with the same
 integrator (RK4) and the same number of steps, in this one run. A
@@ -52,6 +59,7 @@ def flow_volume(field, sides, steps, substeps=1, refine=False, integrator=0, dt=
     fv.SetNumberOfSubSteps(substeps)
     fv.SetRefinement(refine)
     fv.SetNumberOfThreads(threads)
+    fv.SetMaximumNumberOfTets(0)  # no work budget: the 6.3 M-tet runs are past the default
     return fv
 
 
@@ -404,7 +412,7 @@ rot = vtkAnalyticFlowSource(); rot.SetFlowTypeToRotation(); rot.SetModelBounds(-
 rot.SetDimensions(%d, %d, %d); rot.Update()
 fv = vtkFlowVolumeFilter(); fv.SetInputData(rot.GetOutput()); fv.SetSeedCenter(0.5, 0, 0)
 fv.SetSeedRadius(0.3); fv.SetNumberOfSides(%d); fv.SetTimeStep(0.01); fv.SetNumberOfSteps(1)
-fv.SetIntegrator(0); fv.SetNumberOfSubSteps(1); fv.SetRefinement(0); fv.Update()
+fv.SetIntegrator(0); fv.SetNumberOfSubSteps(1); fv.SetRefinement(0); fv.SetMaximumNumberOfTets(0); fv.Update()
 def hwm():
     for line in open("/proc/self/status"):
         if line.startswith("VmHWM:"):

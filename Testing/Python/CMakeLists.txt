@@ -56,6 +56,8 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --quick)
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.UnstructuredQuick "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --unstructured --quick --repeats 1)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.MapperQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.TranslucentQuick "FlowVolumes;Benchmark"
