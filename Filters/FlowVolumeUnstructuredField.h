@@ -13,14 +13,16 @@
  * (FlowVolumeHexahedron.h), and wedges, pyramids and voxels are evaluated
  * by VTK's own cell; the walk accepts only a cell that x lies clearly
  * inside (every weight above CellSolver::Band: where no other cell holds x,
- * the locator would answer the same cell, weights and claim). Everything
- * else goes to the locator field, started from the same cell: x near a
- * face (where the canonical choice of the locator field decides, also
- * across the pieces of a parallel run), a boundary or unmatched face, a
- * degenerate cell, Newton not converging, too many steps (a cycle), x in
- * the box of another part of the grid; and a grid the face table refuses
- * (FaceTable::Build: shared faces of more than two cells, folds, many
- * parts) is the locator field's alone.
+ * the locator would answer the same cell, weights and claim). On a face of
+ * a hexahedron it makes the locator field's canonical choice itself, among
+ * the hexahedra that share a point with it (the same classes, keys and
+ * claim). Everything else goes to the locator field, started from the same
+ * cell: x near a face of any other cell (where the canonical choice of the
+ * locator field decides, also across the pieces of a parallel run), a tie,
+ * a boundary or unmatched face, a degenerate cell, Newton not converging,
+ * too many steps (a cycle), x in the box of another part of the grid; and a
+ * grid the face table refuses (FaceTable::Build: shared faces of more than
+ * two cells, folds, many parts) is the locator field's alone.
  */
 #ifndef FlowVolumeUnstructuredField_h
 #define FlowVolumeUnstructuredField_h
