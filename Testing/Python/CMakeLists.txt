@@ -56,6 +56,8 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # (they print figures; nothing about time is asserted).
   flowvolumes_add_python_test(FlowVolumes.Benchmark.FilterQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --quick)
+  flowvolumes_add_python_test(FlowVolumes.Benchmark.UnstructuredQuick "FlowVolumes;Benchmark"
+    "${PROJECT_SOURCE_DIR}/Benchmarks/bench_filter.py" --unstructured --quick --repeats 1)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.MapperQuick "FlowVolumes;Benchmark"
     "${PROJECT_SOURCE_DIR}/Benchmarks/bench_mapper.py" --quick)
   flowvolumes_add_python_test(FlowVolumes.Benchmark.TranslucentQuick "FlowVolumes;Benchmark"
@@ -134,7 +136,7 @@ if (FLOWVOLUMES_PVPYTHON)
   find_program(FLOWVOLUMES_MPIRUN NAMES mpirun mpiexec)
   find_program(FLOWVOLUMES_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
   if (FLOWVOLUMES_MPIRUN AND FLOWVOLUMES_PVBATCH AND TARGET VTK::Python)
-    foreach (case IN ITEMS tornado combustor gap pvserver dense)
+    foreach (case IN ITEMS tornado combustor gap pvserver dense tetra)
       flowvolumes_add_python_test(FlowVolumes.Python.MPI.${case} "FlowVolumes;Python;ParaView;MPI"
         "${CMAKE_CURRENT_SOURCE_DIR}/TestMPI.py" "${FLOWVOLUMES_PVBATCH}" "${FLOWVOLUMES_MPIRUN}"
         "$<TARGET_FILE:FlowVolumes>" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-${case}" ${case}
