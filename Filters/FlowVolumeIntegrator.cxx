@@ -170,6 +170,56 @@ inline bool CrossingFound(const IntegratorOptions& opt, const double x[3], const
   return !(move > 1e-9 * opt.LengthScale) || !(move > 4.4e-16 * xmax);
 }
 
+/// The next trial step of an advance to tEnd from t (x, v there).
+struct Trial
+{
+  double H = 0.0;       ///< its size
+  double Limit = 0.0;   ///< where it ends when Landing
+  bool Landing = false; ///< it ends exactly on Limit
+  bool Probe = false;   ///< dense output: a step just past a located failure
+};
+
+/// Chooses the next trial step (see Trial): DOPRI5 steps up to the horizon,
+/// once a step has failed (a boundary crossing ahead) only up to tEnd, and
+/// then half-way to the failure. Where the failure is located to within
+/// round-off, dense output probes one step just past it, to tell a crossing
+/// of the path from a long step's stage that left the field while the path
+/// stays inside (a path grazing the boundary). False: the crossing is found,
+/// the particle stops at t.
+bool NextTrial(const IntegratorOptions& opt, const AdvanceState& st, bool dense, const double* x,
+  const double* v, double t, double tEnd, Trial& trial)
+{
+  const double failAt = st.FailAt;
+  trial.Limit = dense && failAt == HUGE_VAL && st.Horizon > tEnd ? st.Horizon : tEnd;
+  const double remaining = trial.Limit - t;
+  trial.H = std::min(st.HNominal, remaining);
+  // Land exactly on the limit rather than leave a sliver of round-off behind.
+  trial.Landing = remaining - trial.H <= 1e-9 * trial.H;
+  if (trial.Landing)
+  {
+    trial.H = remaining;
+  }
+  trial.Probe = false;
+  if (!(failAt < HUGE_VAL))
+  {
+    return true;
+  }
+  if (CrossingFound(opt, x, v, t, failAt, st.Tiny))
+  {
+    trial.Probe = dense && t + 2.0 * failAt > t + failAt;
+    trial.H = std::min(2.0 * failAt, remaining);
+    trial.Landing = trial.H == remaining;
+    return trial.Probe;
+  }
+  if (trial.H >= failAt)
+  {
+    // Half-way to the known failure (the last try, landing included).
+    trial.H = 0.5 * failAt;
+    trial.Landing = false;
+  }
+  return true;
+}
+
 /// What StartAdvance leaves to do.
 enum class StartResult
 {
@@ -380,7 +430,7 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
   double* x = dense ? d->X1 : p.X;
   double* v = dense ? d->K7 : p.V;
   double& t = dense ? d->T1 : p.T;
-  const double tiny = st.Tiny, maxSubSteps = st.MaxSubSteps;
+  const double maxSubSteps = st.MaxSubSteps;
   double& hNominal = st.HNominal;
   double& failAt = st.FailAt;
   SampleStatus& failStatus = st.FailStatus;
@@ -400,45 +450,18 @@ bool AdvanceResumable(const Field& f, FieldCache& cache, const IntegratorOptions
       Stop(p, ParticleState::Stalled);
       return true;
     }
-    // DOPRI5 steps up to the horizon; once a step has failed (a boundary
-    // crossing ahead), only up to tEnd.
-    const double limit = dense && failAt == HUGE_VAL && st.Horizon > tEnd ? st.Horizon : tEnd;
-    const double remaining = limit - t;
-    double h = std::min(hNominal, remaining);
-    // Land exactly on the limit rather than leave a sliver of round-off behind.
-    bool landing = remaining - h <= 1e-9 * h;
-    if (landing)
+    Trial trial;
+    if (!NextTrial(opt, st, dense, x, v, t, tEnd, trial))
     {
-      h = remaining;
+      // The crossing is found to within round-off: stop here.
+      Stop(p, StoppedState(failStatus));
+      return true;
     }
-    // Dense output: a step just past a located failure, to tell a crossing
-    // of the path from a long step's stage that left the field while the
-    // path stays inside (a path grazing the boundary).
-    bool probe = false;
-    if (failAt < HUGE_VAL)
-    {
-      if (CrossingFound(opt, x, v, t, failAt, tiny))
-      {
-        probe = dense && t + 2.0 * failAt > t + failAt;
-        if (!probe)
-        {
-          // The crossing is found to within round-off: stop here.
-          Stop(p, StoppedState(failStatus));
-          return true;
-        }
-        h = std::min(2.0 * failAt, remaining);
-        landing = h == remaining;
-      }
-      else if (h >= failAt)
-      {
-        // Half-way to the known failure (the last try, landing included).
-        h = 0.5 * failAt;
-        landing = false;
-      }
-    }
+    const double h = trial.H;
+    const bool landing = trial.Landing, probe = trial.Probe;
 
     cache.BeginStep();
-    const double tNext = landing ? limit : t + h;
+    const double tNext = landing ? trial.Limit : t + h;
     if (opt.Method == IntegratorOptions::RK4)
     {
       stepper.RK4(x, v, t, h, tNext, r);
