@@ -133,6 +133,7 @@ public:
     for (const int type : typeList)
     {
       this->AnyNonLinear |= FamilyOf(type) != Family::Other;
+      (vtkCellTypes::GetDimension(type) == 3 ? this->AnySolid : this->AnyLower) = true;
       // Also the higher-order wedges: VTK's Lagrange and Bezier wedge shape
       // functions evaluate through one function-static triangle shared by
       // all threads (a crash when two threads sample wedges at once).
@@ -229,7 +230,8 @@ private:
   bool InLastCell(LocatorCache& c, double xx[3], double pc[3]) const
   {
     bool found = false;
-    if (c.Hint >= 0 && c.Hint != c.CellId && c.Hint < this->DataSet->GetNumberOfCells())
+    if (c.Hint >= 0 && c.Hint != c.CellId && c.Hint < this->DataSet->GetNumberOfCells() &&
+      !this->Lower(c.Hint))
     {
       this->DataSet->GetCell(c.Hint, c.Cell);
       c.CellId = c.Hint;
@@ -266,7 +268,7 @@ private:
       xx, this->Solver.GetSquaredTolerance(), c.Cell, subId, pc, c.Weights.data());
     c.CellId = id;
     c.HaveCoords = false;
-    return id >= 0 &&
+    return id >= 0 && !this->Lower(id) &&
       this->Solver.Inside(c.Newton, c.Cell, id, xx, pc, c.Weights.data()) >= CellSolver::Band;
   }
 
@@ -320,6 +322,10 @@ private:
     for (vtkIdType k = 0; k < c.Candidates->GetNumberOfIds(); ++k)
     {
       const vtkIdType id = c.Candidates->GetId(k);
+      if (this->Lower(id))
+      {
+        continue;
+      }
       double cb[6];
       this->DataSet->GetCellBounds(id, cb);
       if (!(x[0] >= cb[0] - e && x[0] <= cb[1] + e && x[1] >= cb[2] - e && x[1] <= cb[3] + e &&
@@ -376,6 +382,16 @@ private:
     return Check(v);
   }
 
+  /// Whether cell id is a vertex, line or surface cell in a field with
+  /// solid cells: it holds no volume, so it never answers (a triangle on a
+  /// tet's face would otherwise answer points near that face, and which one
+  /// did would depend on the search).
+  bool Lower(vtkIdType id) const
+  {
+    return this->AnyLower && this->AnySolid &&
+      vtkCellTypes::GetDimension(this->DataSet->GetCellType(id)) < 3;
+  }
+
   /// Cell id for the search near faces: c.Candidate, or for a convex
   /// point set (triangulated by GetCell) this thread's kept copy of it.
   vtkCell* Fetch(LocatorCache& c, vtkIdType id) const
@@ -409,6 +425,8 @@ private:
   double Bounds[6];
   int MaxCellSize;           ///< points of the largest cell (at least 8)
   bool AnyNonLinear = false; ///< a cell that Locate() finds by Newton's method
+  bool AnySolid = false;     ///< a 3D cell
+  bool AnyLower = false;     ///< a vertex, line or surface cell (see Lower)
   /// A polyhedron or higher-order wedge: sampled under PolyhedronMutex().
   bool AnyPolyhedron = false;
 };

@@ -43,6 +43,9 @@ if (FLOWVOLUMES_WRAP_PYTHON AND TARGET VTK::Python)
   # Fields without thickness: the errors, and SlabThickness against closed forms.
   flowvolumes_add_python_test(FlowVolumes.Python.FlatFields "FlowVolumes;Python"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestFlatFields.py")
+  # Vertex, line and surface cells in a 3D grid answer no samples.
+  flowvolumes_add_python_test(FlowVolumes.Python.MixedDimensions "FlowVolumes;Python"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestMixedDimensions.py")
   # Path volumes of time series: the closed form of a rotation whose rate is
   # linear in time, the steps asked for, the reuse, the errors.
   flowvolumes_add_python_test(FlowVolumes.Python.TimeSeries "FlowVolumes;Python"
