@@ -161,17 +161,7 @@ public:
       c.Hint = c.CellId;
       return this->Vector(c, v);
     }
-    // The locator field, from the same first cell: its answer, claim and
-    // the cache state it would have left.
-    c.Inner->Hint = start;
-    const SampleStatus s = this->Locator->Sample(x, t, v, *c.Inner);
-    c.Claim = c.Inner->Claim;
-    c.CellId = this->Locator->CellOf(x, *c.Inner);
-    if (s != SampleStatus::Outside)
-    {
-      c.Hint = c.CellId;
-    }
-    return s;
+    return LocatorAnswer(*this->Locator, start, x, t, v, c);
   }
 
   long long CellOf(const double*, const FieldCache& cache) const override
@@ -261,20 +251,6 @@ private:
     return this->Tolerances.empty() ? DeterminantTolerance(p) : this->Tolerances[id];
   }
 
-  /// The locator field's Key of the cell with corners p: a fixed function
-  /// of its points, in the same operations.
-  static double Key(const double p[24])
-  {
-    double s[3] = { 0, 0, 0 };
-    for (int q = 0; q < 8; ++q)
-    {
-      s[0] += p[3 * q];
-      s[1] += p[3 * q + 1];
-      s[2] += p[3 * q + 2];
-    }
-    return (s[0] + 1.4142135623730951 * s[1] + 1.7320508075688772 * s[2]) / 8.0;
-  }
-
   /// x in cell ijk (parametric coordinates pc) near its faces (a weight
   /// below CellSolver::Band): the locator field's canonical choice (its
   /// Choose) among the cells of the 3 x 3 x 3 block around ijk that x is
@@ -340,7 +316,7 @@ private:
           }
           const double band = CellSolver::Band;
           const int cls = mw >= band ? 0 : (mw >= -band ? 1 : 2);
-          const double key = cls == 0 ? 0.0 : (cls == 1 ? Key(p) : -mw);
+          const double key = cls == 0 ? 0.0 : (cls == 1 ? HexahedronKey(p) : -mw);
           if (cls < bestClass || (cls == bestClass && key < bestKey))
           {
             bestClass = cls;

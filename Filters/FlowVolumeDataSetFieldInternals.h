@@ -184,6 +184,28 @@ private:
   std::vector<unsigned char> Flags;
 };
 
+/**
+ * A walking field's answer where its walk does not decide: the locator
+ * field's sample at x started from the walk's first cell start, with the
+ * claim, the cell and the hint it leaves, put in the walking field's cache
+ * c (its Inner: the locator field's cache; CellId: the answer's cell), so
+ * that the answer and the cache state are the locator field's alone.
+ */
+template <typename WalkCache>
+SampleStatus LocatorAnswer(
+  const Leaf& locator, long long start, const double x[3], double t, double v[3], WalkCache& c)
+{
+  c.Inner->Hint = start;
+  const SampleStatus s = locator.Sample(x, t, v, *c.Inner);
+  c.Claim = c.Inner->Claim;
+  c.CellId = locator.CellOf(x, *c.Inner);
+  if (s != SampleStatus::Outside)
+  {
+    c.Hint = c.CellId;
+  }
+  return s;
+}
+
 } // namespace datasetfield
 } // namespace flowvolumes
 

@@ -20,6 +20,20 @@ namespace flowvolumes
 namespace datasetfield
 {
 
+/// The locator field's Key (FlowVolumeLocatorField.cxx) of the hexahedron
+/// with corners p: a fixed function of its points, in the same operations.
+inline double HexahedronKey(const double p[24])
+{
+  double s[3] = { 0, 0, 0 };
+  for (int q = 0; q < 8; ++q)
+  {
+    s[0] += p[3 * q];
+    s[1] += p[3 * q + 1];
+    s[2] += p[3 * q + 2];
+  }
+  return (s[0] + 1.4142135623730951 * s[1] + 1.7320508075688772 * s[2]) / 8.0;
+}
+
 /// The determinant below which VTK's vtkHexahedron::EvaluatePosition (VTK
 /// 9.2) takes the hexahedron with corners p as degenerate, in its
 /// operations: 1e-5 times the longest diagonal cubed, at most 1e-20.
