@@ -7,6 +7,7 @@
 // faces, edges and nodes, and points just outside; the status, the vector, the claim, the cell and
 // the hint left behind all compared exactly.
 #include "FlowVolumeCurvilinearField.h"
+#include "FlowVolumeFieldComparison.h"
 #include "FlowVolumeLocatorField.h"
 
 #include <vtkCellData.h>
@@ -28,6 +29,8 @@ namespace
 {
 using namespace flowvolumes;
 using namespace flowvolumes::datasetfield;
+using flowvolumes::testing::Compare;
+using flowvolumes::testing::Counts;
 
 /// A warped n0 x n1 x n2 grid of [0,1]^3 (amplitude a; float or double
 /// points) with a smooth point and cell vector field.
@@ -68,37 +71,6 @@ vtkSmartPointer<vtkStructuredGrid> Warped(int n0, int n1, int n2, double a, bool
   sg->GetPointData()->SetVectors(pv);
   sg->GetCellData()->SetVectors(cv);
   return sg;
-}
-
-struct Counts
-{
-  long long Samples = 0, Inside = 0, Differ = 0;
-};
-
-/// One sample by both fields with their caches; compares everything.
-void Compare(const Leaf& fast, const Leaf& slow, FieldCache& cf, FieldCache& cs, const double x[3],
-  Counts& n, const char* what)
-{
-  double vf[3] = { 0, 0, 0 }, vs[3] = { 0, 0, 0 };
-  const SampleStatus sf = fast.Sample(x, 0.0, vf, cf);
-  const SampleStatus ss = slow.Sample(x, 0.0, vs, cs);
-  ++n.Samples;
-  n.Inside += ss == SampleStatus::Ok;
-  const bool same = sf == ss &&
-    (ss == SampleStatus::Outside || std::memcmp(vf, vs, sizeof vf) == 0) &&
-    (ss == SampleStatus::Outside || std::memcmp(&cf.Claim, &cs.Claim, sizeof(double)) == 0) &&
-    fast.CellOf(x, cf) == slow.CellOf(x, cs) && cf.Hint == cs.Hint;
-  if (!same)
-  {
-    if (n.Differ < 5)
-    {
-      std::printf("%s: x (%.17g %.17g %.17g): status %d/%d v (%.17g %.17g %.17g) / (%.17g %.17g "
-                  "%.17g) cell %lld/%lld hint %lld/%lld claim %g/%g\n",
-        what, x[0], x[1], x[2], int(sf), int(ss), vf[0], vf[1], vf[2], vs[0], vs[1], vs[2],
-        fast.CellOf(x, cf), slow.CellOf(x, cs), cf.Hint, cs.Hint, cf.Claim, cs.Claim);
-    }
-    ++n.Differ;
-  }
 }
 
 template <typename T>

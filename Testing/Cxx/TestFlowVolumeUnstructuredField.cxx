@@ -12,6 +12,7 @@
 // claim, the cell and the hint left behind are all compared exactly, and
 // the walk must answer most samples inside. Grids the walk must not answer
 // (a fold, a face shared by three cells) are refused and still identical.
+#include "FlowVolumeFieldComparison.h"
 #include "FlowVolumeLocatorField.h"
 #include "FlowVolumeUnstructuredField.h"
 
@@ -37,6 +38,8 @@ namespace
 {
 using namespace flowvolumes;
 using namespace flowvolumes::datasetfield;
+using flowvolumes::testing::Compare;
+using flowvolumes::testing::Counts;
 
 /// What fills a lattice cell (i, j, k): -1 nothing, else a VTK cell type
 /// (VTK_TETRA: 6 tetrahedra round the main diagonal; VTK_WEDGE: 2 wedges;
@@ -152,37 +155,6 @@ vtkSmartPointer<vtkUnstructuredGrid> Lattice(
   ug->GetPointData()->SetVectors(pv);
   ug->GetCellData()->SetVectors(cv);
   return ug;
-}
-
-struct Counts
-{
-  long long Samples = 0, Inside = 0, Differ = 0;
-};
-
-/// One sample by both fields with their caches; compares everything.
-void Compare(const Leaf& fast, const Leaf& slow, FieldCache& cf, FieldCache& cs, const double x[3],
-  Counts& n, const char* what)
-{
-  double vf[3] = { 0, 0, 0 }, vs[3] = { 0, 0, 0 };
-  const SampleStatus sf = fast.Sample(x, 0.0, vf, cf);
-  const SampleStatus ss = slow.Sample(x, 0.0, vs, cs);
-  ++n.Samples;
-  n.Inside += ss == SampleStatus::Ok;
-  const bool same = sf == ss &&
-    (ss == SampleStatus::Outside || std::memcmp(vf, vs, sizeof vf) == 0) &&
-    (ss == SampleStatus::Outside || std::memcmp(&cf.Claim, &cs.Claim, sizeof(double)) == 0) &&
-    fast.CellOf(x, cf) == slow.CellOf(x, cs) && cf.Hint == cs.Hint;
-  if (!same)
-  {
-    if (n.Differ < 5)
-    {
-      std::printf("%s: x (%.17g %.17g %.17g): status %d/%d v (%.17g %.17g %.17g) / (%.17g %.17g "
-                  "%.17g) cell %lld/%lld hint %lld/%lld claim %g/%g\n",
-        what, x[0], x[1], x[2], int(sf), int(ss), vf[0], vf[1], vf[2], vs[0], vs[1], vs[2],
-        fast.CellOf(x, cf), slow.CellOf(x, cs), cf.Hint, cs.Hint, cf.Claim, cs.Claim);
-    }
-    ++n.Differ;
-  }
 }
 
 /// Compares the two fields of ug; walks: whether the face table must take
