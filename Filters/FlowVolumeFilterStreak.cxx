@@ -9,11 +9,11 @@
 
 #include "FlowVolumeFilterRunContext.h"
 #include "FlowVolumeFilterStreak.h"
+#include "FlowVolumeOutput.h"
 #include "FlowVolumeTimeWalk.h"
 #include "FlowVolumeWarnOnce.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -34,36 +34,12 @@ namespace
 {
 namespace fv = flowvolumes;
 
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
 /// The view time asked of the output (NaN: none asked).
 double AskedTime(vtkInformation* outInfo)
 {
   return outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : std::numeric_limits<double>::quiet_NaN();
-}
-
-/// The outputs' DATA_TIME_STEP: the time asked for (the executive does not
-/// run the filter again for it).
-void SetOutputTime(vtkInformationVector* outputVector)
-{
-  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
-  {
-    vtkInformation* outInfo = outputVector->GetInformationObject(port);
-    vtkDataObject* out = outInfo->Get(vtkDataObject::DATA_OBJECT());
-    if (out && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      out->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-        outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
-    }
-  }
 }
 
 /// Before StartTime (to round-off): nothing released yet.
@@ -407,12 +383,12 @@ void vtkFlowVolumeFilter::WriteStreakCounts(const RunContext& ctx, vtkUnstructur
   type->SetName("VolumeType");
   type->InsertNextValue(STREAK_VOLUME);
   fd->AddArray(type);
-  AddValue(fd, "StartTime", this->StartTime);
-  AddValue(fd, "ViewTime", ctx.ViewTime);
+  fv::WriteValue(fd, "StartTime", this->StartTime);
+  fv::WriteValue(fd, "ViewTime", ctx.ViewTime);
   const bool empty = BeforeStart(ctx.ViewTime, this->StartTime) || !st.Session.Get();
-  AddValue(fd, "StreakAction", empty ? 0 : (st.Rebuilt ? 2 : 1));
-  AddValue(fd, "StreakRebuilds", static_cast<double>(st.Session.GetRebuilds()));
-  AddValue(fd, "FrameParticleAdvances",
+  fv::WriteValue(fd, "StreakAction", empty ? 0 : (st.Rebuilt ? 2 : 1));
+  fv::WriteValue(fd, "StreakRebuilds", static_cast<double>(st.Session.GetRebuilds()));
+  fv::WriteValue(fd, "FrameParticleAdvances",
     empty ? 0.0 : static_cast<double>(Work(st.Session) - st.FrameStartWork));
   const fv::StreakCounters none;
   const fv::StreakCounters& c = empty ? none : st.Session.Get()->GetStreakCounters();
@@ -423,17 +399,17 @@ void vtkFlowVolumeFilter::WriteStreakCounts(const RunContext& ctx, vtkUnstructur
     { "AdvancedParticles", c.AdvancedParticles }, { "ViewParticles", c.ViewParticles } };
   for (const auto& count : counts)
   {
-    AddValue(fd, count.first, static_cast<double>(count.second));
+    fv::WriteValue(fd, count.first, static_cast<double>(count.second));
   }
   const fv::StreakTruncation cut =
     empty ? fv::StreakTruncation() : st.Session.Get()->GetTruncation();
-  AddValue(fd, "UnresolvedLayersLeftOut", cut.LayersLeftOut);
-  AddValue(fd, "StreakEndAge", cut.EndAge);
+  fv::WriteValue(fd, "UnresolvedLayersLeftOut", cut.LayersLeftOut);
+  fv::WriteValue(fd, "StreakEndAge", cut.EndAge);
   if (ctx.Windowed)
   {
-    AddValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));
-    AddValue(fd, "TimeStepsHeld", ctx.Temporal ? ctx.Temporal->GetPeakSnapshots() : 0);
-    AddValue(fd, "OutsideTimeSamples",
+    fv::WriteValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));
+    fv::WriteValue(fd, "TimeStepsHeld", ctx.Temporal ? ctx.Temporal->GetPeakSnapshots() : 0);
+    fv::WriteValue(fd, "OutsideTimeSamples",
       ctx.Temporal ? static_cast<double>(ctx.Temporal->GetOutsideSamples()) : 0.0);
   }
 }

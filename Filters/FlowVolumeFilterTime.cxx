@@ -7,10 +7,10 @@
 
 #include "FlowVolumeFilterRunContext.h"
 #include "FlowVolumeFilterStreak.h"
+#include "FlowVolumeOutput.h"
 #include "FlowVolumeTimeWalk.h"
 #include "FlowVolumeWarnOnce.h"
 
-#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -26,14 +26,6 @@
 namespace
 {
 namespace fv = flowvolumes;
-
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
 
 /// The output's time: the one asked for downstream (the path volume does not
 /// depend on it), so the executive does not run the filter again for it.
@@ -212,21 +204,21 @@ void vtkFlowVolumeFilter::WriteTimeCounts(
   type->SetName("VolumeType");
   type->InsertNextValue(ctx.PathVolume ? PATH_VOLUME : FLOW_VOLUME); // steady: a flow volume
   fd->AddArray(type);
-  AddValue(fd, "StartTime", ctx.StartTime);
+  fv::WriteValue(fd, "StartTime", ctx.StartTime);
   if (!ctx.Windowed)
   {
     return;
   }
   const fv::BuilderOptions& opt = *ctx.Options;
   const int layers = ctx.LayersDone;
-  AddValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));
-  AddValue(fd, "TimeStepsHeld", ctx.Temporal ? ctx.Temporal->GetPeakSnapshots() : 0);
-  AddValue(fd, "OutsideTimeSamples",
+  fv::WriteValue(fd, "TimeStepsRead", static_cast<double>(this->Time->Read));
+  fv::WriteValue(fd, "TimeStepsHeld", ctx.Temporal ? ctx.Temporal->GetPeakSnapshots() : 0);
+  fv::WriteValue(fd, "OutsideTimeSamples",
     ctx.Temporal ? static_cast<double>(ctx.Temporal->GetOutsideSamples()) : 0.0);
-  AddValue(fd, "EstimatedMidpoints", static_cast<double>(out.Counters.EstimatedMidpoints));
-  AddValue(fd, "EstimatedImages", static_cast<double>(out.Counters.EstimatedImages));
-  AddValue(fd, "PathEndTime", opt.StartTime + layers * opt.TimeStep);
-  AddValue(fd, "PathStepsMissing", ctx.SeriesEnded ? opt.NumberOfSteps - layers : 0);
+  fv::WriteValue(fd, "EstimatedMidpoints", static_cast<double>(out.Counters.EstimatedMidpoints));
+  fv::WriteValue(fd, "EstimatedImages", static_cast<double>(out.Counters.EstimatedImages));
+  fv::WriteValue(fd, "PathEndTime", opt.StartTime + layers * opt.TimeStep);
+  fv::WriteValue(fd, "PathStepsMissing", ctx.SeriesEnded ? opt.NumberOfSteps - layers : 0);
 }
 
 //------------------------------------------------------------------------------

@@ -210,17 +210,19 @@ bool Fits32BitIds(const BuilderOptions& opt, std::int64_t seedPoints, bool both)
 void WriteScales(const AutomaticScales& scales, double seedExtent, vtkUnstructuredGrid* output)
 {
   vtkFieldData* fd = output->GetFieldData();
-  auto add = [fd](const char* name, double value)
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    fd->AddArray(a);
-  };
-  add("TimeStepUsed", scales.TimeStep);
+  WriteValue(fd, "TimeStepUsed", scales.TimeStep);
   AddCount(fd, "NumberOfStepsUsed", scales.NumberOfSteps);
-  add("ProbeSpeed", scales.Speed);
-  add("SeedDiameter", seedExtent);
+  WriteValue(fd, "ProbeSpeed", scales.Speed);
+  WriteValue(fd, "SeedDiameter", seedExtent);
+}
+
+//------------------------------------------------------------------------------
+void WriteValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
 }
 
 //------------------------------------------------------------------------------

@@ -30,6 +30,7 @@
 
 #include <cstdint>
 
+class vtkFieldData;
 class vtkUnstructuredGrid;
 
 namespace flowvolumes
@@ -89,6 +90,10 @@ bool Fits32BitIds(const BuilderOptions& opt, std::int64_t seedPoints, bool both)
  * representation's automatic opacity is relative to).
  */
 void WriteScales(const AutomaticScales& scales, double seedExtent, vtkUnstructuredGrid* output);
+
+/// A one-value double array named name in fd (the field data of a run's
+/// scales and times).
+void WriteValue(vtkFieldData* fd, const char* name, double value);
 
 } // namespace flowvolumes
 
