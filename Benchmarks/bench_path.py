@@ -39,7 +39,7 @@ from flowvolumes.FlowVolumesFilters import vtkFlowVolumeFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from fvbench import machine  # noqa: E402
-from bench_streak import FIRST, SPACING, load, seed_plane, series, spread, step_times  # noqa: E402
+from bench_streak import FIRST, load, seed_plane, series, spread, step_times, streak_volume  # noqa: E402
 
 QUICK = "--quick" in sys.argv
 # The largest distance allowed between the path volume's last layer and the
@@ -53,22 +53,7 @@ TOLERANCE = 1e-7
 
 
 def path_volume(steps, seed, layers, threads):
-    fv = vtkFlowVolumeFilter()
-    src = series(steps)
-    fv.SetInputConnection(src.GetOutputPort())
-    fv.SetSeedType(vtkFlowVolumeFilter.SOURCE)
-    fv.SetSourceData(seed)
-    fv.SetVolumeType(vtkFlowVolumeFilter.PATH_VOLUME)
-    fv.SetStartTime(step_times(steps, FIRST, 1)[0])
-    fv.SetTimeStep(SPACING)
-    fv.SetNumberOfSteps(layers)
-    fv.SetIntegrator(vtkFlowVolumeFilter.RUNGE_KUTTA_4)
-    fv.SetNumberOfSubSteps(2)
-    fv.SetRefinement(0)
-    fv.SetMaximumNumberOfVertices(10 ** 7)
-    fv.SetMaximumNumberOfTets(10 ** 9)
-    fv.SetNumberOfThreads(threads)
-    return fv, src
+    return streak_volume(steps, seed, layers, threads, vtkFlowVolumeFilter.PATH_VOLUME)
 
 
 def peer(steps, points, layers):

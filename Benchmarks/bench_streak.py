@@ -71,13 +71,16 @@ def seed_plane(n):
     return plane.GetOutput()
 
 
-def streak_volume(steps, seed, layers, threads):
+def streak_volume(steps, seed, layers, threads, volume_type=vtkFlowVolumeFilter.STREAK_VOLUME):
+    """The filter on the series of `steps` steps from the seed (a streak
+    volume, or volume_type), RK4 with 2 sub-steps, no refinement, no caps;
+    returns it and its source."""
     fv = vtkFlowVolumeFilter()
     src = series(steps)
     fv.SetInputConnection(src.GetOutputPort())
     fv.SetSeedType(vtkFlowVolumeFilter.SOURCE)
     fv.SetSourceData(seed)
-    fv.SetVolumeType(vtkFlowVolumeFilter.STREAK_VOLUME)
+    fv.SetVolumeType(volume_type)
     fv.SetStartTime(step_times(steps, FIRST, 1)[0])
     fv.SetTimeStep(SPACING)
     fv.SetNumberOfSteps(layers)
